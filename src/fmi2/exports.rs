@@ -1,0 +1,610 @@
+//! The 34 exported functions of the FMI 2.0 Co-Simulation interface, with the
+//! standard's exact C names and signatures (fmi2Functions.h). Each is a shim:
+//! check the pointers and the state, call a safe method of [`Instance`]
+//! inside `catch_unwind`, map the result to an fmi2Status and a log line. No
+//! panic crosses this boundary (a caught one is reported as fmi2Fatal).
+#![allow(non_snake_case, clippy::missing_safety_doc)]
+
+use std::os::raw::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+
+use super::instance::{c_str_lossy, emit, mask, Fail, Instance, Res, Snapshot, State};
+use super::types::*;
+
+fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
+    if let Some(s) = p.downcast_ref::<&str>() {
+        s.to_string()
+    } else if let Some(s) = p.downcast_ref::<String>() {
+        s.clone()
+    } else {
+        "unknown panic".to_string()
+    }
+}
+
+/// The common body of every instance function.
+unsafe fn with_instance(
+    c: fmi2Component,
+    func: &'static str,
+    allowed: u32,
+    f: impl FnOnce(&mut Instance) -> Res,
+) -> fmi2Status {
+    let Some(inst) = Instance::from_ptr(c) else {
+        return fmi2Error; // NULL or not an instance of this library: nobody to log to.
+    };
+    let inst_ptr: *mut Instance = inst;
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        let inst = &mut *inst_ptr;
+        inst.log_call(|| format!("{func} (state {})", inst.state.name()));
+        if let Err(fail) = inst.enter(func, allowed) {
+            return Err(fail);
+        }
+        f(inst)
+    }));
+    let outcome = catch_unwind(AssertUnwindSafe(|| {
+        let inst = &mut *inst_ptr;
+        match result {
+            Ok(Ok(())) => fmi2OK,
+            Ok(Err(fail)) => {
+                inst.log_failure(&fail);
+                inst.after_failure(fail.status);
+                fail.status
+            }
+            Err(p) => {
+                inst.state = State::Fatal;
+                let fail = Fail { status: fmi2Fatal, message: format!("{func}: internal error: {}", panic_text(&*p)) };
+                inst.log_failure(&fail);
+                fmi2Fatal
+            }
+        }
+    }));
+    outcome.unwrap_or(fmi2Fatal)
+}
+
+/// A slice from a C array; NULL is allowed only when `n` is 0.
+unsafe fn slice<'a, T>(func: &str, what: &str, p: *const T, n: usize) -> Res<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(Fail::error(format!("{func}: {what} is NULL (n = {n})")));
+    }
+    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
+        return Err(Fail::error(format!("{func}: n = {n} is too large")));
+    }
+    Ok(std::slice::from_raw_parts(p, n))
+}
+
+unsafe fn slice_mut<'a, T>(func: &str, what: &str, p: *mut T, n: usize) -> Res<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(Fail::error(format!("{func}: {what} is NULL (n = {n})")));
+    }
+    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
+        return Err(Fail::error(format!("{func}: n = {n} is too large")));
+    }
+    Ok(std::slice::from_raw_parts_mut(p, n))
+}
+
+unsafe fn out_ptr<'a, T>(func: &str, what: &str, p: *mut T) -> Res<&'a mut T> {
+    if p.is_null() {
+        Err(Fail::error(format!("{func}: {what} is NULL")))
+    } else {
+        Ok(&mut *p)
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Inquire platform and version number of the header files
+// ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub extern "C" fn fmi2GetTypesPlatform() -> *const c_char {
+    TYPES_PLATFORM.as_ptr() as *const c_char
+}
+
+#[no_mangle]
+pub extern "C" fn fmi2GetVersion() -> *const c_char {
+    VERSION.as_ptr() as *const c_char
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetDebugLogging", mask::SET_DEBUG_LOGGING, |inst| {
+        let cats = slice("fmi2SetDebugLogging", "categories", categories, nCategories)?;
+        let mut names = Vec::with_capacity(cats.len());
+        for (i, p) in cats.iter().enumerate() {
+            names.push(
+                c_str_lossy(*p)
+                    .ok_or_else(|| Fail::error(format!("fmi2SetDebugLogging: categories[{i}] is NULL")))?,
+            );
+        }
+        inst.set_debug_logging(loggingOn != fmi2False, &names)
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Creation and destruction of FMU instances
+// ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instanceName: fmi2String,
+    fmuType: fmi2Type,
+    fmuGUID: fmi2String,
+    fmuResourceLocation: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    loggingOn: fmi2Boolean,
+) -> fmi2Component {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        let cb = *functions;
+        let name = c_str_lossy(instanceName);
+        let label = name.clone().unwrap_or_else(|| "?".into());
+        let label_c = std::ffi::CString::new(label.replace('\0', " ")).unwrap_or_default();
+        let fail = |msg: &str| {
+            emit(cb.logger, cb.componentEnvironment, &label_c, fmi2Error, "logStatusError", msg);
+            std::ptr::null_mut()
+        };
+        let Some(name) = name else { return fail("fmi2Instantiate: instanceName is NULL") };
+        let Some(guid) = c_str_lossy(fmuGUID) else { return fail("fmi2Instantiate: fmuGUID is NULL") };
+        let res = c_str_lossy(fmuResourceLocation);
+        match Instance::create(
+            crate::registry::MODELS,
+            &name,
+            fmuType,
+            &guid,
+            res.as_deref(),
+            cb.logger,
+            cb.componentEnvironment,
+            loggingOn != fmi2False,
+        ) {
+            Ok((inst, warning)) => {
+                if let Some(w) = warning {
+                    inst.log(fmi2Warning, 2, &w);
+                }
+                Box::into_raw(inst) as fmi2Component
+            }
+            Err(msg) => fail(&msg),
+        }
+    }));
+    r.unwrap_or(std::ptr::null_mut())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    let Some(inst) = Instance::from_ptr(c) else { return };
+    let inst_ptr: *mut Instance = inst;
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        let inst = &mut *inst_ptr;
+        if let Err(fail) = inst.enter("fmi2FreeInstance", mask::FREE_INSTANCE) {
+            inst.log_failure(&fail);
+            return;
+        }
+        inst.log_call(|| "fmi2FreeInstance".into());
+        inst.retire();
+        drop(Box::from_raw(inst_ptr));
+    }));
+}
+
+// ---------------------------------------------------------------------------
+// Enter and exit initialization mode, terminate and reset
+// ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _toleranceDefined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    startTime: fmi2Real,
+    stopTimeDefined: fmi2Boolean,
+    stopTime: fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetupExperiment", mask::SETUP_EXPERIMENT, |inst| {
+        inst.setup_experiment(startTime, (stopTimeDefined != fmi2False).then_some(stopTime))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2EnterInitializationMode", mask::ENTER_INITIALIZATION_MODE, |inst| {
+        inst.enter_initialization_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2ExitInitializationMode", mask::EXIT_INITIALIZATION_MODE, |inst| {
+        inst.exit_initialization_mode()
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2Terminate", mask::TERMINATE, |inst| inst.terminate())
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    with_instance(c, "fmi2Reset", mask::RESET, |inst| inst.reset())
+}
+
+// ---------------------------------------------------------------------------
+// Getting and setting variable values
+// ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetReal";
+    with_instance(c, F, mask::GET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let out = slice_mut(F, "value", value, nvr)?;
+        inst.get_values(F, vrs, out, |m, vr| m.get_real(vr))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2GetInteger";
+    with_instance(c, F, mask::GET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let out = slice_mut(F, "value", value, nvr)?;
+        inst.get_values(F, vrs, out, |m, vr| m.get_integer(vr))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2GetBoolean";
+    with_instance(c, F, mask::GET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let out = slice_mut(F, "value", value, nvr)?;
+        inst.get_values(F, vrs, out, |m, vr| m.get_boolean(vr).map(|b| if b { fmi2True } else { fmi2False }))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2GetString";
+    with_instance(c, F, mask::GET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let out = slice_mut(F, "value", value, nvr)?;
+        inst.get_strings(vrs, out)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetReal";
+    with_instance(c, F, mask::SET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let vals = slice(F, "value", value, nvr)?;
+        inst.set_values(F, vrs, vals, |m, vr, v| m.set_real(vr, v))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2SetInteger";
+    with_instance(c, F, mask::SET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let vals = slice(F, "value", value, nvr)?;
+        inst.set_values(F, vrs, vals, |m, vr, v| m.set_integer(vr, v))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2SetBoolean";
+    with_instance(c, F, mask::SET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let vals = slice(F, "value", value, nvr)?;
+        inst.set_values(F, vrs, vals, |m, vr, v| m.set_boolean(vr, v != fmi2False))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2SetString";
+    with_instance(c, F, mask::SET, |inst| {
+        let vrs = slice(F, "vr", vr, nvr)?;
+        let ptrs = slice(F, "value", value, nvr)?;
+        let mut vals = Vec::with_capacity(ptrs.len());
+        for (i, p) in ptrs.iter().enumerate() {
+            vals.push(c_str_lossy(*p).ok_or_else(|| Fail::error(format!("{F}: value[{i}] is NULL")))?);
+        }
+        let refs: Vec<&str> = vals.iter().map(|s| s.as_str()).collect();
+        inst.set_values(F, vrs, &refs, |m, vr, v| m.set_string(vr, v))
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Getting and setting the internal FMU state
+// ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2GetFMUstate";
+    with_instance(c, F, mask::FMU_STATE, |inst| {
+        let slot = out_ptr(F, "FMUstate", FMUstate)?;
+        let snap = inst.snapshot();
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+        } else {
+            let old = Snapshot::from_ptr(*slot)
+                .ok_or_else(|| Fail::error(format!("{F}: *FMUstate is neither NULL nor a state of this FMU")))?;
+            *old = snap;
+        }
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2SetFMUstate";
+    with_instance(c, F, mask::FMU_STATE, |inst| {
+        let snap = Snapshot::from_ptr(FMUstate)
+            .ok_or_else(|| Fail::error(format!("{F}: FMUstate is NULL or not a state of this FMU")))?;
+        inst.restore(snap)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+    const F: &str = "fmi2FreeFMUstate";
+    with_instance(c, F, mask::FMU_STATE, |_inst| {
+        let slot = out_ptr(F, "FMUstate", FMUstate)?;
+        if slot.is_null() {
+            return Ok(());
+        }
+        let snap = Snapshot::from_ptr(*slot)
+            .ok_or_else(|| Fail::error(format!("{F}: *FMUstate is not a state of this FMU")))?;
+        snap.retire();
+        drop(Box::from_raw(snap as *mut Snapshot));
+        *slot = std::ptr::null_mut();
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializedFMUstateSize";
+    with_instance(c, F, mask::FMU_STATE, |inst| {
+        let out = out_ptr(F, "size", size)?;
+        let snap = Snapshot::from_ptr(FMUstate)
+            .ok_or_else(|| Fail::error(format!("{F}: FMUstate is NULL or not a state of this FMU")))?;
+        *out = inst.serialize(snap).len();
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SerializeFMUstate";
+    with_instance(c, F, mask::FMU_STATE, |inst| {
+        let snap = Snapshot::from_ptr(FMUstate)
+            .ok_or_else(|| Fail::error(format!("{F}: FMUstate is NULL or not a state of this FMU")))?;
+        let bytes = inst.serialize(snap);
+        if size < bytes.len() {
+            return Err(Fail::error(format!("{F}: buffer of {size} bytes is too small: {} needed", bytes.len())));
+        }
+        let out = slice_mut(F, "serializedState", serializedState as *mut u8, bytes.len())?;
+        out.copy_from_slice(&bytes);
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
+    const F: &str = "fmi2DeSerializeFMUstate";
+    with_instance(c, F, mask::FMU_STATE, |inst| {
+        let slot = out_ptr(F, "FMUstate", FMUstate)?;
+        let data = slice(F, "serializedState", serializedState as *const u8, size)?;
+        let snap = inst.deserialize(data)?;
+        if slot.is_null() {
+            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+        } else {
+            let old = Snapshot::from_ptr(*slot)
+                .ok_or_else(|| Fail::error(format!("{F}: *FMUstate is neither NULL nor a state of this FMU")))?;
+            *old = snap;
+        }
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Partial derivatives (providesDirectionalDerivative="false")
+// ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _vUnknown_ref: *const fmi2ValueReference,
+    _nUnknown: usize,
+    _vKnown_ref: *const fmi2ValueReference,
+    _nKnown: usize,
+    _dvKnown: *const fmi2Real,
+    _dvUnknown: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetDirectionalDerivative", mask::GET_DIRECTIONAL_DERIVATIVE, |_| {
+        Err(Fail::error(
+            "fmi2GetDirectionalDerivative: not provided by this FMU (providesDirectionalDerivative=\"false\")",
+        ))
+    })
+}
+
+// ---------------------------------------------------------------------------
+// Co-Simulation
+// ---------------------------------------------------------------------------
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2SetRealInputDerivatives", mask::SET_REAL_INPUT_DERIVATIVES, |_| {
+        Err(Fail::error(
+            "fmi2SetRealInputDerivatives: this FMU holds its inputs constant over a step (canInterpolateInputs=\"false\")",
+        ))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    with_instance(c, "fmi2GetRealOutputDerivatives", mask::GET_REAL_OUTPUT_DERIVATIVES, |_| {
+        Err(Fail::error(
+            "fmi2GetRealOutputDerivatives: this FMU provides no output derivatives (maxOutputDerivativeOrder=\"0\")",
+        ))
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    currentCommunicationPoint: fmi2Real,
+    communicationStepSize: fmi2Real,
+    _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+) -> fmi2Status {
+    with_instance(c, "fmi2DoStep", mask::DO_STEP, |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // doStep is synchronous: there is never a step in progress to cancel.
+    with_instance(c, "fmi2CancelStep", mask::CANCEL_STEP, |_| Ok(()))
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+    const F: &str = "fmi2GetStatus";
+    with_instance(c, F, mask::GET_STATUS, |inst| {
+        let out = out_ptr(F, "value", value)?;
+        *out = inst.status_status(s)?;
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+    const F: &str = "fmi2GetRealStatus";
+    with_instance(c, F, mask::GET_STATUS, |inst| {
+        let out = out_ptr(F, "value", value)?;
+        *out = inst.status_real(s)?;
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    const F: &str = "fmi2GetIntegerStatus";
+    with_instance(c, F, mask::GET_STATUS, |_inst| {
+        out_ptr(F, "value", value)?;
+        Err(Fail { status: fmi2Discard, message: format!("{F}: status kind {s} is not an Integer status") })
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2GetBooleanStatus";
+    with_instance(c, F, mask::GET_STATUS, |inst| {
+        let out = out_ptr(F, "value", value)?;
+        *out = if inst.status_bool(s)? { fmi2True } else { fmi2False };
+        Ok(())
+    })
+}
+
+#[no_mangle]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    const F: &str = "fmi2GetStringStatus";
+    with_instance(c, F, mask::GET_STATUS, |inst| {
+        let out = out_ptr(F, "value", value)?;
+        *out = inst.status_string(s)?;
+        Ok(())
+    })
+}

@@ -1,0 +1,1 @@
+//! Packaging: modelDescription.xml, documentation page, .fmu archive.

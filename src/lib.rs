@@ -1,0 +1,15 @@
+//! wheelroad: vehicle–road interaction models exported as FMI 2.0
+//! Co-Simulation FMUs, and a co-simulation master that runs them.
+//!
+//! Layers (data flows down): [`vehicle`] (the models, plain Rust) →
+//! [`model`] (the variable table and trait every model implements) →
+//! [`fmi2`] (the exported C ABI, generic over models) → [`fmu`] (packaging:
+//! XML, docs, zip) → [`master`] (the import side: loads any FMI 2.0 CS FMU).
+
+pub mod fmi2;
+pub mod fmu;
+pub mod master;
+pub mod model;
+pub mod registry;
+pub mod solver;
+pub mod vehicle;

@@ -1,0 +1,799 @@
+//! The model interface: what a model declares once (its variable table) and
+//! the small trait it implements. Everything FMI-facing is derived from this:
+//! the value references (a variable's index in the table), get/set dispatch
+//! in the export layer, the modelDescription.xml, the documentation page and
+//! the GUID. Nothing here knows about FMI's C ABI or about vehicles.
+
+use std::fmt::Write as _;
+
+/// FMI 2.0 causality.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+impl Causality {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+            Causality::Local => "local",
+            Causality::Independent => "independent",
+        }
+    }
+}
+impl Variability {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+impl Initial {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Approx => "approx",
+            Initial::Calculated => "calculated",
+        }
+    }
+}
+
+/// An enumeration type (an FMI `TypeDefinitions/SimpleType` with an
+/// `Enumeration` element). Items are numbered from 1.
+#[derive(Debug, PartialEq, Eq)]
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    /// (item name, description); the value of item k (0-based) is k + 1.
+    pub items: &'static [(&'static str, &'static str)],
+}
+
+impl EnumType {
+    pub fn contains(&self, v: i32) -> bool {
+        v >= 1 && (v as usize) <= self.items.len()
+    }
+    pub fn item_name(&self, v: i32) -> Option<&'static str> {
+        if self.contains(v) {
+            Some(self.items[(v - 1) as usize].0)
+        } else {
+            None
+        }
+    }
+    pub fn value_of(&self, name: &str) -> Option<i32> {
+        self.items.iter().position(|(n, _)| *n == name).map(|k| k as i32 + 1)
+    }
+}
+
+/// A unit: name and SI base-unit exponents (kg, m, s, A, K, mol, cd, rad),
+/// with optional display units (name, factor, offset): display = factor·value + offset.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unit {
+    pub name: &'static str,
+    pub kg: i32,
+    pub m: i32,
+    pub s: i32,
+    pub rad: i32,
+    pub display: &'static [(&'static str, f64, f64)],
+}
+
+/// Every unit the models use, with its base-unit exponents. A variable names
+/// its unit by `Unit::name`; the XML writer emits the definitions used.
+pub const UNITS: &[Unit] = &[
+    Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: &[] },
+    Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[("mm", 1000.0, 0.0)] },
+    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: &[("deg", 57.295779513082323, 0.0)] },
+    Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display: &[] },
+    Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display: &[] },
+    Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: &[("kN", 1e-3, 0.0)] },
+    Unit { name: "N/m", kg: 1, m: 0, s: -2, rad: 0, display: &[] },
+    Unit { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0, display: &[] },
+    Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0, display: &[] },
+    Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1, display: &[] },
+    Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1, display: &[] },
+    Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[("km/h", 3.6, 0.0)] },
+    Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
+    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: &[("rpm", 9.5492965855137202, 0.0)] },
+    Unit { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] },
+    Unit { name: "J", kg: 1, m: 2, s: -2, rad: 0, display: &[] },
+    Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },
+];
+
+pub fn unit(name: &str) -> Option<&'static Unit> {
+    UNITS.iter().find(|u| u.name == name)
+}
+
+/// How a Real variable is read and written. `arg` lets one function serve a
+/// family of variables (e.g. the six tyres).
+pub type GetReal<M> = fn(&M, usize) -> f64;
+pub type SetReal<M> = fn(&mut M, usize, f64);
+pub type GetInt<M> = fn(&M, usize) -> i32;
+pub type SetInt<M> = fn(&mut M, usize, i32);
+pub type GetBool<M> = fn(&M, usize) -> bool;
+pub type SetBool<M> = fn(&mut M, usize, bool);
+pub type GetStr<M> = fn(&M, usize) -> String;
+pub type SetStr<M> = fn(&mut M, usize, &str);
+
+/// The typed part of a variable.
+pub enum Kind<M> {
+    Real {
+        unit: &'static str,
+        display_unit: Option<&'static str>,
+        start: Option<f64>,
+        min: Option<f64>,
+        max: Option<f64>,
+        /// Reject 0 as well as values below `min` (e.g. masses): FMI's min is inclusive.
+        positive: bool,
+        get: GetReal<M>,
+        set: Option<SetReal<M>>,
+    },
+    Integer {
+        start: Option<i32>,
+        min: Option<i32>,
+        max: Option<i32>,
+        get: GetInt<M>,
+        set: Option<SetInt<M>>,
+    },
+    Boolean {
+        start: Option<bool>,
+        get: GetBool<M>,
+        set: Option<SetBool<M>>,
+    },
+    Enumeration {
+        ty: &'static EnumType,
+        start: Option<i32>,
+        get: GetInt<M>,
+        set: Option<SetInt<M>>,
+    },
+    Str {
+        start: Option<&'static str>,
+        get: GetStr<M>,
+        set: Option<SetStr<M>>,
+    },
+}
+
+/// The FMI base type of a variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+    Enumeration,
+}
+
+impl BaseType {
+    pub fn as_str(self) -> &'static str {
+        match self {
+            BaseType::Real => "Real",
+            BaseType::Integer => "Integer",
+            BaseType::Boolean => "Boolean",
+            BaseType::String => "String",
+            BaseType::Enumeration => "Enumeration",
+        }
+    }
+}
+
+/// One row of a model's variable table. Its value reference is its index.
+pub struct VarDef<M> {
+    pub name: String,
+    pub description: String,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Option<Initial>,
+    pub arg: usize,
+    pub kind: Kind<M>,
+}
+
+impl<M> VarDef<M> {
+    pub fn base_type(&self) -> BaseType {
+        match self.kind {
+            Kind::Real { .. } => BaseType::Real,
+            Kind::Integer { .. } => BaseType::Integer,
+            Kind::Boolean { .. } => BaseType::Boolean,
+            Kind::Enumeration { .. } => BaseType::Enumeration,
+            Kind::Str { .. } => BaseType::String,
+        }
+    }
+    pub fn unit(&self) -> Option<&'static str> {
+        match self.kind {
+            Kind::Real { unit, .. } => Some(unit),
+            _ => None,
+        }
+    }
+    /// Whether an importer may set this variable at all (FMI 2.0 §2.2.7).
+    pub fn settable(&self) -> bool {
+        matches!(self.causality, Causality::Parameter | Causality::Input)
+    }
+    /// The start value as it appears in the XML (and the docs).
+    pub fn start_text(&self) -> Option<String> {
+        match &self.kind {
+            Kind::Real { start, .. } => start.map(fmt_real),
+            Kind::Integer { start, .. } => start.map(|v| v.to_string()),
+            Kind::Boolean { start, .. } => start.map(|v| v.to_string()),
+            Kind::Enumeration { start, .. } => start.map(|v| v.to_string()),
+            Kind::Str { start, .. } => start.map(|s| s.to_string()),
+        }
+    }
+}
+
+/// Shortest decimal text that reads back as the same f64 (Rust's `{:?}`
+/// for finite values is round-trip exact), in a form XML schemas accept.
+pub fn fmt_real(v: f64) -> String {
+    let s = format!("{v:?}");
+    // `1e-5` style is valid xs:double; `inf`/`NaN` never occur in tables.
+    s
+}
+
+/// The variable table of a model, built by the model with a small builder.
+pub struct Table<M> {
+    pub vars: Vec<VarDef<M>>,
+}
+
+impl<M> Default for Table<M> {
+    fn default() -> Self {
+        Table { vars: Vec::new() }
+    }
+}
+
+impl<M> Table<M> {
+    pub fn new() -> Self {
+        Self::default()
+    }
+    pub fn len(&self) -> usize {
+        self.vars.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.vars.is_empty()
+    }
+    pub fn by_name(&self, name: &str) -> Option<(u32, &VarDef<M>)> {
+        self.vars.iter().enumerate().find(|(_, v)| v.name == name).map(|(i, v)| (i as u32, v))
+    }
+    pub fn vr(&self, name: &str) -> Option<u32> {
+        self.by_name(name).map(|(vr, _)| vr)
+    }
+    pub fn push(&mut self, v: VarDef<M>) -> u32 {
+        self.vars.push(v);
+        (self.vars.len() - 1) as u32
+    }
+
+    /// A Real variable with the given accessors (builder finished by the
+    /// `Real` helper's methods).
+    pub fn real(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        unit: &'static str,
+        get: GetReal<M>,
+    ) -> RealBuilder<'_, M> {
+        debug_assert!(self::unit(unit).is_some(), "unit {unit} is not in UNITS");
+        let idx = self.push(VarDef {
+            name: name.into(),
+            description: description.into(),
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            arg: 0,
+            kind: Kind::Real {
+                unit,
+                display_unit: None,
+                start: None,
+                min: None,
+                max: None,
+                positive: false,
+                get,
+                set: None,
+            },
+        });
+        RealBuilder { table: self, idx: idx as usize }
+    }
+
+    pub fn boolean(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        get: GetBool<M>,
+    ) -> VarBuilder<'_, M> {
+        let idx = self.push(VarDef {
+            name: name.into(),
+            description: description.into(),
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            arg: 0,
+            kind: Kind::Boolean { start: None, get, set: None },
+        });
+        VarBuilder { table: self, idx: idx as usize }
+    }
+
+    pub fn enumeration(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        ty: &'static EnumType,
+        get: GetInt<M>,
+    ) -> VarBuilder<'_, M> {
+        let idx = self.push(VarDef {
+            name: name.into(),
+            description: description.into(),
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            arg: 0,
+            kind: Kind::Enumeration { ty, start: None, get, set: None },
+        });
+        VarBuilder { table: self, idx: idx as usize }
+    }
+
+    pub fn integer(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        get: GetInt<M>,
+    ) -> VarBuilder<'_, M> {
+        let idx = self.push(VarDef {
+            name: name.into(),
+            description: description.into(),
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            arg: 0,
+            kind: Kind::Integer { start: None, min: None, max: None, get, set: None },
+        });
+        VarBuilder { table: self, idx: idx as usize }
+    }
+
+    pub fn string(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        get: GetStr<M>,
+    ) -> VarBuilder<'_, M> {
+        let idx = self.push(VarDef {
+            name: name.into(),
+            description: description.into(),
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            arg: 0,
+            kind: Kind::Str { start: None, get, set: None },
+        });
+        VarBuilder { table: self, idx: idx as usize }
+    }
+
+    /// Enumeration types used by the table, each once, in first-use order.
+    pub fn enum_types(&self) -> Vec<&'static EnumType> {
+        let mut out: Vec<&'static EnumType> = Vec::new();
+        for v in &self.vars {
+            if let Kind::Enumeration { ty, .. } = v.kind {
+                if !out.iter().any(|t| std::ptr::eq(*t, ty)) {
+                    out.push(ty);
+                }
+            }
+        }
+        out
+    }
+
+    /// Units used by the table, each once, in `UNITS` order.
+    pub fn units(&self) -> Vec<&'static Unit> {
+        UNITS
+            .iter()
+            .filter(|u| self.vars.iter().any(|v| v.unit() == Some(u.name)))
+            .collect()
+    }
+
+    /// A canonical text of the interface (names, types, causalities,
+    /// variabilities, units, enumeration items, value references): what the
+    /// GUID is derived from, so the GUID changes exactly when the interface does.
+    pub fn interface_text(&self, model: &str, version: &str) -> String {
+        let mut s = format!("{model};{version};");
+        for (vr, v) in self.vars.iter().enumerate() {
+            let _ = write!(
+                s,
+                "{vr}:{}:{}:{}:{}:{};",
+                v.name,
+                v.base_type().as_str(),
+                v.causality.as_str(),
+                v.variability.as_str(),
+                v.unit().unwrap_or("")
+            );
+            if let Kind::Enumeration { ty, .. } = v.kind {
+                let _ = write!(s, "{}[", ty.name);
+                for (n, _) in ty.items {
+                    let _ = write!(s, "{n},");
+                }
+                s.push(']');
+            }
+        }
+        s
+    }
+}
+
+/// Finishes a Real variable's row.
+pub struct RealBuilder<'a, M> {
+    table: &'a mut Table<M>,
+    idx: usize,
+}
+
+fn set_real_field<M>(v: &mut VarDef<M>, f: impl FnOnce(&mut Option<f64>, &mut Option<f64>, &mut Option<f64>, &mut bool, &mut Option<&'static str>, &mut Option<SetReal<M>>)) {
+    if let Kind::Real { start, min, max, positive, display_unit, set, .. } = &mut v.kind {
+        f(start, min, max, positive, display_unit, set);
+    }
+}
+
+impl<'a, M> RealBuilder<'a, M> {
+    fn var(&mut self) -> &mut VarDef<M> {
+        &mut self.table.vars[self.idx]
+    }
+    /// A parameter (causality parameter, initial exact) with a start value.
+    pub fn parameter(mut self, variability: Variability, start: f64, set: SetReal<M>) -> Self {
+        let v = self.var();
+        v.causality = Causality::Parameter;
+        v.variability = variability;
+        v.initial = Some(Initial::Exact);
+        set_real_field(v, |st, _, _, _, _, s| {
+            *st = Some(start);
+            *s = Some(set);
+        });
+        self
+    }
+    /// A continuous input with a start value.
+    pub fn input(mut self, start: f64, set: SetReal<M>) -> Self {
+        let v = self.var();
+        v.causality = Causality::Input;
+        v.variability = Variability::Continuous;
+        v.initial = None;
+        set_real_field(v, |st, _, _, _, _, s| {
+            *st = Some(start);
+            *s = Some(set);
+        });
+        self
+    }
+    /// A calculated parameter (fixed, computed at initialization).
+    pub fn calculated_parameter(mut self) -> Self {
+        let v = self.var();
+        v.causality = Causality::CalculatedParameter;
+        v.variability = Variability::Fixed;
+        v.initial = Some(Initial::Calculated);
+        self
+    }
+    pub fn min(mut self, m: f64) -> Self {
+        set_real_field(self.var(), |_, mn, _, _, _, _| *mn = Some(m));
+        self
+    }
+    pub fn max(mut self, m: f64) -> Self {
+        set_real_field(self.var(), |_, _, mx, _, _, _| *mx = Some(m));
+        self
+    }
+    /// Strictly positive: min 0 in the XML, and 0 itself is rejected.
+    pub fn positive(mut self) -> Self {
+        set_real_field(self.var(), |_, mn, _, p, _, _| {
+            *mn = Some(0.0);
+            *p = true;
+        });
+        self
+    }
+    /// Non-negative: min 0.
+    pub fn non_negative(self) -> Self {
+        self.min(0.0)
+    }
+    pub fn display_unit(mut self, d: &'static str) -> Self {
+        set_real_field(self.var(), |_, _, _, _, du, _| *du = Some(d));
+        self
+    }
+    pub fn arg(mut self, a: usize) -> Self {
+        self.var().arg = a;
+        self
+    }
+}
+
+/// Finishes a non-Real variable's row.
+pub struct VarBuilder<'a, M> {
+    table: &'a mut Table<M>,
+    idx: usize,
+}
+
+impl<'a, M> VarBuilder<'a, M> {
+    fn var(&mut self) -> &mut VarDef<M> {
+        &mut self.table.vars[self.idx]
+    }
+    pub fn arg(mut self, a: usize) -> Self {
+        self.var().arg = a;
+        self
+    }
+    /// Make it a parameter with the given variability.
+    pub fn parameter(mut self, variability: Variability) -> Self {
+        let v = self.var();
+        v.causality = Causality::Parameter;
+        v.variability = variability;
+        v.initial = Some(Initial::Exact);
+        self
+    }
+    pub fn start_bool(mut self, b: bool, set: SetBool<M>) -> Self {
+        if let Kind::Boolean { start, set: s, .. } = &mut self.var().kind {
+            *start = Some(b);
+            *s = Some(set);
+        }
+        self
+    }
+    pub fn start_int(mut self, i: i32, set: SetInt<M>) -> Self {
+        match &mut self.var().kind {
+            Kind::Integer { start, set: s, .. } | Kind::Enumeration { start, set: s, .. } => {
+                *start = Some(i);
+                *s = Some(set);
+            }
+            _ => {}
+        }
+        self
+    }
+    pub fn int_range(mut self, lo: i32, hi: i32) -> Self {
+        if let Kind::Integer { min, max, .. } = &mut self.var().kind {
+            *min = Some(lo);
+            *max = Some(hi);
+        }
+        self
+    }
+    pub fn start_str(mut self, v: &'static str, set: SetStr<M>) -> Self {
+        if let Kind::Str { start, set: s, .. } = &mut self.var().kind {
+            *start = Some(v);
+            *s = Some(set);
+        }
+        self
+    }
+}
+
+/// The default experiment of a model (modelDescription.xml `DefaultExperiment`).
+#[derive(Clone, Copy, Debug)]
+pub struct DefaultExperiment {
+    pub start: f64,
+    pub stop: f64,
+    pub step: f64,
+}
+
+/// What a step of the model reports.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepOutcome {
+    /// Reached the end of the communication step.
+    Done,
+    /// Could not complete: stopped at `last_time`; the message says why.
+    Discard { last_time: f64, message: String },
+}
+
+/// Context handed to a model when it is created.
+#[derive(Debug, Clone, Default)]
+pub struct Context {
+    /// The FMU's `resources` folder as a local path, when the importer gave one.
+    pub resource_dir: Option<std::path::PathBuf>,
+}
+
+/// A model that the export layer can serve. Plain Rust: no FFI, no I/O
+/// beyond reading files named by its parameters.
+pub trait Model: Clone + Send + 'static {
+    /// The modelIdentifier (also the model name and the .fmu's file name).
+    const IDENTIFIER: &'static str;
+    /// One-line description for the XML and docs.
+    const DESCRIPTION: &'static str;
+    /// Interface version: part of the GUID and of the serialized state.
+    const VERSION: &'static str;
+
+    /// A model with every variable at its start value.
+    fn new(ctx: &Context) -> Self;
+    /// The variable table. Pure: the same table every call.
+    fn table() -> Table<Self>;
+    fn default_experiment() -> DefaultExperiment;
+    /// A longer description of the model (the documentation page; Markdown-free HTML-safe text).
+    fn documentation() -> &'static str {
+        Self::DESCRIPTION
+    }
+
+    /// Checks the rules that involve several parameters and computes
+    /// everything that depends on parameters (static equilibrium, calculated
+    /// parameters, initial outputs). Called on entering and leaving
+    /// initialization mode (and whenever initial unknowns are read there).
+    fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+    /// A tunable parameter changed while stepping: re-derive what depends on it.
+    fn tunable_changed(&mut self) -> Result<(), String> {
+        Ok(())
+    }
+    /// Advance from `t` by `h` (> 0). Inputs are held over the step.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String>;
+    /// Appends the complete dynamic state (everything get/set or stepping
+    /// can change) so that `load_state` restores it bit for bit.
+    fn save_state(&self, w: &mut StateWriter);
+    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String>;
+}
+
+/// Little-endian binary writer for FMU states.
+#[derive(Default)]
+pub struct StateWriter {
+    pub buf: Vec<u8>,
+}
+
+impl StateWriter {
+    pub fn f64(&mut self, v: f64) {
+        self.buf.extend_from_slice(&v.to_bits().to_le_bytes());
+    }
+    pub fn u64(&mut self, v: u64) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn i32(&mut self, v: i32) {
+        self.buf.extend_from_slice(&v.to_le_bytes());
+    }
+    pub fn bool(&mut self, v: bool) {
+        self.buf.push(v as u8);
+    }
+    pub fn f64s(&mut self, v: &[f64]) {
+        self.u64(v.len() as u64);
+        for x in v {
+            self.f64(*x);
+        }
+    }
+    pub fn bools(&mut self, v: &[bool]) {
+        self.u64(v.len() as u64);
+        for x in v {
+            self.bool(*x);
+        }
+    }
+    pub fn str(&mut self, s: &str) {
+        self.u64(s.len() as u64);
+        self.buf.extend_from_slice(s.as_bytes());
+    }
+}
+
+/// Reader matching [`StateWriter`]; every read checks the remaining length.
+pub struct StateReader<'a> {
+    data: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> StateReader<'a> {
+    pub fn new(data: &'a [u8]) -> Self {
+        StateReader { data, pos: 0 }
+    }
+    pub fn remaining(&self) -> usize {
+        self.data.len() - self.pos
+    }
+    fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
+        if self.remaining() < n {
+            return Err(format!(
+                "serialized state is truncated: needed {n} more bytes at offset {}, {} left",
+                self.pos,
+                self.remaining()
+            ));
+        }
+        let s = &self.data[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(s)
+    }
+    pub fn f64(&mut self) -> Result<f64, String> {
+        let b = self.take(8)?;
+        Ok(f64::from_bits(u64::from_le_bytes(b.try_into().expect("8 bytes"))))
+    }
+    pub fn u64(&mut self) -> Result<u64, String> {
+        let b = self.take(8)?;
+        Ok(u64::from_le_bytes(b.try_into().expect("8 bytes")))
+    }
+    pub fn i32(&mut self) -> Result<i32, String> {
+        let b = self.take(4)?;
+        Ok(i32::from_le_bytes(b.try_into().expect("4 bytes")))
+    }
+    pub fn bool(&mut self) -> Result<bool, String> {
+        match self.take(1)?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            x => Err(format!("serialized state is corrupt: boolean byte {x} at offset {}", self.pos - 1)),
+        }
+    }
+    fn len(&mut self, max: usize) -> Result<usize, String> {
+        let n = self.u64()?;
+        if n as usize > max || n as usize > self.remaining() {
+            return Err(format!("serialized state is corrupt: length {n} at offset {}", self.pos - 8));
+        }
+        Ok(n as usize)
+    }
+    /// Reads a vector of exactly `out.len()` values.
+    pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
+        let n = self.len(usize::MAX)?;
+        if n != out.len() {
+            return Err(format!("serialized state has {n} values where {} were expected", out.len()));
+        }
+        for x in out.iter_mut() {
+            *x = self.f64()?;
+        }
+        Ok(())
+    }
+    pub fn f64s(&mut self) -> Result<Vec<f64>, String> {
+        let n = self.len(self.remaining() / 8)?;
+        (0..n).map(|_| self.f64()).collect()
+    }
+    pub fn bools_into(&mut self, out: &mut [bool]) -> Result<(), String> {
+        let n = self.len(usize::MAX)?;
+        if n != out.len() {
+            return Err(format!("serialized state has {n} flags where {} were expected", out.len()));
+        }
+        for x in out.iter_mut() {
+            *x = self.bool()?;
+        }
+        Ok(())
+    }
+    pub fn str(&mut self) -> Result<String, String> {
+        let n = self.len(usize::MAX)?;
+        let b = self.take(n)?;
+        String::from_utf8(b.to_vec()).map_err(|_| "serialized state is corrupt: invalid UTF-8".to_string())
+    }
+}
+
+/// 128-bit FNV-1a hash of `text`, formatted as a GUID `{xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx}`.
+/// Deterministic on every platform and build: the GUID is derived from the
+/// interface, not random per build.
+pub fn guid_of(text: &str) -> String {
+    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
+    const PRIME: u128 = 0x0000000001000000000000000000013B;
+    let mut h = OFFSET;
+    for b in text.bytes() {
+        h ^= b as u128;
+        h = h.wrapping_mul(PRIME);
+    }
+    let x = format!("{h:032x}");
+    format!("{{{}-{}-{}-{}-{}}}", &x[0..8], &x[8..12], &x[12..16], &x[16..20], &x[20..32])
+}
+
+/// The GUID of model `M`.
+pub fn guid<M: Model>() -> String {
+    guid_of(&M::table().interface_text(M::IDENTIFIER, M::VERSION))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guid_is_stable_and_sensitive() {
+        let a = guid_of("abc");
+        assert_eq!(a, guid_of("abc"));
+        assert_ne!(a, guid_of("abd"));
+        assert_eq!(a.len(), 38);
+        assert!(a.starts_with('{') && a.ends_with('}'));
+    }
+
+    #[test]
+    fn state_reader_refuses_truncation() {
+        let mut w = StateWriter::default();
+        w.f64s(&[1.0, 2.0]);
+        w.str("hi");
+        let mut r = StateReader::new(&w.buf[..w.buf.len() - 1]);
+        assert_eq!(r.f64s().unwrap(), vec![1.0, 2.0]);
+        assert!(r.str().is_err());
+        let mut r = StateReader::new(&[0xff; 8]);
+        assert!(r.f64s().is_err());
+    }
+}

@@ -1,0 +1,1 @@
+//! The vehicle models: plain Rust, no FFI, no I/O.
