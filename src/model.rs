@@ -212,6 +212,9 @@ pub struct VarDef<M> {
     pub initial: Option<Initial>,
     pub arg: usize,
     pub kind: Kind<M>,
+    /// For outputs: the inputs whose current value it depends on directly
+    /// (ModelStructure `dependencies`); None means "may depend on all".
+    pub depends: Option<Vec<String>>,
 }
 
 impl<M> VarDef<M> {
@@ -303,6 +306,7 @@ impl<M> Table<M> {
             variability: Variability::Continuous,
             initial: Some(Initial::Calculated),
             arg: 0,
+            depends: None,
             kind: Kind::Real {
                 unit,
                 display_unit: None,
@@ -330,6 +334,7 @@ impl<M> Table<M> {
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
             arg: 0,
+            depends: None,
             kind: Kind::Boolean { start: None, get, set: None },
         });
         VarBuilder { table: self, idx: idx as usize }
@@ -349,6 +354,7 @@ impl<M> Table<M> {
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
             arg: 0,
+            depends: None,
             kind: Kind::Enumeration { ty, start: None, get, set: None },
         });
         VarBuilder { table: self, idx: idx as usize }
@@ -367,6 +373,7 @@ impl<M> Table<M> {
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
             arg: 0,
+            depends: None,
             kind: Kind::Integer { start: None, min: None, max: None, get, set: None },
         });
         VarBuilder { table: self, idx: idx as usize }
@@ -385,6 +392,7 @@ impl<M> Table<M> {
             variability: Variability::Discrete,
             initial: Some(Initial::Calculated),
             arg: 0,
+            depends: None,
             kind: Kind::Str { start: None, get, set: None },
         });
         VarBuilder { table: self, idx: idx as usize }
@@ -514,6 +522,11 @@ impl<'a, M> RealBuilder<'a, M> {
         self.var().arg = a;
         self
     }
+    /// The inputs this output depends on directly (empty: none).
+    pub fn depends_on(mut self, inputs: &[&str]) -> Self {
+        self.var().depends = Some(inputs.iter().map(|s| s.to_string()).collect());
+        self
+    }
 }
 
 /// Finishes a non-Real variable's row.
@@ -528,6 +541,11 @@ impl<'a, M> VarBuilder<'a, M> {
     }
     pub fn arg(mut self, a: usize) -> Self {
         self.var().arg = a;
+        self
+    }
+    /// The inputs this output depends on directly (empty: none).
+    pub fn depends_on(mut self, inputs: &[&str]) -> Self {
+        self.var().depends = Some(inputs.iter().map(|s| s.to_string()).collect());
         self
     }
     /// Make it a parameter with the given variability.
@@ -624,6 +642,10 @@ pub trait Model: Clone + Send + 'static {
     fn tunable_changed(&mut self) -> Result<(), String> {
         Ok(())
     }
+    /// Inputs changed between steps: recompute the outputs that depend on
+    /// them directly (those declaring them in `depends`), so a read after a
+    /// write sees the new inputs. Called lazily, before the next read.
+    fn update_outputs(&mut self) {}
     /// Advance from `t` by `h` (> 0). Inputs are held over the step.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String>;
     /// Appends the complete dynamic state (everything get/set or stepping

@@ -31,6 +31,7 @@ pub trait ErasedModel: Send {
     fn set_string(&mut self, vr: u32, v: &str) -> Result<(), String>;
     fn initialize(&mut self, t0: f64) -> Result<(), String>;
     fn tunable_changed(&mut self) -> Result<(), String>;
+    fn update_outputs(&mut self);
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String>;
     fn reset(&mut self, ctx: &Context);
     fn clone_box(&self) -> Box<dyn ErasedModel>;
@@ -195,6 +196,9 @@ impl<M: Model> ErasedModel for Erased<M> {
     }
     fn tunable_changed(&mut self) -> Result<(), String> {
         self.model.tunable_changed()
+    }
+    fn update_outputs(&mut self) {
+        self.model.update_outputs()
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
         self.model.do_step(t, h)

@@ -150,6 +150,8 @@ pub struct Instance {
     /// Whether parameters changed since the model last initialized (for
     /// reading initial unknowns in initialization mode).
     init_dirty: bool,
+    /// Whether inputs changed since the outputs were last computed.
+    outputs_dirty: bool,
     last_step_status: fmi2Status,
     ctx: Context,
     guid: String,
@@ -269,6 +271,7 @@ impl Instance {
             stop_time: None,
             last_successful_time: 0.0,
             init_dirty: true,
+            outputs_dirty: false,
             last_step_status: fmi2OK,
             ctx,
             guid: guid.to_string(),
@@ -433,6 +436,10 @@ impl Instance {
             self.model.initialize(self.start_time).map_err(|e| Fail::error(format!("{func}: {e}")))?;
             self.init_dirty = false;
         }
+        if self.outputs_dirty && self.state != State::InitializationMode {
+            self.model.update_outputs();
+            self.outputs_dirty = false;
+        }
         Ok(())
     }
 
@@ -520,6 +527,7 @@ impl Instance {
             }
         }
         self.init_dirty = true;
+        self.outputs_dirty = self.state == State::StepComplete;
         if tunable {
             self.model.tunable_changed().map_err(|e| Fail::error(format!("{func}: {e}")))?;
         }
@@ -539,6 +547,7 @@ impl Instance {
                 self.time
             )));
         }
+        self.outputs_dirty = false;
         match self.model.do_step(t, h) {
             Ok(StepOutcome::Done) => {
                 self.time = t + h;
@@ -586,6 +595,8 @@ impl Instance {
         self.last_successful_time = s.last_successful_time;
         self.model = s.model.clone_box();
         self.init_dirty = true;
+        // The snapshot may have been taken between an input change and a read.
+        self.outputs_dirty = true;
         Ok(())
     }
 
