@@ -1,1 +1,81 @@
-fn main(){}
+//! The `wheelroad` command line: thin, it calls the library's layers.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{bail, Context as _, Result};
+use clap::{Parser, Subcommand};
+
+mod cli;
+
+#[derive(Parser)]
+#[command(name = "wheelroad", version, about = "Vehicle–road interaction models as FMI 2.0 co-simulation FMUs, and a co-simulation master that runs them")]
+struct Args {
+    #[command(subcommand)]
+    command: Cmd,
+}
+
+#[derive(Subcommand)]
+enum Cmd {
+    /// Package every model as an FMI 2.0 Co-Simulation .fmu
+    Fmu {
+        /// Output folder for the .fmu archives
+        #[arg(long, default_value = "fmu")]
+        out: PathBuf,
+        /// The shared library to package (default: built from the source
+        /// tree, or found next to this executable)
+        #[arg(long)]
+        lib: Option<PathBuf>,
+        /// Also write each modelDescription.xml into this folder (the
+        /// repository keeps them in modelDescription/)
+        #[arg(long)]
+        xml_dir: Option<PathBuf>,
+    },
+    /// Natural frequencies and mode shapes of a model (undamped, linear)
+    Modal {
+        /// The model: tatra815
+        model: String,
+        /// Print JSON instead of a table
+        #[arg(long)]
+        json: bool,
+    },
+    /// Build the FMUs and drive the Tatra815 FMU over a bump through the bundled master
+    Demo {
+        /// Output folder for the .fmu archives and the result CSV
+        #[arg(long, default_value = "fmu")]
+        out: PathBuf,
+        /// Bump height [m]
+        #[arg(long, default_value_t = 0.05)]
+        height: f64,
+        /// Speed [km/h]
+        #[arg(long, default_value_t = 36.0)]
+        speed: f64,
+    },
+}
+
+fn main() -> ExitCode {
+    let args = Args::parse();
+    match run(args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(args: Args) -> Result<()> {
+    match args.command {
+        Cmd::Fmu { out, lib, xml_dir } => cli::fmu(&out, lib.as_deref(), xml_dir.as_deref()),
+        Cmd::Modal { model, json } => cli::modal(&model, json),
+        Cmd::Demo { out, height, speed } => {
+            if !(height.is_finite() && height.abs() <= 0.5) {
+                bail!("--height {height} m is out of range: give a bump height between -0.5 and 0.5 m");
+            }
+            if !(speed.is_finite() && speed > 0.0 && speed <= 360.0) {
+                bail!("--speed {speed} km/h is out of range: give a speed in (0, 360] km/h");
+            }
+            cli::demo(&out, height, speed).context("demo failed")
+        }
+    }
+}

@@ -2,6 +2,40 @@
 //! packager writes one .fmu per entry. Adding a model is one line here.
 
 use crate::fmi2::erased::ModelEntry;
+use crate::model::Model;
+
+/// A model as the library and the packager see it.
+pub struct Registered {
+    /// What fmi2Instantiate needs.
+    pub fmi: ModelEntry,
+    /// modelDescription.xml of the model.
+    pub model_description: fn() -> String,
+    /// documentation/index.html of the model.
+    pub documentation: fn() -> String,
+    /// One-line description.
+    pub description: &'static str,
+}
+
+impl Registered {
+    pub const fn of<M: Model>() -> Registered {
+        Registered {
+            fmi: ModelEntry::of::<M>(),
+            model_description: crate::fmu::xml::model_description::<M>,
+            documentation: crate::fmu::docs::documentation::<M>,
+            description: M::DESCRIPTION,
+        }
+    }
+}
 
 /// Every model exported by the library (immutable; no global mutable state).
-pub static MODELS: &[ModelEntry] = &[];
+pub static MODELS: &[Registered] = &[];
+
+/// The registered model with this identifier.
+pub fn by_identifier(id: &str) -> Option<&'static Registered> {
+    MODELS.iter().find(|r| r.fmi.identifier == id)
+}
+
+/// The identifiers of all models, for messages.
+pub fn identifiers() -> Vec<&'static str> {
+    MODELS.iter().map(|r| r.fmi.identifier).collect()
+}

@@ -158,8 +158,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
         let Some(name) = name else { return fail("fmi2Instantiate: instanceName is NULL") };
         let Some(guid) = c_str_lossy(fmuGUID) else { return fail("fmi2Instantiate: fmuGUID is NULL") };
         let res = c_str_lossy(fmuResourceLocation);
+        let entries: Vec<&super::erased::ModelEntry> = crate::registry::MODELS.iter().map(|r| &r.fmi).collect();
         match Instance::create(
-            crate::registry::MODELS,
+            &entries,
             &name,
             fmuType,
             &guid,

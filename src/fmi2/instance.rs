@@ -231,7 +231,7 @@ impl Instance {
     /// caller returns NULL).
     #[allow(clippy::too_many_arguments)]
     pub fn create(
-        registry: &[ModelEntry],
+        registry: &[&ModelEntry],
         name: &str,
         fmu_type: fmi2Type,
         guid: &str,

@@ -1,1 +1,6 @@
-//! Packaging: modelDescription.xml, documentation page, .fmu archive.
+//! Packaging: modelDescription.xml from the variable table, the
+//! documentation page, and the .fmu archive.
+
+pub mod docs;
+pub mod package;
+pub mod xml;
