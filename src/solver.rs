@@ -1,1 +1,113 @@
 //! Fixed-step integrators.
+//!
+//! [`rk4_step`] is the classical fourth-order Runge–Kutta method (MODELS.md
+//! §5: "fixed-step RK4 … RK4 is fine as the default"), over a state of fixed
+//! size `N` held in a stack array: no heap allocation per step.
+
+/// One step of the classical Runge–Kutta method of order 4 for
+/// `y' = f(t, y)`, advancing `y` from `t` to `t + h` in place.
+///
+/// Butcher tableau:
+///
+/// ```text
+///   0   |
+///   1/2 | 1/2
+///   1/2 | 0    1/2
+///   1   | 0    0    1
+///   ----+--------------------
+///       | 1/6  1/3  1/3  1/6
+/// ```
+///
+/// i.e. k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
+/// k4 = f(t + h, y + h·k3), y ← y + h/6·(k1 + 2k2 + 2k3 + k4).
+///
+/// `f(t, y, dydt)` writes the derivative into `dydt` (every component must
+/// be written). Five `[f64; N]` temporaries live on the stack.
+#[inline]
+pub fn rk4_step<const N: usize>(
+    y: &mut [f64; N],
+    t: f64,
+    h: f64,
+    f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N]),
+) {
+    let mut k1 = [0.0; N];
+    let mut k2 = [0.0; N];
+    let mut k3 = [0.0; N];
+    let mut k4 = [0.0; N];
+    let mut tmp = [0.0; N];
+    let h2 = 0.5 * h;
+
+    f(t, y, &mut k1);
+    for i in 0..N {
+        tmp[i] = y[i] + h2 * k1[i];
+    }
+    f(t + h2, &tmp, &mut k2);
+    for i in 0..N {
+        tmp[i] = y[i] + h2 * k2[i];
+    }
+    f(t + h2, &tmp, &mut k3);
+    for i in 0..N {
+        tmp[i] = y[i] + h * k3[i];
+    }
+    f(t + h, &tmp, &mut k4);
+    let h6 = h / 6.0;
+    for i in 0..N {
+        y[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Integrates y' = -y from y(0) = 1 to t = 1 with `n` steps; returns the
+    /// absolute error against e^-1.
+    fn decay_error(n: usize) -> f64 {
+        let h = 1.0 / n as f64;
+        let mut y = [1.0];
+        let mut f = |_t: f64, y: &[f64; 1], d: &mut [f64; 1]| d[0] = -y[0];
+        for i in 0..n {
+            rk4_step(&mut y, i as f64 * h, h, &mut f);
+        }
+        (y[0] - (-1.0f64).exp()).abs()
+    }
+
+    #[test]
+    fn rk4_is_fourth_order_on_decay() {
+        let e1 = decay_error(10);
+        let e2 = decay_error(20);
+        let e3 = decay_error(40);
+        let r1 = e1 / e2;
+        let r2 = e2 / e3;
+        assert!(e1 < 1e-5, "error with h=0.1 too large: {e1}");
+        assert!((r1 - 16.0).abs() < 1.0, "error ratio {r1} not ~16");
+        assert!((r2 - 16.0).abs() < 0.5, "error ratio {r2} not ~16");
+    }
+
+    #[test]
+    fn rk4_uses_time_argument() {
+        // y' = t² on [0, 1]: RK4 (Simpson for quadrature) is exact for cubics.
+        let mut y = [0.0];
+        let mut f = |t: f64, _y: &[f64; 1], d: &mut [f64; 1]| d[0] = t * t;
+        for i in 0..4 {
+            rk4_step(&mut y, i as f64 * 0.25, 0.25, &mut f);
+        }
+        assert!((y[0] - 1.0 / 3.0).abs() < 1e-15, "{}", y[0]);
+    }
+
+    #[test]
+    fn rk4_harmonic_oscillator_2d() {
+        // x'' = -x: after 2π the state returns to (1, 0) to within RK4 error.
+        let n = 1000;
+        let h = 2.0 * std::f64::consts::PI / n as f64;
+        let mut y = [1.0, 0.0];
+        let mut f = |_t: f64, y: &[f64; 2], d: &mut [f64; 2]| {
+            d[0] = y[1];
+            d[1] = -y[0];
+        };
+        for i in 0..n {
+            rk4_step(&mut y, i as f64 * h, h, &mut f);
+        }
+        assert!((y[0] - 1.0).abs() < 1e-9 && y[1].abs() < 1e-9, "{y:?}");
+    }
+}
