@@ -1,0 +1,947 @@
+//! Tatra 815: spatial 9-DOF lorry model for pavement load (MODELS.md §3).
+//!
+//! Degrees of freedom (MODELS.md §3, "Nine mass DOF r1..r9"), all measured
+//! from static equilibrium:
+//!
+//! | r  | meaning                         | output name         | mass/inertia |
+//! |----|---------------------------------|---------------------|--------------|
+//! | r1 | body bounce                     | `body.z`            | m1           |
+//! | r2 | body pitch                      | `body.pitch`        | I_y1         |
+//! | r3 | body roll                       | `body.roll`         | I_x1         |
+//! | r4 | front right wheel vertical      | `wheel.frontRight.z`| m2           |
+//! | r5 | front left wheel vertical       | `wheel.frontLeft.z` | m3           |
+//! | r6 | right bogie axle vertical       | `bogie.right.z`     | m4           |
+//! | r7 | right bogie pitch               | `bogie.right.pitch` | I_y4         |
+//! | r8 | left bogie axle vertical        | `bogie.left.z`      | m5           |
+//! | r9 | left bogie pitch                | `bogie.left.pitch`  | I_y5         |
+//!
+//! Ten springs (MODELS.md §3, table of Aᵀ): rows 1–4 the suspension
+//! (front right, front left, rear right, rear left), rows 5–10 the tyres in
+//! the order used everywhere in this model (index 0..5): frontRight,
+//! frontLeft, rearRight1, rearRight2, rearLeft1, rearLeft2, where 1 is the
+//! leading and 2 the trailing bogie axle.
+//!
+//! Equations (all MODELS.md §3):
+//! - elongation e = Aᵀ r − U, U the road height under each tyre (0 for the
+//!   suspension rows);
+//! - spring force s = k∘e + c∘ė with ė = Aᵀ ṙ − U̇. The road inputs are held
+//!   constant over a communication step (FMI co-simulation inputs are
+//!   piecewise constant), so U̇ = 0 inside a step;
+//! - M r̈ = −A s, M = diag(m1, I_y1, I_x1, m2, m3, m4, I_y4, m5, I_y5);
+//! - compressive tyre force (load on the pavement) F_j = F_j,static − s_j;
+//!   unilateral law: a tyre cannot pull, so when F_j ≤ 0 the force is 0, the
+//!   spring+damper force used in the dynamics is s_j = F_j,static (total
+//!   force zero) and `liftOff_j` is true. The bilateral law keeps the linear
+//!   law (F may be negative, liftOff always false).
+//!
+//! Static equilibrium under gravity g = 9.81 m/s²:
+//! f_g = −g·[m1, 0, 0, m2, m3, m4, 0, m5, 0], K r_s = f_g with
+//! K = A diag(k) Aᵀ, spring forces s_s = k∘(Aᵀ r_s), static tyre loads
+//! F_j,static = −s_s,j for rows 5..10.
+//!
+//! Damping is not in the source (MODELS.md §3): a damper beside every spring,
+//! C = A diag(c) Aᵀ. Defaults (not in the source; damping ratio ≈0.3 per
+//! corner): suspension 13 000 N·s/m front, 51 000 N·s/m rear, tyres
+//! 2 000 N·s/m each.
+//!
+//! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
+//! MODELS.md §5) with internal step `solver.step`, landing exactly on the
+//! communication point.
+//!
+//! Performance (measured on the shared development machine, release build,
+//! 0.5 ms internal step, 10 s simulated in 1 ms communication steps): see
+//! the figure in the comment at [`Tatra815::do_step`].
+
+use nalgebra::{SMatrix, SVector, SymmetricEigen};
+
+use crate::model::{
+    Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
+};
+use crate::solver::rk4_step;
+
+/// Gravity [m/s²] used for the static equilibrium.
+pub const G: f64 = 9.81;
+
+/// Tyre contact law (parameter `tyre.contactLaw`).
+pub static CONTACT_LAW: EnumType = EnumType {
+    name: "ContactLaw",
+    description: "Vertical tyre contact law",
+    items: &[
+        ("unilateral", "Tyre cannot pull: the compressive force is clamped at 0 and the wheel lifts off"),
+        ("bilateral", "Linear spring-damper law: the force may become negative (comparison with linear theory)"),
+    ],
+};
+
+/// Where the road heights under the tyres come from (parameter `road.source`).
+pub static ROAD_SOURCE: EnumType = EnumType {
+    name: "RoadSource",
+    description: "Source of the road heights under the tyres",
+    items: &[("inputs", "The six inputs road.<tyre>.z give the road height under each tyre")],
+};
+
+/// Integration method (parameter `solver.integrator`).
+pub static INTEGRATOR: EnumType = EnumType {
+    name: "Integrator",
+    description: "Fixed-step integration method",
+    items: &[("rk4", "Classical fourth-order Runge-Kutta with fixed internal step solver.step")],
+};
+
+/// Tyre names, index 0..5 = spring rows 5..10 of MODELS.md §3.
+pub const TYRES: [&str; 6] = ["frontRight", "frontLeft", "rearRight1", "rearRight2", "rearLeft1", "rearLeft2"];
+const TYRE_TEXT: [&str; 6] = [
+    "front right tyre (spring 5)",
+    "front left tyre (spring 6)",
+    "rear right tyre, leading bogie axle (spring 7)",
+    "rear right tyre, trailing bogie axle (spring 8)",
+    "rear left tyre, leading bogie axle (spring 9)",
+    "rear left tyre, trailing bogie axle (spring 10)",
+];
+/// Suspension names, spring rows 1..4.
+const SUSPENSIONS: [&str; 4] = ["frontRight", "frontLeft", "rearRight", "rearLeft"];
+const SUSP_TEXT: [&str; 4] = [
+    "front right suspension (spring 1)",
+    "front left suspension (spring 2)",
+    "rear right suspension (spring 3)",
+    "rear left suspension (spring 4)",
+];
+
+/// Output names and units of r1..r9.
+const DOF_NAMES: [(&str, &str); 9] = [
+    ("body.z", "m"),
+    ("body.pitch", "rad"),
+    ("body.roll", "rad"),
+    ("wheel.frontRight.z", "m"),
+    ("wheel.frontLeft.z", "m"),
+    ("bogie.right.z", "m"),
+    ("bogie.right.pitch", "rad"),
+    ("bogie.left.z", "m"),
+    ("bogie.left.pitch", "rad"),
+];
+const DOF_TEXT: [&str; 9] = [
+    "Body bounce r1 (from static equilibrium)",
+    "Body pitch r2 (from static equilibrium)",
+    "Body roll r3 (from static equilibrium)",
+    "Front right wheel vertical displacement r4 (from static equilibrium)",
+    "Front left wheel vertical displacement r5 (from static equilibrium)",
+    "Right bogie axle vertical displacement r6 (from static equilibrium)",
+    "Right bogie pitch r7 (from static equilibrium)",
+    "Left bogie axle vertical displacement r8 (from static equilibrium)",
+    "Left bogie pitch r9 (from static equilibrium)",
+];
+
+/// Parameter names of the diagonal of M, in M order (r1..r9).
+const MASS_NAMES: [&str; 9] = [
+    "body.mass",
+    "body.pitchInertia",
+    "body.rollInertia",
+    "wheel.frontRight.mass",
+    "wheel.frontLeft.mass",
+    "bogie.right.mass",
+    "bogie.right.pitchInertia",
+    "bogie.left.mass",
+    "bogie.left.pitchInertia",
+];
+const GEOM_NAMES: [&str; 5] = ["geometry.a", "geometry.b", "geometry.c", "geometry.d", "geometry.e"];
+
+/// Number of states: r (9) and ṙ (9).
+const NS: usize = 18;
+
+fn spring_name(j: usize) -> String {
+    if j < 4 {
+        format!("suspension.{}", SUSPENSIONS[j])
+    } else {
+        format!("tyre.{}", TYRES[j - 4])
+    }
+}
+
+/// The physical parameters every derived matrix depends on.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Params {
+    /// diag(M): m1, I_y1, I_x1, m2, m3, m4, I_y4, m5, I_y5 (MODELS.md §3).
+    mass: [f64; 9],
+    /// a, b, c, d, e [m] (MODELS.md §3).
+    geom: [f64; 5],
+    /// Spring stiffnesses k_1..k_10 [N/m].
+    k: [f64; 10],
+    /// Damper coefficients c_1..c_10 [N·s/m] (not in the source).
+    c: [f64; 10],
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        let (ks_f, ks_r, kt_f, kt_r) = (143_716.5, 761_256.0, 1_275_300.0, 2_511_360.0);
+        let (cs_f, cs_r, ct) = (13_000.0, 51_000.0, 2_000.0);
+        Params {
+            mass: [22_950.0, 62_298.0, 22_950.0, 455.0, 455.0, 1_070.0, 466.0, 1_070.0, 466.0],
+            geom: [3.135, 1.075, 0.660, 0.993, 0.973],
+            k: [ks_f, ks_f, ks_r, ks_r, kt_f, kt_f, kt_r, kt_r, kt_r, kt_r],
+            c: [cs_f, cs_f, cs_r, cs_r, ct, ct, ct, ct, ct, ct],
+        }
+    }
+}
+
+impl Params {
+    /// Aᵀ (10×9), row j = spring j's elongation in terms of r1..r9
+    /// (MODELS.md §3 table).
+    fn a_transposed(&self) -> [[f64; 9]; 10] {
+        let [a, b, c, d, e] = self.geom;
+        [
+            [1.0, -a, -d, -1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [1.0, -a, d, 0.0, -1.0, 0.0, 0.0, 0.0, 0.0],
+            [1.0, b, -e, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0],
+            [1.0, b, e, 0.0, 0.0, 0.0, 0.0, -1.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, -c, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, c, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, -c],
+            [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, c],
+        ]
+    }
+
+    /// K = A diag(w) Aᵀ for spring weights w (k for stiffness, c for damping).
+    fn assemble(&self, w: &[f64; 10]) -> SMatrix<f64, 9, 9> {
+        let at = self.a_transposed();
+        let mut k = SMatrix::<f64, 9, 9>::zeros();
+        for (j, row) in at.iter().enumerate() {
+            for p in 0..9 {
+                if row[p] == 0.0 {
+                    continue;
+                }
+                for q in 0..9 {
+                    k[(p, q)] += row[p] * w[j] * row[q];
+                }
+            }
+        }
+        k
+    }
+
+    /// The stiffness matrix K = A diag(k) Aᵀ (MODELS.md §3).
+    fn stiffness(&self) -> SMatrix<f64, 9, 9> {
+        self.assemble(&self.k)
+    }
+
+    /// The mass matrix M = diag(m1, I_y1, I_x1, m2, m3, m4, I_y4, m5, I_y5).
+    #[cfg(test)]
+    fn mass_matrix(&self) -> SMatrix<f64, 9, 9> {
+        SMatrix::<f64, 9, 9>::from_diagonal(&SVector::<f64, 9>::from(self.mass))
+    }
+
+    /// Checks every single-value and cross-parameter rule; the message names
+    /// the variable and its value.
+    fn validate(&self) -> Result<(), String> {
+        for (i, &m) in self.mass.iter().enumerate() {
+            if !(m.is_finite() && m > 0.0) {
+                return Err(format!("{} = {m} is not physical: masses and inertias must be > 0", MASS_NAMES[i]));
+            }
+        }
+        for (i, &g) in self.geom.iter().enumerate() {
+            if !(g.is_finite() && g > 0.0) {
+                return Err(format!("{} = {g} m is not physical: geometry lengths must be > 0", GEOM_NAMES[i]));
+            }
+        }
+        for j in 0..10 {
+            let k = self.k[j];
+            if !(k.is_finite() && k > 0.0) {
+                return Err(format!("{}.k = {k} N/m is not physical: stiffness must be > 0", spring_name(j)));
+            }
+            let c = self.c[j];
+            if !(c.is_finite() && c >= 0.0) {
+                return Err(format!("{}.c = {c} N.s/m is not physical: damping must be >= 0", spring_name(j)));
+            }
+        }
+        let [a, b, c, _, _] = self.geom;
+        if c >= a + b {
+            return Err(format!(
+                "geometry.c = {c} m must be < geometry.a + geometry.b = {} m (the leading bogie axle must lie behind the front axle)",
+                a + b
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Everything derived from [`Params`] at initialization.
+#[derive(Clone, Debug)]
+struct Derived {
+    /// The parameters these were built from (what save/load restores).
+    p: Params,
+    /// Sparse Aᵀ: per spring row, up to 4 (column, coefficient) pairs
+    /// (padding has coefficient 0).
+    sp_col: [[usize; 4]; 10],
+    sp_val: [[f64; 4]; 10],
+    /// diag(M)⁻¹.
+    minv: [f64; 9],
+    /// Static compressive tyre loads F_j,static [N].
+    fz0: [f64; 6],
+    /// Distance of each tyre behind the front axle [m].
+    offset: [f64; 6],
+    /// g·Σ masses [N].
+    weight: f64,
+}
+
+impl Derived {
+    fn build(p: &Params) -> Result<Derived, String> {
+        p.validate()?;
+        let at = p.a_transposed();
+        let mut sp_col = [[0usize; 4]; 10];
+        let mut sp_val = [[0.0f64; 4]; 10];
+        for j in 0..10 {
+            let mut n = 0;
+            for (q, &v) in at[j].iter().enumerate() {
+                if v != 0.0 {
+                    sp_col[j][n] = q;
+                    sp_val[j][n] = v;
+                    n += 1;
+                }
+            }
+        }
+        let mut minv = [0.0; 9];
+        for i in 0..9 {
+            minv[i] = 1.0 / p.mass[i];
+        }
+        // Static equilibrium: K r_s = f_g, f_g = −g·[m1,0,0,m2,m3,m4,0,m5,0].
+        let m = &p.mass;
+        let fg = SVector::<f64, 9>::from([-G * m[0], 0.0, 0.0, -G * m[3], -G * m[4], -G * m[5], 0.0, -G * m[7], 0.0]);
+        let chol = p
+            .stiffness()
+            .cholesky()
+            .ok_or_else(|| "the stiffness matrix K = A diag(k) A^T is not positive definite".to_string())?;
+        let rs = chol.solve(&fg);
+        let mut fz0 = [0.0; 6];
+        for t in 0..6 {
+            let j = t + 4;
+            let e: f64 = (0..9).map(|q| at[j][q] * rs[q]).sum();
+            fz0[t] = -p.k[j] * e;
+            if !(fz0[t] > 0.0) {
+                return Err(format!(
+                    "the static load of tyre.{} is {} N (<= 0): the vehicle does not rest on all six tyres with these parameters",
+                    TYRES[t], fz0[t]
+                ));
+            }
+        }
+        let [a, b, c, _, _] = p.geom;
+        let offset = [0.0, 0.0, a + b - c, a + b + c, a + b - c, a + b + c];
+        let weight = G * (m[0] + m[3] + m[4] + m[5] + m[7]);
+        Ok(Derived { p: *p, sp_col, sp_val, minv, fz0, offset, weight })
+    }
+}
+
+/// Right-hand side of M r̈ = −A s (MODELS.md §3) for y = [r, ṙ].
+///
+/// Writes ẏ = [ṙ, r̈] into `dy`, and the spring forces used in the dynamics
+/// into `s` (rows 0..9) and the lift-off flags into `lift`.
+#[inline(always)]
+fn rhs(
+    d: &Derived,
+    road: &[f64; 6],
+    bilateral: bool,
+    y: &[f64; NS],
+    dy: &mut [f64; NS],
+    s: &mut [f64; 10],
+    lift: &mut [bool; 6],
+) {
+    let k = &d.p.k;
+    let c = &d.p.c;
+    for i in 0..9 {
+        dy[i] = y[9 + i];
+        dy[9 + i] = 0.0;
+    }
+    for j in 0..10 {
+        let cols = &d.sp_col[j];
+        let vals = &d.sp_val[j];
+        // e = Aᵀ r − U, ė = Aᵀ ṙ (U̇ = 0: inputs held over the step).
+        let mut e = 0.0;
+        let mut ed = 0.0;
+        for n in 0..4 {
+            e += vals[n] * y[cols[n]];
+            ed += vals[n] * y[9 + cols[n]];
+        }
+        let mut sj = k[j] * e + c[j] * ed;
+        if j >= 4 {
+            let t = j - 4;
+            sj -= k[j] * road[t];
+            // F = F_static − s; a tyre cannot pull (unilateral law).
+            let f = d.fz0[t] - sj;
+            let off = !bilateral && f <= 0.0;
+            if off {
+                sj = d.fz0[t];
+            }
+            lift[t] = off;
+        }
+        s[j] = sj;
+        // r̈ += −A s (column j of A = row j of Aᵀ).
+        for n in 0..4 {
+            dy[9 + cols[n]] -= vals[n] * sj;
+        }
+    }
+    for i in 0..9 {
+        dy[9 + i] *= d.minv[i];
+    }
+}
+
+/// Modal analysis result (undamped, MODELS.md §3 "Modal analysis").
+#[derive(Clone, Debug)]
+pub struct Modal {
+    /// The 9 natural frequencies [Hz], ascending.
+    pub frequencies_hz: Vec<f64>,
+    /// `modes[k]` = mode shape k over r1..r9, M-orthonormal (φᵀMφ = 1),
+    /// signed so that its largest-|component| is positive.
+    pub modes: Vec<Vec<f64>>,
+}
+
+/// The Tatra 815 model. See the module documentation for the equations.
+#[derive(Clone, Debug)]
+pub struct Tatra815 {
+    // --- parameters
+    p: Params,
+    x0: f64,
+    step: f64,
+    max_sub_steps: i32,
+    contact_law: i32,
+    road_source: i32,
+    integrator: i32,
+    // --- inputs
+    road: [f64; 6],
+    speed: f64,
+    // --- state
+    time: f64,
+    y: [f64; NS],
+    x_front: f64,
+    /// A parameter was set since the derived data were built.
+    dirty: bool,
+    // --- derived
+    d: Derived,
+    // --- outputs at the current state
+    force: [f64; 6],
+    lift: [bool; 6],
+    acc: [f64; 9],
+}
+
+impl Default for Tatra815 {
+    fn default() -> Self {
+        Self::new(&Context::default())
+    }
+}
+
+impl Tatra815 {
+    /// Sets the six road heights under the tyres [m] (tyre order of [`TYRES`]).
+    pub fn set_road(&mut self, z: [f64; 6]) {
+        self.road = z;
+    }
+    /// Sets the forward speed [m/s].
+    pub fn set_speed(&mut self, v: f64) {
+        self.speed = v;
+    }
+    /// Compressive tyre loads F_j [N] at the current state.
+    pub fn tyre_forces(&self) -> [f64; 6] {
+        self.force
+    }
+    /// Static tyre loads F_j,static [N].
+    pub fn static_loads(&self) -> [f64; 6] {
+        self.d.fz0
+    }
+    /// Lift-off flags at the current state.
+    pub fn lift_off(&self) -> [bool; 6] {
+        self.lift
+    }
+    /// Longitudinal positions x_j of the tyres [m].
+    pub fn tyre_positions(&self) -> [f64; 6] {
+        std::array::from_fn(|j| self.x_front - self.d.offset[j])
+    }
+    /// Output names and units of r1..r9.
+    pub fn dof_names() -> [(&'static str, &'static str); 9] {
+        DOF_NAMES
+    }
+    /// Displacements r1..r9 from static equilibrium.
+    pub fn displacements(&self) -> [f64; 9] {
+        std::array::from_fn(|i| self.y[i])
+    }
+
+    fn mark(&mut self) {
+        self.dirty = true;
+    }
+
+    /// Recomputes forces, lift-off and accelerations at the current state.
+    fn update_outputs(&mut self) {
+        let mut dy = [0.0; NS];
+        let mut s = [0.0; 10];
+        rhs(&self.d, &self.road, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
+        for t in 0..6 {
+            self.force[t] = self.d.fz0[t] - s[t + 4];
+        }
+        for i in 0..9 {
+            self.acc[i] = dy[9 + i];
+        }
+    }
+
+    /// Undamped modal analysis of (K, M) (MODELS.md §3).
+    ///
+    /// Method: M is diagonal, so its Cholesky factor is M^½; the symmetric
+    /// matrix M^-½ K M^-½ is decomposed with nalgebra's `SymmetricEigen`,
+    /// and φ = M^-½ v gives M-orthonormal modes. Each frequency is then
+    /// recomputed as the Rayleigh quotient ω² = φᵀKφ (exact for an exact
+    /// eigenvector, and bitwise equal for the two symmetric bogie-pitch
+    /// modes).
+    ///
+    /// Degenerate pairs (the two bogie-pitch modes, ω² = 2 k_tyre c² / I_y4,
+    /// are exactly equal with symmetric parameters) have no unique basis:
+    /// for each pair of eigenvalues equal to within 1e-9 relative, the pair
+    /// (u, v) is rotated within its subspace so that the first vector
+    /// carries the whole of the DOF p with the largest u_p² + v_p² and the
+    /// second none of it: w1 = (u_p u + v_p v)/n, w2 = (−v_p u + u_p v)/n,
+    /// n = √(u_p² + v_p²). This is an orthogonal rotation, so M-orthonormality
+    /// is kept (the pair is re-normalized anyway); for the bogies it yields
+    /// the pure right and the pure left bogie-pitch mode.
+    pub fn modal(&self) -> Result<Modal, String> {
+        let p = &self.p;
+        p.validate()?;
+        let k = p.stiffness();
+        let mut mih = SMatrix::<f64, 9, 9>::zeros();
+        for i in 0..9 {
+            mih[(i, i)] = 1.0 / p.mass[i].sqrt();
+        }
+        let a = mih * k * mih;
+        let eig = SymmetricEigen::new(a);
+        let mut modes: Vec<(f64, [f64; 9])> = (0..9)
+            .map(|col| {
+                let phi: [f64; 9] = std::array::from_fn(|i| mih[(i, i)] * eig.eigenvectors[(i, col)]);
+                (eig.eigenvalues[col], phi)
+            })
+            .collect();
+        modes.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let mnorm = |phi: &[f64; 9]| -> f64 { (0..9).map(|i| p.mass[i] * phi[i] * phi[i]).sum::<f64>().sqrt() };
+        // Localize degenerate pairs.
+        let mut q = 0;
+        while q + 1 < 9 {
+            let (l1, l2) = (modes[q].0, modes[q + 1].0);
+            if (l2 - l1).abs() <= 1e-9 * l1.abs().max(l2.abs()) {
+                let (u, v) = (modes[q].1, modes[q + 1].1);
+                let pi = (0..9)
+                    .max_by(|&i, &j| (u[i] * u[i] + v[i] * v[i]).total_cmp(&(u[j] * u[j] + v[j] * v[j])))
+                    .unwrap_or(0);
+                let n = (u[pi] * u[pi] + v[pi] * v[pi]).sqrt();
+                let (cu, cv) = (u[pi] / n, v[pi] / n);
+                let mut w1: [f64; 9] = std::array::from_fn(|i| cu * u[i] + cv * v[i]);
+                let mut w2: [f64; 9] = std::array::from_fn(|i| -cv * u[i] + cu * v[i]);
+                // The rotation leaves exactly nothing of DOF p in w2.
+                w2[pi] = 0.0;
+                for w in [&mut w1, &mut w2] {
+                    let nn = mnorm(w);
+                    w.iter_mut().for_each(|x| *x /= nn);
+                }
+                modes[q].1 = w1;
+                modes[q + 1].1 = w2;
+                q += 2;
+            } else {
+                q += 1;
+            }
+        }
+        // Sign convention, Rayleigh quotient, final order.
+        for (lam, phi) in modes.iter_mut() {
+            let big = (0..9).max_by(|&i, &j| phi[i].abs().total_cmp(&phi[j].abs())).unwrap_or(0);
+            if phi[big] < 0.0 {
+                phi.iter_mut().for_each(|x| *x = -*x);
+            }
+            let nn = mnorm(phi);
+            phi.iter_mut().for_each(|x| *x /= nn);
+            let v = SVector::<f64, 9>::from(*phi);
+            *lam = v.dot(&(k * v));
+        }
+        // Stable sort keeps the localized pair in DOF order for equal ω.
+        modes.sort_by(|x, y| x.0.total_cmp(&y.0));
+        if let Some((lam, _)) = modes.iter().find(|(l, _)| !(*l > 0.0 && l.is_finite())) {
+            return Err(format!("modal analysis found a non-positive eigenvalue ω² = {lam}"));
+        }
+        Ok(Modal {
+            frequencies_hz: modes.iter().map(|(l, _)| l.sqrt() / (2.0 * std::f64::consts::PI)).collect(),
+            modes: modes.iter().map(|(_, phi)| phi.to_vec()).collect(),
+        })
+    }
+
+    fn load_inner(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let tag = r.str()?;
+        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
+        if tag != want {
+            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
+        }
+        let read_params = |r: &mut StateReader<'_>| -> Result<Params, String> {
+            let mut p = Params::default();
+            r.f64s_into(&mut p.mass)?;
+            r.f64s_into(&mut p.geom)?;
+            r.f64s_into(&mut p.k)?;
+            r.f64s_into(&mut p.c)?;
+            Ok(p)
+        };
+        self.p = read_params(r)?;
+        let built = read_params(r)?;
+        self.x0 = r.f64()?;
+        self.step = r.f64()?;
+        self.max_sub_steps = r.i32()?;
+        self.contact_law = r.i32()?;
+        self.road_source = r.i32()?;
+        self.integrator = r.i32()?;
+        r.f64s_into(&mut self.road)?;
+        self.speed = r.f64()?;
+        self.time = r.f64()?;
+        r.f64s_into(&mut self.y)?;
+        self.x_front = r.f64()?;
+        self.dirty = r.bool()?;
+        r.f64s_into(&mut self.force)?;
+        r.bools_into(&mut self.lift)?;
+        r.f64s_into(&mut self.acc)?;
+        if r.remaining() != 0 {
+            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
+        }
+        // Derived data are a deterministic function of the parameters they
+        // were built from: rebuilding gives bit-identical matrices.
+        self.d = Derived::build(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
+        Ok(())
+    }
+
+    fn check_settings(&self) -> Result<(), String> {
+        if !(self.step.is_finite() && self.step > 0.0 && self.step <= 0.1) {
+            return Err(format!("solver.step = {} s is invalid: it must be > 0 and <= 0.1 s", self.step));
+        }
+        if self.max_sub_steps < 0 {
+            return Err(format!("solver.maxSubSteps = {} is invalid: it must be >= 0 (0 = unlimited)", self.max_sub_steps));
+        }
+        if !self.x0.is_finite() {
+            return Err(format!("vehicle.x0 = {} m is not a finite number", self.x0));
+        }
+        if !CONTACT_LAW.contains(self.contact_law) {
+            return Err(format!("tyre.contactLaw = {} is not an item of ContactLaw", self.contact_law));
+        }
+        if !ROAD_SOURCE.contains(self.road_source) {
+            return Err(format!("road.source = {} is not an item of RoadSource", self.road_source));
+        }
+        if !INTEGRATOR.contains(self.integrator) {
+            return Err(format!("solver.integrator = {} is not an item of Integrator", self.integrator));
+        }
+        Ok(())
+    }
+}
+
+impl Model for Tatra815 {
+    const IDENTIFIER: &'static str = "Tatra815";
+    const DESCRIPTION: &'static str =
+        "Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre";
+    const VERSION: &'static str = "1.0";
+
+    fn new(_ctx: &Context) -> Self {
+        let p = Params::default();
+        let d = Derived::build(&p).expect("default Tatra 815 parameters are valid");
+        let mut m = Tatra815 {
+            p,
+            x0: 4.87,
+            step: 5e-4,
+            max_sub_steps: 0,
+            contact_law: 1,
+            road_source: 1,
+            integrator: 1,
+            road: [0.0; 6],
+            speed: 10.0,
+            time: 0.0,
+            y: [0.0; NS],
+            x_front: 4.87,
+            dirty: false,
+            force: d.fz0,
+            lift: [false; 6],
+            acc: [0.0; 9],
+            d,
+        };
+        m.update_outputs();
+        m
+    }
+
+    fn table() -> Table<Self> {
+        let mut t: Table<Self> = Table::new();
+        use Variability::Fixed;
+        let def = Params::default();
+        // Masses and inertias (MODELS.md §3), in the order of the public contract.
+        let mass_rows: [(usize, &str, &str); 9] = [
+            (0, "kg", "Sprung mass m1"),
+            (1, "kg.m2", "Sprung mass pitch inertia I_y1"),
+            (2, "kg.m2", "Sprung mass roll inertia I_x1"),
+            (3, "kg", "Front right wheel mass m2"),
+            (4, "kg", "Front left wheel mass m3"),
+            (5, "kg", "Right bogie axle mass m4"),
+            (7, "kg", "Left bogie axle mass m5"),
+            (6, "kg.m2", "Right bogie pitch inertia I_y4"),
+            (8, "kg.m2", "Left bogie pitch inertia I_y5"),
+        ];
+        for (i, unit, text) in mass_rows {
+            t.real(MASS_NAMES[i], text, unit, |m: &Self, i| m.p.mass[i])
+                .parameter(Fixed, def.mass[i], |m, i, v| {
+                    m.p.mass[i] = v;
+                    m.mark();
+                })
+                .positive()
+                .arg(i);
+        }
+        let geom_text = [
+            "Geometry a: centre of gravity to front axle",
+            "Geometry b: centre of gravity to bogie centre",
+            "Geometry c: bogie centre to each bogie axle",
+            "Geometry d: half track, front",
+            "Geometry e: half track, rear",
+        ];
+        for i in 0..5 {
+            t.real(GEOM_NAMES[i], geom_text[i], "m", |m: &Self, i| m.p.geom[i])
+                .parameter(Fixed, def.geom[i], |m, i, v| {
+                    m.p.geom[i] = v;
+                    m.mark();
+                })
+                .positive()
+                .arg(i);
+        }
+        for j in 0..4 {
+            t.real(format!("{}.k", spring_name(j)), format!("Stiffness k{} of the {}", j + 1, SUSP_TEXT[j]), "N/m", |m: &Self, j| m.p.k[j])
+                .parameter(Fixed, def.k[j], |m, j, v| {
+                    m.p.k[j] = v;
+                    m.mark();
+                })
+                .positive()
+                .arg(j);
+        }
+        for j in 0..4 {
+            t.real(
+                format!("{}.c", spring_name(j)),
+                format!("Damping c{} of the {} (not in the source; damping ratio ~0.3 per corner)", j + 1, SUSP_TEXT[j]),
+                "N.s/m",
+                |m: &Self, j| m.p.c[j],
+            )
+            .parameter(Fixed, def.c[j], |m, j, v| {
+                m.p.c[j] = v;
+                m.mark();
+            })
+            .non_negative()
+            .arg(j);
+        }
+        for j in 4..10 {
+            t.real(format!("{}.k", spring_name(j)), format!("Radial stiffness k{} of the {}", j + 1, TYRE_TEXT[j - 4]), "N/m", |m: &Self, j| m.p.k[j])
+                .parameter(Fixed, def.k[j], |m, j, v| {
+                    m.p.k[j] = v;
+                    m.mark();
+                })
+                .positive()
+                .arg(j);
+        }
+        for j in 4..10 {
+            t.real(
+                format!("{}.c", spring_name(j)),
+                format!("Radial damping c{} of the {} (not in the source)", j + 1, TYRE_TEXT[j - 4]),
+                "N.s/m",
+                |m: &Self, j| m.p.c[j],
+            )
+            .parameter(Fixed, def.c[j], |m, j, v| {
+                m.p.c[j] = v;
+                m.mark();
+            })
+            .non_negative()
+            .arg(j);
+        }
+        t.real("vehicle.x0", "Initial longitudinal position X(0) of the front axle", "m", |m: &Self, _| m.x0)
+            .parameter(Fixed, 4.87, |m, _, v| {
+                m.x0 = v;
+                m.mark();
+            });
+        t.real("solver.step", "Internal fixed integration step h_int (MODELS.md section 5)", "s", |m: &Self, _| m.step)
+            .parameter(Fixed, 5e-4, |m, _, v| {
+                m.step = v;
+                m.mark();
+            })
+            .positive()
+            .max(0.1);
+        t.integer(
+            "solver.maxSubSteps",
+            "Maximum internal steps per communication step (0 = unlimited); exceeding it discards the step",
+            |m: &Self, _| m.max_sub_steps,
+        )
+        .parameter(Fixed)
+        .start_int(0, |m, _, v| {
+            m.max_sub_steps = v;
+            m.mark();
+        })
+        .int_range(0, 1_000_000_000);
+        t.enumeration("tyre.contactLaw", "Vertical tyre contact law (unilateral: lift-off; bilateral: linear)", &CONTACT_LAW, |m: &Self, _| m.contact_law)
+            .parameter(Fixed)
+            .start_int(1, |m, _, v| {
+                m.contact_law = v;
+                m.mark();
+            });
+        t.enumeration("road.source", "Source of the road heights U under the tyres", &ROAD_SOURCE, |m: &Self, _| m.road_source)
+            .parameter(Fixed)
+            .start_int(1, |m, _, v| {
+                m.road_source = v;
+                m.mark();
+            });
+        t.enumeration("solver.integrator", "Fixed-step integration method", &INTEGRATOR, |m: &Self, _| m.integrator)
+            .parameter(Fixed)
+            .start_int(1, |m, _, v| {
+                m.integrator = v;
+                m.mark();
+            });
+        // Inputs.
+        for j in 0..6 {
+            t.real(
+                format!("road.{}.z", TYRES[j]),
+                format!("Road height U{} under the {}", j + 5, TYRE_TEXT[j]),
+                "m",
+                |m: &Self, j| m.road[j],
+            )
+            .input(0.0, |m, j, v| m.road[j] = v)
+            .arg(j);
+        }
+        t.real("vehicle.speed", "Forward speed v (dX/dt of the front axle)", "m/s", |m: &Self, _| m.speed)
+            .input(10.0, |m, _, v| m.speed = v)
+            .display_unit("km/h")
+            .min(0.0)
+            .max(100.0);
+        // Outputs.
+        for j in 0..6 {
+            t.real(
+                format!("tyre.{}.Fz", TYRES[j]),
+                format!("Compressive load F{} of the {} on the pavement", j + 5, TYRE_TEXT[j]),
+                "N",
+                |m: &Self, j| m.force[j],
+            )
+            .arg(j);
+        }
+        for j in 0..6 {
+            t.real(
+                format!("tyre.{}.x", TYRES[j]),
+                format!("Longitudinal position x{} of the {} contact point", j + 5, TYRE_TEXT[j]),
+                "m",
+                |m: &Self, j| m.x_front - m.d.offset[j],
+            )
+            .arg(j);
+        }
+        for j in 0..6 {
+            t.boolean(format!("tyre.{}.liftOff", TYRES[j]), format!("The {} has left the road (F{} = 0)", TYRE_TEXT[j], j + 5), |m: &Self, j| m.lift[j])
+                .arg(j);
+        }
+        for i in 0..9 {
+            t.real(DOF_NAMES[i].0, DOF_TEXT[i], DOF_NAMES[i].1, |m: &Self, i| m.y[i]).arg(i);
+        }
+        t.real("body.az", "Body vertical acceleration (second derivative of r1)", "m/s2", |m: &Self, _| m.acc[0]);
+        t.real("vehicle.x", "Longitudinal position X of the front axle", "m", |m: &Self, _| m.x_front);
+        // Calculated parameters.
+        for j in 0..6 {
+            t.real(
+                format!("tyre.{}.Fz0", TYRES[j]),
+                format!("Static load F{},static of the {} (static equilibrium under gravity)", j + 5, TYRE_TEXT[j]),
+                "N",
+                |m: &Self, j| m.d.fz0[j],
+            )
+            .calculated_parameter()
+            .arg(j);
+        }
+        t.real("vehicle.weight", "Total weight g*(m1 + m2 + m3 + m4 + m5)", "N", |m: &Self, _| m.d.weight)
+            .calculated_parameter();
+        t
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment { start: 0.0, stop: 10.0, step: 1e-3 }
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.check_settings()?;
+        self.d = Derived::build(&self.p)?;
+        self.dirty = false;
+        self.time = start_time;
+        self.y = [0.0; NS];
+        self.x_front = self.x0;
+        self.update_outputs();
+        Ok(())
+    }
+
+    /// Advances by `h` in n = max(1, ⌈h / solver.step − 1e-9⌉) RK4 steps of
+    /// exactly h/n; the front axle position integrates the held speed,
+    /// X += v·h/n per sub-step.
+    ///
+    /// Speed (measured, release build, default parameters, 0.5 ms internal
+    /// step, 1 ms communication steps through this API): see the figure at
+    /// the end of the test module.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
+        if self.dirty {
+            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("communication step size h = {h} s must be > 0"));
+        }
+        let need = (h / self.step - 1e-9).ceil().max(1.0);
+        if !(need < 1e15) {
+            return Err(format!("communication step h = {h} s needs too many internal steps of solver.step = {} s", self.step));
+        }
+        let n = need as u64;
+        let limit = self.max_sub_steps;
+        let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
+        let dt = h / n as f64;
+        let bilateral = self.contact_law == 2;
+        let road = self.road;
+        let d = &self.d;
+        let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
+            let mut s = [0.0; 10];
+            let mut lift = [false; 6];
+            rhs(d, &road, bilateral, y, dy, &mut s, &mut lift);
+        };
+        let dx = self.speed * dt;
+        for i in 0..n_do {
+            rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
+            self.x_front += dx;
+        }
+        let end = if limited { t + n_do as f64 * dt } else { t + h };
+        if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "the state became non-finite (state {i}) in the step from t = {t} s to {end} s; check the parameters and solver.step"
+            ));
+        }
+        self.time = end;
+        self.update_outputs();
+        if limited {
+            Ok(StepOutcome::Discard {
+                last_time: end,
+                message: format!(
+                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {} s; stopped at t = {end} s",
+                    self.step
+                ),
+            })
+        } else {
+            Ok(StepOutcome::Done)
+        }
+    }
+
+    fn save_state(&self, w: &mut StateWriter) {
+        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        for p in [&self.p, &self.d.p] {
+            w.f64s(&p.mass);
+            w.f64s(&p.geom);
+            w.f64s(&p.k);
+            w.f64s(&p.c);
+        }
+        w.f64(self.x0);
+        w.f64(self.step);
+        w.i32(self.max_sub_steps);
+        w.i32(self.contact_law);
+        w.i32(self.road_source);
+        w.i32(self.integrator);
+        w.f64s(&self.road);
+        w.f64(self.speed);
+        w.f64(self.time);
+        w.f64s(&self.y);
+        w.f64(self.x_front);
+        w.bool(self.dirty);
+        w.f64s(&self.force);
+        w.bools(&self.lift);
+        w.f64s(&self.acc);
+    }
+
+    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let mut m = self.clone();
+        m.load_inner(r)?;
+        *self = m;
+        Ok(())
+    }
+}
