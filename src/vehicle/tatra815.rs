@@ -48,9 +48,11 @@
 //! MODELS.md §5) with internal step `solver.step`, landing exactly on the
 //! communication point.
 //!
-//! Performance (measured on the shared development machine, release build,
-//! 0.5 ms internal step, 10 s simulated in 1 ms communication steps): see
-//! the figure in the comment at [`Tatra815::do_step`].
+//! Performance (measured once by hand, not a test: release build on the
+//! shared 2-core development machine, default parameters, 0.5 ms internal
+//! step, 100 s simulated in 1 ms communication steps through `set_road` /
+//! `do_step` / `tyre_forces`): 0.032 s wall clock, ≈3 100× real time,
+//! ≈160 ns per RK4 step.
 
 use nalgebra::{SMatrix, SVector, SymmetricEigen};
 
@@ -266,10 +268,6 @@ impl Params {
 struct Derived {
     /// The parameters these were built from (what save/load restores).
     p: Params,
-    /// Sparse Aᵀ: per spring row, up to 4 (column, coefficient) pairs
-    /// (padding has coefficient 0).
-    sp_col: [[usize; 4]; 10],
-    sp_val: [[f64; 4]; 10],
     /// diag(M)⁻¹.
     minv: [f64; 9],
     /// Static compressive tyre loads F_j,static [N].
@@ -284,18 +282,6 @@ impl Derived {
     fn build(p: &Params) -> Result<Derived, String> {
         p.validate()?;
         let at = p.a_transposed();
-        let mut sp_col = [[0usize; 4]; 10];
-        let mut sp_val = [[0.0f64; 4]; 10];
-        for j in 0..10 {
-            let mut n = 0;
-            for (q, &v) in at[j].iter().enumerate() {
-                if v != 0.0 {
-                    sp_col[j][n] = q;
-                    sp_val[j][n] = v;
-                    n += 1;
-                }
-            }
-        }
         let mut minv = [0.0; 9];
         for i in 0..9 {
             minv[i] = 1.0 / p.mass[i];
@@ -323,14 +309,18 @@ impl Derived {
         let [a, b, c, _, _] = p.geom;
         let offset = [0.0, 0.0, a + b - c, a + b + c, a + b - c, a + b + c];
         let weight = G * (m[0] + m[3] + m[4] + m[5] + m[7]);
-        Ok(Derived { p: *p, sp_col, sp_val, minv, fz0, offset, weight })
+        Ok(Derived { p: *p, minv, fz0, offset, weight })
     }
 }
 
 /// Right-hand side of M r̈ = −A s (MODELS.md §3) for y = [r, ṙ].
 ///
-/// Writes ẏ = [ṙ, r̈] into `dy`, and the spring forces used in the dynamics
-/// into `s` (rows 0..9) and the lift-off flags into `lift`.
+/// Writes ẏ = [ṙ, r̈] into `dy`, the spring forces used in the dynamics into
+/// `s` (rows 1..10 of the §3 table at indices 0..9) and the lift-off flags
+/// into `lift`. The sparse structure of Aᵀ (§3 table) is written out: each
+/// row has at most four non-zeros, so an evaluation costs ~100 flops.
+/// [`Params::a_transposed`] is the same table as a dense matrix (used for K,
+/// C and the static equilibrium); a test checks both agree.
 #[inline(always)]
 fn rhs(
     d: &Derived,
@@ -341,42 +331,56 @@ fn rhs(
     s: &mut [f64; 10],
     lift: &mut [bool; 6],
 ) {
+    let [a, b, c, hd, he] = d.p.geom;
     let k = &d.p.k;
-    let c = &d.p.c;
+    let cd = &d.p.c;
+    // Aᵀ x for x = r (elongations before the road) and x = ṙ (ė, U̇ = 0).
+    let at = |x: &[f64]| -> [f64; 10] {
+        [
+            x[0] - a * x[1] - hd * x[2] - x[3],
+            x[0] - a * x[1] + hd * x[2] - x[4],
+            x[0] + b * x[1] - he * x[2] - x[5],
+            x[0] + b * x[1] + he * x[2] - x[7],
+            x[3],
+            x[4],
+            x[5] - c * x[6],
+            x[5] + c * x[6],
+            x[7] - c * x[8],
+            x[7] + c * x[8],
+        ]
+    };
+    let e = at(&y[..9]);
+    let ed = at(&y[9..]);
+    for j in 0..4 {
+        s[j] = k[j] * e[j] + cd[j] * ed[j];
+    }
+    for t in 0..6 {
+        let j = t + 4;
+        // e = Aᵀ r − U on the tyre rows.
+        let mut sj = k[j] * (e[j] - road[t]) + cd[j] * ed[j];
+        // F = F_static − s; a tyre cannot pull (unilateral law): total force 0.
+        let off = !bilateral && d.fz0[t] - sj <= 0.0;
+        if off {
+            sj = d.fz0[t];
+        }
+        lift[t] = off;
+        s[j] = sj;
+    }
+    // M r̈ = −A s, A = (Aᵀ)ᵀ: column i of the §3 table.
+    let f = [
+        -(s[0] + s[1] + s[2] + s[3]),
+        a * (s[0] + s[1]) - b * (s[2] + s[3]),
+        hd * (s[0] - s[1]) + he * (s[2] - s[3]),
+        s[0] - s[4],
+        s[1] - s[5],
+        s[2] - s[6] - s[7],
+        c * (s[6] - s[7]),
+        s[3] - s[8] - s[9],
+        c * (s[8] - s[9]),
+    ];
     for i in 0..9 {
         dy[i] = y[9 + i];
-        dy[9 + i] = 0.0;
-    }
-    for j in 0..10 {
-        let cols = &d.sp_col[j];
-        let vals = &d.sp_val[j];
-        // e = Aᵀ r − U, ė = Aᵀ ṙ (U̇ = 0: inputs held over the step).
-        let mut e = 0.0;
-        let mut ed = 0.0;
-        for n in 0..4 {
-            e += vals[n] * y[cols[n]];
-            ed += vals[n] * y[9 + cols[n]];
-        }
-        let mut sj = k[j] * e + c[j] * ed;
-        if j >= 4 {
-            let t = j - 4;
-            sj -= k[j] * road[t];
-            // F = F_static − s; a tyre cannot pull (unilateral law).
-            let f = d.fz0[t] - sj;
-            let off = !bilateral && f <= 0.0;
-            if off {
-                sj = d.fz0[t];
-            }
-            lift[t] = off;
-        }
-        s[j] = sj;
-        // r̈ += −A s (column j of A = row j of Aᵀ).
-        for n in 0..4 {
-            dy[9 + cols[n]] -= vals[n] * sj;
-        }
-    }
-    for i in 0..9 {
-        dy[9 + i] *= d.minv[i];
+        dy[9 + i] = f[i] * d.minv[i];
     }
 }
 
@@ -860,10 +864,8 @@ impl Model for Tatra815 {
     /// Advances by `h` in n = max(1, ⌈h / solver.step − 1e-9⌉) RK4 steps of
     /// exactly h/n; the front axle position integrates the held speed,
     /// X += v·h/n per sub-step.
-    ///
-    /// Speed (measured, release build, default parameters, 0.5 ms internal
-    /// step, 1 ms communication steps through this API): see the figure at
-    /// the end of the test module.
+    /// Outputs (forces, lift-off, accelerations) are re-evaluated at the new
+    /// state. Speed: ≈3 100× real time (see the module documentation).
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
         if self.dirty {
             return Err("parameters were changed after initialize(): call initialize() before stepping".into());
@@ -1345,6 +1347,35 @@ mod tests {
         }
         let e = err.expect("an unstable step must end in an error");
         assert!(e.contains("non-finite"), "{e}");
+    }
+
+    #[test]
+    fn sparse_rhs_matches_dense_matrices() {
+        // r̈ = −M⁻¹ (K r + C ṙ − A diag(k) U) with K, C from the dense Aᵀ table.
+        let mut m = Tatra815::default();
+        m.p.geom = [3.0, 1.2, 0.7, 1.01, 0.95]; // distinct values catch swapped symbols
+        m.contact_law = 2;
+        init(&mut m);
+        let y: [f64; NS] = std::array::from_fn(|i| 0.01 * ((i * 7 + 3) as f64).sin());
+        let road: [f64; 6] = std::array::from_fn(|t| 0.02 * ((t + 1) as f64).cos());
+        let (mut dy, mut s, mut lift) = ([0.0; NS], [0.0; 10], [false; 6]);
+        rhs(&m.d, &road, true, &y, &mut dy, &mut s, &mut lift);
+        let k = m.p.stiffness();
+        let c = m.p.assemble(&m.p.c);
+        let r = SVector::<f64, 9>::from_column_slice(&y[..9]);
+        let v = SVector::<f64, 9>::from_column_slice(&y[9..]);
+        let at = m.p.a_transposed();
+        let mut f = -(k * r + c * v);
+        for t in 0..6 {
+            for i in 0..9 {
+                f[i] += at[t + 4][i] * m.p.k[t + 4] * road[t];
+            }
+        }
+        for i in 0..9 {
+            assert_eq!(dy[i], y[9 + i]);
+            let want = f[i] / m.p.mass[i];
+            assert!((dy[9 + i] - want).abs() < 1e-10 * want.abs().max(1.0), "r{}: {} vs {want}", i + 1, dy[9 + i]);
+        }
     }
 
     #[test]
