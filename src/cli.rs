@@ -61,9 +61,21 @@ pub fn modal(model: &str, json: bool) -> Result<()> {
     for (i, (n, u)) in dofs.iter().enumerate() {
         print!("{:<22}", format!("{n} [{u}]"));
         for mode in &modal.modes {
-            print!("{:>11.2e}", mode[i]);
+            // Components below 1e-12 of the mode's largest are round-off: print 0.
+            let big = mode.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let v = if mode[i].abs() < 1e-12 * big { 0.0 } else { mode[i] };
+            if v == 0.0 {
+                print!("{:>11}", "0");
+            } else {
+                print!("{v:>11.3e}");
+            }
         }
         println!();
     }
     Ok(())
+}
+
+/// `wheelroad demo` (TEMPORARY until the master lands).
+pub fn demo(_out: &Path, _h: f64, _v: f64) -> Result<()> {
+    bail!("demo: not yet wired")
 }

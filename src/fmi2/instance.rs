@@ -645,7 +645,7 @@ impl Instance {
         let mut model = self.model.clone_box();
         model.load_state(&mut r).map_err(bad)?;
         if r.remaining() != 0 {
-            return Err(bad(format!("{} unexpected bytes after the state", r.remaining())));
+            return Err(bad(format!("{} unexpected trailing bytes after the state", r.remaining())));
         }
         Ok(Snapshot {
             magic: SNAPSHOT_MAGIC,

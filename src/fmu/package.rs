@@ -158,6 +158,11 @@ pub fn write_fmu(model: &Registered, lib: &Path, out_dir: &Path) -> Result<PathB
         z.add_directory("resources/", opt).map_err(zerr)?;
         z.finish().map_err(zerr)?;
     }
+    {
+        use std::os::unix::fs::PermissionsExt;
+        std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644))
+            .map_err(|e| PackageError::Write { path: path.clone(), source: e })?;
+    }
     tmp.persist(&path).map_err(|e| PackageError::Write { path: path.clone(), source: e.error })?;
     Ok(path)
 }

@@ -466,8 +466,9 @@ impl Tatra815 {
         self.dirty = true;
     }
 
-    /// Recomputes forces, lift-off and accelerations at the current state.
-    fn update_outputs(&mut self) {
+    /// Recomputes forces, lift-off and accelerations at the current state
+    /// and inputs.
+    fn compute_outputs(&mut self) {
         let mut dy = [0.0; NS];
         let mut s = [0.0; 10];
         rhs(&self.d, &self.road, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
@@ -654,7 +655,7 @@ impl Model for Tatra815 {
             acc: [0.0; 9],
             d,
         };
-        m.update_outputs();
+        m.compute_outputs();
         m
     }
 
@@ -810,6 +811,7 @@ impl Model for Tatra815 {
                 "N",
                 |m: &Self, j| m.force[j],
             )
+            .depends_on(&[&format!("road.{}.z", TYRES[j])])
             .arg(j);
         }
         for j in 0..6 {
@@ -819,17 +821,22 @@ impl Model for Tatra815 {
                 "m",
                 |m: &Self, j| m.x_front - m.d.offset[j],
             )
+            .depends_on(&[])
             .arg(j);
         }
         for j in 0..6 {
             t.boolean(format!("tyre.{}.liftOff", TYRES[j]), format!("The {} has left the road (F{} = 0)", TYRE_TEXT[j], j + 5), |m: &Self, j| m.lift[j])
+                .depends_on(&[&format!("road.{}.z", TYRES[j])])
                 .arg(j);
         }
         for i in 0..9 {
-            t.real(DOF_NAMES[i].0, DOF_TEXT[i], DOF_NAMES[i].1, |m: &Self, i| m.y[i]).arg(i);
+            t.real(DOF_NAMES[i].0, DOF_TEXT[i], DOF_NAMES[i].1, |m: &Self, i| m.y[i]).depends_on(&[]).arg(i);
         }
-        t.real("body.az", "Body vertical acceleration (second derivative of r1)", "m/s2", |m: &Self, _| m.acc[0]);
-        t.real("vehicle.x", "Longitudinal position X of the front axle", "m", |m: &Self, _| m.x_front);
+        let roads: Vec<String> = TYRES.iter().map(|n| format!("road.{n}.z")).collect();
+        let roads: Vec<&str> = roads.iter().map(|s| s.as_str()).collect();
+        t.real("body.az", "Body vertical acceleration (second derivative of r1)", "m/s2", |m: &Self, _| m.acc[0])
+            .depends_on(&roads);
+        t.real("vehicle.x", "Longitudinal position X of the front axle", "m", |m: &Self, _| m.x_front).depends_on(&[]);
         // Calculated parameters.
         for j in 0..6 {
             t.real(
@@ -850,6 +857,12 @@ impl Model for Tatra815 {
         DefaultExperiment { start: 0.0, stop: 10.0, step: 1e-3 }
     }
 
+    /// The tyre forces, lift-off flags and accelerations depend directly on
+    /// the road heights (F_j = F_j,static − k_j (Aᵀr − U)_j − c_j (Aᵀṙ)_j).
+    fn update_outputs(&mut self) {
+        self.compute_outputs();
+    }
+
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check_settings()?;
         self.d = Derived::build(&self.p)?;
@@ -857,7 +870,7 @@ impl Model for Tatra815 {
         self.time = start_time;
         self.y = [0.0; NS];
         self.x_front = self.x0;
-        self.update_outputs();
+        self.compute_outputs();
         Ok(())
     }
 
@@ -901,7 +914,7 @@ impl Model for Tatra815 {
             ));
         }
         self.time = end;
-        self.update_outputs();
+        self.compute_outputs();
         if limited {
             Ok(StepOutcome::Discard {
                 last_time: end,

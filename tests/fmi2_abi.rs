@@ -1,0 +1,663 @@
+//! The export layer through its C ABI, called in-process: every function in
+//! every reachable state, bad pointers and bad values, FMU state round trips,
+//! instances in parallel threads. The expected state table below is written
+//! from the FMI 2.0 standard's Co-Simulation state table, independently of
+//! the masks in src/fmi2/instance.rs.
+
+mod common;
+
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+
+use common::*;
+use wheelroad::fmi2::exports::*;
+use wheelroad::fmi2::types::*;
+
+struct Inst {
+    c: fmi2Component,
+    cb: Box<Callbacks>,
+}
+
+impl Inst {
+    fn new() -> Inst {
+        Self::with_guid(&tatra_guid())
+    }
+    fn with_guid(guid: &CString) -> Inst {
+        let cb = Callbacks::new();
+        let name = CString::new("abi").unwrap();
+        let res = CString::new("file:///tmp/wheelroad%20res/").unwrap();
+        let c = unsafe {
+            fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &cb.functions, 0, 0)
+        };
+        Inst { c, cb }
+    }
+    fn set_real(&self, name: &str, v: f64) -> fmi2Status {
+        let vr = vr(name);
+        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
+    }
+    fn get_real(&self, name: &str) -> f64 {
+        let vr = vr(name);
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) }, fmi2OK, "{:?}", self.cb.messages());
+        v
+    }
+    fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut v = vec![0.0; vrs.len()];
+        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, fmi2OK);
+        v
+    }
+    fn init(&self) {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
+            assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK, "{:?}", self.cb.messages());
+        }
+    }
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+}
+
+impl Drop for Inst {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum S {
+    Instantiated,
+    Init,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+const STATES: [S; 6] = [S::Instantiated, S::Init, S::StepComplete, S::StepFailed, S::Terminated, S::Error];
+
+/// A fresh instance driven into state `s`.
+fn in_state(s: S) -> Inst {
+    let i = Inst::new();
+    assert!(!i.c.is_null());
+    unsafe {
+        match s {
+            S::Instantiated => {}
+            S::Init => {
+                assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+                assert_eq!(fmi2EnterInitializationMode(i.c), fmi2OK);
+            }
+            S::StepComplete => i.init(),
+            S::StepFailed => {
+                let vr = vr("solver.maxSubSteps");
+                assert_eq!(fmi2SetInteger(i.c, &vr, 1, &1), fmi2OK);
+                i.init();
+                // 1 ms needs 2 internal steps of 0.5 ms: more than the limit of 1.
+                assert_eq!(i.step(0.0, 1e-3), fmi2Discard);
+            }
+            S::Terminated => {
+                i.init();
+                assert_eq!(fmi2Terminate(i.c), fmi2OK);
+            }
+            S::Error => {
+                i.init();
+                assert_eq!(i.set_real("road.frontLeft.z", f64::NAN), fmi2Error);
+            }
+        }
+    }
+    i.cb.clear();
+    i
+}
+
+/// The standard's Co-Simulation state table (FMI 2.0, section 4.2.4): is
+/// `f` callable in state `s`?
+fn allowed(f: &str, s: S) -> bool {
+    use S::*;
+    let all_but_none: &[S] = &[Instantiated, Init, StepComplete, StepFailed, Terminated, Error];
+    let list: &[S] = match f {
+        "fmi2SetDebugLogging" | "fmi2Reset" | "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => all_but_none,
+        "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => &[Instantiated],
+        "fmi2ExitInitializationMode" => &[Init],
+        "fmi2Terminate" => &[StepComplete, StepFailed],
+        "fmi2GetReal" | "fmi2GetInteger" | "fmi2GetBoolean" | "fmi2GetString" | "fmi2GetDirectionalDerivative" => {
+            &[Init, StepComplete, StepFailed, Terminated, Error]
+        }
+        "fmi2SetReal" | "fmi2SetInteger" | "fmi2SetBoolean" | "fmi2SetString" | "fmi2SetRealInputDerivatives" => {
+            &[Instantiated, Init, StepComplete]
+        }
+        "fmi2GetRealOutputDerivatives" => &[StepComplete, StepFailed, Terminated, Error],
+        "fmi2DoStep" => &[StepComplete],
+        "fmi2CancelStep" => &[],
+        "fmi2GetStatus" | "fmi2GetRealStatus" | "fmi2GetIntegerStatus" | "fmi2GetBooleanStatus"
+        | "fmi2GetStringStatus" => &[StepComplete, StepFailed, Terminated],
+        _ => panic!("unknown function {f}"),
+    };
+    list.contains(&s)
+}
+
+/// Calls `f` with valid arguments; returns its status.
+fn call(f: &str, i: &Inst) -> fmi2Status {
+    let c = i.c;
+    let out_vr = vr("tyre.frontLeft.Fz");
+    let in_vr = vr("road.frontLeft.z");
+    let int_vr = vr("solver.maxSubSteps");
+    let bool_vr = vr("tyre.frontLeft.liftOff");
+    unsafe {
+        match f {
+            "fmi2SetDebugLogging" => fmi2SetDebugLogging(c, 1, 0, null()),
+            "fmi2SetupExperiment" => fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0),
+            "fmi2EnterInitializationMode" => fmi2EnterInitializationMode(c),
+            "fmi2ExitInitializationMode" => fmi2ExitInitializationMode(c),
+            "fmi2Terminate" => fmi2Terminate(c),
+            "fmi2Reset" => fmi2Reset(c),
+            "fmi2GetReal" => {
+                let mut v = 0.0;
+                fmi2GetReal(c, &out_vr, 1, &mut v)
+            }
+            "fmi2GetInteger" => {
+                let mut v = 0;
+                fmi2GetInteger(c, &int_vr, 1, &mut v)
+            }
+            "fmi2GetBoolean" => {
+                let mut v = 0;
+                fmi2GetBoolean(c, &bool_vr, 1, &mut v)
+            }
+            "fmi2GetString" => fmi2GetString(c, null(), 0, null_mut()),
+            "fmi2SetReal" => fmi2SetReal(c, &in_vr, 1, &0.001),
+            "fmi2SetInteger" => fmi2SetInteger(c, null(), 0, null()),
+            "fmi2SetBoolean" => fmi2SetBoolean(c, null(), 0, null()),
+            "fmi2SetString" => fmi2SetString(c, null(), 0, null()),
+            "fmi2GetFMUstate" => {
+                let mut s: fmi2FMUstate = null_mut();
+                let r = fmi2GetFMUstate(c, &mut s);
+                if r == fmi2OK {
+                    assert_eq!(fmi2FreeFMUstate(c, &mut s), fmi2OK);
+                }
+                r
+            }
+            "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate"
+            | "fmi2DeSerializeFMUstate" => {
+                // A state taken from a second, healthy instance of the same model.
+                let other = in_state(S::StepComplete);
+                let mut s: fmi2FMUstate = null_mut();
+                assert_eq!(fmi2GetFMUstate(other.c, &mut s), fmi2OK);
+                let mut size = 0usize;
+                assert_eq!(fmi2SerializedFMUstateSize(other.c, s, &mut size), fmi2OK);
+                let mut buf = vec![0 as fmi2Byte; size];
+                assert_eq!(fmi2SerializeFMUstate(other.c, s, buf.as_mut_ptr(), size), fmi2OK);
+                let r = match f {
+                    "fmi2SetFMUstate" => fmi2SetFMUstate(c, s),
+                    "fmi2FreeFMUstate" => {
+                        let mut s2: fmi2FMUstate = null_mut();
+                        assert_eq!(fmi2GetFMUstate(other.c, &mut s2), fmi2OK);
+                        let r = fmi2FreeFMUstate(c, &mut s2);
+                        if r != fmi2OK {
+                            fmi2FreeFMUstate(other.c, &mut s2);
+                        } else {
+                            assert!(s2.is_null());
+                        }
+                        r
+                    }
+                    "fmi2SerializedFMUstateSize" => {
+                        let mut n = 0usize;
+                        let r = fmi2SerializedFMUstateSize(c, s, &mut n);
+                        if r == fmi2OK {
+                            assert_eq!(n, size);
+                        }
+                        r
+                    }
+                    "fmi2SerializeFMUstate" => {
+                        let mut b2 = vec![0 as fmi2Byte; size];
+                        fmi2SerializeFMUstate(c, s, b2.as_mut_ptr(), size)
+                    }
+                    _ => {
+                        let mut s3: fmi2FMUstate = null_mut();
+                        let r = fmi2DeSerializeFMUstate(c, buf.as_ptr(), size, &mut s3);
+                        if r == fmi2OK {
+                            assert!(!s3.is_null());
+                            assert_eq!(fmi2FreeFMUstate(c, &mut s3), fmi2OK);
+                        }
+                        r
+                    }
+                };
+                assert_eq!(fmi2FreeFMUstate(other.c, &mut s), fmi2OK);
+                r
+            }
+            "fmi2GetDirectionalDerivative" => {
+                let mut d = 0.0;
+                fmi2GetDirectionalDerivative(c, &out_vr, 1, &in_vr, 1, &1.0, &mut d)
+            }
+            "fmi2SetRealInputDerivatives" => fmi2SetRealInputDerivatives(c, &in_vr, 1, &1, &0.0),
+            "fmi2GetRealOutputDerivatives" => {
+                let mut d = 0.0;
+                fmi2GetRealOutputDerivatives(c, &out_vr, 1, &1, &mut d)
+            }
+            "fmi2DoStep" => fmi2DoStep(c, 0.0, 1e-3, 1),
+            "fmi2CancelStep" => fmi2CancelStep(c),
+            "fmi2GetStatus" => {
+                let mut s = 0;
+                fmi2GetStatus(c, fmi2DoStepStatus, &mut s)
+            }
+            "fmi2GetRealStatus" => {
+                let mut v = 0.0;
+                fmi2GetRealStatus(c, fmi2LastSuccessfulTime, &mut v)
+            }
+            "fmi2GetIntegerStatus" => {
+                let mut v = 0;
+                fmi2GetIntegerStatus(c, fmi2DoStepStatus, &mut v)
+            }
+            "fmi2GetBooleanStatus" => {
+                let mut v = 0;
+                fmi2GetBooleanStatus(c, fmi2Terminated, &mut v)
+            }
+            "fmi2GetStringStatus" => {
+                let mut v: fmi2String = null();
+                let r = fmi2GetStringStatus(c, fmi2PendingStatus, &mut v);
+                if r == fmi2OK {
+                    assert!(!v.is_null());
+                }
+                r
+            }
+            _ => panic!("unknown function {f}"),
+        }
+    }
+}
+
+/// Functions that exist but whose capability the FMU does not declare:
+/// callable, they answer fmi2Error with a message naming the capability.
+fn unsupported(f: &str) -> Option<&'static str> {
+    match f {
+        "fmi2GetDirectionalDerivative" => Some("providesDirectionalDerivative"),
+        "fmi2SetRealInputDerivatives" => Some("canInterpolateInputs"),
+        "fmi2GetRealOutputDerivatives" => Some("maxOutputDerivativeOrder"),
+        "fmi2GetIntegerStatus" => Some("not an Integer status"),
+        _ => None,
+    }
+}
+
+#[test]
+fn every_function_in_every_state() {
+    let functions: Vec<&str> = CS_FUNCTION_NAMES
+        .iter()
+        .copied()
+        .filter(|f| !matches!(*f, "fmi2GetTypesPlatform" | "fmi2GetVersion" | "fmi2Instantiate" | "fmi2FreeInstance"))
+        .collect();
+    assert_eq!(functions.len(), 30);
+    let mut checked = 0;
+    for &s in &STATES {
+        for f in &functions {
+            let i = in_state(s);
+            let status = call(f, &i);
+            let msgs = i.cb.messages();
+            if allowed(f, s) {
+                if let Some(why) = unsupported(f) {
+                    let expect = if *f == "fmi2GetIntegerStatus" { fmi2Discard } else { fmi2Error };
+                    assert_eq!(status, expect, "{f} in {s:?}: {msgs:?}");
+                    if expect == fmi2Error {
+                        assert!(msgs.iter().any(|m| m.contains(f) && m.contains(why)), "{f} in {s:?}: {msgs:?}");
+                    }
+                } else {
+                    assert_eq!(status, fmi2OK, "{f} allowed in {s:?} but returned {status}: {msgs:?}");
+                }
+            } else {
+                assert_eq!(status, fmi2Error, "{f} not allowed in {s:?} but returned {status}: {msgs:?}");
+                assert!(
+                    msgs.iter().any(|m| m.starts_with(f) && m.contains("illegal call sequence")),
+                    "{f} in {s:?}: no log line naming the function: {msgs:?}"
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 180);
+}
+
+#[test]
+fn platform_and_version() {
+    unsafe {
+        assert_eq!(std::ffi::CStr::from_ptr(fmi2GetTypesPlatform()).to_str().unwrap(), "default");
+        assert_eq!(std::ffi::CStr::from_ptr(fmi2GetVersion()).to_str().unwrap(), "2.0");
+    }
+}
+
+#[test]
+fn instantiate_checks_its_arguments() {
+    let cb = Callbacks::new();
+    let name = CString::new("x").unwrap();
+    let guid = tatra_guid();
+    let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
+    unsafe {
+        assert!(fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, bad.as_ptr(), null(), &cb.functions, 0, 0).is_null());
+        assert!(cb.any("GUID {00000000-0000-0000-0000-000000000000} does not match"), "{:?}", cb.messages());
+        assert!(fmi2Instantiate(name.as_ptr(), fmi2ModelExchange, guid.as_ptr(), null(), &cb.functions, 0, 0).is_null());
+        assert!(cb.any("fmuType 0 is not supported"));
+        assert!(fmi2Instantiate(null(), fmi2CoSimulation, guid.as_ptr(), null(), &cb.functions, 0, 0).is_null());
+        assert!(cb.any("instanceName is NULL"));
+        assert!(fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, null(), null(), &cb.functions, 0, 0).is_null());
+        assert!(cb.any("fmuGUID is NULL"));
+        assert!(fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0).is_null());
+        // No logger at all is accepted (nothing to log to), and works.
+        let mut quiet = cb.functions;
+        quiet.logger = None;
+        let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &quiet, 0, 0);
+        assert!(!c.is_null());
+        let vr = vr("body.mass");
+        assert_eq!(fmi2SetReal(c, &vr, 1, &-1.0), fmi2Error);
+        fmi2FreeInstance(c);
+        // A malformed resource URI is a warning, not a failure.
+        let bad_uri = CString::new("http://example/res").unwrap();
+        let c = fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), bad_uri.as_ptr(), &cb.functions, 0, 1);
+        assert!(!c.is_null());
+        assert!(cb.any("is not a file: URI"));
+        fmi2FreeInstance(c);
+    }
+}
+
+#[test]
+fn null_and_foreign_pointers_are_refused() {
+    let foreign = vec![0u64; 64];
+    let fp = foreign.as_ptr() as fmi2Component;
+    for c in [null_mut(), fp] {
+        unsafe {
+            let mut v = 0.0;
+            let vr = 0u32;
+            assert_eq!(fmi2GetReal(c, &vr, 1, &mut v), fmi2Error);
+            assert_eq!(fmi2SetReal(c, &vr, 1, &v), fmi2Error);
+            assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 0), fmi2Error);
+            assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), fmi2Error);
+            assert_eq!(fmi2EnterInitializationMode(c), fmi2Error);
+            assert_eq!(fmi2ExitInitializationMode(c), fmi2Error);
+            assert_eq!(fmi2Terminate(c), fmi2Error);
+            assert_eq!(fmi2Reset(c), fmi2Error);
+            assert_eq!(fmi2SetDebugLogging(c, 1, 0, null()), fmi2Error);
+            let mut s: fmi2FMUstate = null_mut();
+            assert_eq!(fmi2GetFMUstate(c, &mut s), fmi2Error);
+            assert!(s.is_null());
+            assert_eq!(fmi2SetFMUstate(c, null_mut()), fmi2Error);
+            assert_eq!(fmi2GetBooleanStatus(c, fmi2Terminated, &mut 0), fmi2Error);
+            fmi2FreeInstance(c); // a no-op, not a crash
+        }
+    }
+    assert!(foreign.iter().all(|x| *x == 0), "nothing was written through a foreign pointer");
+
+    let i = in_state(S::StepComplete);
+    unsafe {
+        let mut v = 0.0;
+        assert_eq!(fmi2GetReal(i.c, null(), 1, &mut v), fmi2Error);
+        assert!(i.cb.any("fmi2GetReal: vr is NULL"));
+        let i = in_state(S::StepComplete);
+        let vr = vr("tyre.frontLeft.Fz");
+        assert_eq!(fmi2GetReal(i.c, &vr, 1, null_mut()), fmi2Error);
+        assert!(i.cb.any("fmi2GetReal: value is NULL"));
+        let i = in_state(S::StepComplete);
+        assert_eq!(fmi2GetFMUstate(i.c, null_mut()), fmi2Error);
+        assert!(i.cb.any("fmi2GetFMUstate: FMUstate is NULL"));
+        let i = in_state(S::StepComplete);
+        assert_eq!(fmi2SetFMUstate(i.c, foreign.as_ptr() as fmi2FMUstate), fmi2Error);
+        assert!(i.cb.any("not a state of this FMU"));
+        let i = in_state(S::StepComplete);
+        let cats = [null::<std::os::raw::c_char>()];
+        assert_eq!(fmi2SetDebugLogging(i.c, 1, 1, cats.as_ptr()), fmi2Error);
+        assert!(i.cb.any("categories[0] is NULL"));
+        let i = in_state(S::StepComplete);
+        assert_eq!(fmi2GetRealStatus(i.c, fmi2LastSuccessfulTime, null_mut()), fmi2Error);
+    }
+}
+
+#[test]
+fn bad_values_are_refused_and_change_nothing() {
+    // Unknown value references.
+    let i = in_state(S::StepComplete);
+    let mut v = 0.0;
+    unsafe {
+        assert_eq!(fmi2GetReal(i.c, &99_999, 1, &mut v), fmi2Error);
+    }
+    assert!(i.cb.any("unknown value reference 99999"), "{:?}", i.cb.messages());
+    // A Real read through the Integer getter.
+    let i = in_state(S::StepComplete);
+    let mut n = 0;
+    let fz = vr("tyre.frontLeft.Fz");
+    unsafe {
+        assert_eq!(fmi2GetInteger(i.c, &fz, 1, &mut n), fmi2Error);
+    }
+    assert!(i.cb.any("is of type Real, not Integer"));
+
+    // NaN and infinite inputs: refused, the old value kept (readable in the error state).
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let i = in_state(S::StepComplete);
+        assert_eq!(i.set_real("road.rearLeft2.z", 0.01), fmi2OK);
+        assert_eq!(i.set_real("road.rearLeft2.z", bad), fmi2Error);
+        assert!(i.cb.any("road.rearLeft2.z") && i.cb.any("not a finite number"), "{:?}", i.cb.messages());
+        assert_eq!(i.get_real("road.rearLeft2.z"), 0.01);
+        // Error state: stepping is refused; reset makes the instance usable again.
+        assert_eq!(i.step(0.0, 1e-3), fmi2Error);
+        unsafe { assert_eq!(fmi2Reset(i.c), fmi2OK) };
+        i.init();
+        assert_eq!(i.step(0.0, 1e-3), fmi2OK);
+    }
+
+    // Non-physical parameters, each named with its value in the log.
+    for (name, value, words) in [
+        ("body.mass", 0.0, "must be > 0"),
+        ("body.mass", -5.0, "must be > 0"),
+        ("tyre.rearRight1.k", -1.0, "must be > 0"),
+        ("suspension.frontLeft.c", -10.0, "must be >= 0"),
+        ("solver.step", 0.0, "must be > 0"),
+        ("geometry.a", f64::NAN, "not a finite number"),
+        ("vehicle.speed", -1.0, "must be >= 0"),
+    ] {
+        let i = in_state(S::Instantiated);
+        let before = {
+            unsafe {
+                fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0);
+                fmi2EnterInitializationMode(i.c);
+            }
+            i.get_real(name)
+        };
+        i.cb.clear();
+        assert_eq!(i.set_real(name, value), fmi2Error, "{name} = {value}");
+        let msgs = i.cb.messages();
+        assert!(
+            msgs.iter().any(|m| m.contains(name) && m.contains(&format!("{value}")) && m.contains(words)),
+            "{name} = {value}: {msgs:?}"
+        );
+        assert_eq!(i.get_real(name).to_bits(), before.to_bits(), "{name} kept its value");
+    }
+
+    // A fixed parameter cannot be changed after initialization.
+    let i = in_state(S::StepComplete);
+    assert_eq!(i.set_real("body.mass", 20_000.0), fmi2Error);
+    assert!(i.cb.any("cannot be set in state stepComplete"));
+    // Outputs are never settable.
+    let i = in_state(S::Instantiated);
+    assert_eq!(i.set_real("tyre.frontLeft.Fz", 1.0), fmi2Error);
+    // Enumeration outside its items.
+    let i = in_state(S::Instantiated);
+    let law = vr("tyre.contactLaw");
+    unsafe { assert_eq!(fmi2SetInteger(i.c, &law, 1, &7), fmi2Error) };
+    assert!(i.cb.any("is not an item of ContactLaw"));
+    // Step size and communication point.
+    let i = in_state(S::StepComplete);
+    assert_eq!(i.step(0.0, 0.0), fmi2Error);
+    assert!(i.cb.any("communicationStepSize must be a positive finite number, got 0"));
+    let i = in_state(S::StepComplete);
+    assert_eq!(i.step(0.0, -1e-3), fmi2Error);
+    let i = in_state(S::StepComplete);
+    assert_eq!(i.step(0.5, 1e-3), fmi2Error);
+    assert!(i.cb.any("expected currentCommunicationPoint = 0 but was 0.5"));
+    // A cross-parameter rule, checked at fmi2ExitInitializationMode.
+    let i = in_state(S::Instantiated);
+    assert_eq!(i.set_real("geometry.c", 5.0), fmi2OK);
+    unsafe {
+        fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0);
+        fmi2EnterInitializationMode(i.c);
+        assert_eq!(fmi2ExitInitializationMode(i.c), fmi2Error);
+    }
+    assert!(i.cb.any("geometry.c"), "{:?}", i.cb.messages());
+}
+
+#[test]
+fn a_multi_value_set_is_all_or_nothing() {
+    let i = in_state(S::StepComplete);
+    let vrs = [vr("road.frontLeft.z"), vr("road.frontRight.z")];
+    let vals = [0.02, f64::NAN];
+    unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 2, vals.as_ptr()), fmi2Error) };
+    assert_eq!(i.get_reals(&vrs), vec![0.0, 0.0]);
+}
+
+#[test]
+fn logging_categories_and_percent_signs() {
+    let i = in_state(S::StepComplete);
+    let bad = CString::new("no%sSuch%dCategory").unwrap();
+    let cats = [bad.as_ptr()];
+    unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 1, 1, cats.as_ptr()), fmi2Error) };
+    assert!(i.cb.any("unknown log category \"no%sSuch%dCategory\""), "{:?}", i.cb.messages());
+
+    let i = in_state(S::StepComplete);
+    let calls = CString::new("logCalls").unwrap();
+    let cats = [calls.as_ptr()];
+    assert_eq!(i.step(0.0, 1e-3), fmi2OK);
+    assert!(i.cb.messages().is_empty(), "logging is off by default");
+    unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 1, 1, cats.as_ptr()), fmi2OK) };
+    assert_eq!(i.step(1e-3, 1e-3), fmi2OK);
+    assert!(i.cb.log.lock().unwrap().iter().any(|(s, c, m)| *s == fmi2OK && c == "logCalls" && m.starts_with("fmi2DoStep")));
+    unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 0, 0, null()), fmi2OK) };
+    i.cb.clear();
+    assert_eq!(i.step(2e-3, 1e-3), fmi2OK);
+    assert!(i.cb.messages().is_empty());
+}
+
+/// Drives an instance with a road bump pattern; returns the six tyre forces
+/// at every step from `t0` to `t1`.
+fn drive(i: &Inst, t0: f64, t1: f64, h: f64) -> Vec<f64> {
+    let fz: Vec<u32> = TYRES.iter().map(|t| vr(&format!("tyre.{t}.Fz"))).collect();
+    let road: Vec<u32> = TYRES.iter().map(|t| vr(&format!("road.{t}.z"))).collect();
+    let n = ((t1 - t0) / h).round() as usize;
+    let mut out = Vec::new();
+    for k in 0..n {
+        let t = t0 + k as f64 * h;
+        let z: Vec<f64> = (0..6).map(|j| 0.03 * ((t * 7.0 + j as f64).sin()).max(0.0)).collect();
+        unsafe { assert_eq!(fmi2SetReal(i.c, road.as_ptr(), 6, z.as_ptr()), fmi2OK) };
+        assert_eq!(i.step(t, h), fmi2OK, "{:?}", i.cb.messages());
+        out.extend(i.get_reals(&fz));
+    }
+    out
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+#[test]
+fn fmu_state_round_trips_bit_for_bit() {
+    let h = 1e-3;
+    let i = in_state(S::StepComplete);
+    drive(&i, 0.0, 1.0, h);
+    let mut s: fmi2FMUstate = null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut s), fmi2OK) };
+    let first = drive(&i, 1.0, 2.0, h);
+    unsafe { assert_eq!(fmi2SetFMUstate(i.c, s), fmi2OK) };
+    let again = drive(&i, 1.0, 2.0, h);
+    assert_eq!(bits(&first), bits(&again), "replay from a saved state");
+    // Overwriting an existing state in place, then restoring it.
+    unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut s), fmi2OK) };
+
+    // Serialize, deserialize into a fresh instance, continue.
+    let mut size = 0usize;
+    unsafe { assert_eq!(fmi2SerializedFMUstateSize(i.c, s, &mut size), fmi2OK) };
+    let mut buf = vec![0 as fmi2Byte; size];
+    unsafe { assert_eq!(fmi2SerializeFMUstate(i.c, s, buf.as_mut_ptr(), size), fmi2OK) };
+    let cont = drive(&i, 2.0, 2.5, h);
+    let j = in_state(S::Instantiated);
+    let mut s2: fmi2FMUstate = null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(j.c, buf.as_ptr(), size, &mut s2), fmi2OK, "{:?}", j.cb.messages());
+        assert_eq!(fmi2SetFMUstate(j.c, s2), fmi2OK);
+    }
+    let cont2 = drive(&j, 2.0, 2.5, h);
+    assert_eq!(bits(&cont), bits(&cont2), "continued after deserializing into a fresh instance");
+
+    // A buffer too small, truncated, foreign or of another model: errors.
+    unsafe {
+        let k = in_state(S::StepComplete);
+        let mut small = vec![0 as fmi2Byte; size - 1];
+        assert_eq!(fmi2SerializeFMUstate(k.c, s, small.as_mut_ptr(), size - 1), fmi2Error);
+        assert!(k.cb.any("too small"));
+        for cut in [0usize, 10, 40, size / 2, size - 1] {
+            let k = in_state(S::StepComplete);
+            let mut s3: fmi2FMUstate = null_mut();
+            assert_eq!(fmi2DeSerializeFMUstate(k.c, buf.as_ptr(), cut, &mut s3), fmi2Error, "cut at {cut}");
+            assert!(s3.is_null());
+        }
+        let k = in_state(S::StepComplete);
+        let junk: Vec<fmi2Byte> = (0..size).map(|n| (n * 7 % 251) as fmi2Byte).collect();
+        let mut s3: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(k.c, junk.as_ptr(), size, &mut s3), fmi2Error);
+        assert!(k.cb.any("not a serialized wheelroad FMU state"));
+        // The same bytes with another model's identifier in the header.
+        let mut other = buf.clone();
+        let pos = other.windows(8).position(|w| w == b"Tatra815".map(|b| b as fmi2Byte)).unwrap();
+        other[pos] = b'X' as fmi2Byte;
+        let k = in_state(S::StepComplete);
+        assert_eq!(fmi2DeSerializeFMUstate(k.c, other.as_ptr(), size, &mut s3), fmi2Error);
+        assert!(k.cb.any("the state is of model Xatra815"));
+        // Extra bytes at the end.
+        let mut long = buf.clone();
+        long.push(0);
+        let k = in_state(S::StepComplete);
+        assert_eq!(fmi2DeSerializeFMUstate(k.c, long.as_ptr(), long.len(), &mut s3), fmi2Error);
+        assert!(k.cb.any("unexpected trailing bytes"));
+
+        assert_eq!(fmi2FreeFMUstate(i.c, &mut s), fmi2OK);
+        assert!(s.is_null());
+        assert_eq!(fmi2FreeFMUstate(i.c, &mut s), fmi2OK, "freeing NULL is a no-op");
+        assert_eq!(fmi2FreeFMUstate(j.c, &mut s2), fmi2OK);
+    }
+}
+
+#[test]
+fn a_saved_state_restores_from_the_error_state() {
+    let i = in_state(S::StepComplete);
+    drive(&i, 0.0, 0.2, 1e-3);
+    let mut s: fmi2FMUstate = null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut s), fmi2OK) };
+    let expect = drive(&i, 0.2, 0.3, 1e-3);
+    assert_eq!(i.set_real("road.frontLeft.z", f64::NAN), fmi2Error);
+    assert_eq!(i.step(0.3, 1e-3), fmi2Error, "error state");
+    unsafe { assert_eq!(fmi2SetFMUstate(i.c, s), fmi2OK) };
+    assert_eq!(bits(&drive(&i, 0.2, 0.3, 1e-3)), bits(&expect));
+    unsafe { fmi2FreeFMUstate(i.c, &mut s) };
+}
+
+#[test]
+fn discarded_step_reports_where_it_stopped() {
+    let i = in_state(S::StepFailed);
+    let mut t = -1.0;
+    let mut term = 0;
+    unsafe {
+        assert_eq!(fmi2GetRealStatus(i.c, fmi2LastSuccessfulTime, &mut t), fmi2OK);
+        assert_eq!(fmi2GetBooleanStatus(i.c, fmi2Terminated, &mut term), fmi2OK);
+    }
+    assert_eq!(t, 5e-4, "one internal step of 0.5 ms was taken");
+    assert_eq!(term, fmi2True, "the instance cannot go on by itself");
+}
+
+#[test]
+fn eight_threads_give_the_single_instance_result() {
+    let reference = {
+        let i = in_state(S::StepComplete);
+        drive(&i, 0.0, 1.0, 1e-3)
+    };
+    let handles: Vec<_> = (0..8)
+        .map(|_| {
+            std::thread::spawn(|| {
+                let i = in_state(S::StepComplete);
+                bits(&drive(&i, 0.0, 1.0, 1e-3))
+            })
+        })
+        .collect();
+    for h in handles {
+        assert_eq!(h.join().unwrap(), bits(&reference));
+    }
+}
