@@ -1,0 +1,99 @@
+//! The .fmu archives and their golden modelDescription.xml copies.
+
+mod common;
+
+use std::io::Read;
+
+use wheelroad::fmu::package;
+use wheelroad::registry::MODELS;
+
+#[test]
+fn golden_model_descriptions_are_up_to_date() {
+    let tree = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    assert!(!MODELS.is_empty());
+    for m in MODELS {
+        let path = package::golden_path(&tree, m.fmi.identifier);
+        let kept = std::fs::read_to_string(&path).unwrap_or_default();
+        let now = (m.model_description)();
+        assert!(
+            kept == now,
+            "{} is stale or missing: the variable table changed. Regenerate with\n    cargo run -- fmu --xml-dir modelDescription\nand review the diff (it is the naming contract).",
+            path.display()
+        );
+    }
+}
+
+#[test]
+fn guid_is_stable_and_in_the_xml() {
+    for m in MODELS {
+        let g1 = (m.fmi.guid)();
+        assert_eq!(g1, (m.fmi.guid)());
+        assert!((m.model_description)().contains(&format!("guid=\"{g1}\"")));
+    }
+}
+
+#[test]
+fn archive_layout() {
+    for m in MODELS {
+        let path = common::fmu_path(m.fmi.identifier);
+        let f = std::fs::File::open(&path).unwrap();
+        let mut z = zip::ZipArchive::new(f).unwrap();
+        let names: Vec<String> = (0..z.len()).map(|i| z.by_index(i).unwrap().name().unwrap().to_string()).collect();
+        for want in [
+            "modelDescription.xml".to_string(),
+            format!("binaries/linux64/{}.so", m.fmi.identifier),
+            "documentation/index.html".to_string(),
+            "resources/".to_string(),
+        ] {
+            assert!(names.contains(&want), "{} lacks {want}: {names:?}", path.display());
+        }
+        assert!(names.iter().all(|n| !n.contains('\\') && !n.starts_with('/')));
+        let mut xml = String::new();
+        z.by_name("modelDescription.xml").unwrap().read_to_string(&mut xml).unwrap();
+        assert_eq!(xml, (m.model_description)());
+        let mut html = String::new();
+        z.by_name("documentation/index.html").unwrap().read_to_string(&mut html).unwrap();
+        assert!(html.contains(m.fmi.identifier) && html.contains("<table>"));
+        // Every variable of the table is documented.
+        let mut n = 0;
+        for sv in xml.split("<ScalarVariable").skip(1) {
+            let name = sv.split("name=\"").nth(1).and_then(|s| s.split('"').next()).unwrap();
+            assert!(html.contains(&format!("<code>{name}</code>")), "{name} missing from the documentation");
+            n += 1;
+        }
+        assert!(n > 50, "{n} variables");
+        let mut so = Vec::new();
+        z.by_name(&format!("binaries/linux64/{}.so", m.fmi.identifier)).unwrap().read_to_end(&mut so).unwrap();
+        assert_eq!(so, std::fs::read(common::library()).unwrap());
+    }
+}
+
+#[test]
+fn the_library_exports_all_34_functions_and_reports_its_glibc() {
+    let lib = common::library();
+    package::check_library(&lib).unwrap();
+    let v = package::newest_glibc_version(&lib).unwrap().expect("a glibc version need");
+    println!("{} needs glibc >= {}.{}.{}", lib.display(), v.0, v.1, v.2);
+    assert!(v.0 == 2 && v.1 >= 2, "unexpected glibc version {v:?}");
+}
+
+#[test]
+fn packaging_refuses_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let m = &MODELS[0];
+    // Not a library.
+    let fake = dir.path().join("fake.so");
+    std::fs::write(&fake, b"not an ELF file").unwrap();
+    let e = package::write_fmu(m, &fake, dir.path()).unwrap_err().to_string();
+    assert!(e.contains("not an ELF"), "{e}");
+    // A missing library.
+    let e = package::find_library(Some(&dir.path().join("nope.so"))).unwrap_err().to_string();
+    assert!(e.contains("does not exist"), "{e}");
+    // An output folder that cannot be created (a file is in the way).
+    let blocker = dir.path().join("file");
+    std::fs::write(&blocker, b"x").unwrap();
+    let e = package::write_fmu(m, &common::library(), &blocker.join("sub")).unwrap_err().to_string();
+    assert!(e.contains("cannot create the output folder"), "{e}");
+    // Nothing half-written is left behind.
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}
