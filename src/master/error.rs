@@ -1,0 +1,73 @@
+//! The master's error type: every failure names what is wrong and where.
+
+use std::path::PathBuf;
+
+use super::logger::LogRecord;
+
+/// Everything that can go wrong while reading, loading or running an FMU.
+#[derive(Debug, thiserror::Error)]
+pub enum MasterError {
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}: the file is empty (0 bytes), not an FMU")]
+    EmptyFile { path: PathBuf },
+    #[error("{path}: not a zip archive (an .fmu is a zip file): {reason}")]
+    NotZip { path: PathBuf, reason: String },
+    #[error("{path}: unsafe archive entry {entry:?}: {reason}")]
+    UnsafeEntry { path: PathBuf, entry: String, reason: &'static str },
+    #[error("{path}: archive too large: {reason}")]
+    ArchiveTooLarge { path: PathBuf, reason: String },
+    #[error("{path}: no modelDescription.xml at the top level of the FMU")]
+    MissingModelDescription { path: PathBuf },
+    #[error("modelDescription.xml: {0}")]
+    ModelDescription(#[from] super::md::ParseError),
+    #[error("{path}: the FMU has no binary for this platform: {expected} is missing")]
+    MissingBinary { path: PathBuf, expected: String },
+    #[error("cannot load {path}: {reason}")]
+    Load { path: PathBuf, reason: String },
+    #[error("{path}: the library does not export {symbol}")]
+    MissingSymbol { path: PathBuf, symbol: &'static str },
+    #[error("fmi2Instantiate returned NULL for instance {instance:?}{}", fmt_log(.log))]
+    Instantiate { instance: String, log: Vec<LogRecord> },
+    #[error("{function} returned {}{}", status_name(*.status), fmt_log(.log))]
+    Call { function: &'static str, status: i32, log: Vec<LogRecord> },
+    #[error("no variable named {0:?} in the model description")]
+    UnknownVariable(String),
+    #[error("variable {name:?}: {reason}")]
+    BadValue { name: String, reason: String },
+    #[error("input table: {0}")]
+    Input(String),
+    #[error("simulation: {0}")]
+    Simulation(String),
+    #[error("invalid argument: {0}")]
+    Argument(String),
+}
+
+/// The name of an fmi2Status value.
+pub fn status_name(status: i32) -> &'static str {
+    match status {
+        0 => "fmi2OK",
+        1 => "fmi2Warning",
+        2 => "fmi2Discard",
+        3 => "fmi2Error",
+        4 => "fmi2Fatal",
+        5 => "fmi2Pending",
+        _ => "an unknown fmi2Status",
+    }
+}
+
+fn fmt_log(log: &[LogRecord]) -> String {
+    if log.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from("; the FMU logged:");
+    for r in log {
+        s.push_str("\n  ");
+        s.push_str(&r.to_string());
+    }
+    s
+}

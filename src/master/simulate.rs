@@ -1,0 +1,5 @@
+//! placeholder
+pub struct InputTable;
+pub struct SimOptions;
+pub struct SimResult;
+pub fn simulate() {}
