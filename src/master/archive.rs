@@ -60,6 +60,12 @@ pub fn open_fmu(path: impl AsRef<Path>) -> Result<Fmu, MasterError> {
 impl Fmu {
     /// Opens `path` (a file: unzip; a directory: use in place).
     pub fn open_with(path: &Path, limits: ArchiveLimits) -> Result<Fmu, MasterError> {
+        Fmu::open_in(path, limits, None)
+    }
+
+    /// As [`Fmu::open_with`], unpacking under `temp_parent` (default: the
+    /// system temporary directory).
+    pub fn open_in(path: &Path, limits: ArchiveLimits, temp_parent: Option<&Path>) -> Result<Fmu, MasterError> {
         let meta = fs::metadata(path).map_err(|source| MasterError::Io { path: path.to_owned(), source })?;
         let dir = if meta.is_dir() {
             FmuDir { root: path.to_owned(), _temp: None }
@@ -67,10 +73,11 @@ impl Fmu {
             if meta.len() == 0 {
                 return Err(MasterError::EmptyFile { path: path.to_owned() });
             }
+            let parent = temp_parent.map_or_else(std::env::temp_dir, Path::to_owned);
             let temp = tempfile::Builder::new()
                 .prefix("wheelroad-fmu-")
-                .tempdir()
-                .map_err(|source| MasterError::Io { path: std::env::temp_dir(), source })?;
+                .tempdir_in(&parent)
+                .map_err(|source| MasterError::Io { path: parent.clone(), source })?;
             // On error `temp` is dropped here and the directory removed.
             unpack(path, temp.path(), limits)?;
             FmuDir { root: temp.path().to_owned(), _temp: Some(temp) }

@@ -16,6 +16,9 @@ pub mod logger;
 pub mod md;
 pub mod simulate;
 
+#[cfg(test)]
+mod tests;
+
 pub use archive::{open_fmu, ArchiveLimits, Fmu};
 pub use error::MasterError;
 pub use instance::{FmuState, Instance, InstanceOptions, StepStatus};
