@@ -85,8 +85,9 @@ pub struct Binding {
     path: PathBuf,
     // Field order is drop order: the library is unloaded, then `keep_alive`
     // (e.g. the FMU's extracted directory) is dropped.
+    // (`_keep_alive` is only held, never read.)
     lib: Library,
-    keep_alive: Option<Box<dyn Any + Send + Sync>>,
+    _keep_alive: Option<Box<dyn Any + Send + Sync>>,
 }
 
 impl std::fmt::Debug for Binding {
@@ -116,7 +117,7 @@ impl Binding {
             .map_err(|e| MasterError::Load { path: path.to_owned(), reason: e.to_string() })?;
         // SAFETY: the types are the standard's signatures (fmi2/types.rs).
         let fns = unsafe { Fmi2Functions::resolve(&lib, path)? };
-        Ok(Binding { fns, path: path.to_owned(), lib, keep_alive })
+        Ok(Binding { fns, path: path.to_owned(), lib, _keep_alive: keep_alive })
     }
 
     /// The raw function pointers (valid while `self` is alive).
@@ -142,7 +143,6 @@ impl Binding {
 
     #[doc(hidden)]
     pub fn library(&self) -> &Library {
-        let _ = &self.keep_alive;
         &self.lib
     }
 }

@@ -134,8 +134,8 @@ pub struct Unit {
     pub display_units: Vec<DisplayUnit>,
 }
 
-/// `<BaseUnit>`: value in the unit = factor·(SI value) + offset… precisely,
-/// the standard's `v_SI = factor·v + offset` with the SI exponents below.
+/// `<BaseUnit>`: the SI exponents, and `value_SI = factor·value + offset`
+/// (FMI 2.0 §2.2.2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct BaseUnit {
     pub kg: i32,
