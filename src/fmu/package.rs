@@ -60,11 +60,16 @@ pub fn source_tree() -> Option<PathBuf> {
     dir.join("Cargo.toml").is_file().then_some(dir).filter(|d| d.join("src/lib.rs").is_file())
 }
 
-/// Builds the cdylib with cargo (same profile as this program) and returns its path.
-pub fn build_library(tree: &Path, release: bool) -> Result<PathBuf, PackageError> {
+/// Builds the cdylib with cargo (`cargo build --lib`, release or debug) in
+/// `target_dir` (default: CARGO_TARGET_DIR or the tree's `target`) and
+/// returns its path. A no-op when it is up to date.
+pub fn build_library(tree: &Path, release: bool, target_dir: Option<&Path>) -> Result<PathBuf, PackageError> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = Command::new(&cargo);
     cmd.arg("build").arg("--lib").arg("--manifest-path").arg(tree.join("Cargo.toml"));
+    if let Some(t) = target_dir {
+        cmd.arg("--target-dir").arg(t);
+    }
     if release {
         cmd.arg("--release");
     }
@@ -76,7 +81,10 @@ pub fn build_library(tree: &Path, release: bool) -> Result<PathBuf, PackageError
             why: String::from_utf8_lossy(&out.stderr).lines().rev().take(15).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join("\n"),
         });
     }
-    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| tree.join("target"));
+    let target = target_dir
+        .map(Path::to_path_buf)
+        .or_else(|| std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from))
+        .unwrap_or_else(|| tree.join("target"));
     let lib = target.join(if release { "release" } else { "debug" }).join(LIB_FILE);
     if lib.is_file() {
         Ok(lib)
@@ -95,7 +103,9 @@ pub fn find_library(explicit: Option<&Path>) -> Result<PathBuf, PackageError> {
     let exe = std::env::current_exe().unwrap_or_else(|_| PathBuf::from("wheelroad"));
     if let Some(tree) = source_tree() {
         if exe.starts_with(tree.join("target")) || std::env::var_os("CARGO_TARGET_DIR").is_some_and(|t| exe.starts_with(t)) {
-            return build_library(&tree, own_profile() == "release");
+            // target/<profile>/wheelroad: build the library in the same target folder.
+            let target = exe.parent().and_then(Path::parent);
+            return build_library(&tree, own_profile() == "release", target);
         }
     }
     if let Some(dir) = exe.parent() {

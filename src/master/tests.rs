@@ -315,14 +315,18 @@ fn archive_errors() {
 
 // --- the library and the logger ---------------------------------------------
 
-/// target/debug/libwheelroad.so (built by `cargo build`).
+/// The cdylib, built with `cargo build --lib` in this test's profile and
+/// target folder (`cargo test` builds the crate only as an rlib for tests).
 fn built_library() -> PathBuf {
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target"));
-    let p = target.join("debug").join("libwheelroad.so");
-    assert!(p.is_file(), "{} is missing: run `cargo build` first", p.display());
-    p
+    static LIB: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    LIB.get_or_init(|| {
+        let exe = std::env::current_exe().expect("current exe");
+        let profile = exe.parent().and_then(Path::parent).expect("target/<profile>/deps/<test>");
+        let release = profile.file_name().is_some_and(|n| n == "release");
+        let tree = Path::new(env!("CARGO_MANIFEST_DIR"));
+        crate::fmu::package::build_library(tree, release, profile.parent()).expect("build the FMU library")
+    })
+    .clone()
 }
 
 #[test]

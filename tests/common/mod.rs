@@ -16,11 +16,19 @@ pub fn profile_dir() -> PathBuf {
     exe.parent().and_then(|d| d.parent()).expect("target/<profile>/deps/<test>").to_path_buf()
 }
 
-/// The cdylib cargo built alongside this test.
+/// The cdylib, built (once per test process, a no-op when up to date) with
+/// `cargo build --lib` in this test's profile and target folder: `cargo
+/// test` builds the library only as an rlib for the tests, so a .so left
+/// from an earlier build could be stale.
 pub fn library() -> PathBuf {
-    let lib = profile_dir().join(wheelroad::fmu::package::LIB_FILE);
-    assert!(lib.is_file(), "{} is missing: cargo builds it with the tests", lib.display());
-    lib
+    static LIB: OnceLock<PathBuf> = OnceLock::new();
+    LIB.get_or_init(|| {
+        let profile = profile_dir();
+        let release = profile.file_name().is_some_and(|n| n == "release");
+        let tree = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        wheelroad::fmu::package::build_library(&tree, release, profile.parent()).expect("build the FMU library")
+    })
+    .clone()
 }
 
 /// Every registered model packaged once per test process into
