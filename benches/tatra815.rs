@@ -9,38 +9,109 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion};
+use wheelroad::master::{open_fmu, Instance};
 use wheelroad::model::{Context, Model};
 use wheelroad::vehicle::tatra815::Tatra815;
 
 const H: f64 = 1e-3;
 const STEPS: usize = 10_000;
 
-/// The road heights under the six tyres at step k: a rough, smooth-ish signal.
-fn road(k: usize) -> [f64; 6] {
-    let t = k as f64 * H;
-    let mut z = [0.0; 6];
-    for (j, zj) in z.iter_mut().enumerate() {
-        *zj = 0.01 * (7.0 * t + j as f64).sin() + 0.004 * (31.0 * t + 2.0 * j as f64).sin();
-    }
-    z
+/// The road heights under the six tyres at every step: a rough, smooth-ish
+/// signal, tabulated once so that both loops measure stepping, not `sin`.
+fn road_table() -> Vec<[f64; 6]> {
+    (0..STEPS)
+        .map(|k| {
+            let t = k as f64 * H;
+            std::array::from_fn(|j| 0.01 * (7.0 * t + j as f64).sin() + 0.004 * (31.0 * t + 2.0 * j as f64).sin())
+        })
+        .collect()
 }
 
 fn pure_rust(c: &mut Criterion) {
     let mut g = c.benchmark_group("tatra815_10s");
     g.measurement_time(Duration::from_secs(10)).sample_size(20);
+    let roads = road_table();
     g.bench_function("a_rust_model_loop", |b| {
         b.iter(|| {
             let mut m = Tatra815::new(&Context::default());
             m.initialize(0.0).unwrap();
             let mut acc = 0.0;
             for k in 0..STEPS {
-                m.set_road(road(k));
+                m.set_road(roads[k]);
                 m.do_step(k as f64 * H, H).unwrap();
                 acc += m.tyre_forces()[0];
             }
             black_box(acc)
         })
     });
+    // (b) the packaged .fmu, built from this source tree, through the loader.
+    let exe = std::env::current_exe().unwrap();
+    let profile = exe.parent().and_then(|d| d.parent()).unwrap().to_path_buf();
+    let tree = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let lib = wheelroad::fmu::package::build_library(&tree, true, profile.parent()).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let reg = wheelroad::registry::by_identifier("Tatra815").unwrap();
+    let path = wheelroad::fmu::package::write_fmu(reg, &lib, dir.path()).unwrap();
+    let fmu = open_fmu(&path).unwrap();
+    let table = Tatra815::table();
+    let road_vr: Vec<u32> = wheelroad::vehicle::tatra815::TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
+    let fz_vr: Vec<u32> = wheelroad::vehicle::tatra815::TYRES.iter().map(|t| table.vr(&format!("tyre.{t}.Fz")).unwrap()).collect();
+    let inst = Instance::new(&fmu, "bench", false).unwrap();
+    g.bench_function("b_c_abi_via_loader", |b| {
+        b.iter(|| {
+            inst.reset().unwrap();
+            inst.setup_experiment(0.0, None).unwrap();
+            inst.enter_initialization_mode().unwrap();
+            inst.exit_initialization_mode().unwrap();
+            let f = inst.functions();
+            let c = inst.component();
+            let mut out = [0.0f64; 6];
+            let mut acc = 0.0;
+            for k in 0..STEPS {
+                let z = &roads[k];
+                // SAFETY: valid instance, arrays of 6 value references and values.
+                unsafe {
+                    assert_eq!((f.fmi2SetReal)(c, road_vr.as_ptr(), 6, z.as_ptr()), 0);
+                    assert_eq!((f.fmi2DoStep)(c, k as f64 * H, H, 1), 0);
+                    assert_eq!((f.fmi2GetReal)(c, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
+                }
+                acc += out[0];
+            }
+            black_box(acc)
+        })
+    });
+    // (c) diagnostic: the same exported functions called in-process (no dlopen).
+    {
+        use wheelroad::fmi2::exports as x;
+        let cb = wheelroad::fmi2::types::fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        };
+        let guid = std::ffi::CString::new(wheelroad::model::guid::<Tatra815>()).unwrap();
+        let c = unsafe { x::fmi2Instantiate(c"bench".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+        g.bench_function("c_exports_in_process", |b| {
+            b.iter(|| unsafe {
+                x::fmi2Reset(c);
+                x::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
+                x::fmi2EnterInitializationMode(c);
+                x::fmi2ExitInitializationMode(c);
+                let mut out = [0.0f64; 6];
+                let mut acc = 0.0;
+                for k in 0..STEPS {
+                    let z = &roads[k];
+                    assert_eq!(x::fmi2SetReal(c, road_vr.as_ptr(), 6, z.as_ptr()), 0);
+                    assert_eq!(x::fmi2DoStep(c, k as f64 * H, H, 1), 0);
+                    assert_eq!(x::fmi2GetReal(c, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
+                    acc += out[0];
+                }
+                black_box(acc)
+            })
+        });
+        unsafe { x::fmi2FreeInstance(c) };
+    }
     g.finish();
 }
 

@@ -254,7 +254,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     with_instance(c, F, mask::GET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let out = slice_mut(F, "value", value, nvr)?;
-        inst.get_values(F, vrs, out, |m, vr| m.get_real(vr))
+        inst.get_values(F, vrs, out, |m, vrs, out| m.get_reals(vrs, out))
     })
 }
 
@@ -269,7 +269,7 @@ pub unsafe extern "C" fn fmi2GetInteger(
     with_instance(c, F, mask::GET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let out = slice_mut(F, "value", value, nvr)?;
-        inst.get_values(F, vrs, out, |m, vr| m.get_integer(vr))
+        inst.get_values(F, vrs, out, |m, vrs, out| m.get_integers(vrs, out))
     })
 }
 
@@ -284,7 +284,12 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     with_instance(c, F, mask::GET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let out = slice_mut(F, "value", value, nvr)?;
-        inst.get_values(F, vrs, out, |m, vr| m.get_boolean(vr).map(|b| if b { fmi2True } else { fmi2False }))
+        let mut b = vec![false; out.len()];
+        inst.get_values(F, vrs, &mut b, |m, vrs, out| m.get_booleans(vrs, out))?;
+        for (o, v) in out.iter_mut().zip(b) {
+            *o = if v { fmi2True } else { fmi2False };
+        }
+        Ok(())
     })
 }
 
@@ -314,7 +319,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     with_instance(c, F, mask::SET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let vals = slice(F, "value", value, nvr)?;
-        inst.set_values(F, vrs, vals, |m, vr, v| m.set_real(vr, v))
+        inst.set_values(F, vrs, vals, |m, vrs, vals, phase| m.set_reals(vrs, vals, phase))
     })
 }
 
@@ -329,7 +334,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     with_instance(c, F, mask::SET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let vals = slice(F, "value", value, nvr)?;
-        inst.set_values(F, vrs, vals, |m, vr, v| m.set_integer(vr, v))
+        inst.set_values(F, vrs, vals, |m, vrs, vals, phase| m.set_integers(vrs, vals, phase))
     })
 }
 
@@ -344,7 +349,8 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     with_instance(c, F, mask::SET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let vals = slice(F, "value", value, nvr)?;
-        inst.set_values(F, vrs, vals, |m, vr, v| m.set_boolean(vr, v != fmi2False))
+        let b: Vec<bool> = vals.iter().map(|v| *v != fmi2False).collect();
+        inst.set_values(F, vrs, &b, |m, vrs, vals, phase| m.set_booleans(vrs, vals, phase))
     })
 }
 
@@ -364,7 +370,7 @@ pub unsafe extern "C" fn fmi2SetString(
             vals.push(c_str_lossy(*p).ok_or_else(|| Fail::error(format!("{F}: value[{i}] is NULL")))?);
         }
         let refs: Vec<&str> = vals.iter().map(|s| s.as_str()).collect();
-        inst.set_values(F, vrs, &refs, |m, vr, v| m.set_string(vr, v))
+        inst.set_strings(vrs, &refs)
     })
 }
 

@@ -6,9 +6,9 @@
 use std::ffi::{CStr, CString};
 use std::os::raw::c_char;
 
-use super::erased::{ErasedModel, ModelEntry};
+use super::erased::{ErasedModel, ModelEntry, SetPhase};
 use super::types::*;
-use crate::model::{Causality, Context, StateReader, StateWriter, StepOutcome, Variability};
+use crate::model::{Context, StateReader, StateWriter, StepOutcome};
 
 /// Tag at the start of every live instance; cleared when it is freed.
 pub const INSTANCE_MAGIC: u64 = 0x5748_4545_4c52_4f41; // "WHEELROA"
@@ -309,6 +309,7 @@ impl Instance {
             unsafe { emit(self.logger, self.env, &self.name, status, LOG_CATEGORIES[category].0, message) }
         }
     }
+    #[inline]
     pub fn log_call(&self, message: impl FnOnce() -> String) {
         if self.logging_on && self.categories[CAT_CALLS] {
             self.log(fmi2OK, CAT_CALLS, &message());
@@ -443,18 +444,16 @@ impl Instance {
         Ok(())
     }
 
+    /// fmi2GetReal/Integer/Boolean: `get` reads all values in one call.
     pub fn get_values<T>(
         &mut self,
         func: &str,
         vrs: &[fmi2ValueReference],
         out: &mut [T],
-        get: impl Fn(&dyn ErasedModel, u32) -> Result<T, String>,
+        get: impl Fn(&dyn ErasedModel, &[u32], &mut [T]) -> Result<(), String>,
     ) -> Res {
         self.refresh_for_get(func)?;
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            *o = get(&*self.model, *vr).map_err(|e| Fail::error(format!("{func}: {e}")))?;
-        }
-        Ok(())
+        get(&*self.model, vrs, out).map_err(|e| Fail::error(format!("{func}: {e}")))
     }
 
     pub fn get_strings(&mut self, vrs: &[fmi2ValueReference], out: &mut [fmi2String]) -> Res {
@@ -471,65 +470,45 @@ impl Instance {
         Ok(())
     }
 
-    /// Whether variable `vr` may be set in the current state (FMI 2.0 §4.2.4).
-    fn check_settable(&self, func: &str, vr: u32) -> Res {
-        let info = self
-            .model
-            .var_info(vr)
-            .ok_or_else(|| Fail::error(format!("{func}: unknown value reference {vr}")))?;
-        let ok = match self.state {
-            State::Instantiated | State::InitializationMode => {
-                matches!(info.causality, Causality::Parameter | Causality::Input)
-                    && info.variability != Variability::Constant
-            }
-            State::StepComplete => {
-                info.causality == Causality::Input
-                    || (info.causality == Causality::Parameter && info.variability == Variability::Tunable)
-            }
-            _ => false,
-        };
-        if ok {
-            Ok(())
-        } else {
-            Err(Fail::error(format!(
-                "{func}: variable \"{}\" (vr {vr}, causality {}, variability {}) cannot be set in state {}",
-                info.name,
-                info.causality.as_str(),
-                info.variability.as_str(),
-                self.state.name()
-            )))
-        }
+    fn set_phase(&self) -> SetPhase {
+        SetPhase { stepping: self.state == State::StepComplete, state: self.state.name() }
     }
 
-    /// Sets values one by one after checking each; a rejected value changes
-    /// nothing (the values before it in the same call are rolled back too).
-    pub fn set_values<T: Copy>(
+    /// fmi2SetXXX: `set` checks every value (settable in this state, in
+    /// range) before storing any, so a rejected value changes nothing.
+    pub fn set_values<T>(
         &mut self,
         func: &str,
         vrs: &[fmi2ValueReference],
         vals: &[T],
-        set: impl Fn(&mut dyn ErasedModel, u32, T) -> Result<(), String>,
+        set: impl Fn(&mut dyn ErasedModel, &[u32], &[T], SetPhase) -> Result<bool, String>,
     ) -> Res {
-        for vr in vrs {
-            self.check_settable(func, *vr)?;
-        }
-        let backup = if vrs.len() > 1 { Some(self.model.clone_box()) } else { None };
-        let mut tunable = false;
-        for (vr, v) in vrs.iter().zip(vals.iter()) {
-            if let Err(e) = set(&mut *self.model, *vr, *v) {
-                if let Some(b) = backup {
-                    self.model = b;
-                }
-                return Err(Fail::error(format!("{func}: {e}")));
-            }
-            if self.state == State::StepComplete {
-                tunable |= self.model.var_info(*vr).is_some_and(|i| i.causality == Causality::Parameter);
-            }
-        }
+        let phase = self.set_phase();
+        let tunable = set(&mut *self.model, vrs, vals, phase).map_err(|e| Fail::error(format!("{func}: {e}")))?;
         self.init_dirty = true;
-        self.outputs_dirty = self.state == State::StepComplete;
+        self.outputs_dirty = phase.stepping;
         if tunable {
             self.model.tunable_changed().map_err(|e| Fail::error(format!("{func}: {e}")))?;
+        }
+        Ok(())
+    }
+
+    /// fmi2SetString (no batch method: strings are rare and short).
+    pub fn set_strings(&mut self, vrs: &[fmi2ValueReference], vals: &[&str]) -> Res {
+        let phase = self.set_phase();
+        let fail = |e: String| Fail::error(format!("fmi2SetString: {e}"));
+        let mut tunable = false;
+        for (vr, v) in vrs.iter().zip(vals.iter()) {
+            tunable |= self.model.check_settable(*vr, phase).map_err(fail)?;
+            self.model.set_string(*vr, v, false).map_err(fail)?;
+        }
+        for (vr, v) in vrs.iter().zip(vals.iter()) {
+            self.model.set_string(*vr, v, true).map_err(fail)?;
+        }
+        self.init_dirty = true;
+        self.outputs_dirty = phase.stepping;
+        if tunable {
+            self.model.tunable_changed().map_err(|e| Fail::error(format!("fmi2SetString: {e}")))?;
         }
         Ok(())
     }
