@@ -5,8 +5,5 @@
 //! finished string to a Rust callback.
 fn main() {
     println!("cargo:rerun-if-changed=src/master/logger_shim.c");
-    cc::Build::new()
-        .file("src/master/logger_shim.c")
-        .warnings(true)
-        .compile("wheelroad_logger_shim");
+    cc::Build::new().file("src/master/logger_shim.c").warnings(true).compile("wheelroad_logger_shim");
 }

@@ -54,8 +54,10 @@ fn pure_rust(c: &mut Criterion) {
     let path = wheelroad::fmu::package::write_fmu(reg, &lib, dir.path()).unwrap();
     let fmu = open_fmu(&path).unwrap();
     let table = Tatra815::table();
-    let road_vr: Vec<u32> = wheelroad::vehicle::tatra815::TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
-    let fz_vr: Vec<u32> = wheelroad::vehicle::tatra815::TYRES.iter().map(|t| table.vr(&format!("tyre.{t}.Fz")).unwrap()).collect();
+    let road_vr: Vec<u32> =
+        wheelroad::vehicle::tatra815::TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
+    let fz_vr: Vec<u32> =
+        wheelroad::vehicle::tatra815::TYRES.iter().map(|t| table.vr(&format!("tyre.{t}.Fz")).unwrap()).collect();
     let inst = Instance::new(&fmu, "bench", false).unwrap();
     g.bench_function("b_c_abi_via_loader", |b| {
         b.iter(|| {

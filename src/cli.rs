@@ -128,7 +128,10 @@ pub fn demo(out: &Path, height: f64, speed_kmh: f64) -> Result<()> {
     println!(
         "Tatra815.fmu through the bundled master: {height} m cosine bump ({len} m long) at x = {xb} m, {speed_kmh} km/h, {stop:.2} s in {dt} s steps"
     );
-    println!("{:<12} {:>12} {:>12} {:>12} {:>10} {:>14}", "tyre", "static [kN]", "min [kN]", "max [kN]", "max/static", "lift-off [s]");
+    println!(
+        "{:<12} {:>12} {:>12} {:>12} {:>10} {:>14}",
+        "tyre", "static [kN]", "min [kN]", "max [kN]", "max/static", "lift-off [s]"
+    );
     for (j, t) in TYRES.iter().enumerate() {
         let f = r.column(&format!("tyre.{t}.Fz")).unwrap_or_default();
         let lift = r.column(&format!("tyre.{t}.liftOff")).unwrap_or_default();

@@ -9,7 +9,11 @@ use clap::{Parser, Subcommand};
 mod cli;
 
 #[derive(Parser)]
-#[command(name = "wheelroad", version, about = "Vehicle–road interaction models as FMI 2.0 co-simulation FMUs, and a co-simulation master that runs them")]
+#[command(
+    name = "wheelroad",
+    version,
+    about = "Vehicle–road interaction models as FMI 2.0 co-simulation FMUs, and a co-simulation master that runs them"
+)]
 struct Args {
     #[command(subcommand)]
     command: Cmd,

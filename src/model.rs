@@ -413,10 +413,7 @@ impl<M> Table<M> {
 
     /// Units used by the table, each once, in `UNITS` order.
     pub fn units(&self) -> Vec<&'static Unit> {
-        UNITS
-            .iter()
-            .filter(|u| self.vars.iter().any(|v| v.unit() == Some(u.name)))
-            .collect()
+        UNITS.iter().filter(|u| self.vars.iter().any(|v| v.unit() == Some(u.name))).collect()
     }
 
     /// A canonical text of the interface (names, types, causalities,
@@ -452,7 +449,17 @@ pub struct RealBuilder<'a, M> {
     idx: usize,
 }
 
-fn set_real_field<M>(v: &mut VarDef<M>, f: impl FnOnce(&mut Option<f64>, &mut Option<f64>, &mut Option<f64>, &mut bool, &mut Option<&'static str>, &mut Option<SetReal<M>>)) {
+fn set_real_field<M>(
+    v: &mut VarDef<M>,
+    f: impl FnOnce(
+        &mut Option<f64>,
+        &mut Option<f64>,
+        &mut Option<f64>,
+        &mut bool,
+        &mut Option<&'static str>,
+        &mut Option<SetReal<M>>,
+    ),
+) {
     if let Kind::Real { start, min, max, positive, display_unit, set, .. } = &mut v.kind {
         f(start, min, max, positive, display_unit, set);
     }

@@ -24,12 +24,7 @@
 /// `f(t, y, dydt)` writes the derivative into `dydt` (every component must
 /// be written). Five `[f64; N]` temporaries live on the stack.
 #[inline]
-pub fn rk4_step<const N: usize>(
-    y: &mut [f64; N],
-    t: f64,
-    h: f64,
-    f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N]),
-) {
+pub fn rk4_step<const N: usize>(y: &mut [f64; N], t: f64, h: f64, f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N])) {
     let mut k1 = [0.0; N];
     let mut k2 = [0.0; N];
     let mut k3 = [0.0; N];

@@ -115,8 +115,14 @@ fn allowed(f: &str, s: S) -> bool {
     use S::*;
     let all_but_none: &[S] = &[Instantiated, Init, StepComplete, StepFailed, Terminated, Error];
     let list: &[S] = match f {
-        "fmi2SetDebugLogging" | "fmi2Reset" | "fmi2GetFMUstate" | "fmi2SetFMUstate" | "fmi2FreeFMUstate"
-        | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate" | "fmi2DeSerializeFMUstate" => all_but_none,
+        "fmi2SetDebugLogging"
+        | "fmi2Reset"
+        | "fmi2GetFMUstate"
+        | "fmi2SetFMUstate"
+        | "fmi2FreeFMUstate"
+        | "fmi2SerializedFMUstateSize"
+        | "fmi2SerializeFMUstate"
+        | "fmi2DeSerializeFMUstate" => all_but_none,
         "fmi2SetupExperiment" | "fmi2EnterInitializationMode" => &[Instantiated],
         "fmi2ExitInitializationMode" => &[Init],
         "fmi2Terminate" => &[StepComplete, StepFailed],
@@ -129,7 +135,10 @@ fn allowed(f: &str, s: S) -> bool {
         "fmi2GetRealOutputDerivatives" => &[StepComplete, StepFailed, Terminated, Error],
         "fmi2DoStep" => &[StepComplete],
         "fmi2CancelStep" => &[],
-        "fmi2GetStatus" | "fmi2GetRealStatus" | "fmi2GetIntegerStatus" | "fmi2GetBooleanStatus"
+        "fmi2GetStatus"
+        | "fmi2GetRealStatus"
+        | "fmi2GetIntegerStatus"
+        | "fmi2GetBooleanStatus"
         | "fmi2GetStringStatus" => &[StepComplete, StepFailed, Terminated],
         _ => panic!("unknown function {f}"),
     };
@@ -176,7 +185,10 @@ fn call(f: &str, i: &Inst) -> fmi2Status {
                 }
                 r
             }
-            "fmi2SetFMUstate" | "fmi2FreeFMUstate" | "fmi2SerializedFMUstateSize" | "fmi2SerializeFMUstate"
+            "fmi2SetFMUstate"
+            | "fmi2FreeFMUstate"
+            | "fmi2SerializedFMUstateSize"
+            | "fmi2SerializeFMUstate"
             | "fmi2DeSerializeFMUstate" => {
                 // A state taken from a second, healthy instance of the same model.
                 let other = in_state(S::StepComplete);
@@ -521,7 +533,13 @@ fn logging_categories_and_percent_signs() {
     assert!(i.cb.messages().is_empty(), "logging is off by default");
     unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 1, 1, cats.as_ptr()), fmi2OK) };
     assert_eq!(i.step(1e-3, 1e-3), fmi2OK);
-    assert!(i.cb.log.lock().unwrap().iter().any(|(s, c, m)| *s == fmi2OK && c == "logCalls" && m.starts_with("fmi2DoStep")));
+    assert!(i
+        .cb
+        .log
+        .lock()
+        .unwrap()
+        .iter()
+        .any(|(s, c, m)| *s == fmi2OK && c == "logCalls" && m.starts_with("fmi2DoStep")));
     unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 0, 0, null()), fmi2OK) };
     i.cb.clear();
     assert_eq!(i.step(2e-3, 1e-3), fmi2OK);

@@ -9,8 +9,8 @@ use std::path::Path;
 
 use common::*;
 use wheelroad::master::md::Value;
-use wheelroad::master::simulate::{interpolate, simulate, InputTable, SimOptions, SimResult};
 use wheelroad::master::open_fmu;
+use wheelroad::master::simulate::{interpolate, simulate, InputTable, SimOptions, SimResult};
 use wheelroad::model::{Kind, Model};
 use wheelroad::vehicle::tatra815::Tatra815;
 
@@ -18,7 +18,8 @@ fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).unwrap();
     let mut lines = text.lines();
     let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows = lines.filter(|l| !l.is_empty()).map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap()).collect()).collect();
+    let rows =
+        lines.filter(|l| !l.is_empty()).map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap()).collect()).collect();
     (header, rows)
 }
 
@@ -146,7 +147,13 @@ fn zero_road_gives_the_static_loads_in_fmpy_and_the_master() {
             let mut sum = 0.0;
             for (j, n) in names.iter().enumerate() {
                 let i = header.iter().position(|h| h == n).unwrap();
-                assert!((row[i] - fz0[j]).abs() <= 1e-9 * fz0[j], "{what}: {n} = {} at t = {}, static {}", row[i], row[0], fz0[j]);
+                assert!(
+                    (row[i] - fz0[j]).abs() <= 1e-9 * fz0[j],
+                    "{what}: {n} = {} at t = {}, static {}",
+                    row[i],
+                    row[0],
+                    fz0[j]
+                );
                 sum += row[i];
             }
             assert!((sum - 255_060.0).abs() <= 1e-4 * 255_060.0, "{what}: sum {sum} N");
@@ -158,7 +165,20 @@ fn zero_road_gives_the_static_loads_in_fmpy_and_the_master() {
     check("master", &r.columns, &r.rows);
     let Some(py) = python() else { return };
     let out = tempfile::NamedTempFile::new().unwrap();
-    fmpy(&py, &["simulate", tatra_fmu().to_str().unwrap(), out.path().to_str().unwrap(), "--stop", "5", "--step", "1e-3", "--record", &names.join(",")]);
+    fmpy(
+        &py,
+        &[
+            "simulate",
+            tatra_fmu().to_str().unwrap(),
+            out.path().to_str().unwrap(),
+            "--stop",
+            "5",
+            "--step",
+            "1e-3",
+            "--record",
+            &names.join(","),
+        ],
+    );
     let (h, rows) = read_csv(out.path());
     check("fmpy", &h, &rows);
 }

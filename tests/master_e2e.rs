@@ -101,7 +101,10 @@ fn lifecycle_by_name_and_errors_with_the_fmus_log() {
     match inst.set_by_name("road.rearRight1.z", Value::Real(f64::NAN)) {
         Err(MasterError::Call { function, log, .. }) => {
             assert_eq!(function, "fmi2SetReal");
-            assert!(log.iter().any(|r| r.message.contains("road.rearRight1.z") && r.message.contains("NaN")), "{log:?}");
+            assert!(
+                log.iter().any(|r| r.message.contains("road.rearRight1.z") && r.message.contains("NaN")),
+                "{log:?}"
+            );
         }
         other => panic!("expected an fmi2SetReal error, got {other:?}"),
     }

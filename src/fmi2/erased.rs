@@ -5,7 +5,9 @@
 
 use std::sync::Arc;
 
-use crate::model::{BaseType, Causality, Context, Kind, Model, StateReader, StateWriter, StepOutcome, Table, Variability};
+use crate::model::{
+    BaseType, Causality, Context, Kind, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
+};
 
 /// What the instance layer needs to know of a variable to police get/set.
 #[derive(Clone, Copy, Debug)]
@@ -88,7 +90,8 @@ pub trait ErasedModel: Send {
             info.causality == Causality::Input
                 || (info.causality == Causality::Parameter && info.variability == Variability::Tunable)
         } else {
-            matches!(info.causality, Causality::Parameter | Causality::Input) && info.variability != Variability::Constant
+            matches!(info.causality, Causality::Parameter | Causality::Input)
+                && info.variability != Variability::Constant
         };
         if ok {
             Ok(phase.stepping && info.causality == Causality::Parameter)
@@ -170,7 +173,8 @@ impl<M> FastReal<M> {
 #[inline]
 fn settable_now<M>(v: &crate::model::VarDef<M>, phase: SetPhase) -> Option<bool> {
     let ok = if phase.stepping {
-        v.causality == Causality::Input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+        v.causality == Causality::Input
+            || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
     } else {
         matches!(v.causality, Causality::Parameter | Causality::Input) && v.variability != Variability::Constant
     };
@@ -292,12 +296,16 @@ impl<M: Model> ErasedModel for Erased<M> {
                 if let Some(lo) = min {
                     if x < lo || (positive && x <= lo) {
                         let rel = if positive { ">" } else { ">=" };
-                        return Err(format!("value {x} {unit} for \"{name}\" (vr {vr}) is out of range: it must be {rel} {lo} {unit}"));
+                        return Err(format!(
+                            "value {x} {unit} for \"{name}\" (vr {vr}) is out of range: it must be {rel} {lo} {unit}"
+                        ));
                     }
                 }
                 if let Some(hi) = max {
                     if x > hi {
-                        return Err(format!("value {x} {unit} for \"{name}\" (vr {vr}) is out of range: it must be <= {hi} {unit}"));
+                        return Err(format!(
+                            "value {x} {unit} for \"{name}\" (vr {vr}) is out of range: it must be <= {hi} {unit}"
+                        ));
                     }
                 }
                 if commit {

@@ -121,8 +121,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         let mut names = Vec::with_capacity(cats.len());
         for (i, p) in cats.iter().enumerate() {
             names.push(
-                c_str_lossy(*p)
-                    .ok_or_else(|| Fail::error(format!("fmi2SetDebugLogging: categories[{i}] is NULL")))?,
+                c_str_lossy(*p).ok_or_else(|| Fail::error(format!("fmi2SetDebugLogging: categories[{i}] is NULL")))?,
             );
         }
         inst.set_debug_logging(loggingOn != fmi2False, &names)
@@ -544,9 +543,7 @@ pub unsafe extern "C" fn fmi2DoStep(
     communicationStepSize: fmi2Real,
     _noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
-    with_instance(c, "fmi2DoStep", mask::DO_STEP, |inst| {
-        inst.do_step(currentCommunicationPoint, communicationStepSize)
-    })
+    with_instance(c, "fmi2DoStep", mask::DO_STEP, |inst| inst.do_step(currentCommunicationPoint, communicationStepSize))
 }
 
 #[no_mangle]

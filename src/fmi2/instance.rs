@@ -37,9 +37,19 @@ pub enum State {
 impl State {
     fn from_u64(v: u64) -> Option<State> {
         use State::*;
-        [Instantiated, InitializationMode, StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated, Error, Fatal]
-            .into_iter()
-            .find(|s| *s as u64 == v)
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepInProgress,
+            StepFailed,
+            StepCanceled,
+            Terminated,
+            Error,
+            Fatal,
+        ]
+        .into_iter()
+        .find(|s| *s as u64 == v)
     }
     pub fn name(self) -> &'static str {
         match self {
@@ -69,15 +79,24 @@ pub mod mask {
         }
         r
     }
-    pub const SET_DEBUG_LOGGING: u32 =
-        m(&[Instantiated, InitializationMode, StepComplete, StepInProgress, StepFailed, StepCanceled, Terminated, Error]);
+    pub const SET_DEBUG_LOGGING: u32 = m(&[
+        Instantiated,
+        InitializationMode,
+        StepComplete,
+        StepInProgress,
+        StepFailed,
+        StepCanceled,
+        Terminated,
+        Error,
+    ]);
     pub const FREE_INSTANCE: u32 =
         m(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error, Fatal]);
     pub const SETUP_EXPERIMENT: u32 = m(&[Instantiated]);
     pub const ENTER_INITIALIZATION_MODE: u32 = m(&[Instantiated]);
     pub const EXIT_INITIALIZATION_MODE: u32 = m(&[InitializationMode]);
     pub const TERMINATE: u32 = m(&[StepComplete, StepFailed]);
-    pub const RESET: u32 = m(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    pub const RESET: u32 =
+        m(&[Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
     pub const GET: u32 = m(&[InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
     pub const SET: u32 = m(&[Instantiated, InitializationMode, StepComplete]);
     pub const FMU_STATE: u32 =
@@ -168,9 +187,7 @@ pub fn decode_file_uri(uri: &str) -> Result<std::path::PathBuf, String> {
         .strip_prefix("file://localhost/")
         .map(|r| format!("/{r}"))
         .or_else(|| uri.strip_prefix("file:///").map(|r| format!("/{r}")))
-        .or_else(|| {
-            uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')).map(|r| format!("/{r}"))
-        })
+        .or_else(|| uri.strip_prefix("file:/").filter(|r| !r.starts_with('/')).map(|r| format!("/{r}")))
         .ok_or_else(|| format!("resource location \"{uri}\" is not a file: URI"))?;
     let bytes = rest.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
@@ -403,9 +420,7 @@ impl Instance {
     }
 
     pub fn exit_initialization_mode(&mut self) -> Res {
-        self.model
-            .initialize(self.start_time)
-            .map_err(|e| Fail::error(format!("fmi2ExitInitializationMode: {e}")))?;
+        self.model.initialize(self.start_time).map_err(|e| Fail::error(format!("fmi2ExitInitializationMode: {e}")))?;
         self.init_dirty = false;
         self.time = self.start_time;
         self.last_successful_time = self.start_time;
@@ -641,7 +656,10 @@ impl Instance {
         if kind == fmi2LastSuccessfulTime {
             Ok(self.last_successful_time)
         } else {
-            Err(Fail { status: fmi2Discard, message: format!("fmi2GetRealStatus: status kind {kind} is not a Real status") })
+            Err(Fail {
+                status: fmi2Discard,
+                message: format!("fmi2GetRealStatus: status kind {kind} is not a Real status"),
+            })
         }
     }
     pub fn status_bool(&self, kind: fmi2StatusKind) -> Res<bool> {
@@ -650,14 +668,20 @@ impl Instance {
             // importer must restore a state (or end the run).
             Ok(self.state == State::StepFailed || self.state == State::Terminated)
         } else {
-            Err(Fail { status: fmi2Discard, message: format!("fmi2GetBooleanStatus: status kind {kind} is not a Boolean status") })
+            Err(Fail {
+                status: fmi2Discard,
+                message: format!("fmi2GetBooleanStatus: status kind {kind} is not a Boolean status"),
+            })
         }
     }
     pub fn status_status(&self, kind: fmi2StatusKind) -> Res<fmi2Status> {
         if kind == fmi2DoStepStatus {
             Ok(self.last_step_status)
         } else {
-            Err(Fail { status: fmi2Discard, message: format!("fmi2GetStatus: status kind {kind} is not available (doStep is synchronous)") })
+            Err(Fail {
+                status: fmi2Discard,
+                message: format!("fmi2GetStatus: status kind {kind} is not available (doStep is synchronous)"),
+            })
         }
     }
     pub fn status_string(&mut self, kind: fmi2StatusKind) -> Res<*const c_char> {
@@ -665,7 +689,10 @@ impl Instance {
             self.pending_string = CString::new("no asynchronous step is pending").unwrap_or_default();
             Ok(self.pending_string.as_ptr())
         } else {
-            Err(Fail { status: fmi2Discard, message: format!("fmi2GetStringStatus: status kind {kind} is not a String status") })
+            Err(Fail {
+                status: fmi2Discard,
+                message: format!("fmi2GetStringStatus: status kind {kind} is not a String status"),
+            })
         }
     }
 }

@@ -53,16 +53,8 @@ pub const fmi2Terminated: fmi2StatusKind = 3;
 
 /// `typedef void (*fmi2CallbackLogger)(fmi2ComponentEnvironment, fmi2String instanceName,
 /// fmi2Status, fmi2String category, fmi2String message, ...);`
-pub type fmi2CallbackLogger = Option<
-    unsafe extern "C" fn(
-        fmi2ComponentEnvironment,
-        fmi2String,
-        fmi2Status,
-        fmi2String,
-        fmi2String,
-        ...
-    ),
->;
+pub type fmi2CallbackLogger =
+    Option<unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, ...)>;
 /// `typedef void* (*fmi2CallbackAllocateMemory)(size_t, size_t);`
 pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(usize, usize) -> *mut c_void>;
 /// `typedef void (*fmi2CallbackFreeMemory)(void*);`
@@ -102,63 +94,32 @@ pub type fmi2InstantiateTYPE = unsafe extern "C" fn(
     fmi2Boolean,
 ) -> fmi2Component;
 pub type fmi2FreeInstanceTYPE = unsafe extern "C" fn(fmi2Component);
-pub type fmi2SetupExperimentTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    fmi2Boolean,
-    fmi2Real,
-    fmi2Real,
-    fmi2Boolean,
-    fmi2Real,
-) -> fmi2Status;
+pub type fmi2SetupExperimentTYPE =
+    unsafe extern "C" fn(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real) -> fmi2Status;
 pub type fmi2EnterInitializationModeTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2ExitInitializationModeTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2TerminateTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2ResetTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
 pub type fmi2GetRealTYPE =
     unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Real) -> fmi2Status;
-pub type fmi2GetIntegerTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *mut fmi2Integer,
-) -> fmi2Status;
-pub type fmi2GetBooleanTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *mut fmi2Boolean,
-) -> fmi2Status;
+pub type fmi2GetIntegerTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Integer) -> fmi2Status;
+pub type fmi2GetBooleanTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2Boolean) -> fmi2Status;
 pub type fmi2GetStringTYPE =
     unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *mut fmi2String) -> fmi2Status;
-pub type fmi2SetRealTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2Real,
-) -> fmi2Status;
-pub type fmi2SetIntegerTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2Integer,
-) -> fmi2Status;
-pub type fmi2SetBooleanTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2Boolean,
-) -> fmi2Status;
-pub type fmi2SetStringTYPE = unsafe extern "C" fn(
-    fmi2Component,
-    *const fmi2ValueReference,
-    usize,
-    *const fmi2String,
-) -> fmi2Status;
+pub type fmi2SetRealTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Real) -> fmi2Status;
+pub type fmi2SetIntegerTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Integer) -> fmi2Status;
+pub type fmi2SetBooleanTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2Boolean) -> fmi2Status;
+pub type fmi2SetStringTYPE =
+    unsafe extern "C" fn(fmi2Component, *const fmi2ValueReference, usize, *const fmi2String) -> fmi2Status;
 pub type fmi2GetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
 pub type fmi2SetFMUstateTYPE = unsafe extern "C" fn(fmi2Component, fmi2FMUstate) -> fmi2Status;
 pub type fmi2FreeFMUstateTYPE = unsafe extern "C" fn(fmi2Component, *mut fmi2FMUstate) -> fmi2Status;
-pub type fmi2SerializedFMUstateSizeTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
+pub type fmi2SerializedFMUstateSizeTYPE = unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut usize) -> fmi2Status;
 pub type fmi2SerializeFMUstateTYPE =
     unsafe extern "C" fn(fmi2Component, fmi2FMUstate, *mut fmi2Byte, usize) -> fmi2Status;
 pub type fmi2DeSerializeFMUstateTYPE =
@@ -186,19 +147,13 @@ pub type fmi2GetRealOutputDerivativesTYPE = unsafe extern "C" fn(
     *const fmi2Integer,
     *mut fmi2Real,
 ) -> fmi2Status;
-pub type fmi2DoStepTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
+pub type fmi2DoStepTYPE = unsafe extern "C" fn(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean) -> fmi2Status;
 pub type fmi2CancelStepTYPE = unsafe extern "C" fn(fmi2Component) -> fmi2Status;
-pub type fmi2GetStatusTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
-pub type fmi2GetRealStatusTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
-pub type fmi2GetIntegerStatusTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status;
-pub type fmi2GetBooleanStatusTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
-pub type fmi2GetStringStatusTYPE =
-    unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status;
+pub type fmi2GetStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Status) -> fmi2Status;
+pub type fmi2GetRealStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Real) -> fmi2Status;
+pub type fmi2GetIntegerStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Integer) -> fmi2Status;
+pub type fmi2GetBooleanStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2Boolean) -> fmi2Status;
+pub type fmi2GetStringStatusTYPE = unsafe extern "C" fn(fmi2Component, fmi2StatusKind, *mut fmi2String) -> fmi2Status;
 
 /// The names of all 34 functions of the FMI 2.0 Co-Simulation interface, in
 /// the standard's order. The export layer defines each; the loader resolves

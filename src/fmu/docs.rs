@@ -42,7 +42,12 @@ th{{background:#eee}}code{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{i
     if !enums.is_empty() {
         h.push_str("<h2>Enumerations</h2>\n");
         for t in enums {
-            let _ = writeln!(h, "<h3>{}</h3>\n<p>{}</p>\n<table>\n<tr><th>value</th><th>item</th><th>meaning</th></tr>", esc(t.name), esc(t.description));
+            let _ = writeln!(
+                h,
+                "<h3>{}</h3>\n<p>{}</p>\n<table>\n<tr><th>value</th><th>item</th><th>meaning</th></tr>",
+                esc(t.name),
+                esc(t.description)
+            );
             for (k, (n, d)) in t.items.iter().enumerate() {
                 let _ = writeln!(h, "<tr><td>{}</td><td>{}</td><td>{}</td></tr>", k + 1, esc(n), esc(d));
             }
@@ -71,7 +76,9 @@ th{{background:#eee}}code{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{i
                 max.map(|m| m.to_string()).unwrap_or_default(),
             ),
             Kind::Boolean { .. } => ("Boolean".into(), String::new(), String::new(), String::new()),
-            Kind::Enumeration { ty, .. } => (format!("Enumeration {}", ty.name), String::new(), String::new(), String::new()),
+            Kind::Enumeration { ty, .. } => {
+                (format!("Enumeration {}", ty.name), String::new(), String::new(), String::new())
+            }
             Kind::Str { .. } => ("String".into(), String::new(), String::new(), String::new()),
         };
         let start = match (&v.kind, v.start_text()) {

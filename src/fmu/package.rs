@@ -73,12 +73,25 @@ pub fn build_library(tree: &Path, release: bool, target_dir: Option<&Path>) -> R
     if release {
         cmd.arg("--release");
     }
-    let text = format!("{} build --lib{} --manifest-path {}", Path::new(&cargo).display(), if release { " --release" } else { "" }, tree.join("Cargo.toml").display());
+    let text = format!(
+        "{} build --lib{} --manifest-path {}",
+        Path::new(&cargo).display(),
+        if release { " --release" } else { "" },
+        tree.join("Cargo.toml").display()
+    );
     let out = cmd.output().map_err(|e| PackageError::BuildFailed { command: text.clone(), why: e.to_string() })?;
     if !out.status.success() {
         return Err(PackageError::BuildFailed {
             command: text,
-            why: String::from_utf8_lossy(&out.stderr).lines().rev().take(15).collect::<Vec<_>>().into_iter().rev().collect::<Vec<_>>().join("\n"),
+            why: String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .rev()
+                .take(15)
+                .collect::<Vec<_>>()
+                .into_iter()
+                .rev()
+                .collect::<Vec<_>>()
+                .join("\n"),
         });
     }
     let target = target_dir
@@ -102,7 +115,9 @@ pub fn find_library(explicit: Option<&Path>) -> Result<PathBuf, PackageError> {
     }
     let exe = std::env::current_exe().unwrap_or_else(|_| PathBuf::from("wheelroad"));
     if let Some(tree) = source_tree() {
-        if exe.starts_with(tree.join("target")) || std::env::var_os("CARGO_TARGET_DIR").is_some_and(|t| exe.starts_with(t)) {
+        if exe.starts_with(tree.join("target"))
+            || std::env::var_os("CARGO_TARGET_DIR").is_some_and(|t| exe.starts_with(t))
+        {
             // target/<profile>/wheelroad: build the library in the same target folder.
             let target = exe.parent().and_then(Path::parent);
             return build_library(&tree, own_profile() == "release", target);

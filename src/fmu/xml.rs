@@ -66,7 +66,9 @@ pub fn check_table<M>(table: &Table<M>) -> Result<(), String> {
         }
         let legal = match (v.causality, v.variability, v.initial) {
             (Causality::Parameter, V::Fixed | V::Tunable, Some(Initial::Exact)) => true,
-            (Causality::CalculatedParameter, V::Fixed | V::Tunable, Some(Initial::Calculated | Initial::Approx)) => true,
+            (Causality::CalculatedParameter, V::Fixed | V::Tunable, Some(Initial::Calculated | Initial::Approx)) => {
+                true
+            }
             (Causality::Input, V::Discrete | V::Continuous, None) => true,
             (Causality::Output, V::Constant, Some(Initial::Exact)) => true,
             (Causality::Output, V::Discrete | V::Continuous, Some(_)) => true,
@@ -86,7 +88,8 @@ pub fn check_table<M>(table: &Table<M>) -> Result<(), String> {
         if v.variability == V::Continuous && !matches!(v.kind, Kind::Real { .. }) {
             return Err(format!("variable {}: only Real variables can be continuous", v.name));
         }
-        let needs_start = matches!(v.initial, Some(Initial::Exact | Initial::Approx)) || v.causality == Causality::Input;
+        let needs_start =
+            matches!(v.initial, Some(Initial::Exact | Initial::Approx)) || v.causality == Causality::Input;
         if needs_start != v.start_text().is_some() {
             return Err(format!(
                 "variable {}: {} start value",

@@ -87,11 +87,9 @@ impl Fmu {
             return Err(MasterError::MissingModelDescription { path: path.to_owned() });
         }
         let bytes = fs::read(&md_path).map_err(|source| MasterError::Io { path: md_path.clone(), source })?;
-        let text = String::from_utf8(bytes).map_err(|e| {
-            md::ParseError::Xml {
-                pos: md::Pos { line: 0, column: 0, byte: e.utf8_error().valid_up_to() },
-                message: "the file is not valid UTF-8".into(),
-            }
+        let text = String::from_utf8(bytes).map_err(|e| md::ParseError::Xml {
+            pos: md::Pos { line: 0, column: 0, byte: e.utf8_error().valid_up_to() },
+            message: "the file is not valid UTF-8".into(),
         })?;
         let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
         let model = md::parse(text)?;
@@ -100,10 +98,7 @@ impl Fmu {
         if !lib.is_file() {
             return Err(MasterError::MissingBinary {
                 path: path.to_owned(),
-                expected: format!(
-                    "binaries/{PLATFORM}/{}{LIBRARY_SUFFIX}",
-                    fmu.md.co_simulation.model_identifier
-                ),
+                expected: format!("binaries/{PLATFORM}/{}{LIBRARY_SUFFIX}", fmu.md.co_simulation.model_identifier),
             });
         }
         Ok(fmu)
@@ -221,8 +216,8 @@ fn unpack(path: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), MasterE
         move |source| MasterError::Io { path: p, source }
     };
     let file = fs::File::open(path).map_err(io(path))?;
-    let mut zip = zip::ZipArchive::new(file)
-        .map_err(|e| MasterError::NotZip { path: path.to_owned(), reason: e.to_string() })?;
+    let mut zip =
+        zip::ZipArchive::new(file).map_err(|e| MasterError::NotZip { path: path.to_owned(), reason: e.to_string() })?;
     if zip.len() > limits.max_entries {
         return Err(MasterError::ArchiveTooLarge {
             path: path.to_owned(),
@@ -232,12 +227,14 @@ fn unpack(path: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), MasterE
     // Check every name before writing anything.
     let mut targets = Vec::with_capacity(zip.len());
     for i in 0..zip.len() {
-        let entry = zip
-            .by_index_raw(i)
-            .map_err(|e| MasterError::NotZip { path: path.to_owned(), reason: e.to_string() })?;
+        let entry =
+            zip.by_index_raw(i).map_err(|e| MasterError::NotZip { path: path.to_owned(), reason: e.to_string() })?;
         let name = String::from_utf8_lossy(entry.name_raw()).into_owned();
-        let rel = safe_entry_path(&name)
-            .map_err(|reason| MasterError::UnsafeEntry { path: path.to_owned(), entry: name.clone(), reason })?;
+        let rel = safe_entry_path(&name).map_err(|reason| MasterError::UnsafeEntry {
+            path: path.to_owned(),
+            entry: name.clone(),
+            reason,
+        })?;
         if entry.is_symlink() {
             return Err(MasterError::UnsafeEntry { path: path.to_owned(), entry: name, reason: "symbolic link" });
         }
@@ -254,9 +251,8 @@ fn unpack(path: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), MasterE
         if let Some(parent) = out_path.parent() {
             fs::create_dir_all(parent).map_err(io(parent))?;
         }
-        let mut entry = zip
-            .by_index(i)
-            .map_err(|e| MasterError::NotZip { path: path.to_owned(), reason: e.to_string() })?;
+        let mut entry =
+            zip.by_index(i).map_err(|e| MasterError::NotZip { path: path.to_owned(), reason: e.to_string() })?;
         let mut out = fs::File::create(&out_path).map_err(io(&out_path))?;
         loop {
             let n = entry.read(&mut buf).map_err(|e| MasterError::NotZip {

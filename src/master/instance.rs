@@ -211,7 +211,12 @@ impl Instance {
         self.setup_experiment_with(None, start, stop)
     }
 
-    pub fn setup_experiment_with(&self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), MasterError> {
+    pub fn setup_experiment_with(
+        &self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Result<(), MasterError> {
         // SAFETY: plain values.
         self.call0("fmi2SetupExperiment", |f, c| unsafe {
             (f.fmi2SetupExperiment)(
@@ -254,17 +259,13 @@ impl Instance {
     pub fn get_real(&self, vrs: &[u32], values: &mut [f64]) -> Result<(), MasterError> {
         Self::check_len("fmi2GetReal", vrs.len(), values.len())?;
         // SAFETY: both slices have vrs.len() elements.
-        self.call0("fmi2GetReal", |f, c| unsafe {
-            (f.fmi2GetReal)(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
-        })
+        self.call0("fmi2GetReal", |f, c| unsafe { (f.fmi2GetReal)(c, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) })
     }
 
     pub fn set_integer(&self, vrs: &[u32], values: &[i32]) -> Result<(), MasterError> {
         Self::check_len("fmi2SetInteger", vrs.len(), values.len())?;
         // SAFETY: both slices have vrs.len() elements.
-        self.call0("fmi2SetInteger", |f, c| unsafe {
-            (f.fmi2SetInteger)(c, vrs.as_ptr(), vrs.len(), values.as_ptr())
-        })
+        self.call0("fmi2SetInteger", |f, c| unsafe { (f.fmi2SetInteger)(c, vrs.as_ptr(), vrs.len(), values.as_ptr()) })
     }
 
     pub fn get_integer(&self, vrs: &[u32], values: &mut [i32]) -> Result<(), MasterError> {
@@ -279,9 +280,7 @@ impl Instance {
         Self::check_len("fmi2SetBoolean", vrs.len(), values.len())?;
         let raw: Vec<fmi2Boolean> = values.iter().map(|&b| if b { fmi2True } else { fmi2False }).collect();
         // SAFETY: both slices have vrs.len() elements.
-        self.call0("fmi2SetBoolean", |f, c| unsafe {
-            (f.fmi2SetBoolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr())
-        })
+        self.call0("fmi2SetBoolean", |f, c| unsafe { (f.fmi2SetBoolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr()) })
     }
 
     pub fn get_boolean(&self, vrs: &[u32], values: &mut [bool]) -> Result<(), MasterError> {
@@ -302,9 +301,7 @@ impl Instance {
         let cs = values.iter().map(|s| cstring("string value", s)).collect::<Result<Vec<_>, _>>()?;
         let ptrs: Vec<fmi2String> = cs.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: ptrs point into `cs`, alive for the call.
-        self.call0("fmi2SetString", |f, c| unsafe {
-            (f.fmi2SetString)(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
-        })
+        self.call0("fmi2SetString", |f, c| unsafe { (f.fmi2SetString)(c, vrs.as_ptr(), vrs.len(), ptrs.as_ptr()) })
     }
 
     /// Copies the strings at once (the FMU's pointers are only valid until its next call).
@@ -408,12 +405,16 @@ impl Instance {
 
     fn wrap_state(&self, p: fmi2FMUstate, function: &'static str) -> Result<FmuState<'_>, MasterError> {
         if p.is_null() {
-            return Err(MasterError::Call { function, status: fmi2OK, log: vec![LogRecord {
-                instance: self.name.clone(),
-                status: fmi2Error,
-                category: "master".into(),
-                message: format!("{function} returned fmi2OK but no state (NULL)"),
-            }] });
+            return Err(MasterError::Call {
+                function,
+                status: fmi2OK,
+                log: vec![LogRecord {
+                    instance: self.name.clone(),
+                    status: fmi2Error,
+                    category: "master".into(),
+                    message: format!("{function} returned fmi2OK but no state (NULL)"),
+                }],
+            });
         }
         Ok(FmuState { instance: self, ptr: p })
     }
@@ -513,7 +514,11 @@ pub fn coerce(md: &ModelDescription, var: &ScalarVariable, value: &Value) -> Res
             };
             if !items.is_empty() && !items.iter().any(|it| it.value == n) {
                 let all: Vec<String> = items.iter().map(|i| format!("{}={}", i.name, i.value)).collect();
-                return Err(bad(format!("{n} is not an item of {} ({})", var.declared_type.as_deref().unwrap_or("?"), all.join(", "))));
+                return Err(bad(format!(
+                    "{n} is not an item of {} ({})",
+                    var.declared_type.as_deref().unwrap_or("?"),
+                    all.join(", ")
+                )));
             }
             Value::Integer(n)
         }

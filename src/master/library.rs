@@ -103,10 +103,7 @@ impl Binding {
     }
 
     /// As [`Binding::load`], keeping `keep_alive` until after the unload.
-    pub fn load_keeping(
-        path: &Path,
-        keep_alive: Option<Box<dyn Any + Send + Sync>>,
-    ) -> Result<Binding, MasterError> {
+    pub fn load_keeping(path: &Path, keep_alive: Option<Box<dyn Any + Send + Sync>>) -> Result<Binding, MasterError> {
         debug_assert_eq!(FIELD_NAMES, &CS_FUNCTION_NAMES[..]);
         if !path.is_file() {
             return Err(MasterError::Load { path: path.to_owned(), reason: "no such file".into() });

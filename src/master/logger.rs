@@ -133,12 +133,7 @@ extern "C" fn sink_trampoline(
         // SAFETY: `user` is the LogSink the owning Instance keeps alive (an Arc
         // held by the instance for as long as the FMU instance exists).
         let sink = unsafe { &*(user as *const LogSink) };
-        sink.push(LogRecord {
-            instance: lossy(instance),
-            status,
-            category: lossy(category),
-            message: lossy(message),
-        });
+        sink.push(LogRecord { instance: lossy(instance), status, category: lossy(category), message: lossy(message) });
     }));
 }
 

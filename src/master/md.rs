@@ -420,9 +420,7 @@ fn parse_tree(src: &str) -> Result<Element, ParseError> {
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None if root.is_none() => root = Some(el),
-                    None => {
-                        return Err(ParseError::Xml { pos: el.pos, message: "more than one root element".into() })
-                    }
+                    None => return Err(ParseError::Xml { pos: el.pos, message: "more than one root element".into() }),
                 }
             }
             Event::End(_) => {
@@ -433,9 +431,7 @@ fn parse_tree(src: &str) -> Result<Element, ParseError> {
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None if root.is_none() => root = Some(el),
-                    None => {
-                        return Err(ParseError::Xml { pos: el.pos, message: "more than one root element".into() })
-                    }
+                    None => return Err(ParseError::Xml { pos: el.pos, message: "more than one root element".into() }),
                 }
             }
             Event::Text(t) => {
@@ -708,16 +704,17 @@ const TYPE_ELEMENTS: [&str; 5] = ["Real", "Integer", "Boolean", "String", "Enume
 
 fn parse_simple_type(t: &Element) -> Result<SimpleType, ParseError> {
     let name = t.required("name")?;
-    let child = t.children.iter().find(|c| TYPE_ELEMENTS.contains(&c.name.as_str())).ok_or_else(|| {
-        ParseError::Invalid {
+    let child =
+        t.children.iter().find(|c| TYPE_ELEMENTS.contains(&c.name.as_str())).ok_or_else(|| ParseError::Invalid {
             element: format!("SimpleType name={name:?}"),
             reason: "no Real, Integer, Boolean, String or Enumeration child".into(),
             pos: t.pos,
-        }
-    })?;
+        })?;
     let kind = match child.name.as_str() {
         "Real" => TypeKind::Real(real_attributes(child)?),
-        "Integer" => TypeKind::Integer { quantity: child.string("quantity"), min: child.int("min")?, max: child.int("max")? },
+        "Integer" => {
+            TypeKind::Integer { quantity: child.string("quantity"), min: child.int("min")?, max: child.int("max")? }
+        }
         "Boolean" => TypeKind::Boolean,
         "String" => TypeKind::String,
         _ => {
@@ -840,9 +837,7 @@ fn parse_variable(v: &Element, md: &ModelDescription) -> Result<ScalarVariable, 
     };
     let (min, max) = match var_type {
         VarType::Real => (child.real("min")?, child.real("max")?),
-        VarType::Integer | VarType::Enumeration => {
-            (child.int("min")?.map(f64::from), child.int("max")?.map(f64::from))
-        }
+        VarType::Integer | VarType::Enumeration => (child.int("min")?.map(f64::from), child.int("max")?.map(f64::from)),
         _ => (None, None),
     };
     let is_real = var_type == VarType::Real;

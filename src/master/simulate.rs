@@ -139,9 +139,9 @@ impl InputTable {
                 let v = match f {
                     "true" | "True" => 1.0,
                     "false" | "False" => 0.0,
-                    _ => f.parse::<f64>().map_err(|_| {
-                        MasterError::Input(format!("line {}: {f:?} is not a number", no + 1))
-                    })?,
+                    _ => f
+                        .parse::<f64>()
+                        .map_err(|_| MasterError::Input(format!("line {}: {f:?} is not a number", no + 1)))?,
                 };
                 row.push(v);
             }
@@ -258,11 +258,13 @@ struct Inputs<'t> {
 impl<'t> Inputs<'t> {
     fn new(md: &ModelDescription, table: &'t InputTable) -> Result<Self, MasterError> {
         for name in &table.names {
-            let ok = md.variable_by_name(name).is_some_and(|v| {
-                v.causality == Causality::Input || v.variability == Variability::Tunable
-            });
+            let ok = md
+                .variable_by_name(name)
+                .is_some_and(|v| v.causality == Causality::Input || v.variability == Variability::Tunable);
             if !ok {
-                return Err(MasterError::Input(format!("column {name:?} is not an input or tunable variable of the model")));
+                return Err(MasterError::Input(format!(
+                    "column {name:?} is not an input or tunable variable of the model"
+                )));
             }
         }
         let mut continuous = Vec::new();
@@ -282,12 +284,15 @@ impl<'t> Inputs<'t> {
             if v.var_type == VarType::Integer || v.var_type == VarType::Enumeration || v.var_type == VarType::Boolean {
                 for &x in &table.columns[column] {
                     if x.trunc() < i32::MIN as f64 || x.trunc() > i32::MAX as f64 {
-                        return Err(MasterError::Input(format!("column {:?}: {x} is out of the Integer range", v.name)));
+                        return Err(MasterError::Input(format!(
+                            "column {:?}: {x} is out of the Integer range",
+                            v.name
+                        )));
                     }
                 }
             }
-            let is_cont = v.var_type == VarType::Real
-                && !matches!(v.variability, Variability::Discrete | Variability::Tunable);
+            let is_cont =
+                v.var_type == VarType::Real && !matches!(v.variability, Variability::Discrete | Variability::Tunable);
             let d = Driven { vr: v.value_reference, var_type: v.var_type, column, continuous: is_cont };
             if is_cont {
                 continuous.push(d);
@@ -589,7 +594,9 @@ pub fn resolve_times(md: &ModelDescription, o: &SimOptions) -> Result<(f64, f64,
     let stop = o.stop.or(de.stop_time).unwrap_or(start + 1.0);
     let tolerance = o.tolerance.or(de.tolerance);
     if !start.is_finite() || !stop.is_finite() || stop < start {
-        return Err(MasterError::Argument(format!("start {start:?} and stop {stop:?} must be finite with stop >= start")));
+        return Err(MasterError::Argument(format!(
+            "start {start:?} and stop {stop:?} must be finite with stop >= start"
+        )));
     }
     let step = match o.step {
         Some(h) => h,

@@ -132,7 +132,10 @@ fn parses_every_element() {
     assert_eq!(m.log_categories.len(), 2);
     assert_eq!(m.log_categories[0].description.as_deref(), Some("errors"));
     let de = m.default_experiment.as_ref().unwrap();
-    assert_eq!((de.start_time, de.stop_time, de.tolerance, de.step_size), (Some(0.0), Some(10.0), Some(1e-6), Some(0.01)));
+    assert_eq!(
+        (de.start_time, de.stop_time, de.tolerance, de.step_size),
+        (Some(0.0), Some(10.0), Some(1e-6), Some(0.01))
+    );
 
     assert_eq!(m.model_variables.len(), 9);
     let x = m.variable_by_name("x").unwrap();
@@ -149,9 +152,15 @@ fn parses_every_element() {
     assert_eq!(v.unit, None);
     assert_eq!(m.effective_unit(v), Some("m/s"));
     let n = m.variable_by_name("n").unwrap();
-    assert_eq!((n.var_type, n.start.clone(), n.initial), (VarType::Integer, Some(Value::Integer(4)), Some(Initial::Exact)));
+    assert_eq!(
+        (n.var_type, n.start.clone(), n.initial),
+        (VarType::Integer, Some(Value::Integer(4)), Some(Initial::Exact))
+    );
     let on = m.variable_by_name("on").unwrap();
-    assert_eq!((on.var_type, on.variability, on.initial), (VarType::Boolean, Variability::Discrete, Some(Initial::Calculated)));
+    assert_eq!(
+        (on.var_type, on.variability, on.initial),
+        (VarType::Boolean, Variability::Discrete, Some(Initial::Calculated))
+    );
     let label = m.variable_by_name("label").unwrap();
     assert_eq!(label.start, Some(Value::String("hi".into())));
     let road = m.variable_by_name("road").unwrap();
@@ -196,7 +205,10 @@ fn parse_errors_name_the_problem() {
         }
         other => panic!("{other:?}"),
     }
-    let illegal = FULL_XML.replace(r#"name="n" valueReference="3" causality="parameter" variability="fixed""#, r#"name="n" valueReference="3" causality="parameter" variability="continuous""#);
+    let illegal = FULL_XML.replace(
+        r#"name="n" valueReference="3" causality="parameter" variability="fixed""#,
+        r#"name="n" valueReference="3" causality="parameter" variability="continuous""#,
+    );
     assert!(matches!(md::parse(&illegal), Err(ParseError::BadVariable { .. })));
     let bad_type = FULL_XML.replace(r#"declaredType="Speed""#, r#"declaredType="Nope""#);
     assert!(matches!(md::parse(&bad_type), Err(ParseError::BadVariable { .. })));
@@ -274,18 +286,12 @@ fn archive_errors() {
     assert!(matches!(e, MasterError::MissingModelDescription { .. }), "{e}");
     let v1 = xml.replace("fmiVersion=\"2.0\"", "fmiVersion=\"1.0\"");
     let e = open_entries(&[("modelDescription.xml", v1.as_bytes()), bin]).unwrap_err();
-    assert!(
-        matches!(e, MasterError::ModelDescription(ParseError::UnsupportedVersion { .. })),
-        "{e}"
-    );
+    assert!(matches!(e, MasterError::ModelDescription(ParseError::UnsupportedVersion { .. })), "{e}");
     assert!(e.to_string().contains("1.0"));
     let e = open_entries(&[("modelDescription.xml", b"<fmiModelDescription fmiVersion=\"2.0\"><Co"), bin]).unwrap_err();
     assert!(matches!(e, MasterError::ModelDescription(ParseError::Xml { .. })), "{e}");
     let e = open_entries(&[md_entry, ("binaries/win64/Demo.dll", so)]).unwrap_err();
-    assert!(
-        matches!(&e, MasterError::MissingBinary { expected, .. } if expected == "binaries/linux64/Demo.so"),
-        "{e}"
-    );
+    assert!(matches!(&e, MasterError::MissingBinary { expected, .. } if expected == "binaries/linux64/Demo.so"), "{e}");
     assert!(e.to_string().contains("binaries/linux64/Demo.so"));
 
     // Not a zip, and empty.
@@ -403,7 +409,7 @@ fn interpolation_follows_fmpy() {
     assert_eq!(c(0.5, true), 5.0);
     assert_eq!(c(1.0, false), 10.0); // before the jump (initialization)
     assert_eq!(c(1.0, true), 20.0); // after the jump (in the loop)
-    // just after the jump: the right-hand segment (20 → 30), not 10
+                                    // just after the jump: the right-hand segment (20 → 30), not 10
     assert!((c(1.0 + 1e-12, false) - 20.0).abs() < 1e-9);
     assert_eq!(c(1.5, true), 25.0);
     assert_eq!(c(2.0, true), 30.0);
@@ -413,7 +419,7 @@ fn interpolation_follows_fmpy() {
     assert_eq!(d(1.0, true), 20.0);
     assert_eq!(d(1.5, false), 20.0);
     assert_eq!(d(1.0 - 1e-12, true), 20.0); // isclose to the jump
-    // one row: constant
+                                            // one row: constant
     assert_eq!(interpolate(&[0.0], &[7.0], 5.0, false, true), 7.0);
 
     let table = InputTable::new(

@@ -609,7 +609,10 @@ impl Tatra815 {
             return Err(format!("solver.step = {} s is invalid: it must be > 0 and <= 0.1 s", self.step));
         }
         if self.max_sub_steps < 0 {
-            return Err(format!("solver.maxSubSteps = {} is invalid: it must be >= 0 (0 = unlimited)", self.max_sub_steps));
+            return Err(format!(
+                "solver.maxSubSteps = {} is invalid: it must be >= 0 (0 = unlimited)",
+                self.max_sub_steps
+            ));
         }
         if !self.x0.is_finite() {
             return Err(format!("vehicle.x0 = {} m is not a finite number", self.x0));
@@ -701,18 +704,27 @@ impl Model for Tatra815 {
                 .arg(i);
         }
         for j in 0..4 {
-            t.real(format!("{}.k", spring_name(j)), format!("Stiffness k{} of the {}", j + 1, SUSP_TEXT[j]), "N/m", |m: &Self, j| m.p.k[j])
-                .parameter(Fixed, def.k[j], |m, j, v| {
-                    m.p.k[j] = v;
-                    m.mark();
-                })
-                .positive()
-                .arg(j);
+            t.real(
+                format!("{}.k", spring_name(j)),
+                format!("Stiffness k{} of the {}", j + 1, SUSP_TEXT[j]),
+                "N/m",
+                |m: &Self, j| m.p.k[j],
+            )
+            .parameter(Fixed, def.k[j], |m, j, v| {
+                m.p.k[j] = v;
+                m.mark();
+            })
+            .positive()
+            .arg(j);
         }
         for j in 0..4 {
             t.real(
                 format!("{}.c", spring_name(j)),
-                format!("Damping c{} of the {} (not in the source; damping ratio ~0.3 per corner)", j + 1, SUSP_TEXT[j]),
+                format!(
+                    "Damping c{} of the {} (not in the source; damping ratio ~0.3 per corner)",
+                    j + 1,
+                    SUSP_TEXT[j]
+                ),
                 "N.s/m",
                 |m: &Self, j| m.p.c[j],
             )
@@ -724,13 +736,18 @@ impl Model for Tatra815 {
             .arg(j);
         }
         for j in 4..10 {
-            t.real(format!("{}.k", spring_name(j)), format!("Radial stiffness k{} of the {}", j + 1, TYRE_TEXT[j - 4]), "N/m", |m: &Self, j| m.p.k[j])
-                .parameter(Fixed, def.k[j], |m, j, v| {
-                    m.p.k[j] = v;
-                    m.mark();
-                })
-                .positive()
-                .arg(j);
+            t.real(
+                format!("{}.k", spring_name(j)),
+                format!("Radial stiffness k{} of the {}", j + 1, TYRE_TEXT[j - 4]),
+                "N/m",
+                |m: &Self, j| m.p.k[j],
+            )
+            .parameter(Fixed, def.k[j], |m, j, v| {
+                m.p.k[j] = v;
+                m.mark();
+            })
+            .positive()
+            .arg(j);
         }
         for j in 4..10 {
             t.real(
@@ -769,18 +786,25 @@ impl Model for Tatra815 {
             m.mark();
         })
         .int_range(0, 1_000_000_000);
-        t.enumeration("tyre.contactLaw", "Vertical tyre contact law (unilateral: lift-off; bilateral: linear)", &CONTACT_LAW, |m: &Self, _| m.contact_law)
-            .parameter(Fixed)
-            .start_int(1, |m, _, v| {
-                m.contact_law = v;
-                m.mark();
-            });
-        t.enumeration("road.source", "Source of the road heights U under the tyres", &ROAD_SOURCE, |m: &Self, _| m.road_source)
-            .parameter(Fixed)
-            .start_int(1, |m, _, v| {
-                m.road_source = v;
-                m.mark();
-            });
+        t.enumeration(
+            "tyre.contactLaw",
+            "Vertical tyre contact law (unilateral: lift-off; bilateral: linear)",
+            &CONTACT_LAW,
+            |m: &Self, _| m.contact_law,
+        )
+        .parameter(Fixed)
+        .start_int(1, |m, _, v| {
+            m.contact_law = v;
+            m.mark();
+        });
+        t.enumeration("road.source", "Source of the road heights U under the tyres", &ROAD_SOURCE, |m: &Self, _| {
+            m.road_source
+        })
+        .parameter(Fixed)
+        .start_int(1, |m, _, v| {
+            m.road_source = v;
+            m.mark();
+        });
         t.enumeration("solver.integrator", "Fixed-step integration method", &INTEGRATOR, |m: &Self, _| m.integrator)
             .parameter(Fixed)
             .start_int(1, |m, _, v| {
@@ -825,9 +849,13 @@ impl Model for Tatra815 {
             .arg(j);
         }
         for j in 0..6 {
-            t.boolean(format!("tyre.{}.liftOff", TYRES[j]), format!("The {} has left the road (F{} = 0)", TYRE_TEXT[j], j + 5), |m: &Self, j| m.lift[j])
-                .depends_on(&[&format!("road.{}.z", TYRES[j])])
-                .arg(j);
+            t.boolean(
+                format!("tyre.{}.liftOff", TYRES[j]),
+                format!("The {} has left the road (F{} = 0)", TYRE_TEXT[j], j + 5),
+                |m: &Self, j| m.lift[j],
+            )
+            .depends_on(&[&format!("road.{}.z", TYRES[j])])
+            .arg(j);
         }
         for i in 0..9 {
             t.real(DOF_NAMES[i].0, DOF_TEXT[i], DOF_NAMES[i].1, |m: &Self, i| m.y[i]).depends_on(&[]).arg(i);
@@ -888,7 +916,10 @@ impl Model for Tatra815 {
         }
         let need = (h / self.step - 1e-9).ceil().max(1.0);
         if !(need < 1e15) {
-            return Err(format!("communication step h = {h} s needs too many internal steps of solver.step = {} s", self.step));
+            return Err(format!(
+                "communication step h = {h} s needs too many internal steps of solver.step = {} s",
+                self.step
+            ));
         }
         let n = need as u64;
         let limit = self.max_sub_steps;
@@ -1035,7 +1066,11 @@ mod tests {
     /// (an independent check of nalgebra's SymmetricEigen).
     fn jacobi_eigenvalues(mut a: [[f64; 9]; 9]) -> Vec<f64> {
         for _sweep in 0..100 {
-            let off: f64 = (0..9).flat_map(|i| (0..9).map(move |j| (i, j))).filter(|(i, j)| i != j).map(|(i, j)| a[i][j] * a[i][j]).sum();
+            let off: f64 = (0..9)
+                .flat_map(|i| (0..9).map(move |j| (i, j)))
+                .filter(|(i, j)| i != j)
+                .map(|(i, j)| a[i][j] * a[i][j])
+                .sum();
             if off < 1e-30 {
                 break;
             }
@@ -1405,12 +1440,36 @@ mod tests {
             }
         }
         for n in [
-            "body.mass", "bogie.left.pitchInertia", "geometry.e", "suspension.rearLeft.c", "tyre.rearLeft2.k",
-            "tyre.rearRight1.c", "vehicle.x0", "solver.step", "solver.maxSubSteps", "tyre.contactLaw",
-            "road.source", "solver.integrator", "road.frontLeft.z", "vehicle.speed", "tyre.rearLeft1.Fz",
-            "tyre.rearRight2.x", "tyre.frontRight.liftOff", "body.z", "body.pitch", "body.roll",
-            "wheel.frontRight.z", "wheel.frontLeft.z", "bogie.right.z", "bogie.right.pitch", "bogie.left.z",
-            "bogie.left.pitch", "body.az", "vehicle.x", "tyre.frontLeft.Fz0", "vehicle.weight",
+            "body.mass",
+            "bogie.left.pitchInertia",
+            "geometry.e",
+            "suspension.rearLeft.c",
+            "tyre.rearLeft2.k",
+            "tyre.rearRight1.c",
+            "vehicle.x0",
+            "solver.step",
+            "solver.maxSubSteps",
+            "tyre.contactLaw",
+            "road.source",
+            "solver.integrator",
+            "road.frontLeft.z",
+            "vehicle.speed",
+            "tyre.rearLeft1.Fz",
+            "tyre.rearRight2.x",
+            "tyre.frontRight.liftOff",
+            "body.z",
+            "body.pitch",
+            "body.roll",
+            "wheel.frontRight.z",
+            "wheel.frontLeft.z",
+            "bogie.right.z",
+            "bogie.right.pitch",
+            "bogie.left.z",
+            "bogie.left.pitch",
+            "body.az",
+            "vehicle.x",
+            "tyre.frontLeft.Fz0",
+            "vehicle.weight",
         ] {
             assert!(t.vr(n).is_some(), "{n} missing");
         }

@@ -108,7 +108,13 @@ pub type Log = Arc<Mutex<Vec<(i32, String, String)>>>;
 extern "C" fn capture(user: *mut c_void, _inst: *const c_char, status: c_int, cat: *const c_char, msg: *const c_char) {
     // SAFETY: `user` is the Log kept alive by Callbacks; strings come from the shim.
     let log = unsafe { &*(user as *const Mutex<Vec<(i32, String, String)>>) };
-    let s = |p: *const c_char| if p.is_null() { String::new() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() };
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            String::new()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
     log.lock().unwrap().push((status, s(cat), s(msg)));
 }
 
