@@ -48,11 +48,11 @@ enum Cmd {
         /// Output folder for the .fmu archives and the result CSV
         #[arg(long, default_value = "fmu")]
         out: PathBuf,
-        /// Bump height [m]
-        #[arg(long, default_value_t = 0.05)]
+        /// Bump height [m] (negative: a dip)
+        #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
         height: f64,
         /// Speed [km/h]
-        #[arg(long, default_value_t = 36.0)]
+        #[arg(long, default_value_t = 36.0, allow_negative_numbers = true)]
         speed: f64,
     },
 }

@@ -544,7 +544,10 @@ impl Tatra815 {
         }
         // Sign convention, Rayleigh quotient, final order.
         for (lam, phi) in modes.iter_mut() {
-            let big = (0..9).max_by(|&i, &j| phi[i].abs().total_cmp(&phi[j].abs())).unwrap_or(0);
+            // The largest-magnitude component, the first one among (near-)ties
+            // (a symmetric vehicle has antisymmetric modes with |r6| = |r8|).
+            let top = phi.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let big = (0..9).find(|&i| phi[i].abs() >= top * (1.0 - 1e-9)).unwrap_or(0);
             if phi[big] < 0.0 {
                 phi.iter_mut().for_each(|x| *x = -*x);
             }
@@ -1117,7 +1120,9 @@ mod tests {
             let lam = (2.0 * std::f64::consts::PI * f).powi(2);
             let res = (k * phi - lam * (mm * phi)).norm() / (k * phi).norm();
             assert!(res < 1e-10, "residual {res} at {f} Hz");
-            let big = phi.iter().copied().max_by(|a, b| a.abs().total_cmp(&b.abs())).unwrap();
+            // The first of the (near-)largest components is positive.
+            let top = phi.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let big = phi.iter().copied().find(|x| x.abs() >= top * (1.0 - 1e-9)).unwrap();
             assert!(big > 0.0, "sign convention");
         }
         for (i, pi) in phis.iter().enumerate() {
