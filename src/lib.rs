@@ -11,5 +11,6 @@ pub mod fmu;
 pub mod master;
 pub mod model;
 pub mod registry;
+pub mod road;
 pub mod solver;
 pub mod vehicle;
