@@ -9,8 +9,10 @@
 //! a uniform grid `x_k = x0 + k·dx`.
 
 pub mod iso8608;
+pub mod stats;
 
 pub use iso8608::{generate, RoadClass, RoadSpec};
+pub use stats::{Psd, Stats};
 
 use thiserror::Error;
 
