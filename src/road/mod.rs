@@ -8,9 +8,11 @@
 //! readers. The common currency is [`Profile`]: one or two tracks sampled on
 //! a uniform grid `x_k = x0 + k·dx`.
 
+pub mod envelope;
 pub mod iso8608;
 pub mod stats;
 
+pub use envelope::{envelope, stiffness_xy, Envelope};
 pub use iso8608::{generate, RoadClass, RoadSpec};
 pub use stats::{Psd, Stats};
 
