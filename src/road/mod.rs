@@ -11,10 +11,12 @@
 pub mod envelope;
 pub mod iso8608;
 pub mod stats;
+pub mod surface;
 
 pub use envelope::{envelope, stiffness_xy, Envelope};
 pub use iso8608::{generate, RoadClass, RoadSpec};
 pub use stats::{Psd, Stats};
+pub use surface::{Surface, SurfaceKind};
 
 use thiserror::Error;
 

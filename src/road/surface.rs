@@ -1,0 +1,387 @@
+//! Deterministic road surfaces, the ADAMS-style set (MODELS.md §1.2).
+//!
+//! Each surface is `z(track, x) = offset + shape(track, x)`, with the shape
+//! zero before its start `x0` unless stated. Edges are closed on the left:
+//! a step is `h` at `x = x0` itself. The stochastic road and measured files
+//! are [`Profile`]s (see [`super::iso8608`] and [`super::file`]); every
+//! surface can be sampled onto a uniform grid with [`Surface::sample`].
+
+use super::{Profile, Result, RoadError, Track};
+use std::f64::consts::TAU;
+
+/// The shape of a deterministic surface (heights in m, lengths in m).
+#[derive(Debug, Clone, PartialEq)]
+pub enum SurfaceKind {
+    /// z = 0.
+    Flat,
+    /// z = h for x ≥ x0 (a vertical edge the wheel meets with its circle).
+    Step {
+        /// Step height h (negative: a step down).
+        height: f64,
+        /// Edge position.
+        x0: f64,
+    },
+    /// Inclined plane: z = slope·(x − x0) from x0 until |z| = height, then
+    /// z = sign(slope)·height (running onto it; slope < 0 runs down).
+    Ramp {
+        /// Signed slope dz/dx (≠ 0).
+        slope: f64,
+        /// Height difference |Δz| (> 0).
+        height: f64,
+        /// Foot of the ramp.
+        x0: f64,
+    },
+    /// Rectangular bump of height h on [x0, x0 + length); with a bevel b,
+    /// linear edges: z = h(x − x0)/b on [x0, x0 + b), h up to x0 + length − b,
+    /// then h(x0 + length − x)/b down to 0 at x0 + length (2b ≤ length).
+    Plank {
+        /// Height h.
+        height: f64,
+        /// Total length including bevels.
+        length: f64,
+        /// Bevel (edge) length b, `None` for vertical edges.
+        bevel: Option<f64>,
+        /// Start.
+        x0: f64,
+    },
+    /// Rectangular hole: z = −depth on [x0, x0 + length).
+    PotHole {
+        /// Depth (> 0 goes down).
+        depth: f64,
+        /// Length.
+        length: f64,
+        /// Start.
+        x0: f64,
+    },
+    /// Triangular obstacle: rises linearly to `height` at x0 + length/2,
+    /// back to 0 at x0 + length.
+    Roof {
+        /// Peak height.
+        height: f64,
+        /// Base length.
+        length: f64,
+        /// Start.
+        x0: f64,
+    },
+    /// z = a·sin(2π(x − x0)/λ) for x ≥ x0 (and x < x0 + waves·λ if `waves`).
+    Sine {
+        /// Amplitude a.
+        amplitude: f64,
+        /// Wave length λ.
+        wavelength: f64,
+        /// Start (z starts at 0 going up).
+        x0: f64,
+        /// Number of waves, `None` for an endless sine.
+        waves: Option<f64>,
+    },
+    /// Linear sweep of the spatial frequency n = 1/λ from 1/λ_start at x0 to
+    /// 1/λ_end at x0 + length: z = a·sin(φ(s)), s = x − x0 ∈ [0, length],
+    /// φ(s) = 2π(n₀ s + (n₁ − n₀) s²/(2·length)); 0 outside.
+    SineSweep {
+        /// Amplitude a.
+        amplitude: f64,
+        /// Start wave length λ_start.
+        wl_start: f64,
+        /// End wave length λ_end.
+        wl_end: f64,
+        /// Sweep length.
+        length: f64,
+        /// Start.
+        x0: f64,
+    },
+    /// Table (x, z_left, z_right), strictly increasing x, linear between
+    /// points, the end values held beyond the ends.
+    PolyLine {
+        /// The points.
+        points: Vec<(f64, f64, f64)>,
+    },
+}
+
+/// A deterministic surface: shape, height offset and friction scale μ_s.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Surface {
+    /// The shape.
+    pub kind: SurfaceKind,
+    /// Height offset added everywhere [m].
+    pub offset: f64,
+    /// Friction scale factor μ_s (multiplies the tyre's friction; default 1).
+    pub friction_scale: f64,
+}
+
+impl Surface {
+    /// A surface with offset 0 and μ_s = 1, after checking its parameters.
+    pub fn new(kind: SurfaceKind) -> Result<Self> {
+        let s = Surface { kind, offset: 0.0, friction_scale: 1.0 };
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Check the parameters (positive lengths, bevels that fit, increasing
+    /// poly-line x, finite numbers).
+    pub fn validate(&self) -> Result<()> {
+        let bad = |m: String| Err(RoadError::Invalid(m));
+        let pos = |name: &str, v: f64| -> Result<()> {
+            if v > 0.0 && v.is_finite() {
+                Ok(())
+            } else {
+                Err(RoadError::Invalid(format!("{name} = {v} must be positive")))
+            }
+        };
+        if !self.offset.is_finite() || !(self.friction_scale >= 0.0 && self.friction_scale.is_finite()) {
+            return bad(format!("offset {} / friction scale {} invalid", self.offset, self.friction_scale));
+        }
+        match &self.kind {
+            SurfaceKind::Flat | SurfaceKind::Step { .. } => Ok(()),
+            SurfaceKind::Ramp { slope, height, .. } => {
+                if *slope == 0.0 || !slope.is_finite() {
+                    return bad(format!("ramp slope = {slope} must be non-zero"));
+                }
+                pos("ramp height", *height)
+            }
+            SurfaceKind::Plank { length, bevel, .. } => {
+                pos("plank length", *length)?;
+                if let Some(b) = bevel {
+                    pos("plank bevel", *b)?;
+                    if 2.0 * b > *length {
+                        return bad(format!("plank bevels 2·{b} longer than the plank {length}"));
+                    }
+                }
+                Ok(())
+            }
+            SurfaceKind::PotHole { length, .. } => pos("pot-hole length", *length),
+            SurfaceKind::Roof { length, .. } => pos("roof length", *length),
+            SurfaceKind::Sine { wavelength, waves, .. } => {
+                pos("sine wave length", *wavelength)?;
+                waves.map_or(Ok(()), |w| pos("number of waves", w))
+            }
+            SurfaceKind::SineSweep { wl_start, wl_end, length, .. } => {
+                pos("sweep start wave length", *wl_start)?;
+                pos("sweep end wave length", *wl_end)?;
+                pos("sweep length", *length)
+            }
+            SurfaceKind::PolyLine { points } => {
+                if points.is_empty() {
+                    return bad("poly-line without points".into());
+                }
+                for w in points.windows(2) {
+                    if !(w[1].0 > w[0].0) {
+                        return bad(format!("poly-line x = {} does not increase after {}", w[1].0, w[0].0));
+                    }
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// Height of the surface at x on `track`, by the defining formula.
+    pub fn height(&self, track: Track, x: f64) -> f64 {
+        self.offset + self.shape(track, x)
+    }
+
+    fn shape(&self, track: Track, x: f64) -> f64 {
+        match &self.kind {
+            SurfaceKind::Flat => 0.0,
+            SurfaceKind::Step { height, x0 } => {
+                if x >= *x0 {
+                    *height
+                } else {
+                    0.0
+                }
+            }
+            SurfaceKind::Ramp { slope, height, x0 } => {
+                if x < *x0 {
+                    0.0
+                } else {
+                    let z = slope * (x - x0);
+                    z.clamp(-height, *height)
+                }
+            }
+            SurfaceKind::Plank { height, length, bevel, x0 } => {
+                let s = x - x0;
+                if s < 0.0 || s >= *length {
+                    0.0
+                } else {
+                    match bevel {
+                        Some(b) if s < *b => height * s / b,
+                        Some(b) if s > length - b => height * (length - s) / b,
+                        _ => *height,
+                    }
+                }
+            }
+            SurfaceKind::PotHole { depth, length, x0 } => {
+                let s = x - x0;
+                if (0.0..*length).contains(&s) {
+                    -depth
+                } else {
+                    0.0
+                }
+            }
+            SurfaceKind::Roof { height, length, x0 } => {
+                let s = x - x0;
+                if s < 0.0 || s > *length {
+                    0.0
+                } else {
+                    let half = 0.5 * length;
+                    height * (1.0 - (s - half).abs() / half)
+                }
+            }
+            SurfaceKind::Sine { amplitude, wavelength, x0, waves } => {
+                let s = x - x0;
+                if s < 0.0 || waves.is_some_and(|w| s >= w * wavelength) {
+                    0.0
+                } else {
+                    amplitude * (TAU * s / wavelength).sin()
+                }
+            }
+            SurfaceKind::SineSweep { amplitude, wl_start, wl_end, length, x0 } => {
+                let s = x - x0;
+                if s < 0.0 || s > *length {
+                    0.0
+                } else {
+                    let (n0, n1) = (1.0 / wl_start, 1.0 / wl_end);
+                    amplitude * (TAU * (n0 * s + (n1 - n0) * s * s / (2.0 * length))).sin()
+                }
+            }
+            SurfaceKind::PolyLine { points } => {
+                let z = |p: &(f64, f64, f64)| if track == Track::Left { p.1 } else { p.2 };
+                let first = &points[0];
+                let last = &points[points.len() - 1];
+                if x <= first.0 {
+                    return z(first);
+                }
+                if x >= last.0 {
+                    return z(last);
+                }
+                let i = points.partition_point(|p| p.0 <= x); // points[i-1].0 ≤ x < points[i].0
+                let (a, b) = (&points[i - 1], &points[i]);
+                let f = (x - a.0) / (b.0 - a.0);
+                z(a) + f * (z(b) - z(a))
+            }
+        }
+    }
+
+    /// Friction scale μ_s at x (uniform over the surface).
+    pub fn friction_scale(&self, _x: f64) -> f64 {
+        self.friction_scale
+    }
+
+    /// True when left and right tracks differ (only a poly-line can).
+    pub fn two_tracks(&self) -> bool {
+        matches!(&self.kind, SurfaceKind::PolyLine { points } if points.iter().any(|p| p.1 != p.2))
+    }
+
+    /// Sample the surface at `x_k = x_start + k·dx`, k = 0 … round(length/dx)
+    /// (both ends included), as a non-periodic profile (two tracks if they
+    /// differ).
+    pub fn sample(&self, x_start: f64, length: f64, dx: f64) -> Result<Profile> {
+        self.validate()?;
+        if !(dx > 0.0 && length >= 0.0 && dx.is_finite() && length.is_finite()) {
+            return Err(RoadError::Invalid(format!("sampling length {length} with dx {dx}")));
+        }
+        let n = (length / dx).round() as usize + 1;
+        let xs = |k: usize| x_start + k as f64 * dx;
+        let left = (0..n).map(|k| self.height(Track::Left, xs(k))).collect();
+        let right = self.two_tracks().then(|| (0..n).map(|k| self.height(Track::Right, xs(k))).collect());
+        Profile::from_samples(x_start, dx, left, right)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::road::envelope::envelope;
+
+    fn s(kind: SurfaceKind) -> Surface {
+        Surface::new(kind).unwrap()
+    }
+
+    fn close(a: f64, b: f64) {
+        assert!((a - b).abs() < 1e-14, "{a} vs {b}");
+    }
+
+    #[test]
+    fn flat_step_ramp() {
+        let mut f = s(SurfaceKind::Flat);
+        f.offset = 0.2;
+        f.friction_scale = 0.5;
+        close(f.height(Track::Left, -3.0), 0.2);
+        assert_eq!(f.friction_scale(1.0), 0.5);
+        let st = s(SurfaceKind::Step { height: 0.05, x0: 1.0 });
+        close(st.height(Track::Left, 0.999), 0.0);
+        close(st.height(Track::Left, 1.0), 0.05);
+        close(st.height(Track::Right, 7.0), 0.05);
+        let up = s(SurfaceKind::Ramp { slope: 0.1, height: 0.05, x0: 2.0 });
+        close(up.height(Track::Left, 1.9), 0.0);
+        close(up.height(Track::Left, 2.25), 0.025);
+        close(up.height(Track::Left, 2.5), 0.05);
+        close(up.height(Track::Left, 9.0), 0.05);
+        let down = s(SurfaceKind::Ramp { slope: -0.2, height: 0.04, x0: 2.0 });
+        close(down.height(Track::Left, 2.1), -0.02);
+        close(down.height(Track::Left, 2.2), -0.04);
+        close(down.height(Track::Left, 5.0), -0.04);
+        close(down.height(Track::Left, 1.0), 0.0);
+        assert!(Surface::new(SurfaceKind::Ramp { slope: 0.0, height: 0.1, x0: 0.0 }).is_err());
+    }
+
+    #[test]
+    fn plank_pothole_roof() {
+        let p = s(SurfaceKind::Plank { height: 0.1, length: 1.0, bevel: None, x0: 1.0 });
+        close(p.height(Track::Left, 0.99), 0.0);
+        close(p.height(Track::Left, 1.0), 0.1);
+        close(p.height(Track::Left, 1.99), 0.1);
+        close(p.height(Track::Left, 2.0), 0.0);
+        let b = s(SurfaceKind::Plank { height: 0.1, length: 1.0, bevel: Some(0.2), x0: 1.0 });
+        close(b.height(Track::Left, 1.05), 0.025);
+        close(b.height(Track::Left, 1.2), 0.1);
+        close(b.height(Track::Left, 1.5), 0.1);
+        close(b.height(Track::Left, 1.85), 0.075);
+        close(b.height(Track::Left, 2.0), 0.0);
+        assert!(Surface::new(SurfaceKind::Plank { height: 0.1, length: 1.0, bevel: Some(0.6), x0: 0.0 }).is_err());
+        let h = s(SurfaceKind::PotHole { depth: 0.03, length: 0.5, x0: 0.0 });
+        close(h.height(Track::Left, 0.25), -0.03);
+        close(h.height(Track::Left, 0.5), 0.0);
+        close(h.height(Track::Left, -0.01), 0.0);
+        let r = s(SurfaceKind::Roof { height: 0.08, length: 0.4, x0: 1.0 });
+        close(r.height(Track::Left, 1.1), 0.04);
+        close(r.height(Track::Left, 1.2), 0.08);
+        close(r.height(Track::Left, 1.3), 0.04);
+        close(r.height(Track::Left, 1.5), 0.0);
+    }
+
+    #[test]
+    fn sines_and_polyline() {
+        let w = s(SurfaceKind::Sine { amplitude: 0.02, wavelength: 2.0, x0: 1.0, waves: Some(2.0) });
+        close(w.height(Track::Left, 1.5), 0.02);
+        close(w.height(Track::Left, 2.5), -0.02);
+        close(w.height(Track::Left, 4.5), -0.02);
+        close(w.height(Track::Left, 5.5), 0.0); // after two waves
+        close(w.height(Track::Left, 0.5), 0.0);
+        let sw = s(SurfaceKind::SineSweep { amplitude: 0.01, wl_start: 4.0, wl_end: 1.0, length: 10.0, x0: 0.0 });
+        for x in [0.0, 1.3, 5.0, 9.9] {
+            let phi = TAU * (0.25 * x + 0.75 * x * x / 20.0);
+            close(sw.height(Track::Left, x), 0.01 * phi.sin());
+        }
+        close(sw.height(Track::Left, 10.5), 0.0);
+        let pl = s(SurfaceKind::PolyLine { points: vec![(0.0, 0.0, 0.1), (1.0, 0.2, 0.1), (3.0, 0.0, -0.1)] });
+        close(pl.height(Track::Left, 0.5), 0.1);
+        close(pl.height(Track::Right, 2.0), 0.0);
+        close(pl.height(Track::Left, 1.0), 0.2);
+        close(pl.height(Track::Left, -1.0), 0.0);
+        close(pl.height(Track::Right, 9.0), -0.1);
+        assert!(Surface::new(SurfaceKind::PolyLine { points: vec![(1.0, 0.0, 0.0), (1.0, 1.0, 1.0)] }).is_err());
+        let p = pl.sample(0.0, 3.0, 0.5).unwrap();
+        assert_eq!(p.len(), 7);
+        close(p.height(Track::Right, 2.0), 0.0);
+        assert!(p.right.is_some());
+    }
+
+    #[test]
+    fn sampled_step_envelope_touches_early() {
+        let st = s(SurfaceKind::Step { height: 0.1, x0: 2.0 });
+        let p = st.sample(0.0, 4.0, 0.001).unwrap();
+        let e = envelope(&p, Track::Left, 0.3).unwrap();
+        // centre 0.2 m before the edge already lifted: R = 0.3, h = 0.1
+        let k = 1800;
+        close(e.ye[k], 0.1 + (0.09f64 - 0.04).sqrt());
+    }
+}
