@@ -8,12 +8,17 @@
 //! readers. The common currency is [`Profile`]: one or two tracks sampled on
 //! a uniform grid `x_k = x0 + k·dx`.
 
+// `!(a > b)` is deliberate throughout: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
+
 pub mod envelope;
+pub mod file;
 pub mod iso8608;
 pub mod stats;
 pub mod surface;
 
 pub use envelope::{envelope, stiffness_xy, Envelope};
+pub use file::{parse_crg, parse_csv, read_crg, read_csv, Crg, Measured};
 pub use iso8608::{generate, RoadClass, RoadSpec};
 pub use stats::{Psd, Stats};
 pub use surface::{Surface, SurfaceKind};
@@ -90,7 +95,9 @@ impl Profile {
             return Err(RoadError::Invalid(format!("dx = {dx} must be positive")));
         }
         if left.is_empty() {
-            return Err(RoadError::Invalid("a profile needs at least one sample".into()));
+            return Err(RoadError::Invalid(
+                "a profile needs at least one sample".into(),
+            ));
         }
         if let Some(r) = &right {
             if r.len() != left.len() {
@@ -101,7 +108,16 @@ impl Profile {
                 )));
             }
         }
-        Ok(Profile { dx, x0, left, right, periodic: false, s0: None, waviness: None, seed: None })
+        Ok(Profile {
+            dx,
+            x0,
+            left,
+            right,
+            periodic: false,
+            s0: None,
+            waviness: None,
+            seed: None,
+        })
     }
 
     /// Number of samples N.

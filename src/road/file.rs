@@ -1,0 +1,771 @@
+//! Measured profiles from files: CSV and OpenCRG ASCII (MODELS.md §1.2).
+//!
+//! # CSV
+//! Columns `x, z` or `x, z_left, z_right` [m], separated by commas,
+//! semicolons, tabs or spaces. Blank lines and lines starting with `#` are
+//! skipped (a `#` later in a line starts a comment). One header line is
+//! allowed as the first non-comment line (recognised by a non-numeric first
+//! field). Every row must have the header's (or the first row's) column
+//! count, 2 or 3; x must increase strictly. Errors carry the 1-based line.
+//!
+//! # OpenCRG (subset)
+//! The ASCII layout of ASAM OpenCRG 1.x: blocks `$CT` (free comment text,
+//! kept), `$ROAD_CRG` (`KEY = value` records; used:
+//! `REFERENCE_LINE_START_U`, `REFERENCE_LINE_END_U`,
+//! `REFERENCE_LINE_INCREMENT`, `LONG_SECTION_V_RIGHT`, `LONG_SECTION_V_LEFT`,
+//! `LONG_SECTION_V_INCREMENT`; other keys are checked for the `KEY = number`
+//! form and otherwise ignored: the reference line's x, y, heading, slope and
+//! banking are not applied, u is the road's x), `$KD_Definition` (`#:LRFI`
+//! or `#:LDFI`, `U:` virtual channels, `D:` data channels), optional
+//! `$ROAD_CRG_OPTS`/`$ROAD_CRG_MODS` blocks (skipped), `$!`/`*` comment lines
+//! and `!` in-line comments, then the `$$$$…` separator and the data records.
+//! Data: fixed fields of 10 (LRFI) or 20 (LDFI) characters, 8 or 4 per
+//! 80-character record, a row wrapping over several records when there are
+//! more channels; a field starting with `*` is missing (NaN). Channels
+//! named `reference line u` give u explicitly; `reference line phi`,
+//! `… slope`, `… banking` are read and ignored; every other `D:` channel is
+//! a long section, at the v given in its name (`… at v = 0.5`) or else at
+//! `LONG_SECTION_V_RIGHT + i·LONG_SECTION_V_INCREMENT`. Not supported (an
+//! error): the binary formats KRBI/KDBI, `$ROAD_CRG_FILE` includes.
+
+use super::{Profile, Result, RoadError, Track};
+use std::path::Path;
+
+/// A measured profile on possibly non-uniform, strictly increasing x.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Measured {
+    /// Positions [m], strictly increasing.
+    pub x: Vec<f64>,
+    /// Left (or only) track [m].
+    pub left: Vec<f64>,
+    /// Right track [m], if the file has one.
+    pub right: Option<Vec<f64>>,
+}
+
+impl Measured {
+    /// Height at x, linear between points, end values held beyond the ends.
+    pub fn height(&self, track: Track, x: f64) -> f64 {
+        let z = match (track, &self.right) {
+            (Track::Right, Some(r)) => r,
+            _ => &self.left,
+        };
+        let n = self.x.len();
+        if x <= self.x[0] {
+            return z[0];
+        }
+        if x >= self.x[n - 1] {
+            return z[n - 1];
+        }
+        let i = self.x.partition_point(|v| *v <= x);
+        let f = (x - self.x[i - 1]) / (self.x[i] - self.x[i - 1]);
+        z[i - 1] + f * (z[i] - z[i - 1])
+    }
+
+    /// Resample linearly onto `x_k = x_first + k·dx`, k = 0 … ⌊(x_last − x_first)/dx⌋.
+    pub fn resample(&self, dx: f64) -> Result<Profile> {
+        if !(dx > 0.0 && dx.is_finite()) {
+            return Err(RoadError::Invalid(format!("dx = {dx} must be positive")));
+        }
+        let x0 = self.x[0];
+        let span = self.x[self.x.len() - 1] - x0;
+        let n = (span / dx * (1.0 + 1e-12)).floor() as usize + 1;
+        let at = |t: Track| {
+            (0..n)
+                .map(|k| self.height(t, x0 + k as f64 * dx))
+                .collect::<Vec<f64>>()
+        };
+        let right = self.right.as_ref().map(|_| at(Track::Right));
+        Profile::from_samples(x0, dx, at(Track::Left), right)
+    }
+}
+
+fn perr(file: &str, line: usize, msg: impl Into<String>) -> RoadError {
+    RoadError::Parse {
+        file: file.to_string(),
+        line,
+        msg: msg.into(),
+    }
+}
+
+fn read(path: &Path) -> Result<(String, String)> {
+    let text = std::fs::read(path).map_err(|e| RoadError::Io {
+        path: path.display().to_string(),
+        source: e,
+    })?;
+    // OpenCRG is ISO-8859-1: map bytes to chars so any file reads.
+    let text = match String::from_utf8(text) {
+        Ok(s) => s,
+        Err(e) => e.into_bytes().iter().map(|&b| b as char).collect(),
+    };
+    Ok((text, format!("{}: ", path.display())))
+}
+
+/// Read a CSV profile file (see the module documentation).
+pub fn read_csv(path: impl AsRef<Path>) -> Result<Measured> {
+    let (text, name) = read(path.as_ref())?;
+    parse_csv_named(&text, &name)
+}
+
+/// Parse CSV text (see the module documentation).
+pub fn parse_csv(text: &str) -> Result<Measured> {
+    parse_csv_named(text, "")
+}
+
+fn parse_csv_named(text: &str, file: &str) -> Result<Measured> {
+    let mut cols: Option<usize> = None;
+    let mut seen_row = false;
+    let (mut x, mut l, mut r) = (Vec::new(), Vec::new(), Vec::new());
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let body = raw.split('#').next().unwrap_or("").trim();
+        if body.is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = body
+            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+            .filter(|f| !f.is_empty())
+            .collect();
+        if !seen_row && fields[0].parse::<f64>().is_err() {
+            seen_row = true;
+            if !(2..=3).contains(&fields.len()) {
+                return Err(perr(
+                    file,
+                    line,
+                    format!("header names {} columns; expected 2 or 3", fields.len()),
+                ));
+            }
+            cols = Some(fields.len());
+            continue;
+        }
+        seen_row = true;
+        let want = *cols.get_or_insert(fields.len());
+        if !(2..=3).contains(&want) {
+            return Err(perr(
+                file,
+                line,
+                format!("{want} columns; expected x,z or x,z_left,z_right"),
+            ));
+        }
+        if fields.len() != want {
+            return Err(perr(
+                file,
+                line,
+                format!("expected {want} columns, found {}", fields.len()),
+            ));
+        }
+        let mut v = [0.0; 3];
+        for (c, f) in fields.iter().enumerate() {
+            v[c] = f
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    perr(
+                        file,
+                        line,
+                        format!("column {}: '{f}' is not a number", c + 1),
+                    )
+                })?;
+        }
+        if let Some(&prev) = x.last() {
+            if !(v[0] > prev) {
+                return Err(perr(
+                    file,
+                    line,
+                    format!("x = {} does not increase (previous x = {prev})", v[0]),
+                ));
+            }
+        }
+        x.push(v[0]);
+        l.push(v[1]);
+        if want == 3 {
+            r.push(v[2]);
+        }
+    }
+    if x.is_empty() {
+        return Err(perr(file, text.lines().count().max(1), "no data rows"));
+    }
+    Ok(Measured {
+        x,
+        left: l,
+        right: (cols == Some(3)).then_some(r),
+    })
+}
+
+/// A parsed OpenCRG file: long sections on the u grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Crg {
+    /// The `$CT` comment text.
+    pub comment: String,
+    /// Longitudinal positions u [m] (strictly increasing).
+    pub u: Vec<f64>,
+    /// Lateral position v [m] of each long section (left positive).
+    pub v: Vec<f64>,
+    /// Heights: `z[section][row]`, NaN where missing.
+    pub z: Vec<Vec<f64>>,
+    /// True when u is the uniform grid of the `$ROAD_CRG` block.
+    pub uniform: bool,
+}
+
+/// Read an OpenCRG ASCII file (see the module documentation).
+pub fn read_crg(path: impl AsRef<Path>) -> Result<Crg> {
+    let (text, name) = read(path.as_ref())?;
+    parse_crg_named(&text, &name)
+}
+
+/// Parse OpenCRG ASCII text (see the module documentation).
+pub fn parse_crg(text: &str) -> Result<Crg> {
+    parse_crg_named(text, "")
+}
+
+#[derive(PartialEq, Clone, Copy)]
+enum Block {
+    None,
+    Ct,
+    Road,
+    Kd,
+    Skip,
+}
+
+enum Chan {
+    U,
+    Ignored,
+    Section(Option<f64>),
+}
+
+fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut block = Block::None;
+    let mut comment = String::new();
+    let mut keys: Vec<(String, f64)> = Vec::new();
+    let mut format: Option<usize> = None; // field width
+    let mut chans: Vec<Chan> = Vec::new();
+    let mut data_start = None;
+    for (i, raw) in lines.iter().enumerate() {
+        let line = i + 1;
+        if raw.starts_with("$$$$") {
+            data_start = Some(i + 1);
+            break;
+        }
+        if block == Block::Ct && !raw.starts_with('$') {
+            comment.push_str(raw);
+            comment.push('\n');
+            continue;
+        }
+        if raw.starts_with('*') || raw.starts_with("$!") {
+            continue;
+        }
+        let body = raw.split('!').next().unwrap_or("").trim();
+        if body.is_empty() {
+            continue;
+        }
+        if let Some(name) = body.strip_prefix('$') {
+            let name = name.trim().to_ascii_uppercase();
+            block = match name.as_str() {
+                "" => Block::None,
+                "CT" => Block::Ct,
+                "ROAD_CRG" => Block::Road,
+                "KD_DEFINITION" => Block::Kd,
+                "ROAD_CRG_OPTS" | "ROAD_CRG_MODS" => Block::Skip,
+                "ROAD_CRG_FILE" => {
+                    return Err(perr(
+                        file,
+                        line,
+                        "$ROAD_CRG_FILE includes are not supported",
+                    ))
+                }
+                other => return Err(perr(file, line, format!("unknown block ${other}"))),
+            };
+            continue;
+        }
+        match block {
+            Block::Road | Block::Skip => {
+                let Some((k, v)) = body.split_once('=') else {
+                    return Err(perr(
+                        file,
+                        line,
+                        format!("expected KEY = value, found '{body}'"),
+                    ));
+                };
+                let k = k.trim().to_ascii_uppercase();
+                if k.is_empty() {
+                    return Err(perr(file, line, format!("record without a key: '{body}'")));
+                }
+                if block == Block::Road {
+                    let v: f64 = v.trim().parse().map_err(|_| {
+                        perr(file, line, format!("{k}: '{}' is not a number", v.trim()))
+                    })?;
+                    keys.push((k, v));
+                }
+            }
+            Block::Kd => {
+                if let Some(f) = body.strip_prefix("#:") {
+                    format = Some(match f.trim().to_ascii_uppercase().as_str() {
+                        "LRFI" => 10,
+                        "LDFI" => 20,
+                        other => {
+                            return Err(perr(
+                                file,
+                                line,
+                                format!("data format {other} not supported (LRFI, LDFI)"),
+                            ))
+                        }
+                    });
+                } else if let Some(d) = body.strip_prefix("D:") {
+                    let name = d
+                        .split(',')
+                        .next()
+                        .unwrap_or("")
+                        .trim()
+                        .to_ascii_lowercase();
+                    if name.is_empty() {
+                        return Err(perr(file, line, "D: channel without a name"));
+                    }
+                    chans.push(if name == "reference line u" {
+                        Chan::U
+                    } else if name.starts_with("reference line") {
+                        Chan::Ignored
+                    } else {
+                        let v = name
+                            .split_once("v =")
+                            .or_else(|| name.split_once("v="))
+                            .map(|(_, v)| {
+                                v.trim().parse::<f64>().map_err(|_| {
+                                    perr(file, line, format!("cannot read v in '{name}'"))
+                                })
+                            });
+                        Chan::Section(v.transpose()?)
+                    });
+                } else if body.len() > 1
+                    && body.as_bytes()[1] == b':'
+                    && body.as_bytes()[0].is_ascii_uppercase()
+                {
+                    // U:, V: … virtual channels: not in the data
+                } else {
+                    return Err(perr(
+                        file,
+                        line,
+                        format!("unexpected record in $KD_Definition: '{body}'"),
+                    ));
+                }
+            }
+            Block::Ct => unreachable!("handled above"),
+            Block::None => {
+                return Err(perr(
+                    file,
+                    line,
+                    format!("record outside any block: '{body}'"),
+                ))
+            }
+        }
+    }
+    let eof = lines.len().max(1);
+    let data_start =
+        data_start.ok_or_else(|| perr(file, eof, "no $$$$ separator before the data"))?;
+    let width =
+        format.ok_or_else(|| perr(file, data_start, "no #: data format in $KD_Definition"))?;
+    let nsec = chans
+        .iter()
+        .filter(|c| matches!(c, Chan::Section(_)))
+        .count();
+    if nsec == 0 {
+        return Err(perr(file, data_start, "no long-section D: channel"));
+    }
+    let key = |k: &str| keys.iter().rev().find(|(n, _)| n == k).map(|(_, v)| *v);
+    // data rows
+    let nch = chans.len();
+    let per = 80 / width;
+    let mut values: Vec<f64> = Vec::new();
+    let mut rows: Vec<(usize, Vec<f64>)> = Vec::new();
+    for (i, raw) in lines.iter().enumerate().skip(data_start) {
+        let line = i + 1;
+        if raw.trim().is_empty() {
+            continue;
+        }
+        let chars: Vec<char> = raw.chars().collect();
+        let need = (nch - values.len()).min(per);
+        let mut got = 0;
+        for f in 0..per {
+            let a = f * width;
+            if a >= chars.len() {
+                break;
+            }
+            let field: String = chars[a..(a + width).min(chars.len())].iter().collect();
+            let t = field.trim();
+            if t.is_empty() {
+                break;
+            }
+            if got == need {
+                return Err(perr(
+                    file,
+                    line,
+                    format!("more than {nch} values in a data row"),
+                ));
+            }
+            let v = if t.starts_with('*') {
+                f64::NAN
+            } else {
+                t.parse::<f64>().map_err(|_| {
+                    perr(
+                        file,
+                        line,
+                        format!(
+                            "field {} ('{t}') is not a number ({width}-character fields)",
+                            f + 1
+                        ),
+                    )
+                })?
+            };
+            values.push(v);
+            got += 1;
+        }
+        if got < need {
+            return Err(perr(
+                file,
+                line,
+                format!("expected {need} values in this record, found {got}"),
+            ));
+        }
+        if values.len() == nch {
+            rows.push((line, std::mem::take(&mut values)));
+        }
+    }
+    if !values.is_empty() {
+        return Err(perr(file, eof, "the last data row is incomplete"));
+    }
+    if rows.is_empty() {
+        return Err(perr(file, eof, "no data rows"));
+    }
+    // u
+    let ucol = chans.iter().position(|c| matches!(c, Chan::U));
+    let (u, uniform) = if let Some(c) = ucol {
+        let mut u: Vec<f64> = Vec::with_capacity(rows.len());
+        for (line, r) in &rows {
+            if let Some(&p) = u.last() {
+                if !(r[c] > p) {
+                    return Err(perr(
+                        file,
+                        *line,
+                        format!("u = {} does not increase (previous u = {p})", r[c]),
+                    ));
+                }
+            }
+            u.push(r[c]);
+        }
+        (u, false)
+    } else {
+        let s = key("REFERENCE_LINE_START_U").unwrap_or(0.0);
+        let inc = key("REFERENCE_LINE_INCREMENT").ok_or_else(|| {
+            perr(
+                file,
+                data_start,
+                "REFERENCE_LINE_INCREMENT missing in $ROAD_CRG",
+            )
+        })?;
+        if !(inc > 0.0) {
+            return Err(perr(
+                file,
+                data_start,
+                format!("REFERENCE_LINE_INCREMENT = {inc} must be positive"),
+            ));
+        }
+        if let Some(e) = key("REFERENCE_LINE_END_U") {
+            let want = ((e - s) / inc).round() as usize + 1;
+            if want != rows.len() {
+                return Err(perr(
+                    file,
+                    rows[rows.len() - 1].0,
+                    format!(
+                        "{} data rows, but u = {s} … {e} step {inc} needs {want}",
+                        rows.len()
+                    ),
+                ));
+            }
+        }
+        ((0..rows.len()).map(|k| s + k as f64 * inc).collect(), true)
+    };
+    // v of each section
+    let vr = key("LONG_SECTION_V_RIGHT");
+    let vi = key("LONG_SECTION_V_INCREMENT");
+    let mut v = Vec::with_capacity(nsec);
+    let mut z = Vec::with_capacity(nsec);
+    let mut isec = 0;
+    for (c, ch) in chans.iter().enumerate() {
+        if let Chan::Section(sv) = ch {
+            let vv = match (sv, vr, vi) {
+                (Some(x), _, _) => *x,
+                (None, Some(r), Some(inc)) => r + isec as f64 * inc,
+                (None, Some(r), None) if nsec == 1 => r,
+                _ if nsec == 1 => 0.0,
+                _ => {
+                    return Err(perr(
+                        file,
+                        data_start,
+                        "long sections without v: LONG_SECTION_V_RIGHT/INCREMENT missing",
+                    ))
+                }
+            };
+            v.push(vv);
+            z.push(rows.iter().map(|(_, r)| r[c]).collect());
+            isec += 1;
+        }
+    }
+    for w in v.windows(2) {
+        if !(w[1] > w[0]) {
+            return Err(perr(
+                file,
+                data_start,
+                format!("long sections' v do not increase ({} then {})", w[0], w[1]),
+            ));
+        }
+    }
+    Ok(Crg {
+        comment,
+        u,
+        v,
+        z,
+        uniform,
+    })
+}
+
+impl Crg {
+    /// Heights along u at lateral position `v`: linear between the two
+    /// neighbouring long sections (held beyond the outer ones); a missing
+    /// (NaN) value takes the nearest valid section's value at the same u.
+    pub fn track(&self, v: f64) -> Result<Vec<f64>> {
+        let ns = self.v.len();
+        let j = self.v.partition_point(|s| *s <= v); // v[j-1] ≤ v < v[j]
+        (0..self.u.len())
+            .map(|k| {
+                let at = |s: usize| -> Option<f64> {
+                    let val = self.z[s][k];
+                    if val.is_finite() {
+                        return Some(val);
+                    }
+                    // nearest valid section in v
+                    (0..ns)
+                        .filter(|&t| self.z[t][k].is_finite())
+                        .min_by(|&a, &b| {
+                            (self.v[a] - self.v[s])
+                                .abs()
+                                .total_cmp(&(self.v[b] - self.v[s]).abs())
+                        })
+                        .map(|t| self.z[t][k])
+                };
+                let val = if j == 0 {
+                    at(0)
+                } else if j == ns {
+                    at(ns - 1)
+                } else {
+                    let f = (v - self.v[j - 1]) / (self.v[j] - self.v[j - 1]);
+                    match (at(j - 1), at(j)) {
+                        (Some(a), Some(b)) => Some(a + f * (b - a)),
+                        _ => None,
+                    }
+                };
+                val.ok_or_else(|| {
+                    RoadError::Invalid(format!("no valid height at u = {}", self.u[k]))
+                })
+            })
+            .collect()
+    }
+
+    /// The tracks at `v_left` (and `v_right`) as a measured profile.
+    pub fn measured(&self, v_left: f64, v_right: Option<f64>) -> Result<Measured> {
+        Ok(Measured {
+            x: self.u.clone(),
+            left: self.track(v_left)?,
+            right: v_right.map(|v| self.track(v)).transpose()?,
+        })
+    }
+
+    /// The tracks as a uniform [`Profile`] (u grid of a file without an
+    /// explicit u channel; otherwise an error: use [`Crg::measured`] and
+    /// [`Measured::resample`]).
+    pub fn profile(&self, v_left: f64, v_right: Option<f64>) -> Result<Profile> {
+        if !self.uniform || self.u.len() < 2 {
+            return Err(RoadError::Invalid(
+                "CRG u grid is not uniform; resample it".into(),
+            ));
+        }
+        let m = self.measured(v_left, v_right)?;
+        Profile::from_samples(self.u[0], self.u[1] - self.u[0], m.left, m.right)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    fn write(dir: &tempfile::TempDir, name: &str, text: &str) -> std::path::PathBuf {
+        let p = dir.path().join(name);
+        std::fs::File::create(&p)
+            .unwrap()
+            .write_all(text.as_bytes())
+            .unwrap();
+        p
+    }
+
+    fn err_text(r: Result<impl std::fmt::Debug>) -> String {
+        r.expect_err("should fail").to_string()
+    }
+
+    #[test]
+    fn csv_good_files() {
+        let d = tempfile::tempdir().unwrap();
+        let p = write(
+            &d,
+            "a.csv",
+            "# measured\nx,z_left,z_right\n0.0, 0.01, 0.02\n0.5,0.03,-0.01 # note\n\n1.0;0.0;0.0\n",
+        );
+        let m = read_csv(&p).unwrap();
+        assert_eq!(m.x, vec![0.0, 0.5, 1.0]);
+        assert_eq!(m.left, vec![0.01, 0.03, 0.0]);
+        assert_eq!(m.right, Some(vec![0.02, -0.01, 0.0]));
+        assert!((m.height(Track::Left, 0.25) - 0.02).abs() < 1e-15);
+        let p = write(&d, "b.csv", "0 0\n0.1 0.001\n0.3 0.003\n");
+        let m = read_csv(&p).unwrap();
+        assert!(m.right.is_none());
+        let pr = m.resample(0.1).unwrap();
+        assert_eq!(pr.len(), 4);
+        assert!((pr.left[2] - 0.002).abs() < 1e-15);
+    }
+
+    #[test]
+    fn csv_bad_files_name_the_line() {
+        let d = tempfile::tempdir().unwrap();
+        let e = err_text(read_csv(write(&d, "m.csv", "x,zl,zr\n0,0,0\n1,0\n")));
+        assert!(
+            e.contains("line 3") && e.contains("expected 3 columns"),
+            "{e}"
+        );
+        let e = err_text(read_csv(write(&d, "t.csv", "0,0\n# c\n1,abc\n")));
+        assert!(
+            e.contains("line 3") && e.contains("'abc' is not a number"),
+            "{e}"
+        );
+        let e = err_text(read_csv(write(&d, "n.csv", "0,0\n1,0\n0.5,0\n")));
+        assert!(
+            e.contains("line 3") && e.contains("does not increase"),
+            "{e}"
+        );
+        let e = err_text(read_csv(write(&d, "h.csv", "0,0\nx,z\n")));
+        assert!(e.contains("line 2"), "{e}");
+        assert!(e.contains("n.csv") || e.contains("h.csv"));
+        let e = err_text(read_csv(write(&d, "one.csv", "x\n0\n")));
+        assert!(e.contains("line 1"), "{e}");
+        let e = err_text(read_csv(d.path().join("missing.csv")));
+        assert!(e.contains("cannot read"), "{e}");
+    }
+
+    const CRG: &str = "\
+$CT                                 ! comment text block
+test road, 3 sections
+$!**********************************************************
+$ROAD_CRG                           ! crg road parameters
+REFERENCE_LINE_START_U   = 0.0
+REFERENCE_LINE_END_U     = 0.4
+REFERENCE_LINE_INCREMENT = 0.1
+REFERENCE_LINE_START_X   = 5.0      ! ignored
+LONG_SECTION_V_RIGHT     =-1.0
+LONG_SECTION_V_LEFT      = 1.0
+LONG_SECTION_V_INCREMENT = 1.0
+$!**********************************************************
+$KD_Definition
+#:LRFI
+U:reference line u,m,0,0.1
+D:long section 1,m
+D:long section 2,m
+D:long section 3,m
+$
+* a comment line
+$$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
+ 0.0100000 0.0000000 0.0200000
+ 0.0100000 0.0100000-0.0100000
+ *missing* 0.0200000 0.0000000
+ 0.0300000 0.0300000 0.0300000
+ 0.0000000 0.0000000 0.0000000
+";
+
+    #[test]
+    fn crg_good_file() {
+        let d = tempfile::tempdir().unwrap();
+        let c = read_crg(write(&d, "a.crg", CRG)).unwrap();
+        assert_eq!(c.v, vec![-1.0, 0.0, 1.0]);
+        assert_eq!(c.u.len(), 5);
+        assert!((c.u[4] - 0.4).abs() < 1e-15);
+        assert!(c.comment.contains("test road"));
+        assert_eq!(c.z[2][1], -0.01);
+        assert!(c.z[0][2].is_nan());
+        // left track (v = +0.5): between sections 2 and 3
+        let p = c.profile(0.5, Some(-1.0)).unwrap();
+        assert!((p.left[0] - 0.01).abs() < 1e-15);
+        assert!((p.left[1] - 0.0).abs() < 1e-15);
+        let r = p.right.as_ref().unwrap();
+        assert!((r[1] - 0.01).abs() < 1e-15);
+        assert!(
+            (r[2] - 0.02).abs() < 1e-15,
+            "missing value takes the nearest section's"
+        );
+        assert!((p.dx - 0.1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn crg_explicit_u_and_ldfi() {
+        let text = "$ROAD_CRG\nREFERENCE_LINE_INCREMENT = 1.0\n$\n$KD_Definition\n#:LDFI\nD:reference line u,m\nD:long section at v = 0.0,m\n$\n$$$$\n               0.000            0.100000\n               2.000            0.300000\n";
+        let c = parse_crg(text).unwrap();
+        assert_eq!(c.u, vec![0.0, 2.0]);
+        assert!(!c.uniform);
+        let m = c.measured(0.0, None).unwrap();
+        assert!((m.height(Track::Left, 1.0) - 0.2).abs() < 1e-15);
+        assert!(c.profile(0.0, None).is_err());
+        let bad = text.replace("               2.000", "              -2.000");
+        let e = err_text(parse_crg(&bad));
+        assert!(
+            e.contains("line 11") && e.contains("does not increase"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn crg_bad_files_name_the_line() {
+        let d = tempfile::tempdir().unwrap();
+        let e = err_text(read_crg(write(
+            &d,
+            "k.crg",
+            &CRG.replace(
+                "REFERENCE_LINE_INCREMENT = 0.1",
+                "REFERENCE_LINE_INCREMENT 0.1",
+            ),
+        )));
+        assert!(e.contains("line 7") && e.contains("KEY = value"), "{e}");
+        let e = err_text(parse_crg(&CRG.replace("= 0.1\n", "= abc\n")));
+        assert!(e.contains("line 7") && e.contains("not a number"), "{e}");
+        let e = err_text(parse_crg(&CRG.replace("$KD_Definition", "$KD_DEFINITON")));
+        assert!(e.contains("line 13") && e.contains("unknown block"), "{e}");
+        let e = err_text(parse_crg(&CRG.replace("#:LRFI", "#:KRBI")));
+        assert!(e.contains("line 14") && e.contains("KRBI"), "{e}");
+        let e = err_text(parse_crg(&CRG.replace(
+            " 0.0300000 0.0300000 0.0300000",
+            " 0.0300000 0.03x0000 0.0300000",
+        )));
+        assert!(e.contains("line 25") && e.contains("not a number"), "{e}");
+        let e = err_text(parse_crg(
+            &CRG.replace(" 0.0300000 0.0300000 0.0300000", " 0.0300000 0.0300000"),
+        ));
+        assert!(
+            e.contains("line 25") && e.contains("expected 3 values"),
+            "{e}"
+        );
+        let e = err_text(parse_crg(&CRG.replace("= 0.4\n", "= 0.5\n")));
+        assert!(e.contains("line 26") && e.contains("needs 6"), "{e}");
+        let e = err_text(parse_crg(
+            &CRG.replace("D:long section 2,m", "Q long section 2"),
+        ));
+        assert!(
+            e.contains("line 17") && e.contains("unexpected record"),
+            "{e}"
+        );
+    }
+}
