@@ -485,7 +485,9 @@ mod tests {
 
     #[test]
     fn independent_tracks_average_to_zero_correlation() {
-        let n = 200;
+        // per seed ρ(0) scatters with std ≈ sqrt(ΣA⁴/(2(ΣA²)²)) ≈ 0.45 (N = 1024):
+        // 1000 seeds give a standard error ≈ 0.014
+        let n = 1000;
         let mean: f64 = (0..n)
             .map(|seed| {
                 let spec =
@@ -497,12 +499,13 @@ mod tests {
             })
             .sum::<f64>()
             / n as f64;
+        println!("mean zero-lag correlation over {n} seeds: {mean}");
         assert!(mean.abs() < 0.1, "mean zero-lag correlation {mean}");
     }
 
     #[test]
     fn mean_kurtosis_matches_the_finite_sum_expectation() {
-        let seeds = 200;
+        let seeds = 500;
         let spec0 = RoadSpec::from_class(RoadClass::C, 102.4, 0.01, 0);
         let want = expected_kurtosis(&spec0);
         assert!((want - 2.40).abs() < 0.05, "expected {want}");
@@ -516,6 +519,7 @@ mod tests {
             })
             .sum::<f64>()
             / seeds as f64;
+        println!("mean kurtosis over {seeds} seeds: {mean}, expected {want}");
         assert!(
             (mean - want).abs() < 0.05,
             "mean kurtosis {mean}, expected {want}"
