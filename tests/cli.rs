@@ -5,7 +5,11 @@ use std::process::Command;
 
 fn wheelroad(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 #[test]
@@ -21,7 +25,17 @@ fn modal_json_has_the_documented_shape() {
     let names: Vec<&str> = dofs.iter().map(|d| d["name"].as_str().unwrap()).collect();
     assert_eq!(
         names,
-        ["body.z", "body.pitch", "body.roll", "wheel.frontRight.z", "wheel.frontLeft.z", "bogie.right.z", "bogie.right.pitch", "bogie.left.z", "bogie.left.pitch"]
+        [
+            "body.z",
+            "body.pitch",
+            "body.roll",
+            "wheel.frontRight.z",
+            "wheel.frontLeft.z",
+            "bogie.right.z",
+            "bogie.right.pitch",
+            "bogie.left.z",
+            "bogie.left.pitch"
+        ]
     );
     let units: Vec<&str> = dofs.iter().map(|d| d["unit"].as_str().unwrap()).collect();
     assert_eq!(units, ["m", "rad", "rad", "m", "m", "m", "rad", "m", "rad"]);

@@ -71,9 +71,7 @@ pub struct Envelope {
 /// (see the module documentation for the method and its accuracy).
 pub fn envelope(profile: &Profile, track: Track, radius: f64) -> Result<Envelope> {
     if !(radius > 0.0 && radius.is_finite()) {
-        return Err(RoadError::Invalid(format!(
-            "wheel radius {radius} must be positive"
-        )));
+        return Err(RoadError::Invalid(format!("wheel radius {radius} must be positive")));
     }
     let y = profile.track(track);
     let n = y.len();
@@ -211,11 +209,7 @@ impl Envelope {
 /// `k_xy = −(k_R − k_T) sin α cos α`. Returns (k_x, k_y, k_xy).
 pub fn stiffness_xy(k_r: f64, k_t: f64, alpha: f64) -> (f64, f64, f64) {
     let (s, c) = alpha.sin_cos();
-    (
-        k_r * s * s + k_t * c * c,
-        k_r * c * c + k_t * s * s,
-        -(k_r - k_t) * s * c,
-    )
+    (k_r * s * s + k_t * c * c, k_r * c * c + k_t * s * s, -(k_r - k_t) * s * c)
 }
 
 #[cfg(test)]
@@ -285,11 +279,7 @@ mod tests {
             } else {
                 between += 1;
                 let want = h + (r * r - (xs - x) * (xs - x)).sqrt();
-                assert!(
-                    (e.ye[k] - want).abs() < 1e-12,
-                    "k {k}: {} vs {want}",
-                    e.ye[k]
-                );
+                assert!((e.ye[k] - want).abs() < 1e-12, "k {k}: {} vs {want}", e.ye[k]);
                 // contact on the corner, ahead of the centre: excited early
                 assert!((e.contact_x[k] - xs).abs() < 1e-12 && e.ry[k] > 0.0 && e.alpha[k] > 0.0);
                 assert!((e.rx[k].hypot(e.ry[k]) - r).abs() < 1e-12);
@@ -333,12 +323,9 @@ mod tests {
     #[test]
     fn fast_equals_brute_force() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(9);
-        for (n, dx, r, periodic) in [
-            (3000, 0.01, 0.37, false),
-            (2000, 0.01, 0.5, true),
-            (500, 0.05, 0.02, false),
-            (400, 0.1, 3.0, true),
-        ] {
+        for (n, dx, r, periodic) in
+            [(3000, 0.01, 0.37, false), (2000, 0.01, 0.5, true), (500, 0.05, 0.02, false), (400, 0.1, 3.0, true)]
+        {
             // rough white noise plus steps and a spike: many crossings
             let y: Vec<f64> = (0..n)
                 .map(|k| {
@@ -351,12 +338,7 @@ mod tests {
             let e = envelope(&p, Track::Left, r).unwrap();
             let b = brute(&p, r);
             for k in 0..n {
-                assert!(
-                    (e.ye[k] - b[k].0).abs() < 1e-12,
-                    "n {n} k {k}: {} vs {}",
-                    e.ye[k],
-                    b[k].0
-                );
+                assert!((e.ye[k] - b[k].0).abs() < 1e-12, "n {n} k {k}: {} vs {}", e.ye[k], b[k].0);
             }
         }
         // and a generated rough road

@@ -69,29 +69,18 @@ impl Measured {
         let x0 = self.x[0];
         let span = self.x[self.x.len() - 1] - x0;
         let n = (span / dx * (1.0 + 1e-12)).floor() as usize + 1;
-        let at = |t: Track| {
-            (0..n)
-                .map(|k| self.height(t, x0 + k as f64 * dx))
-                .collect::<Vec<f64>>()
-        };
+        let at = |t: Track| (0..n).map(|k| self.height(t, x0 + k as f64 * dx)).collect::<Vec<f64>>();
         let right = self.right.as_ref().map(|_| at(Track::Right));
         Profile::from_samples(x0, dx, at(Track::Left), right)
     }
 }
 
 fn perr(file: &str, line: usize, msg: impl Into<String>) -> RoadError {
-    RoadError::Parse {
-        file: file.to_string(),
-        line,
-        msg: msg.into(),
-    }
+    RoadError::Parse { file: file.to_string(), line, msg: msg.into() }
 }
 
 fn read(path: &Path) -> Result<(String, String)> {
-    let text = std::fs::read(path).map_err(|e| RoadError::Io {
-        path: path.display().to_string(),
-        source: e,
-    })?;
+    let text = std::fs::read(path).map_err(|e| RoadError::Io { path: path.display().to_string(), source: e })?;
     // OpenCRG is ISO-8859-1: map bytes to chars so any file reads.
     let text = match String::from_utf8(text) {
         Ok(s) => s,
@@ -121,18 +110,12 @@ fn parse_csv_named(text: &str, file: &str) -> Result<Measured> {
         if body.is_empty() {
             continue;
         }
-        let fields: Vec<&str> = body
-            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
-            .filter(|f| !f.is_empty())
-            .collect();
+        let fields: Vec<&str> =
+            body.split(|c: char| c == ',' || c == ';' || c.is_whitespace()).filter(|f| !f.is_empty()).collect();
         if !seen_row && fields[0].parse::<f64>().is_err() {
             seen_row = true;
             if !(2..=3).contains(&fields.len()) {
-                return Err(perr(
-                    file,
-                    line,
-                    format!("header names {} columns; expected 2 or 3", fields.len()),
-                ));
+                return Err(perr(file, line, format!("header names {} columns; expected 2 or 3", fields.len())));
             }
             cols = Some(fields.len());
             continue;
@@ -140,18 +123,10 @@ fn parse_csv_named(text: &str, file: &str) -> Result<Measured> {
         seen_row = true;
         let want = *cols.get_or_insert(fields.len());
         if !(2..=3).contains(&want) {
-            return Err(perr(
-                file,
-                line,
-                format!("{want} columns; expected x,z or x,z_left,z_right"),
-            ));
+            return Err(perr(file, line, format!("{want} columns; expected x,z or x,z_left,z_right")));
         }
         if fields.len() != want {
-            return Err(perr(
-                file,
-                line,
-                format!("expected {want} columns, found {}", fields.len()),
-            ));
+            return Err(perr(file, line, format!("expected {want} columns, found {}", fields.len())));
         }
         let mut v = [0.0; 3];
         for (c, f) in fields.iter().enumerate() {
@@ -159,21 +134,11 @@ fn parse_csv_named(text: &str, file: &str) -> Result<Measured> {
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    perr(
-                        file,
-                        line,
-                        format!("column {}: '{f}' is not a number", c + 1),
-                    )
-                })?;
+                .ok_or_else(|| perr(file, line, format!("column {}: '{f}' is not a number", c + 1)))?;
         }
         if let Some(&prev) = x.last() {
             if !(v[0] > prev) {
-                return Err(perr(
-                    file,
-                    line,
-                    format!("x = {} does not increase (previous x = {prev})", v[0]),
-                ));
+                return Err(perr(file, line, format!("x = {} does not increase (previous x = {prev})", v[0])));
             }
         }
         x.push(v[0]);
@@ -185,11 +150,7 @@ fn parse_csv_named(text: &str, file: &str) -> Result<Measured> {
     if x.is_empty() {
         return Err(perr(file, text.lines().count().max(1), "no data rows"));
     }
-    Ok(Measured {
-        x,
-        left: l,
-        right: (cols == Some(3)).then_some(r),
-    })
+    Ok(Measured { x, left: l, right: (cols == Some(3)).then_some(r) })
 }
 
 /// A parsed OpenCRG file: long sections on the u grid.
@@ -267,13 +228,7 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
                 "ROAD_CRG" => Block::Road,
                 "KD_DEFINITION" => Block::Kd,
                 "ROAD_CRG_OPTS" | "ROAD_CRG_MODS" => Block::Skip,
-                "ROAD_CRG_FILE" => {
-                    return Err(perr(
-                        file,
-                        line,
-                        "$ROAD_CRG_FILE includes are not supported",
-                    ))
-                }
+                "ROAD_CRG_FILE" => return Err(perr(file, line, "$ROAD_CRG_FILE includes are not supported")),
                 other => return Err(perr(file, line, format!("unknown block ${other}"))),
             };
             continue;
@@ -281,20 +236,17 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
         match block {
             Block::Road | Block::Skip => {
                 let Some((k, v)) = body.split_once('=') else {
-                    return Err(perr(
-                        file,
-                        line,
-                        format!("expected KEY = value, found '{body}'"),
-                    ));
+                    return Err(perr(file, line, format!("expected KEY = value, found '{body}'")));
                 };
                 let k = k.trim().to_ascii_uppercase();
                 if k.is_empty() {
                     return Err(perr(file, line, format!("record without a key: '{body}'")));
                 }
                 if block == Block::Road {
-                    let v: f64 = v.trim().parse().map_err(|_| {
-                        perr(file, line, format!("{k}: '{}' is not a number", v.trim()))
-                    })?;
+                    let v: f64 = v
+                        .trim()
+                        .parse()
+                        .map_err(|_| perr(file, line, format!("{k}: '{}' is not a number", v.trim())))?;
                     keys.push((k, v));
                 }
             }
@@ -304,20 +256,11 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
                         "LRFI" => 10,
                         "LDFI" => 20,
                         other => {
-                            return Err(perr(
-                                file,
-                                line,
-                                format!("data format {other} not supported (LRFI, LDFI)"),
-                            ))
+                            return Err(perr(file, line, format!("data format {other} not supported (LRFI, LDFI)")))
                         }
                     });
                 } else if let Some(d) = body.strip_prefix("D:") {
-                    let name = d
-                        .split(',')
-                        .next()
-                        .unwrap_or("")
-                        .trim()
-                        .to_ascii_lowercase();
+                    let name = d.split(',').next().unwrap_or("").trim().to_ascii_lowercase();
                     if name.is_empty() {
                         return Err(perr(file, line, "D: channel without a name"));
                     }
@@ -326,48 +269,25 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
                     } else if name.starts_with("reference line") {
                         Chan::Ignored
                     } else {
-                        let v = name
-                            .split_once("v =")
-                            .or_else(|| name.split_once("v="))
-                            .map(|(_, v)| {
-                                v.trim().parse::<f64>().map_err(|_| {
-                                    perr(file, line, format!("cannot read v in '{name}'"))
-                                })
-                            });
+                        let v = name.split_once("v =").or_else(|| name.split_once("v=")).map(|(_, v)| {
+                            v.trim().parse::<f64>().map_err(|_| perr(file, line, format!("cannot read v in '{name}'")))
+                        });
                         Chan::Section(v.transpose()?)
                     });
-                } else if body.len() > 1
-                    && body.as_bytes()[1] == b':'
-                    && body.as_bytes()[0].is_ascii_uppercase()
-                {
+                } else if body.len() > 1 && body.as_bytes()[1] == b':' && body.as_bytes()[0].is_ascii_uppercase() {
                     // U:, V: … virtual channels: not in the data
                 } else {
-                    return Err(perr(
-                        file,
-                        line,
-                        format!("unexpected record in $KD_Definition: '{body}'"),
-                    ));
+                    return Err(perr(file, line, format!("unexpected record in $KD_Definition: '{body}'")));
                 }
             }
             Block::Ct => unreachable!("handled above"),
-            Block::None => {
-                return Err(perr(
-                    file,
-                    line,
-                    format!("record outside any block: '{body}'"),
-                ))
-            }
+            Block::None => return Err(perr(file, line, format!("record outside any block: '{body}'"))),
         }
     }
     let eof = lines.len().max(1);
-    let data_start =
-        data_start.ok_or_else(|| perr(file, eof, "no $$$$ separator before the data"))?;
-    let width =
-        format.ok_or_else(|| perr(file, data_start, "no #: data format in $KD_Definition"))?;
-    let nsec = chans
-        .iter()
-        .filter(|c| matches!(c, Chan::Section(_)))
-        .count();
+    let data_start = data_start.ok_or_else(|| perr(file, eof, "no $$$$ separator before the data"))?;
+    let width = format.ok_or_else(|| perr(file, data_start, "no #: data format in $KD_Definition"))?;
+    let nsec = chans.iter().filter(|c| matches!(c, Chan::Section(_))).count();
     if nsec == 0 {
         return Err(perr(file, data_start, "no long-section D: channel"));
     }
@@ -396,35 +316,20 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
                 break;
             }
             if got == need {
-                return Err(perr(
-                    file,
-                    line,
-                    format!("more than {nch} values in a data row"),
-                ));
+                return Err(perr(file, line, format!("more than {nch} values in a data row")));
             }
             let v = if t.starts_with('*') {
                 f64::NAN
             } else {
                 t.parse::<f64>().map_err(|_| {
-                    perr(
-                        file,
-                        line,
-                        format!(
-                            "field {} ('{t}') is not a number ({width}-character fields)",
-                            f + 1
-                        ),
-                    )
+                    perr(file, line, format!("field {} ('{t}') is not a number ({width}-character fields)", f + 1))
                 })?
             };
             values.push(v);
             got += 1;
         }
         if got < need {
-            return Err(perr(
-                file,
-                line,
-                format!("expected {need} values in this record, found {got}"),
-            ));
+            return Err(perr(file, line, format!("expected {need} values in this record, found {got}")));
         }
         if values.len() == nch {
             rows.push((line, std::mem::take(&mut values)));
@@ -443,11 +348,7 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
         for (line, r) in &rows {
             if let Some(&p) = u.last() {
                 if !(r[c] > p) {
-                    return Err(perr(
-                        file,
-                        *line,
-                        format!("u = {} does not increase (previous u = {p})", r[c]),
-                    ));
+                    return Err(perr(file, *line, format!("u = {} does not increase (previous u = {p})", r[c])));
                 }
             }
             u.push(r[c]);
@@ -455,19 +356,10 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
         (u, false)
     } else {
         let s = key("REFERENCE_LINE_START_U").unwrap_or(0.0);
-        let inc = key("REFERENCE_LINE_INCREMENT").ok_or_else(|| {
-            perr(
-                file,
-                data_start,
-                "REFERENCE_LINE_INCREMENT missing in $ROAD_CRG",
-            )
-        })?;
+        let inc = key("REFERENCE_LINE_INCREMENT")
+            .ok_or_else(|| perr(file, data_start, "REFERENCE_LINE_INCREMENT missing in $ROAD_CRG"))?;
         if !(inc > 0.0) {
-            return Err(perr(
-                file,
-                data_start,
-                format!("REFERENCE_LINE_INCREMENT = {inc} must be positive"),
-            ));
+            return Err(perr(file, data_start, format!("REFERENCE_LINE_INCREMENT = {inc} must be positive")));
         }
         if let Some(e) = key("REFERENCE_LINE_END_U") {
             let want = ((e - s) / inc).round() as usize + 1;
@@ -475,10 +367,7 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
                 return Err(perr(
                     file,
                     rows[rows.len() - 1].0,
-                    format!(
-                        "{} data rows, but u = {s} … {e} step {inc} needs {want}",
-                        rows.len()
-                    ),
+                    format!("{} data rows, but u = {s} … {e} step {inc} needs {want}", rows.len()),
                 ));
             }
         }
@@ -512,20 +401,10 @@ fn parse_crg_named(text: &str, file: &str) -> Result<Crg> {
     }
     for w in v.windows(2) {
         if !(w[1] > w[0]) {
-            return Err(perr(
-                file,
-                data_start,
-                format!("long sections' v do not increase ({} then {})", w[0], w[1]),
-            ));
+            return Err(perr(file, data_start, format!("long sections' v do not increase ({} then {})", w[0], w[1])));
         }
     }
-    Ok(Crg {
-        comment,
-        u,
-        v,
-        z,
-        uniform,
-    })
+    Ok(Crg { comment, u, v, z, uniform })
 }
 
 impl Crg {
@@ -545,11 +424,7 @@ impl Crg {
                     // nearest valid section in v
                     (0..ns)
                         .filter(|&t| self.z[t][k].is_finite())
-                        .min_by(|&a, &b| {
-                            (self.v[a] - self.v[s])
-                                .abs()
-                                .total_cmp(&(self.v[b] - self.v[s]).abs())
-                        })
+                        .min_by(|&a, &b| (self.v[a] - self.v[s]).abs().total_cmp(&(self.v[b] - self.v[s]).abs()))
                         .map(|t| self.z[t][k])
                 };
                 let val = if j == 0 {
@@ -563,9 +438,7 @@ impl Crg {
                         _ => None,
                     }
                 };
-                val.ok_or_else(|| {
-                    RoadError::Invalid(format!("no valid height at u = {}", self.u[k]))
-                })
+                val.ok_or_else(|| RoadError::Invalid(format!("no valid height at u = {}", self.u[k])))
             })
             .collect()
     }
@@ -584,9 +457,7 @@ impl Crg {
     /// [`Measured::resample`]).
     pub fn profile(&self, v_left: f64, v_right: Option<f64>) -> Result<Profile> {
         if !self.uniform || self.u.len() < 2 {
-            return Err(RoadError::Invalid(
-                "CRG u grid is not uniform; resample it".into(),
-            ));
+            return Err(RoadError::Invalid("CRG u grid is not uniform; resample it".into()));
         }
         let m = self.measured(v_left, v_right)?;
         Profile::from_samples(self.u[0], self.u[1] - self.u[0], m.left, m.right)
@@ -600,10 +471,7 @@ mod tests {
 
     fn write(dir: &tempfile::TempDir, name: &str, text: &str) -> std::path::PathBuf {
         let p = dir.path().join(name);
-        std::fs::File::create(&p)
-            .unwrap()
-            .write_all(text.as_bytes())
-            .unwrap();
+        std::fs::File::create(&p).unwrap().write_all(text.as_bytes()).unwrap();
         p
     }
 
@@ -614,11 +482,8 @@ mod tests {
     #[test]
     fn csv_good_files() {
         let d = tempfile::tempdir().unwrap();
-        let p = write(
-            &d,
-            "a.csv",
-            "# measured\nx,z_left,z_right\n0.0, 0.01, 0.02\n0.5,0.03,-0.01 # note\n\n1.0;0.0;0.0\n",
-        );
+        let p =
+            write(&d, "a.csv", "# measured\nx,z_left,z_right\n0.0, 0.01, 0.02\n0.5,0.03,-0.01 # note\n\n1.0;0.0;0.0\n");
         let m = read_csv(&p).unwrap();
         assert_eq!(m.x, vec![0.0, 0.5, 1.0]);
         assert_eq!(m.left, vec![0.01, 0.03, 0.0]);
@@ -636,20 +501,11 @@ mod tests {
     fn csv_bad_files_name_the_line() {
         let d = tempfile::tempdir().unwrap();
         let e = err_text(read_csv(write(&d, "m.csv", "x,zl,zr\n0,0,0\n1,0\n")));
-        assert!(
-            e.contains("line 3") && e.contains("expected 3 columns"),
-            "{e}"
-        );
+        assert!(e.contains("line 3") && e.contains("expected 3 columns"), "{e}");
         let e = err_text(read_csv(write(&d, "t.csv", "0,0\n# c\n1,abc\n")));
-        assert!(
-            e.contains("line 3") && e.contains("'abc' is not a number"),
-            "{e}"
-        );
+        assert!(e.contains("line 3") && e.contains("'abc' is not a number"), "{e}");
         let e = err_text(read_csv(write(&d, "n.csv", "0,0\n1,0\n0.5,0\n")));
-        assert!(
-            e.contains("line 3") && e.contains("does not increase"),
-            "{e}"
-        );
+        assert!(e.contains("line 3") && e.contains("does not increase"), "{e}");
         let e = err_text(read_csv(write(&d, "h.csv", "0,0\nx,z\n")));
         assert!(e.contains("line 2"), "{e}");
         assert!(e.contains("n.csv") || e.contains("h.csv"));
@@ -704,10 +560,7 @@ $$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
         assert!((p.left[1] - 0.0).abs() < 1e-15);
         let r = p.right.as_ref().unwrap();
         assert!((r[1] - 0.01).abs() < 1e-15);
-        assert!(
-            (r[2] - 0.02).abs() < 1e-15,
-            "missing value takes the nearest section's"
-        );
+        assert!((r[2] - 0.02).abs() < 1e-15, "missing value takes the nearest section's");
         assert!((p.dx - 0.1).abs() < 1e-15);
     }
 
@@ -722,10 +575,7 @@ $$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
         assert!(c.profile(0.0, None).is_err());
         let bad = text.replace("               2.000", "              -2.000");
         let e = err_text(parse_crg(&bad));
-        assert!(
-            e.contains("line 11") && e.contains("does not increase"),
-            "{e}"
-        );
+        assert!(e.contains("line 11") && e.contains("does not increase"), "{e}");
     }
 
     #[test]
@@ -734,10 +584,7 @@ $$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
         let e = err_text(read_crg(write(
             &d,
             "k.crg",
-            &CRG.replace(
-                "REFERENCE_LINE_INCREMENT = 0.1",
-                "REFERENCE_LINE_INCREMENT 0.1",
-            ),
+            &CRG.replace("REFERENCE_LINE_INCREMENT = 0.1", "REFERENCE_LINE_INCREMENT 0.1"),
         )));
         assert!(e.contains("line 7") && e.contains("KEY = value"), "{e}");
         let e = err_text(parse_crg(&CRG.replace("= 0.1\n", "= abc\n")));
@@ -746,26 +593,13 @@ $$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
         assert!(e.contains("line 13") && e.contains("unknown block"), "{e}");
         let e = err_text(parse_crg(&CRG.replace("#:LRFI", "#:KRBI")));
         assert!(e.contains("line 14") && e.contains("KRBI"), "{e}");
-        let e = err_text(parse_crg(&CRG.replace(
-            " 0.0300000 0.0300000 0.0300000",
-            " 0.0300000 0.03x0000 0.0300000",
-        )));
+        let e = err_text(parse_crg(&CRG.replace(" 0.0300000 0.0300000 0.0300000", " 0.0300000 0.03x0000 0.0300000")));
         assert!(e.contains("line 25") && e.contains("not a number"), "{e}");
-        let e = err_text(parse_crg(
-            &CRG.replace(" 0.0300000 0.0300000 0.0300000", " 0.0300000 0.0300000"),
-        ));
-        assert!(
-            e.contains("line 25") && e.contains("expected 3 values"),
-            "{e}"
-        );
+        let e = err_text(parse_crg(&CRG.replace(" 0.0300000 0.0300000 0.0300000", " 0.0300000 0.0300000")));
+        assert!(e.contains("line 25") && e.contains("expected 3 values"), "{e}");
         let e = err_text(parse_crg(&CRG.replace("= 0.4\n", "= 0.5\n")));
         assert!(e.contains("line 26") && e.contains("needs 6"), "{e}");
-        let e = err_text(parse_crg(
-            &CRG.replace("D:long section 2,m", "Q long section 2"),
-        ));
-        assert!(
-            e.contains("line 17") && e.contains("unexpected record"),
-            "{e}"
-        );
+        let e = err_text(parse_crg(&CRG.replace("D:long section 2,m", "Q long section 2")));
+        assert!(e.contains("line 17") && e.contains("unexpected record"), "{e}");
     }
 }

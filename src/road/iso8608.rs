@@ -142,10 +142,7 @@ impl RoadClass {
         if !(s0 > 0.0 && s0.is_finite()) {
             return None;
         }
-        RoadClass::ALL
-            .iter()
-            .copied()
-            .find(|c| s0 >= c.s0_lower() && s0 < c.s0_upper())
+        RoadClass::ALL.iter().copied().find(|c| s0 >= c.s0_lower() && s0 < c.s0_upper())
     }
 
     /// Class from its letter (`'A'` … `'H'`, either case).
@@ -251,19 +248,13 @@ impl RoadSpec {
             return bad(format!("length = {} must be positive", self.length));
         }
         if self.samples() < 4 {
-            return bad(format!(
-                "length/dx = {} gives fewer than 4 samples",
-                self.length / self.dx
-            ));
+            return bad(format!("length/dx = {} gives fewer than 4 samples", self.length / self.dx));
         }
         if self.tracks != 1 && self.tracks != 2 {
             return bad(format!("tracks = {} must be 1 or 2", self.tracks));
         }
         if !(-1.0..=1.0).contains(&self.correlation) {
-            return bad(format!(
-                "correlation R = {} must be in [-1, 1]",
-                self.correlation
-            ));
+            return bad(format!("correlation R = {} must be in [-1, 1]", self.correlation));
         }
         if let Some(l) = self.contact_length {
             if !(l >= 0.0 && l.is_finite()) {
@@ -335,8 +326,7 @@ fn inverse(n: usize, spectrum: &mut [Complex<f64>]) -> Vec<f64> {
     let mut out = c2r.make_output_vec();
     // X_0 and X_{N/2} are zero (no DC, no Nyquist), so realfft's
     // requirement of real end bins holds and `process` cannot fail.
-    c2r.process(spectrum, &mut out)
-        .expect("real end bins are zero");
+    c2r.process(spectrum, &mut out).expect("real end bins are zero");
     out
 }
 
@@ -424,9 +414,7 @@ mod tests {
             let p = generate(&spec).unwrap();
             let dw = spec.d_omega();
             let n = spec.samples();
-            let want: f64 = (1..n / 2)
-                .map(|i| psd(spec.s0, 2.0, i as f64 * dw) * dw)
-                .sum();
+            let want: f64 = (1..n / 2).map(|i| psd(spec.s0, 2.0, i as f64 * dw) * dw).sum();
             assert!((var(&p.left) / want - 1.0).abs() < 1e-10, "seed {seed}");
             // (the blended right track has harmonic amplitudes²
             // A²(1 + 2Rq cos(φ−ψ)): its PSD is kept only in expectation)
@@ -449,11 +437,7 @@ mod tests {
             -7.84885526414502710e-3,
         ];
         for (k, want) in pinned.iter().enumerate() {
-            assert!(
-                (p.left[k] - want).abs() < 1e-15,
-                "sample {k}: {:e}",
-                p.left[k]
-            );
+            assert!((p.left[k] - want).abs() < 1e-15, "sample {k}: {:e}", p.left[k]);
         }
     }
 

@@ -95,29 +95,14 @@ impl Profile {
             return Err(RoadError::Invalid(format!("dx = {dx} must be positive")));
         }
         if left.is_empty() {
-            return Err(RoadError::Invalid(
-                "a profile needs at least one sample".into(),
-            ));
+            return Err(RoadError::Invalid("a profile needs at least one sample".into()));
         }
         if let Some(r) = &right {
             if r.len() != left.len() {
-                return Err(RoadError::Invalid(format!(
-                    "right track has {} samples, left {}",
-                    r.len(),
-                    left.len()
-                )));
+                return Err(RoadError::Invalid(format!("right track has {} samples, left {}", r.len(), left.len())));
             }
         }
-        Ok(Profile {
-            dx,
-            x0,
-            left,
-            right,
-            periodic: false,
-            s0: None,
-            waviness: None,
-            seed: None,
-        })
+        Ok(Profile { dx, x0, left, right, periodic: false, s0: None, waviness: None, seed: None })
     }
 
     /// Number of samples N.

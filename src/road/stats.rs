@@ -108,17 +108,11 @@ pub fn periodogram(z: &[f64], dx: f64) -> Result<Psd> {
     check_dx(dx)?;
     let n = z.len();
     if n < 4 {
-        return Err(RoadError::Invalid(
-            "a periodogram needs at least 4 samples".into(),
-        ));
+        return Err(RoadError::Invalid("a periodogram needs at least 4 samples".into()));
     }
     let w = vec![1.0; n];
     let (omega, s, dw) = windowed(z, dx, &w);
-    Ok(Psd {
-        omega,
-        s,
-        d_omega: dw,
-    })
+    Ok(Psd { omega, s, d_omega: dw })
 }
 
 /// `S_i = c_i |Σ w_k (z_k − z̄_w) e^{−2πi ik/N}|² / (ΔΩ · N · Σ w_k²)`,
@@ -130,8 +124,7 @@ fn windowed(z: &[f64], dx: f64, w: &[f64]) -> (Vec<f64>, Vec<f64>, f64) {
     let mut planner = RealFftPlanner::<f64>::new();
     let r2c = planner.plan_fft_forward(n);
     let mut spec = r2c.make_output_vec();
-    r2c.process(&mut buf, &mut spec)
-        .expect("buffer lengths match the plan");
+    r2c.process(&mut buf, &mut spec).expect("buffer lengths match the plan");
     let dw = TAU / (n as f64 * dx);
     let sw2: f64 = w.iter().map(|w| w * w).sum();
     let norm = 1.0 / (dw * n as f64 * sw2);
@@ -153,14 +146,9 @@ fn windowed(z: &[f64], dx: f64, w: &[f64]) -> (Vec<f64>, Vec<f64>, f64) {
 pub fn welch(z: &[f64], dx: f64, segment: usize) -> Result<Psd> {
     check_dx(dx)?;
     if segment < 8 || segment > z.len() {
-        return Err(RoadError::Invalid(format!(
-            "Welch segment of {segment} samples for a track of {}",
-            z.len()
-        )));
+        return Err(RoadError::Invalid(format!("Welch segment of {segment} samples for a track of {}", z.len())));
     }
-    let w: Vec<f64> = (0..segment)
-        .map(|k| (PI * k as f64 / segment as f64).sin().powi(2))
-        .collect();
+    let w: Vec<f64> = (0..segment).map(|k| (PI * k as f64 / segment as f64).sin().powi(2)).collect();
     let step = segment / 2;
     let mut acc: Option<(Vec<f64>, Vec<f64>, f64)> = None;
     let mut count = 0usize;
@@ -207,9 +195,7 @@ pub fn fit_iso(psd: &Psd) -> Result<IsoFit> {
         .map(|(w, s)| ((w / OMEGA0).ln(), s.ln()))
         .collect();
     if pts.len() < 2 {
-        return Err(RoadError::Invalid(
-            "fewer than 2 PSD points in the ISO band".into(),
-        ));
+        return Err(RoadError::Invalid("fewer than 2 PSD points in the ISO band".into()));
     }
     let n = pts.len() as f64;
     let mx = pts.iter().map(|p| p.0).sum::<f64>() / n;
@@ -217,18 +203,11 @@ pub fn fit_iso(psd: &Psd) -> Result<IsoFit> {
     let sxx: f64 = pts.iter().map(|p| (p.0 - mx).powi(2)).sum();
     let sxy: f64 = pts.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
     if sxx == 0.0 {
-        return Err(RoadError::Invalid(
-            "PSD points in the ISO band span no range of Ω".into(),
-        ));
+        return Err(RoadError::Invalid("PSD points in the ISO band span no range of Ω".into()));
     }
     let slope = sxy / sxx;
     let s0 = (my - slope * mx).exp();
-    Ok(IsoFit {
-        s0,
-        waviness: -slope,
-        class: RoadClass::from_s0(s0),
-        points: pts.len(),
-    })
+    Ok(IsoFit { s0, waviness: -slope, class: RoadClass::from_s0(s0), points: pts.len() })
 }
 
 /// Amplitude histogram: `bins` equal bins over [min, max] (the last bin
@@ -244,29 +223,15 @@ pub struct Histogram {
 /// Histogram of the samples in `bins` bins.
 pub fn histogram(z: &[f64], bins: usize) -> Result<Histogram> {
     if z.is_empty() || bins == 0 {
-        return Err(RoadError::Invalid(
-            "histogram of an empty track or with 0 bins".into(),
-        ));
+        return Err(RoadError::Invalid("histogram of an empty track or with 0 bins".into()));
     }
     let min = z.iter().copied().fold(f64::INFINITY, f64::min);
     let max = z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let width = (max - min) / bins as f64;
-    let edges = (0..=bins)
-        .map(|i| {
-            if i == bins {
-                max
-            } else {
-                min + i as f64 * width
-            }
-        })
-        .collect();
+    let edges = (0..=bins).map(|i| if i == bins { max } else { min + i as f64 * width }).collect();
     let mut counts = vec![0usize; bins];
     for &v in z {
-        let b = if width > 0.0 {
-            ((v - min) / width) as usize
-        } else {
-            0
-        };
+        let b = if width > 0.0 { ((v - min) / width) as usize } else { 0 };
         counts[b.min(bins - 1)] += 1;
     }
     Ok(Histogram { edges, counts })
@@ -300,11 +265,7 @@ pub fn autocorrelation(z: &[f64], circular: bool) -> Result<Correlation> {
 pub fn cross_correlation(a: &[f64], b: &[f64], circular: bool) -> Result<Correlation> {
     let n = a.len();
     if n == 0 || b.len() != n {
-        return Err(RoadError::Invalid(format!(
-            "correlation of tracks of {} and {} samples",
-            n,
-            b.len()
-        )));
+        return Err(RoadError::Invalid(format!("correlation of tracks of {} and {} samples", n, b.len())));
     }
     let center = |z: &[f64]| {
         let m = z.iter().sum::<f64>() / n as f64;
@@ -318,11 +279,7 @@ pub fn cross_correlation(a: &[f64], b: &[f64], circular: bool) -> Result<Correla
         return Err(RoadError::Invalid("correlation of a constant track".into()));
     }
     let zero_lag = ca.iter().zip(&cb).map(|(x, y)| x * y).sum::<f64>() / norm;
-    let len = if circular {
-        n
-    } else {
-        (2 * n - 1).next_power_of_two()
-    };
+    let len = if circular { n } else { (2 * n - 1).next_power_of_two() };
     let mut planner = RealFftPlanner::<f64>::new();
     let r2c = planner.plan_fft_forward(len);
     let c2r = planner.plan_fft_inverse(len);
@@ -349,9 +306,7 @@ pub fn cross_correlation(a: &[f64], b: &[f64], circular: bool) -> Result<Correla
     let (lags, values): (Vec<i64>, Vec<f64>) = if circular {
         (0..n).map(|m| (m as i64, c[m] * scale)).unzip()
     } else {
-        (-(n as i64 - 1)..n as i64)
-            .map(|m| (m, c[m.rem_euclid(len as i64) as usize] * scale))
-            .unzip()
+        (-(n as i64 - 1)..n as i64).map(|m| (m, c[m.rem_euclid(len as i64) as usize] * scale)).unzip()
     };
     let (mut max, mut max_lag) = (f64::NEG_INFINITY, 0);
     for (l, v) in lags.iter().zip(&values) {
@@ -361,13 +316,7 @@ pub fn cross_correlation(a: &[f64], b: &[f64], circular: bool) -> Result<Correla
             max_lag = *l;
         }
     }
-    Ok(Correlation {
-        lags,
-        values,
-        zero_lag,
-        max,
-        max_lag,
-    })
+    Ok(Correlation { lags, values, zero_lag, max, max_lag })
 }
 
 #[cfg(test)]
@@ -379,9 +328,7 @@ mod tests {
     fn sine_statistics_are_exact() {
         let a = 0.02;
         let per = 100_000; // samples per period
-        let z: Vec<f64> = (0..10 * per)
-            .map(|k| a * (TAU * k as f64 / per as f64).sin())
-            .collect();
+        let z: Vec<f64> = (0..10 * per).map(|k| a * (TAU * k as f64 / per as f64).sin()).collect();
         let s = Stats::of(&z).unwrap();
         assert!(s.mean.abs() < 1e-9);
         assert!((s.rq - a / 2f64.sqrt()).abs() < 1e-9);
@@ -403,10 +350,7 @@ mod tests {
             let a = spec.amplitudes();
             for i in [0usize, 10, 500, 5000] {
                 let want = a[i] * a[i] / (2.0 * spec.d_omega());
-                assert!(
-                    (psd.s[i] / want - 1.0).abs() < 1e-8,
-                    "class {class:?} i {i}"
-                );
+                assert!((psd.s[i] / want - 1.0).abs() < 1e-8, "class {class:?} i {i}");
             }
             let fit = fit_iso(&psd).unwrap();
             assert_eq!(fit.class, Some(class));
@@ -469,9 +413,7 @@ mod tests {
         let circ = cross_correlation(&a, &b, true).unwrap();
         let lin = cross_correlation(&a, &b, false).unwrap();
         for m in 0..50i64 {
-            let c: f64 = (0..50)
-                .map(|k| (a[k] - ma) * (b[(k + m as usize) % 50] - mb))
-                .sum();
+            let c: f64 = (0..50).map(|k| (a[k] - ma) * (b[(k + m as usize) % 50] - mb)).sum();
             assert!((circ.values[m as usize] - c / (na * nb).sqrt()).abs() < 1e-12);
         }
         for m in -49..50i64 {
@@ -490,12 +432,9 @@ mod tests {
         let n = 1000;
         let mean: f64 = (0..n)
             .map(|seed| {
-                let spec =
-                    RoadSpec::from_class(RoadClass::C, 10.24, 0.01, seed).with_two_tracks(0.0);
+                let spec = RoadSpec::from_class(RoadClass::C, 10.24, 0.01, seed).with_two_tracks(0.0);
                 let p = generate(&spec).unwrap();
-                cross_correlation(&p.left, p.right.as_ref().unwrap(), true)
-                    .unwrap()
-                    .zero_lag
+                cross_correlation(&p.left, p.right.as_ref().unwrap(), true).unwrap().zero_lag
             })
             .sum::<f64>()
             / n as f64;
@@ -511,19 +450,13 @@ mod tests {
         assert!((want - 2.40).abs() < 0.05, "expected {want}");
         let mean: f64 = (0..seeds)
             .map(|seed| {
-                let spec = RoadSpec {
-                    seed,
-                    ..spec0.clone()
-                };
+                let spec = RoadSpec { seed, ..spec0.clone() };
                 Stats::of(&generate(&spec).unwrap().left).unwrap().kurtosis
             })
             .sum::<f64>()
             / seeds as f64;
         println!("mean kurtosis over {seeds} seeds: {mean}, expected {want}");
-        assert!(
-            (mean - want).abs() < 0.05,
-            "mean kurtosis {mean}, expected {want}"
-        );
+        assert!((mean - want).abs() < 0.05, "mean kurtosis {mean}, expected {want}");
     }
 
     #[test]

@@ -111,11 +111,7 @@ pub struct Surface {
 impl Surface {
     /// A surface with offset 0 and μ_s = 1, after checking its parameters.
     pub fn new(kind: SurfaceKind) -> Result<Self> {
-        let s = Surface {
-            kind,
-            offset: 0.0,
-            friction_scale: 1.0,
-        };
+        let s = Surface { kind, offset: 0.0, friction_scale: 1.0 };
         s.validate()?;
         Ok(s)
     }
@@ -131,13 +127,8 @@ impl Surface {
                 Err(RoadError::Invalid(format!("{name} = {v} must be positive")))
             }
         };
-        if !self.offset.is_finite()
-            || !(self.friction_scale >= 0.0 && self.friction_scale.is_finite())
-        {
-            return bad(format!(
-                "offset {} / friction scale {} invalid",
-                self.offset, self.friction_scale
-            ));
+        if !self.offset.is_finite() || !(self.friction_scale >= 0.0 && self.friction_scale.is_finite()) {
+            return bad(format!("offset {} / friction scale {} invalid", self.offset, self.friction_scale));
         }
         match &self.kind {
             SurfaceKind::Flat | SurfaceKind::Step { .. } => Ok(()),
@@ -159,18 +150,11 @@ impl Surface {
             }
             SurfaceKind::PotHole { length, .. } => pos("pot-hole length", *length),
             SurfaceKind::Roof { length, .. } => pos("roof length", *length),
-            SurfaceKind::Sine {
-                wavelength, waves, ..
-            } => {
+            SurfaceKind::Sine { wavelength, waves, .. } => {
                 pos("sine wave length", *wavelength)?;
                 waves.map_or(Ok(()), |w| pos("number of waves", w))
             }
-            SurfaceKind::SineSweep {
-                wl_start,
-                wl_end,
-                length,
-                ..
-            } => {
+            SurfaceKind::SineSweep { wl_start, wl_end, length, .. } => {
                 pos("sweep start wave length", *wl_start)?;
                 pos("sweep end wave length", *wl_end)?;
                 pos("sweep length", *length)
@@ -181,10 +165,7 @@ impl Surface {
                 }
                 for w in points.windows(2) {
                     if !(w[1].0 > w[0].0) {
-                        return bad(format!(
-                            "poly-line x = {} does not increase after {}",
-                            w[1].0, w[0].0
-                        ));
+                        return bad(format!("poly-line x = {} does not increase after {}", w[1].0, w[0].0));
                     }
                 }
                 Ok(())
@@ -215,12 +196,7 @@ impl Surface {
                     z.clamp(-height, *height)
                 }
             }
-            SurfaceKind::Plank {
-                height,
-                length,
-                bevel,
-                x0,
-            } => {
+            SurfaceKind::Plank { height, length, bevel, x0 } => {
                 let s = x - x0;
                 if s < 0.0 || s >= *length {
                     0.0
@@ -249,12 +225,7 @@ impl Surface {
                     height * (1.0 - (s - half).abs() / half)
                 }
             }
-            SurfaceKind::Sine {
-                amplitude,
-                wavelength,
-                x0,
-                waves,
-            } => {
+            SurfaceKind::Sine { amplitude, wavelength, x0, waves } => {
                 let s = x - x0;
                 if s < 0.0 || waves.is_some_and(|w| s >= w * wavelength) {
                     0.0
@@ -262,13 +233,7 @@ impl Surface {
                     amplitude * (TAU * s / wavelength).sin()
                 }
             }
-            SurfaceKind::SineSweep {
-                amplitude,
-                wl_start,
-                wl_end,
-                length,
-                x0,
-            } => {
+            SurfaceKind::SineSweep { amplitude, wl_start, wl_end, length, x0 } => {
                 let s = x - x0;
                 if s < 0.0 || s > *length {
                     0.0
@@ -311,16 +276,12 @@ impl Surface {
     pub fn sample(&self, x_start: f64, length: f64, dx: f64) -> Result<Profile> {
         self.validate()?;
         if !(dx > 0.0 && length >= 0.0 && dx.is_finite() && length.is_finite()) {
-            return Err(RoadError::Invalid(format!(
-                "sampling length {length} with dx {dx}"
-            )));
+            return Err(RoadError::Invalid(format!("sampling length {length} with dx {dx}")));
         }
         let n = (length / dx).round() as usize + 1;
         let xs = |k: usize| x_start + k as f64 * dx;
         let left = (0..n).map(|k| self.height(Track::Left, xs(k))).collect();
-        let right = self
-            .two_tracks()
-            .then(|| (0..n).map(|k| self.height(Track::Right, xs(k))).collect());
+        let right = self.two_tracks().then(|| (0..n).map(|k| self.height(Track::Right, xs(k))).collect());
         Profile::from_samples(x_start, dx, left, right)
     }
 }
@@ -345,82 +306,42 @@ mod tests {
         f.friction_scale = 0.5;
         close(f.height(Track::Left, -3.0), 0.2);
         assert_eq!(f.friction_scale(1.0), 0.5);
-        let st = s(SurfaceKind::Step {
-            height: 0.05,
-            x0: 1.0,
-        });
+        let st = s(SurfaceKind::Step { height: 0.05, x0: 1.0 });
         close(st.height(Track::Left, 0.999), 0.0);
         close(st.height(Track::Left, 1.0), 0.05);
         close(st.height(Track::Right, 7.0), 0.05);
-        let up = s(SurfaceKind::Ramp {
-            slope: 0.1,
-            height: 0.05,
-            x0: 2.0,
-        });
+        let up = s(SurfaceKind::Ramp { slope: 0.1, height: 0.05, x0: 2.0 });
         close(up.height(Track::Left, 1.9), 0.0);
         close(up.height(Track::Left, 2.25), 0.025);
         close(up.height(Track::Left, 2.5), 0.05);
         close(up.height(Track::Left, 9.0), 0.05);
-        let down = s(SurfaceKind::Ramp {
-            slope: -0.2,
-            height: 0.04,
-            x0: 2.0,
-        });
+        let down = s(SurfaceKind::Ramp { slope: -0.2, height: 0.04, x0: 2.0 });
         close(down.height(Track::Left, 2.1), -0.02);
         close(down.height(Track::Left, 2.2), -0.04);
         close(down.height(Track::Left, 5.0), -0.04);
         close(down.height(Track::Left, 1.0), 0.0);
-        assert!(Surface::new(SurfaceKind::Ramp {
-            slope: 0.0,
-            height: 0.1,
-            x0: 0.0
-        })
-        .is_err());
+        assert!(Surface::new(SurfaceKind::Ramp { slope: 0.0, height: 0.1, x0: 0.0 }).is_err());
     }
 
     #[test]
     fn plank_pothole_roof() {
-        let p = s(SurfaceKind::Plank {
-            height: 0.1,
-            length: 1.0,
-            bevel: None,
-            x0: 1.0,
-        });
+        let p = s(SurfaceKind::Plank { height: 0.1, length: 1.0, bevel: None, x0: 1.0 });
         close(p.height(Track::Left, 0.99), 0.0);
         close(p.height(Track::Left, 1.0), 0.1);
         close(p.height(Track::Left, 1.99), 0.1);
         close(p.height(Track::Left, 2.0), 0.0);
-        let b = s(SurfaceKind::Plank {
-            height: 0.1,
-            length: 1.0,
-            bevel: Some(0.2),
-            x0: 1.0,
-        });
+        let b = s(SurfaceKind::Plank { height: 0.1, length: 1.0, bevel: Some(0.2), x0: 1.0 });
         close(b.height(Track::Left, 1.05), 0.025);
         close(b.height(Track::Left, 1.2), 0.1);
         close(b.height(Track::Left, 1.5), 0.1);
         close(b.height(Track::Left, 1.85), 0.075);
         close(b.height(Track::Left, 2.0), 0.0);
-        assert!(Surface::new(SurfaceKind::Plank {
-            height: 0.1,
-            length: 1.0,
-            bevel: Some(0.6),
-            x0: 0.0
-        })
-        .is_err());
-        let h = s(SurfaceKind::PotHole {
-            depth: 0.03,
-            length: 0.5,
-            x0: 0.0,
-        });
+        assert!(Surface::new(SurfaceKind::Plank { height: 0.1, length: 1.0, bevel: Some(0.6), x0: 0.0 }).is_err());
+        let h = s(SurfaceKind::PotHole { depth: 0.03, length: 0.5, x0: 0.0 });
         close(h.height(Track::Left, 0.25), -0.03);
         close(h.height(Track::Left, 0.5), 0.0);
         close(h.height(Track::Left, -0.01), 0.0);
-        let r = s(SurfaceKind::Roof {
-            height: 0.08,
-            length: 0.4,
-            x0: 1.0,
-        });
+        let r = s(SurfaceKind::Roof { height: 0.08, length: 0.4, x0: 1.0 });
         close(r.height(Track::Left, 1.1), 0.04);
         close(r.height(Track::Left, 1.2), 0.08);
         close(r.height(Track::Left, 1.3), 0.04);
@@ -429,41 +350,25 @@ mod tests {
 
     #[test]
     fn sines_and_polyline() {
-        let w = s(SurfaceKind::Sine {
-            amplitude: 0.02,
-            wavelength: 2.0,
-            x0: 1.0,
-            waves: Some(2.0),
-        });
+        let w = s(SurfaceKind::Sine { amplitude: 0.02, wavelength: 2.0, x0: 1.0, waves: Some(2.0) });
         close(w.height(Track::Left, 1.5), 0.02);
         close(w.height(Track::Left, 2.5), -0.02);
         close(w.height(Track::Left, 4.5), -0.02);
         close(w.height(Track::Left, 5.5), 0.0); // after two waves
         close(w.height(Track::Left, 0.5), 0.0);
-        let sw = s(SurfaceKind::SineSweep {
-            amplitude: 0.01,
-            wl_start: 4.0,
-            wl_end: 1.0,
-            length: 10.0,
-            x0: 0.0,
-        });
+        let sw = s(SurfaceKind::SineSweep { amplitude: 0.01, wl_start: 4.0, wl_end: 1.0, length: 10.0, x0: 0.0 });
         for x in [0.0, 1.3, 5.0, 9.9] {
             let phi = TAU * (0.25 * x + 0.75 * x * x / 20.0);
             close(sw.height(Track::Left, x), 0.01 * phi.sin());
         }
         close(sw.height(Track::Left, 10.5), 0.0);
-        let pl = s(SurfaceKind::PolyLine {
-            points: vec![(0.0, 0.0, 0.1), (1.0, 0.2, 0.1), (3.0, 0.0, -0.1)],
-        });
+        let pl = s(SurfaceKind::PolyLine { points: vec![(0.0, 0.0, 0.1), (1.0, 0.2, 0.1), (3.0, 0.0, -0.1)] });
         close(pl.height(Track::Left, 0.5), 0.1);
         close(pl.height(Track::Right, 2.0), 0.0);
         close(pl.height(Track::Left, 1.0), 0.2);
         close(pl.height(Track::Left, -1.0), 0.0);
         close(pl.height(Track::Right, 9.0), -0.1);
-        assert!(Surface::new(SurfaceKind::PolyLine {
-            points: vec![(1.0, 0.0, 0.0), (1.0, 1.0, 1.0)]
-        })
-        .is_err());
+        assert!(Surface::new(SurfaceKind::PolyLine { points: vec![(1.0, 0.0, 0.0), (1.0, 1.0, 1.0)] }).is_err());
         let p = pl.sample(0.0, 3.0, 0.5).unwrap();
         assert_eq!(p.len(), 7);
         close(p.height(Track::Right, 2.0), 0.0);
@@ -472,10 +377,7 @@ mod tests {
 
     #[test]
     fn sampled_step_envelope_touches_early() {
-        let st = s(SurfaceKind::Step {
-            height: 0.1,
-            x0: 2.0,
-        });
+        let st = s(SurfaceKind::Step { height: 0.1, x0: 2.0 });
         let p = st.sample(0.0, 4.0, 0.001).unwrap();
         let e = envelope(&p, Track::Left, 0.3).unwrap();
         // centre 0.2 m before the edge already lifted: R = 0.3, h = 0.1
