@@ -299,26 +299,27 @@ impl<M> Table<M> {
         get: GetReal<M>,
     ) -> RealBuilder<'_, M> {
         debug_assert!(self::unit(unit).is_some(), "unit {unit} is not in UNITS");
-        let idx = self.push(VarDef {
-            name: name.into(),
-            description: description.into(),
+        let kind =
+            Kind::Real { unit, display_unit: None, start: None, min: None, max: None, positive: false, get, set: None };
+        let idx = self.push_output(name.into(), description.into(), kind);
+        RealBuilder { table: self, idx }
+    }
+
+    /// A new row, by default a calculated output (continuous for Real,
+    /// discrete for the other types); the builders change that.
+    fn push_output(&mut self, name: String, description: String, kind: Kind<M>) -> usize {
+        let variability =
+            if matches!(kind, Kind::Real { .. }) { Variability::Continuous } else { Variability::Discrete };
+        self.push(VarDef {
+            name,
+            description,
             causality: Causality::Output,
-            variability: Variability::Continuous,
+            variability,
             initial: Some(Initial::Calculated),
             arg: 0,
             depends: None,
-            kind: Kind::Real {
-                unit,
-                display_unit: None,
-                start: None,
-                min: None,
-                max: None,
-                positive: false,
-                get,
-                set: None,
-            },
-        });
-        RealBuilder { table: self, idx: idx as usize }
+            kind,
+        }) as usize
     }
 
     pub fn boolean(
@@ -327,17 +328,8 @@ impl<M> Table<M> {
         description: impl Into<String>,
         get: GetBool<M>,
     ) -> VarBuilder<'_, M> {
-        let idx = self.push(VarDef {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            initial: Some(Initial::Calculated),
-            arg: 0,
-            depends: None,
-            kind: Kind::Boolean { start: None, get, set: None },
-        });
-        VarBuilder { table: self, idx: idx as usize }
+        let idx = self.push_output(name.into(), description.into(), Kind::Boolean { start: None, get, set: None });
+        VarBuilder { table: self, idx }
     }
 
     pub fn enumeration(
@@ -347,17 +339,9 @@ impl<M> Table<M> {
         ty: &'static EnumType,
         get: GetInt<M>,
     ) -> VarBuilder<'_, M> {
-        let idx = self.push(VarDef {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            initial: Some(Initial::Calculated),
-            arg: 0,
-            depends: None,
-            kind: Kind::Enumeration { ty, start: None, get, set: None },
-        });
-        VarBuilder { table: self, idx: idx as usize }
+        let idx =
+            self.push_output(name.into(), description.into(), Kind::Enumeration { ty, start: None, get, set: None });
+        VarBuilder { table: self, idx }
     }
 
     pub fn integer(
@@ -366,17 +350,9 @@ impl<M> Table<M> {
         description: impl Into<String>,
         get: GetInt<M>,
     ) -> VarBuilder<'_, M> {
-        let idx = self.push(VarDef {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            initial: Some(Initial::Calculated),
-            arg: 0,
-            depends: None,
-            kind: Kind::Integer { start: None, min: None, max: None, get, set: None },
-        });
-        VarBuilder { table: self, idx: idx as usize }
+        let kind = Kind::Integer { start: None, min: None, max: None, get, set: None };
+        let idx = self.push_output(name.into(), description.into(), kind);
+        VarBuilder { table: self, idx }
     }
 
     pub fn string(
@@ -385,17 +361,8 @@ impl<M> Table<M> {
         description: impl Into<String>,
         get: GetStr<M>,
     ) -> VarBuilder<'_, M> {
-        let idx = self.push(VarDef {
-            name: name.into(),
-            description: description.into(),
-            causality: Causality::Output,
-            variability: Variability::Discrete,
-            initial: Some(Initial::Calculated),
-            arg: 0,
-            depends: None,
-            kind: Kind::Str { start: None, get, set: None },
-        });
-        VarBuilder { table: self, idx: idx as usize }
+        let idx = self.push_output(name.into(), description.into(), Kind::Str { start: None, get, set: None });
+        VarBuilder { table: self, idx }
     }
 
     /// Enumeration types used by the table, each once, in first-use order.
