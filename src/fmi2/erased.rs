@@ -131,8 +131,8 @@ struct FastReal<M> {
     lo: f64,
     hi: f64,
     strict_lo: bool,
-    settable_configuring: bool,
-    settable_stepping: bool,
+    /// Settable [before initialization ends, while stepping] (and has a setter).
+    settable: [bool; 2],
     /// A tunable parameter (setting it while stepping re-derives the model).
     tunable_parameter: bool,
 }
@@ -149,8 +149,10 @@ impl<M> FastReal<M> {
                 lo: min.unwrap_or(f64::NEG_INFINITY),
                 hi: max.unwrap_or(f64::INFINITY),
                 strict_lo: *positive,
-                settable_configuring: settable_now(v, configuring).is_some(),
-                settable_stepping: settable_now(v, stepping).is_some(),
+                settable: [
+                    set.is_some() && settable_now(v, configuring).is_some(),
+                    set.is_some() && settable_now(v, stepping).is_some(),
+                ],
                 tunable_parameter: settable_now(v, stepping) == Some(true),
             },
             _ => FastReal {
@@ -160,8 +162,7 @@ impl<M> FastReal<M> {
                 lo: 0.0,
                 hi: 0.0,
                 strict_lo: false,
-                settable_configuring: false,
-                settable_stepping: false,
+                settable: [false; 2],
                 tunable_parameter: false,
             },
         }
@@ -182,14 +183,6 @@ fn settable_now<M>(v: &crate::model::VarDef<M>, phase: SetPhase) -> Option<bool>
 }
 
 impl<M: Model> Erased<M> {
-    /// The fast check of one Real value (settable now, finite, in range).
-    #[inline]
-    fn real_ok(&self, vr: u32, x: f64, phase: SetPhase) -> bool {
-        let Some(f) = self.fast.get(vr as usize) else { return false };
-        let settable = if phase.stepping { f.settable_stepping } else { f.settable_configuring };
-        settable && f.set.is_some() && x.is_finite() && (x > f.lo || (!f.strict_lo && x == f.lo)) && x <= f.hi
-    }
-
     pub fn boxed(ctx: &Context) -> Box<dyn ErasedModel> {
         let table = M::table();
         let fast: Arc<[FastReal<M>]> = table.vars.iter().map(FastReal::of).collect();
@@ -250,21 +243,32 @@ impl<M: Model> ErasedModel for Erased<M> {
             _ => Err(wrong_type(&v.name, vr, v.base_type(), "String")),
         }
     }
-    /// Fast path of the default: one table lookup per value to check, one
-    /// to store; the detailed message is built only when a value fails.
+    /// Fast path of the default: one compact-table lookup per value to
+    /// check, one to store; the detailed message is built only when a value
+    /// fails (by the default, per-value path).
     fn set_reals(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
-        let mut all_ok = true;
+        let stepping = phase.stepping as usize;
         let mut tunable = false;
         for (vr, x) in vrs.iter().zip(vals.iter()) {
-            all_ok &= self.real_ok(*vr, *x, phase);
-            tunable |= phase.stepping && all_ok && self.fast[*vr as usize].tunable_parameter;
-        }
-        if !all_ok {
-            for (vr, x) in vrs.iter().zip(vals.iter()) {
-                self.check_settable(*vr, phase)?;
-                self.set_real(*vr, *x, false)?;
+            let x = *x;
+            match self.fast.get(*vr as usize) {
+                Some(f)
+                    if f.settable[stepping]
+                        && x.is_finite()
+                        && x >= f.lo
+                        && x <= f.hi
+                        && !(f.strict_lo && x == f.lo) =>
+                {
+                    tunable |= f.tunable_parameter & phase.stepping;
+                }
+                _ => {
+                    for (vr, x) in vrs.iter().zip(vals.iter()) {
+                        self.check_settable(*vr, phase)?;
+                        self.set_real(*vr, *x, false)?;
+                    }
+                    return Err("a value was refused".into()); // not reached: the loop above names it
+                }
             }
-            return Err("a value was refused".into()); // not reached: the slow path names it
         }
         let Erased { model, fast, .. } = self;
         for (vr, x) in vrs.iter().zip(vals.iter()) {

@@ -21,7 +21,9 @@ fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
     }
 }
 
-/// The common body of every instance function.
+/// The common body of every instance function: the hot path is a pointer
+/// check, a state check and the call; failures are handled out of line.
+#[inline(always)]
 unsafe fn with_instance(
     c: fmi2Component,
     func: &'static str,
@@ -34,12 +36,23 @@ unsafe fn with_instance(
     let inst_ptr: *mut Instance = inst;
     let result = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *inst_ptr;
-        inst.log_call(|| format!("{func} (state {})", inst.state.name()));
-        if let Err(fail) = inst.enter(func, allowed) {
-            return Err(fail);
+        if inst.logs_calls() {
+            inst.log_call(func);
         }
+        inst.enter(func, allowed)?;
         f(inst)
     }));
+    match result {
+        Ok(Ok(())) => fmi2OK,
+        other => failed(inst_ptr, func, other),
+    }
+}
+
+/// Logs a failure (or a caught panic) and moves the instance to the error
+/// or fatal state; returns the status to report.
+#[cold]
+#[inline(never)]
+unsafe fn failed(inst_ptr: *mut Instance, func: &'static str, result: std::thread::Result<Res>) -> fmi2Status {
     let outcome = catch_unwind(AssertUnwindSafe(|| {
         let inst = &mut *inst_ptr;
         match result {
@@ -190,7 +203,9 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
             inst.log_failure(&fail);
             return;
         }
-        inst.log_call(|| "fmi2FreeInstance".into());
+        if inst.logs_calls() {
+            inst.log_call("fmi2FreeInstance");
+        }
         inst.retire();
         drop(Box::from_raw(inst_ptr));
     }));

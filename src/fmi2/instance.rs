@@ -303,6 +303,7 @@ impl Instance {
     ///
     /// # Safety
     /// `c` must be NULL or point to readable memory of at least 8 bytes.
+    #[inline]
     pub unsafe fn from_ptr<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
         if c.is_null() || (c as usize) % std::mem::align_of::<Instance>() != 0 {
             return None;
@@ -326,11 +327,15 @@ impl Instance {
             unsafe { emit(self.logger, self.env, &self.name, status, LOG_CATEGORIES[category].0, message) }
         }
     }
-    #[inline]
-    pub fn log_call(&self, message: impl FnOnce() -> String) {
-        if self.logging_on && self.categories[CAT_CALLS] {
-            self.log(fmi2OK, CAT_CALLS, &message());
-        }
+    /// Whether calls are being logged (category logCalls on).
+    #[inline(always)]
+    pub fn logs_calls(&self) -> bool {
+        self.logging_on && self.categories[CAT_CALLS]
+    }
+    /// Logs a call of `func` (category logCalls).
+    #[cold]
+    pub fn log_call(&self, func: &str) {
+        self.log(fmi2OK, CAT_CALLS, &format!("{func} (state {}, t = {})", self.state.name(), self.time));
     }
     pub fn log_failure(&self, f: &Fail) {
         let cat = match f.status {
@@ -343,15 +348,17 @@ impl Instance {
     }
 
     /// Checks that `func` may be called now. Returns the failure to report.
+    #[inline(always)]
     pub fn enter(&self, func: &str, allowed: u32) -> Res {
         if self.state as u32 & allowed == 0 {
-            let status = if self.state == State::Fatal { fmi2Fatal } else { fmi2Error };
-            return Err(Fail {
-                status,
-                message: format!("{func}: illegal call sequence: not allowed in state {}", self.state.name()),
-            });
+            return Err(self.illegal(func));
         }
         Ok(())
+    }
+    #[cold]
+    fn illegal(&self, func: &str) -> Fail {
+        let status = if self.state == State::Fatal { fmi2Fatal } else { fmi2Error };
+        Fail { status, message: format!("{func}: illegal call sequence: not allowed in state {}", self.state.name()) }
     }
 
     /// After a failed call: fmi2Error puts the instance into the error state
