@@ -466,6 +466,56 @@ impl Tatra815 {
         self.dirty = true;
     }
 
+    /// Puts the vehicle at rest in static equilibrium on the road heights
+    /// `z` under the tyres (tyre order of [`TYRES`]), after
+    /// [`Model::initialize`]: solves K r = A diag(k) U (U = `z` on the tyre
+    /// rows, 0 on the suspension rows), i.e. A s = 0 with s = k∘(Aᵀr − U),
+    /// sets ṙ = 0 and holds `z` as the road input.
+    ///
+    /// For a road plane under the tyres (any height, slope and cross slope)
+    /// the vehicle moves rigidly and the tyre loads stay the static loads;
+    /// a twisted road (ten springs on nine DOF) leaves a self-equilibrated
+    /// set of spring forces, so the tyre loads then differ from the static
+    /// loads (their sum is still the weight). Either way the accelerations
+    /// are zero: the state stays put while the road under the tyres is held.
+    /// Errors: parameters changed since `initialize`, or (unilateral law) a
+    /// road so twisted that a tyre would have to pull.
+    pub fn settle_on_road(&mut self, z: [f64; 6]) -> Result<(), String> {
+        if self.dirty {
+            return Err("parameters were changed after initialize(): call initialize() before settle_on_road()".into());
+        }
+        if let Some(t) = z.iter().position(|v| !v.is_finite()) {
+            return Err(format!("road height under tyre.{} is not finite: {}", TYRES[t], z[t]));
+        }
+        let p = &self.d.p;
+        let at = p.a_transposed();
+        let mut rhs_v = SVector::<f64, 9>::zeros();
+        for t in 0..6 {
+            let j = t + 4;
+            for q in 0..9 {
+                rhs_v[q] += at[j][q] * p.k[j] * z[t];
+            }
+        }
+        let chol = p
+            .stiffness()
+            .cholesky()
+            .ok_or_else(|| "the stiffness matrix K = A diag(k) A^T is not positive definite".to_string())?;
+        let r = chol.solve(&rhs_v);
+        for i in 0..9 {
+            self.y[i] = r[i];
+            self.y[9 + i] = 0.0;
+        }
+        self.road = z;
+        self.compute_outputs();
+        if let Some(t) = self.lift.iter().position(|&l| l) {
+            return Err(format!(
+                "the road under the tyres is so twisted that tyre.{} carries no load in static equilibrium",
+                TYRES[t]
+            ));
+        }
+        Ok(())
+    }
+
     /// Recomputes forces, lift-off and accelerations at the current state
     /// and inputs.
     fn compute_outputs(&mut self) {
@@ -1189,6 +1239,83 @@ mod tests {
                 std::array::from_fn(|j| f[j] - fz0[j])
             })
             .collect()
+    }
+
+    /// The tyre road heights of a rigid displacement (h, pitch θ, roll φ)
+    /// of the whole vehicle, and the r it implies.
+    fn rigid_road(h: f64, th: f64, ph: f64) -> ([f64; 6], [f64; 9]) {
+        let [a, b, c, d, e] = Params::default().geom;
+        let z = [
+            h - a * th - d * ph,
+            h - a * th + d * ph,
+            h + (b - c) * th - e * ph,
+            h + (b + c) * th - e * ph,
+            h + (b - c) * th + e * ph,
+            h + (b + c) * th + e * ph,
+        ];
+        let r = [h, th, ph, z[0], z[1], h + b * th - e * ph, th, h + b * th + e * ph, th];
+        (z, r)
+    }
+
+    #[test]
+    fn settle_on_a_plane_road_keeps_the_static_loads_and_stays_put() {
+        for law in [1, 2] {
+            let mut m = Tatra815::default();
+            m.contact_law = law;
+            m.set_speed(0.0);
+            init(&mut m);
+            let fz0 = m.static_loads();
+            let (z, r_rigid) = rigid_road(0.04, 0.003, -0.002);
+            m.settle_on_road(z).unwrap();
+            let r = m.displacements();
+            for i in 0..9 {
+                assert!((r[i] - r_rigid[i]).abs() < 1e-12, "r{} = {} vs rigid {}", i + 1, r[i], r_rigid[i]);
+            }
+            for j in 0..6 {
+                assert!((m.tyre_forces()[j] - fz0[j]).abs() < 1e-6, "{:?} vs {fz0:?}", m.tyre_forces());
+            }
+            assert!(m.acc.iter().all(|a| a.abs() < 1e-9), "{:?}", m.acc);
+            // Zero speed, road held: nothing dynamic happens.
+            let out = run(&mut m, 0.0, 2.0, 1e-3, |_, _| z);
+            for (f, l) in out {
+                assert_eq!(l, [false; 6]);
+                for j in 0..6 {
+                    assert!((f[j] - fz0[j]).abs() < 1e-6, "{f:?}");
+                }
+            }
+            let r2 = m.displacements();
+            for i in 0..9 {
+                assert!((r2[i] - r[i]).abs() < 1e-12, "r{} drifted {} -> {}", i + 1, r[i], r2[i]);
+            }
+        }
+    }
+
+    #[test]
+    fn settle_on_a_twisted_road_is_an_equilibrium() {
+        let mut m = Tatra815::default();
+        m.set_speed(0.0);
+        init(&mut m);
+        let z = [0.01, -0.004, 0.006, -0.002, 0.0, 0.003];
+        m.settle_on_road(z).unwrap();
+        let f0 = m.tyre_forces();
+        assert!(f0 != m.static_loads(), "a twist redistributes the loads");
+        let sum: f64 = f0.iter().sum();
+        assert!((sum - m.d.weight).abs() < 1e-6 * m.d.weight, "{sum}");
+        assert!(m.acc.iter().all(|a| a.abs() < 1e-9), "{:?}", m.acc);
+        let r = m.displacements();
+        for (f, _) in run(&mut m, 0.0, 2.0, 1e-3, |_, _| z) {
+            for j in 0..6 {
+                assert!((f[j] - f0[j]).abs() < 1e-6, "{f:?} vs {f0:?}");
+            }
+        }
+        let r2 = m.displacements();
+        assert!(r.iter().zip(&r2).all(|(a, b)| (a - b).abs() < 1e-12), "{r:?} -> {r2:?}");
+        // A tyre would have to pull: an error under the unilateral law.
+        assert!(m.settle_on_road([1.0, -1.0, -1.0, -1.0, 1.0, 1.0]).is_err());
+        let mut dirty = Tatra815::default();
+        init(&mut dirty);
+        dirty.mark();
+        assert!(dirty.settle_on_road([0.0; 6]).is_err());
     }
 
     #[test]
