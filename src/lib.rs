@@ -13,4 +13,5 @@ pub mod model;
 pub mod registry;
 pub mod road;
 pub mod solver;
+pub mod study;
 pub mod vehicle;

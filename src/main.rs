@@ -7,6 +7,8 @@ use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand};
 
 mod cli;
+mod cli_road;
+mod plot;
 
 #[derive(Parser)]
 #[command(
@@ -55,6 +57,10 @@ enum Cmd {
         #[arg(long, default_value_t = 36.0, allow_negative_numbers = true)]
         speed: f64,
     },
+    /// Road profiles: generate ISO 8608 roads, statistics of a profile file
+    Road(cli_road::RoadArgs),
+    /// The Tatra 815 pavement-load study over ISO 8608 classes (MODELS.md §3)
+    PavementLoad(cli_road::PavementArgs),
 }
 
 fn main() -> ExitCode {
@@ -81,5 +87,10 @@ fn run(args: Args) -> Result<()> {
             }
             cli::demo(&out, height, speed).context("demo failed")
         }
+        Cmd::Road(r) => match r.cmd {
+            cli_road::RoadCmd::Generate(a) => cli_road::generate_cmd(&a),
+            cli_road::RoadCmd::Stats(a) => cli_road::stats_cmd(&a),
+        },
+        Cmd::PavementLoad(a) => cli_road::pavement_cmd(&a),
     }
 }

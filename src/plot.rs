@@ -1,0 +1,310 @@
+//! PNG plots of the CLI (plotters, bitmap backend). Text is rendered with
+//! ab_glyph from DejaVu Sans embedded in the executable
+//! (assets/fonts/DejaVuSans.ttf, licence beside it), so no system font
+//! packages or libraries are needed.
+
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use anyhow::{anyhow, Result};
+use plotters::prelude::*;
+use wheelroad::road::iso8608::{RoadClass, ISO_N_MAX, ISO_N_MIN};
+use wheelroad::road::stats::{histogram, Correlation};
+use wheelroad::road::{Profile, Track};
+use wheelroad::study::pavement::ClassResult;
+use wheelroad::vehicle::tatra815::TYRES;
+
+use crate::cli_road::TrackReport;
+
+static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+static INIT: Once = Once::new();
+
+fn init_font() {
+    INIT.call_once(|| {
+        // A broken embedded font is a build defect; plots then lack text.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+fn e<E: std::fmt::Display>(path: &Path) -> impl Fn(E) -> anyhow::Error + '_ {
+    move |err| anyhow!("cannot plot {}: {err}", path.display())
+}
+
+/// At most ~2·`max` points of (x, y): min and max of each bucket, in order.
+fn decimate(x: &[f64], y: &[f64], max: usize) -> Vec<(f64, f64)> {
+    let n = x.len().min(y.len());
+    if n <= 2 * max {
+        return (0..n).map(|i| (x[i], y[i])).collect();
+    }
+    let per = n.div_ceil(max);
+    let mut out = Vec::with_capacity(2 * max + 2);
+    for s in (0..n).step_by(per) {
+        let e = (s + per).min(n);
+        let (mut lo, mut hi) = (s, s);
+        for i in s..e {
+            if y[i] < y[lo] {
+                lo = i;
+            }
+            if y[i] > y[hi] {
+                hi = i;
+            }
+        }
+        let (a, b) = if lo <= hi { (lo, hi) } else { (hi, lo) };
+        out.push((x[a], y[a]));
+        if b != a {
+            out.push((x[b], y[b]));
+        }
+    }
+    out
+}
+
+fn bounds(v: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = v.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.0, 1.0);
+    }
+    if hi > lo {
+        let pad = 0.05 * (hi - lo);
+        (lo - pad, hi + pad)
+    } else {
+        (lo - 1.0, hi + 1.0)
+    }
+}
+
+fn tracks(p: &Profile) -> Vec<(&'static str, Track)> {
+    if p.right.is_some() {
+        vec![("left", Track::Left), ("right", Track::Right)]
+    } else {
+        vec![("z", Track::Left)]
+    }
+}
+
+const COLORS: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(255, 127, 14),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+];
+
+/// The profile: height [mm] over x [m], each track.
+pub fn profile_png(p: &Profile, path: &Path) -> Result<()> {
+    init_font();
+    let root = BitMapBackend::new(path, (1200, 500)).into_drawing_area();
+    root.fill(&WHITE).map_err(e(path))?;
+    let xs: Vec<f64> = (0..p.len()).map(|k| p.x(k)).collect();
+    let (ylo, yhi) = bounds(tracks(p).iter().flat_map(|(_, t)| p.track(*t).iter().map(|z| z * 1e3)));
+    let mut ch = ChartBuilder::on(&root)
+        .caption("Road profile", ("sans-serif", 24))
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(70)
+        .build_cartesian_2d(xs[0]..xs[xs.len() - 1], ylo..yhi)
+        .map_err(e(path))?;
+    ch.configure_mesh().x_desc("x [m]").y_desc("z [mm]").draw().map_err(e(path))?;
+    for (i, (name, t)) in tracks(p).iter().enumerate() {
+        let z: Vec<f64> = p.track(*t).iter().map(|v| v * 1e3).collect();
+        let c = COLORS[i];
+        ch.draw_series(LineSeries::new(decimate(&xs, &z, 3000), c.stroke_width(1)))
+            .map_err(e(path))?
+            .label(*name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+    }
+    ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
+    root.present().map_err(e(path))?;
+    Ok(())
+}
+
+/// `road stats --plot DIR`: profile.png, psd.png, histogram.png, correlation.png.
+pub fn stats_pngs(
+    p: &Profile,
+    reports: &[TrackReport],
+    autos: &[Correlation],
+    cross: Option<&Correlation>,
+    dir: &Path,
+) -> Result<Vec<PathBuf>> {
+    init_font();
+    let mut files = Vec::new();
+    let path = dir.join("profile.png");
+    profile_png(p, &path)?;
+    files.push(path);
+
+    // PSD on log–log axes with the ISO class boundaries and the fit.
+    let path = dir.join("psd.png");
+    {
+        let root = BitMapBackend::new(&path, (1000, 750)).into_drawing_area();
+        root.fill(&WHITE).map_err(e(&path))?;
+        let wlo = reports.iter().map(|r| r.psd.omega[0]).fold(f64::INFINITY, f64::min);
+        let whi = reports.iter().map(|r| *r.psd.omega.last().unwrap_or(&1.0)).fold(0.0, f64::max);
+        let pos = reports.iter().flat_map(|r| r.psd.s.iter().copied()).filter(|s| *s > 0.0);
+        let (slo, shi) = pos.fold((f64::INFINITY, 0.0f64), |(a, b), s| (a.min(s), b.max(s)));
+        let (slo, shi) = (slo.max(shi * 1e-14) / 2.0, shi * 2.0);
+        let mut ch = ChartBuilder::on(&root)
+            .caption("PSD S(Ω) [m²/(rad/m)], ISO 8608 class boundaries (w = 2)", ("sans-serif", 22))
+            .margin(10)
+            .x_label_area_size(45)
+            .y_label_area_size(80)
+            .build_cartesian_2d((wlo..whi).log_scale(), (slo..shi).log_scale())
+            .map_err(e(&path))?;
+        ch.configure_mesh()
+            .x_desc("Ω [rad/m]")
+            .y_desc("S(Ω) [m²/(rad/m)]")
+            .y_label_formatter(&|v| format!("{v:.0e}"))
+            .x_label_formatter(&|v| format!("{v:.2}"))
+            .draw()
+            .map_err(e(&path))?;
+        for (i, r) in reports.iter().enumerate() {
+            let c = COLORS[i].mix(0.6);
+            let pts: Vec<(f64, f64)> =
+                r.psd.omega.iter().zip(&r.psd.s).filter(|(_, s)| **s > 0.0).map(|(w, s)| (*w, *s)).collect();
+            let pts = decimate(
+                &pts.iter().map(|p| p.0).collect::<Vec<_>>(),
+                &pts.iter().map(|p| p.1).collect::<Vec<_>>(),
+                4000,
+            );
+            ch.draw_series(pts.iter().map(|&(w, s)| Circle::new((w, s), 1, c.filled())))
+                .map_err(e(&path))?
+                .label(format!("{} (fit S0 = {:.3e}, w = {:.2})", r.name, r.fit.s0, r.fit.waviness))
+                .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
+            let (s0, w) = (r.fit.s0, r.fit.waviness);
+            let cc = COLORS[i];
+            ch.draw_series(LineSeries::new([wlo, whi].map(|o| (o, s0 * o.powf(-w))), cc.stroke_width(2)))
+                .map_err(e(&path))?;
+        }
+        // Class boundaries A/B … G/H: S(Ω) = lower(class)·Ω^-2.
+        for c in &RoadClass::ALL[1..] {
+            let s = c.s0_lower();
+            ch.draw_series(LineSeries::new([wlo, whi].map(|o| (o, s * o.powi(-2))), BLACK.mix(0.35).stroke_width(1)))
+                .map_err(e(&path))?;
+            let x_label = (wlo * whi).sqrt().min(whi / 3.0);
+            let y_mid = 1.4 * c.s0_mean() * x_label.powi(-2);
+            if y_mid > slo && y_mid < shi {
+                ch.draw_series(std::iter::once(Text::new(format!("{c:?}"), (x_label, y_mid), ("sans-serif", 16))))
+                    .map_err(e(&path))?;
+            }
+        }
+        // ISO band limits.
+        for n in [ISO_N_MIN, ISO_N_MAX].map(|n| std::f64::consts::TAU * n) {
+            if n > wlo && n < whi {
+                ch.draw_series(DashedLineSeries::new([(n, slo), (n, shi)], 6, 4, BLACK.mix(0.5).stroke_width(1)))
+                    .map_err(e(&path))?;
+            }
+        }
+        ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(&path))?;
+        root.present().map_err(e(&path))?;
+    }
+    files.push(path);
+
+    // Amplitude histograms.
+    let path = dir.join("histogram.png");
+    {
+        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(e(&path))?;
+        let hs: Vec<_> = reports
+            .iter()
+            .zip(tracks(p))
+            .map(|(_, (_, t))| histogram(p.track(t), 60).map_err(|er| anyhow!("{er}")))
+            .collect::<Result<_>>()?;
+        let (xlo, xhi) = bounds(hs.iter().flat_map(|h| h.edges.iter().map(|v| v * 1e3)));
+        let n = p.len() as f64;
+        let dens = |h: &wheelroad::road::stats::Histogram, i: usize| {
+            h.counts[i] as f64 / n / ((h.edges[i + 1] - h.edges[i]) * 1e3).max(1e-300)
+        };
+        let ymax = hs.iter().flat_map(|h| (0..h.counts.len()).map(move |i| dens(h, i))).fold(0.0, f64::max) * 1.1;
+        let mut ch = ChartBuilder::on(&root)
+            .caption("Amplitude histogram", ("sans-serif", 24))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(xlo..xhi, 0.0..ymax.max(1e-12))
+            .map_err(e(&path))?;
+        ch.configure_mesh().x_desc("z [mm]").y_desc("density [1/mm]").draw().map_err(e(&path))?;
+        for (k, (h, (name, _))) in hs.iter().zip(tracks(p)).enumerate() {
+            let c = COLORS[k];
+            ch.draw_series((0..h.counts.len()).map(|i| {
+                Rectangle::new([(h.edges[i] * 1e3, 0.0), (h.edges[i + 1] * 1e3, dens(h, i))], c.mix(0.35).filled())
+            }))
+            .map_err(e(&path))?
+            .label(name)
+            .legend(move |(x, y)| Rectangle::new([(x, y - 5), (x + 15, y + 5)], c.mix(0.5).filled()));
+        }
+        ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(&path))?;
+        root.present().map_err(e(&path))?;
+    }
+    files.push(path);
+
+    // Correlations over lags up to half the length (circular).
+    let path = dir.join("correlation.png");
+    {
+        let root = BitMapBackend::new(&path, (1000, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(e(&path))?;
+        let half = (p.len() / 2).max(1);
+        let lag_m = half as f64 * p.dx;
+        let mut ch = ChartBuilder::on(&root)
+            .caption("Normalised correlation (circular)", ("sans-serif", 24))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(0.0..lag_m, -1.05..1.05)
+            .map_err(e(&path))?;
+        ch.configure_mesh().x_desc("lag [m]").y_desc("ρ [-]").draw().map_err(e(&path))?;
+        let mut series: Vec<(String, &Correlation)> =
+            tracks(p).iter().zip(autos).map(|((n, _), c)| (format!("auto {n}"), c)).collect();
+        if let Some(c) = cross {
+            series.push(("cross left/right".into(), c));
+        }
+        for (k, (name, c)) in series.into_iter().enumerate() {
+            let col = COLORS[k];
+            let xs: Vec<f64> = c.lags.iter().take(half).map(|l| *l as f64 * p.dx).collect();
+            let ys: Vec<f64> = c.values.iter().take(half).copied().collect();
+            ch.draw_series(LineSeries::new(decimate(&xs, &ys, 3000), col.stroke_width(2)))
+                .map_err(e(&path))?
+                .label(name)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
+        }
+        ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(&path))?;
+        root.present().map_err(e(&path))?;
+    }
+    files.push(path);
+    Ok(files)
+}
+
+/// Tyre forces per side over time, lift-off episodes marked (red ticks at 0).
+pub fn forces_png(r: &ClassResult, path: &Path) -> Result<()> {
+    init_font();
+    let Some(h) = &r.history else { return Ok(()) };
+    let root = BitMapBackend::new(path, (1200, 900)).into_drawing_area();
+    root.fill(&WHITE).map_err(e(path))?;
+    let (top, bottom) = root.split_vertically(450);
+    let (t0, t1) = (h.time[0], *h.time.last().unwrap_or(&1.0));
+    let (flo, fhi) = bounds(h.force.iter().flat_map(|f| f.iter().map(|v| v / 1e3)));
+    let flo = flo.min(-2.0);
+    for (area, side, tyres) in [(&top, "right", [0usize, 2, 3]), (&bottom, "left", [1usize, 4, 5])] {
+        let mut ch = ChartBuilder::on(area)
+            .caption(format!("class {:?}: tyre loads, {side} side (lift-off marked red)", r.class), ("sans-serif", 22))
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(t0..t1, flo..fhi)
+            .map_err(e(path))?;
+        ch.configure_mesh().x_desc("time [s]").y_desc("F [kN]").draw().map_err(e(path))?;
+        for (k, &j) in tyres.iter().enumerate() {
+            let c = COLORS[k];
+            let f: Vec<f64> = h.force.iter().map(|f| f[j] / 1e3).collect();
+            ch.draw_series(LineSeries::new(decimate(&h.time, &f, 3000), c.stroke_width(1)))
+                .map_err(e(path))?
+                .label(TYRES[j])
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+            let off: Vec<f64> = h.time.iter().zip(&h.lift).filter(|(_, l)| l[j]).map(|(t, _)| *t).collect();
+            let y = -0.5 - k as f64 * 0.5;
+            ch.draw_series(
+                off.iter().step_by((off.len() / 3000).max(1)).map(|&t| Circle::new((t, y), 2, RED.filled())),
+            )
+            .map_err(e(path))?;
+        }
+        ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
+    }
+    root.present().map_err(e(path))?;
+    Ok(())
+}

@@ -1,0 +1,300 @@
+//! `wheelroad road generate | stats` and `wheelroad pavement-load` through
+//! the built executable: round trips, the CSV shape, the documented JSON,
+//! the bilateral scaling law, lift-off order, and clear errors.
+
+use std::path::Path;
+use std::process::Command;
+
+fn wheelroad(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn ok_json(args: &[&str]) -> serde_json::Value {
+    let (ok, out, err) = wheelroad(args);
+    assert!(ok, "wheelroad {args:?} failed: {err}");
+    serde_json::from_str(&out).unwrap_or_else(|e| panic!("not JSON ({e}): {out}"))
+}
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+#[test]
+fn generate_then_stats_recovers_the_class() {
+    let dir = tempfile::tempdir().unwrap();
+    for (class, seed) in [("A", "1"), ("C", "7"), ("E", "3"), ("H", "11")] {
+        let csv = dir.path().join(format!("{class}.csv"));
+        let (ok, out, err) = wheelroad(&[
+            "road",
+            "generate",
+            "--class",
+            class,
+            "--length",
+            "102.4",
+            "--dx",
+            "0.01",
+            "--seed",
+            seed,
+            "--out",
+            s(&csv),
+        ]);
+        assert!(ok, "{err}");
+        assert!(out.contains("m²/(rad/m)") && out.contains("1 rad/m"), "the convention is stated: {out}");
+        let v = ok_json(&["road", "stats", s(&csv), "--json"]);
+        for t in ["left", "right"] {
+            assert_eq!(v[t]["psd_fit"]["class"], class, "{t}: {}", v[t]);
+            let w = v[t]["psd_fit"]["waviness"].as_f64().unwrap();
+            assert!((w - 2.0).abs() < 1e-6, "{w}");
+        }
+    }
+}
+
+#[test]
+fn gd0_and_s0_inputs_and_one_track_csv_shape() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("one.csv");
+    let (ok, _, err) = wheelroad(&[
+        "road",
+        "generate",
+        "--gd0",
+        "256e-6",
+        "--length",
+        "50",
+        "--dx",
+        "0.05",
+        "--seed",
+        "2",
+        "--tracks",
+        "1",
+        "--out",
+        s(&csv),
+    ]);
+    assert!(ok, "{err}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("x,z"));
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 1000);
+    assert!(rows[0].starts_with("0,"), "{}", rows[0]);
+    assert!(rows[1].starts_with("0.05,"), "{}", rows[1]);
+    let v = ok_json(&["road", "stats", s(&csv), "--json"]);
+    // Gd(n0) = 256e-6 m³ is ISO's class C value: S(Ω0) = 16.08e-6 m²/(rad/m).
+    assert_eq!(v["z"]["psd_fit"]["class"], "C", "{v}");
+    let s0 = v["z"]["psd_fit"]["s0"].as_f64().unwrap();
+    assert!(
+        (s0 / (256e-6 * 0.2 * std::f64::consts::PI * 0.2 * std::f64::consts::PI / std::f64::consts::TAU) - 1.0).abs()
+            < 1e-6,
+        "{s0}"
+    );
+    assert!(v.get("cross_correlation_zero_lag").is_none(), "one track: no cross-correlation");
+
+    let csv2 = dir.path().join("two.csv");
+    let (ok, _, err) = wheelroad(&[
+        "road",
+        "generate",
+        "--s0",
+        "4e-6",
+        "--length",
+        "20",
+        "--dx",
+        "0.1",
+        "--seed",
+        "5",
+        "--out",
+        s(&csv2),
+    ]);
+    assert!(ok, "{err}");
+    let text = std::fs::read_to_string(&csv2).unwrap();
+    assert_eq!(text.lines().next(), Some("x,z_left,z_right"));
+    assert_eq!(text.lines().count(), 201);
+    assert!(text.lines().skip(1).all(|l| l.split(',').count() == 3));
+}
+
+#[test]
+fn stats_json_has_every_documented_key_and_correlation_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("r1.csv");
+    let (ok, _, err) = wheelroad(&[
+        "road",
+        "generate",
+        "--class",
+        "D",
+        "--length",
+        "40.96",
+        "--dx",
+        "0.01",
+        "--seed",
+        "9",
+        "--correlation",
+        "1",
+        "--out",
+        s(&csv),
+    ]);
+    assert!(ok, "{err}");
+    let v = ok_json(&["road", "stats", s(&csv), "--json"]);
+    let keys = ["mean", "ra", "rq", "variance", "rms", "skewness", "kurtosis", "min", "max", "total_height", "psd_fit"];
+    for t in ["left", "right"] {
+        let o = v[t].as_object().unwrap_or_else(|| panic!("no {t}: {v}"));
+        for k in keys {
+            assert!(o.contains_key(k), "{t}.{k} missing: {v}");
+        }
+        for k in ["s0", "waviness", "class"] {
+            assert!(o["psd_fit"].get(k).is_some(), "{t}.psd_fit.{k} missing");
+        }
+        let var = o["variance"].as_f64().unwrap();
+        let rq = o["rq"].as_f64().unwrap();
+        assert!((rq * rq - var).abs() < 1e-12 * var);
+    }
+    assert_eq!(v["cross_correlation_zero_lag"].as_f64().unwrap(), 1.0);
+    assert!((v["cross_correlation_max"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    // The plain table names units.
+    let (ok, out, _) = wheelroad(&["road", "stats", s(&csv)]);
+    assert!(
+        ok && out.contains("[m²/(rad/m)]") && out.contains("kurtosis") && out.contains("zero lag 1.000000"),
+        "{out}"
+    );
+}
+
+#[test]
+fn bad_inputs_fail_with_clear_messages() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.csv");
+    let o = s(&out);
+    let base = |extra: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> = ["road", "generate"].iter().map(|s| s.to_string()).collect();
+        v.extend(extra.iter().map(|s| s.to_string()));
+        v
+    };
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            base(&["--class", "Z", "--length", "10", "--dx", "0.1", "--seed", "1", "--out", o]),
+            "not an ISO 8608 road class",
+        ),
+        (
+            base(&["--class", "B", "--length", "-10", "--dx", "0.1", "--seed", "1", "--out", o]),
+            "--length -10 m must be positive",
+        ),
+        (
+            base(&["--class", "B", "--length", "10", "--dx", "10", "--seed", "1", "--out", o]),
+            "must be smaller than --length",
+        ),
+        (
+            base(&["--class", "B", "--length", "10", "--dx", "0.1", "--seed", "1", "--correlation", "1.5", "--out", o]),
+            "--correlation 1.5 must be in [-1, 1]",
+        ),
+        (
+            base(&["--class", "B", "--length", "10", "--dx", "0.1", "--seed", "1", "--out", "/nonexistent-dir/x.csv"]),
+            "cannot write /nonexistent-dir/x.csv",
+        ),
+        (base(&["--length", "10", "--dx", "0.1", "--seed", "1", "--out", o]), "--class"),
+        (
+            base(&["--class", "B", "--s0", "1e-6", "--length", "10", "--dx", "0.1", "--seed", "1", "--out", o]),
+            "cannot be used with",
+        ),
+        (vec!["road".into(), "stats".into(), dir.path().join("missing.csv").to_str().unwrap().into()], "cannot read"),
+        (vec!["pavement-load".into(), "--classes".into(), "A-Z".into()], "not an ISO 8608 road class"),
+        (vec!["pavement-load".into(), "--speed".into(), "-3".into()], "--speed -3 km/h is out of range"),
+    ];
+    for (args, msg) in cases {
+        let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
+        let (ok, _, err) = wheelroad(&a);
+        assert!(!ok, "{a:?} must fail");
+        assert!(err.contains(msg), "{a:?}: expected '{msg}' in: {err}");
+    }
+    assert!(!out.exists(), "no file written on bad input");
+    // A file with bad content names its line.
+    let bad = dir.path().join("bad.csv");
+    std::fs::write(&bad, "x,z\n0,0\n0.1,abc\n").unwrap();
+    let (ok, _, err) = wheelroad(&["road", "stats", s(&bad)]);
+    assert!(!ok && err.contains("line 3"), "{err}");
+}
+
+fn tyres(class: &serde_json::Value) -> &Vec<serde_json::Value> {
+    class["tyres"].as_array().unwrap()
+}
+
+#[test]
+fn pavement_load_bilateral_ranges_double_per_class() {
+    let v = ok_json(&["pavement-load", "--classes", "A-E", "--seed", "4", "--bilateral", "--json"]);
+    let classes = v["classes"].as_array().unwrap();
+    assert_eq!(classes.len(), 5);
+    for w in classes.windows(2) {
+        for (a, b) in tyres(&w[0]).iter().zip(tyres(&w[1])) {
+            let (ra, rb) = (a["range_kN"].as_f64().unwrap(), b["range_kN"].as_f64().unwrap());
+            assert!((rb / ra - 2.0).abs() < 1e-6, "{} {}→{}: {ra} → {rb}", a["name"], w[0]["class"], w[1]["class"]);
+            assert_eq!(b["lift_off_share"].as_f64().unwrap(), 0.0);
+        }
+        for t in ["left", "right"] {
+            let (a, b) = (w[0]["track_range_mm"][t].as_f64().unwrap(), w[1]["track_range_mm"][t].as_f64().unwrap());
+            assert!((b / a - 2.0).abs() < 1e-9);
+        }
+    }
+}
+
+#[test]
+fn pavement_load_unilateral_json_forces_and_lift_off_order() {
+    let v = ok_json(&["pavement-load", "--classes", "A-E", "--json"]);
+    let classes = v["classes"].as_array().unwrap();
+    let names = ["frontRight", "frontLeft", "rearRight1", "rearRight2", "rearLeft1", "rearLeft2"];
+    let keys = [
+        "name",
+        "static_kN",
+        "min_kN",
+        "max_kN",
+        "range_kN",
+        "rms_dyn_kN",
+        "p95_kN",
+        "dlc",
+        "road_stress_factor",
+        "lift_off_share",
+    ];
+    let mut first_lift = [usize::MAX; 6];
+    for (ci, c) in classes.iter().enumerate() {
+        assert_eq!(c["class"], ["A", "B", "C", "D", "E"][ci]);
+        assert!((c["s0"].as_f64().unwrap() / (1e-6 * 4f64.powi(ci as i32)) - 1.0).abs() < 1e-12);
+        for t in ["left", "right"] {
+            assert!(c["track_range_mm"][t].as_f64().unwrap() > 0.0);
+        }
+        let ts = tyres(c);
+        assert_eq!(ts.len(), 6);
+        for (j, t) in ts.iter().enumerate() {
+            assert_eq!(t["name"], names[j]);
+            for k in keys {
+                assert!(t.get(k).is_some(), "{k} missing in {t}");
+            }
+            let min = t["min_kN"].as_f64().unwrap();
+            assert!(min >= 0.0, "unilateral: never negative: {t}");
+            let share = t["lift_off_share"].as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&share));
+            if share > 0.0 && first_lift[j] == usize::MAX {
+                first_lift[j] = ci;
+            }
+            assert!(t["max_kN"].as_f64().unwrap() >= t["p95_kN"].as_f64().unwrap());
+        }
+    }
+    let front = first_lift[0].min(first_lift[1]);
+    let rear = first_lift[2..].iter().copied().min().unwrap();
+    assert!(rear < usize::MAX, "some class lifts a rear tyre: {first_lift:?}");
+    assert!(rear < front, "a rear tyre lifts off at a lower class than the front ones: {first_lift:?}");
+}
+
+#[test]
+fn pavement_load_writes_histories() {
+    let dir = tempfile::tempdir().unwrap();
+    let (ok, out, err) = wheelroad(&["pavement-load", "--classes", "C", "--out", s(dir.path())]);
+    assert!(ok, "{err}");
+    assert!(out.contains("frontRight") && out.contains("model code"), "{out}");
+    let text = std::fs::read_to_string(dir.path().join("pavement_C.csv")).unwrap();
+    let head: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    assert_eq!(head.len(), 14);
+    assert_eq!(head[0], "time");
+    assert_eq!(head[2], "frontRight.Fz");
+    assert_eq!(head[8], "frontRight.liftOff");
+    assert_eq!(text.lines().count(), 10_241);
+    assert!(dir.path().join("pavement_C.png").exists());
+}
