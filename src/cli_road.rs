@@ -172,7 +172,7 @@ pub fn generate_cmd(a: &GenerateArgs) -> Result<()> {
     );
     println!(
         "PSD S(Ω) = S(Ω0)·(Ω/Ω0)^-w in the Ω convention: S(Ω0 = 1 rad/m) = {s0:e} m²/(rad/m) [{how}; class {}], \
-         Gd(n0 = 0.1 cycle/m) = {:e} m³, w = {}",
+         Gd(n0 = 0.1 cycle/m) = {:.6e} m³, w = {}",
         class_name(RoadClass::from_s0(s0)),
         gd_from_s0(s0, a.waviness),
         a.waviness
@@ -474,5 +474,13 @@ fn print_tables(cfg: &Config, results: &[ClassResult]) {
         }
     }
     println!();
+    let first = |tyres: &[usize]| {
+        results
+            .iter()
+            .find(|r| tyres.iter().any(|&j| r.tyres[j].lift_off_share > 0.0))
+            .map(|r| format!("class {:?}", r.class))
+            .unwrap_or_else(|| "none of these classes".into())
+    };
+    println!("first lift-off: rear tyres at {}, front tyres at {}", first(&[2, 3, 4, 5]), first(&[0, 1]));
     println!("rms dyn: RMS of F − F_static [kN]; DLC = σ(F)/F_static; stress4 = mean((F/F_static)^4); lift-off: share of time (0–1)");
 }

@@ -137,9 +137,11 @@ pub fn stats_pngs(
         root.fill(&WHITE).map_err(e(&path))?;
         let wlo = reports.iter().map(|r| r.psd.omega[0]).fold(f64::INFINITY, f64::min);
         let whi = reports.iter().map(|r| *r.psd.omega.last().unwrap_or(&1.0)).fold(0.0, f64::max);
-        let pos = reports.iter().flat_map(|r| r.psd.s.iter().copied()).filter(|s| *s > 0.0);
-        let (slo, shi) = pos.fold((f64::INFINITY, 0.0f64), |(a, b), s| (a.min(s), b.max(s)));
-        let (slo, shi) = (slo.max(shi * 1e-14) / 2.0, shi * 2.0);
+        let shi = reports.iter().flat_map(|r| r.psd.s.iter().copied()).fold(0.0f64, f64::max);
+        // Bins 12 decades below the peak (e.g. an empty Nyquist bin) are not drawn.
+        let floor = shi * 1e-12;
+        let slo = reports.iter().flat_map(|r| r.psd.s.iter().copied()).filter(|s| *s > floor).fold(shi, f64::min);
+        let (slo, shi) = (slo / 3.0, shi * 3.0);
         let mut ch = ChartBuilder::on(&root)
             .caption("PSD S(Ω) [m²/(rad/m)], ISO 8608 class boundaries (w = 2)", ("sans-serif", 22))
             .margin(10)
@@ -157,7 +159,7 @@ pub fn stats_pngs(
         for (i, r) in reports.iter().enumerate() {
             let c = COLORS[i].mix(0.6);
             let pts: Vec<(f64, f64)> =
-                r.psd.omega.iter().zip(&r.psd.s).filter(|(_, s)| **s > 0.0).map(|(w, s)| (*w, *s)).collect();
+                r.psd.omega.iter().zip(&r.psd.s).filter(|(_, s)| **s > floor).map(|(w, s)| (*w, *s)).collect();
             let pts = decimate(
                 &pts.iter().map(|p| p.0).collect::<Vec<_>>(),
                 &pts.iter().map(|p| p.1).collect::<Vec<_>>(),
@@ -165,12 +167,16 @@ pub fn stats_pngs(
             );
             ch.draw_series(pts.iter().map(|&(w, s)| Circle::new((w, s), 1, c.filled())))
                 .map_err(e(&path))?
-                .label(format!("{} (fit S0 = {:.3e}, w = {:.2})", r.name, r.fit.s0, r.fit.waviness))
+                .label(format!("{} (dashed: fit S(1 rad/m) = {:.3e}, w = {:.2})", r.name, r.fit.s0, r.fit.waviness))
                 .legend(move |(x, y)| Circle::new((x + 10, y), 3, c.filled()));
             let (s0, w) = (r.fit.s0, r.fit.waviness);
-            let cc = COLORS[i];
-            ch.draw_series(LineSeries::new([wlo, whi].map(|o| (o, s0 * o.powf(-w))), cc.stroke_width(2)))
-                .map_err(e(&path))?;
+            ch.draw_series(DashedLineSeries::new(
+                [wlo, whi].map(|o| (o, s0 * o.powf(-w))),
+                10,
+                6,
+                COLORS[i].stroke_width(2),
+            ))
+            .map_err(e(&path))?;
         }
         // Class boundaries A/B … G/H: S(Ω) = lower(class)·Ω^-2.
         for c in &RoadClass::ALL[1..] {
@@ -258,10 +264,15 @@ pub fn stats_pngs(
             let col = COLORS[k];
             let xs: Vec<f64> = c.lags.iter().take(half).map(|l| *l as f64 * p.dx).collect();
             let ys: Vec<f64> = c.values.iter().take(half).copied().collect();
-            ch.draw_series(LineSeries::new(decimate(&xs, &ys, 3000), col.stroke_width(2)))
-                .map_err(e(&path))?
-                .label(name)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
+            // The tracks of a generated road share their amplitude spectrum, so
+            // their circular auto-correlations coincide: the second is dashed.
+            let pts = decimate(&xs, &ys, 3000);
+            let drawn = if k == 1 && autos.len() == 2 {
+                ch.draw_series(DashedLineSeries::new(pts, 8, 8, col.stroke_width(2)))
+            } else {
+                ch.draw_series(LineSeries::new(pts, col.stroke_width(2)))
+            };
+            drawn.map_err(e(&path))?.label(name).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], col));
         }
         ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(&path))?;
         root.present().map_err(e(&path))?;

@@ -51,6 +51,13 @@ fn generate_then_stats_recovers_the_class() {
             let w = v[t]["psd_fit"]["waviness"].as_f64().unwrap();
             assert!((w - 2.0).abs() < 1e-6, "{w}");
         }
+        // Welch (for measured roads) recovers it too, less exactly.
+        let v = ok_json(&["road", "stats", s(&csv), "--json", "--psd", "welch"]);
+        for t in ["left", "right"] {
+            assert_eq!(v[t]["psd_fit"]["class"], class, "welch {t}: {}", v[t]);
+            let w = v[t]["psd_fit"]["waviness"].as_f64().unwrap();
+            assert!((w - 2.0).abs() < 0.2, "welch {w}");
+        }
     }
 }
 
@@ -152,6 +159,8 @@ fn stats_json_has_every_documented_key_and_correlation_one() {
     }
     assert_eq!(v["cross_correlation_zero_lag"].as_f64().unwrap(), 1.0);
     assert!((v["cross_correlation_max"].as_f64().unwrap() - 1.0).abs() < 1e-9);
+    let (ok, _, err) = wheelroad(&["road", "stats", s(&csv), "--psd", "bartlett"]);
+    assert!(!ok && err.contains("give periodogram or welch"), "{err}");
     // The plain table names units.
     let (ok, out, _) = wheelroad(&["road", "stats", s(&csv)]);
     assert!(
@@ -199,6 +208,25 @@ fn bad_inputs_fail_with_clear_messages() {
         (vec!["road".into(), "stats".into(), dir.path().join("missing.csv").to_str().unwrap().into()], "cannot read"),
         (vec!["pavement-load".into(), "--classes".into(), "A-Z".into()], "not an ISO 8608 road class"),
         (vec!["pavement-load".into(), "--speed".into(), "-3".into()], "--speed -3 km/h is out of range"),
+        (
+            vec![
+                "road".into(),
+                "generate".into(),
+                "--class".into(),
+                "B".into(),
+                "--length".into(),
+                "10".into(),
+                "--dx".into(),
+                "0.1".into(),
+                "--seed".into(),
+                "1".into(),
+                "--tracks".into(),
+                "3".into(),
+                "--out".into(),
+                o.into(),
+            ],
+            "--tracks 3 must be 1 or 2",
+        ),
     ];
     for (args, msg) in cases {
         let a: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
