@@ -288,7 +288,8 @@ pub fn stats_cmd(a: &StatsArgs) -> Result<()> {
             print!("{:>16}", r.name);
         }
         println!();
-        let rows: [(&str, fn(&TrackReport) -> f64, &str); 14] = [
+        type Row = (&'static str, fn(&TrackReport) -> f64, &'static str);
+        let rows: [Row; 14] = [
             ("mean [m]", |r| r.stats.mean, "e"),
             ("Ra [m]", |r| r.stats.ra, "e"),
             ("Rq [m]", |r| r.stats.rq, "e"),

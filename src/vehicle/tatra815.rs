@@ -490,10 +490,10 @@ impl Tatra815 {
         let p = &self.d.p;
         let at = p.a_transposed();
         let mut rhs_v = SVector::<f64, 9>::zeros();
-        for t in 0..6 {
+        for (t, &zt) in z.iter().enumerate() {
             let j = t + 4;
-            for q in 0..9 {
-                rhs_v[q] += at[j][q] * p.k[j] * z[t];
+            for (q, a) in at[j].iter().enumerate() {
+                rhs_v[q] += a * p.k[j] * zt;
             }
         }
         let chol = p
@@ -1260,8 +1260,7 @@ mod tests {
     #[test]
     fn settle_on_a_plane_road_keeps_the_static_loads_and_stays_put() {
         for law in [1, 2] {
-            let mut m = Tatra815::default();
-            m.contact_law = law;
+            let mut m = Tatra815 { contact_law: law, ..Default::default() };
             m.set_speed(0.0);
             init(&mut m);
             let fz0 = m.static_loads();
