@@ -6,6 +6,9 @@ use anyhow::{bail, Context as _, Result};
 use wheelroad::fmu::package;
 use wheelroad::registry;
 
+mod plot;
+pub mod simulate;
+
 /// `wheelroad fmu`: one .fmu per registered model.
 pub fn fmu(out: &Path, lib: Option<&Path>, xml_dir: Option<&Path>) -> Result<()> {
     if registry::MODELS.is_empty() {

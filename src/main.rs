@@ -55,6 +55,8 @@ enum Cmd {
         #[arg(long, default_value_t = 36.0, allow_negative_numbers = true)]
         speed: f64,
     },
+    /// Run an FMI 2.0 Co-Simulation FMU through the bundled master
+    Simulate(cli::simulate::SimulateArgs),
 }
 
 fn main() -> ExitCode {
@@ -81,5 +83,6 @@ fn run(args: Args) -> Result<()> {
             }
             cli::demo(&out, height, speed).context("demo failed")
         }
+        Cmd::Simulate(a) => cli::simulate::simulate(&a),
     }
 }

@@ -126,25 +126,53 @@ impl InputTable {
     }
 
     /// Reads a CSV text: a header line, then numbers (comma separated; `#`
-    /// lines and blank lines skipped; "true"/"false" read as 1/0).
+    /// lines and blank lines skipped; "true"/"false" read as 1/0). Every
+    /// error names the (1-based) line of the text.
     pub fn parse_csv(text: &str) -> Result<InputTable, MasterError> {
+        let err = |no: usize, m: String| MasterError::Input(format!("line {}: {m}", no + 1));
         let mut lines = text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'));
-        let (_, head) = lines.next().ok_or_else(|| MasterError::Input("empty CSV".into()))?;
+        let (head_no, head) = lines.next().ok_or_else(|| MasterError::Input("empty CSV".into()))?;
         let header: Vec<String> = head.split(',').map(|s| s.trim().trim_matches('"').to_owned()).collect();
-        let mut rows = Vec::new();
+        for (i, n) in header.iter().enumerate() {
+            if n.is_empty() {
+                return Err(err(head_no, format!("column {} has an empty name", i + 1)));
+            }
+            if header[..i].contains(n) {
+                return Err(err(head_no, format!("column {n:?} appears twice")));
+            }
+        }
+        let mut rows: Vec<Vec<f64>> = Vec::new();
+        let mut prev: Option<(usize, f64)> = None;
         for (no, line) in lines {
+            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+            if fields.len() != header.len() {
+                let what = match header.get(fields.len()..) {
+                    Some(missing) if !missing.is_empty() => format!("missing {}", missing.join(", ")),
+                    _ => "too many fields".to_owned(),
+                };
+                return Err(err(no, format!("{} values, the header has {} columns ({what})", fields.len(), header.len())));
+            }
             let mut row = Vec::with_capacity(header.len());
-            for field in line.split(',') {
-                let f = field.trim();
-                let v = match f {
+            for (f, name) in fields.iter().zip(&header) {
+                let v = match *f {
                     "true" | "True" => 1.0,
                     "false" | "False" => 0.0,
-                    _ => f
-                        .parse::<f64>()
-                        .map_err(|_| MasterError::Input(format!("line {}: {f:?} is not a number", no + 1)))?,
+                    _ => f.parse::<f64>().map_err(|_| err(no, format!("column {name:?}: {f:?} is not a number")))?,
                 };
+                if !v.is_finite() {
+                    return Err(err(no, format!("column {name:?}: {f:?} is not a finite number")));
+                }
                 row.push(v);
             }
+            if let Some((pno, pt)) = prev {
+                if row[0] < pt {
+                    return Err(err(
+                        no,
+                        format!("time {:?} is before the time {pt:?} of line {} (times must not decrease)", row[0], pno + 1),
+                    ));
+                }
+            }
+            prev = Some((no, row[0]));
             rows.push(row);
         }
         InputTable::new(header, rows)
@@ -386,6 +414,21 @@ pub struct SimOptions {
     pub logging_on: bool,
     /// Echo the FMU's log records with at least this status to stderr.
     pub echo_min_status: Option<i32>,
+    /// After fmi2Instantiate, fmi2SetDebugLogging(true, these categories)
+    /// (empty: all); `None` (fmpy's behaviour): no call.
+    pub debug_categories: Option<Vec<String>>,
+    /// Called with the time after every completed step.
+    pub progress: Option<Progress>,
+}
+
+/// A progress callback for [`SimOptions::progress`].
+#[derive(Clone)]
+pub struct Progress(pub std::sync::Arc<dyn Fn(f64) + Send + Sync>);
+
+impl std::fmt::Debug for Progress {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Progress(..)")
+    }
 }
 
 impl Default for SimOptions {
@@ -402,6 +445,8 @@ impl Default for SimOptions {
             instance_name: None,
             logging_on: false,
             echo_min_status: None,
+            debug_categories: None,
+            progress: None,
         }
     }
 }
@@ -635,6 +680,10 @@ pub fn simulate(fmu: &Fmu, o: &SimOptions) -> Result<SimResult, MasterError> {
         ..Default::default()
     };
     let inst = Instance::with_binding(&fmu.binding()?, &name, opts)?;
+    if let Some(cats) = &o.debug_categories {
+        let cats: Vec<&str> = cats.iter().map(String::as_str).collect();
+        inst.set_debug_logging(true, &cats)?;
+    }
 
     let mut time = start;
     inst.setup_experiment_with(tolerance, time, o.set_stop_time.then_some(stop))?;
@@ -699,6 +748,9 @@ pub fn simulate(fmu: &Fmu, o: &SimOptions) -> Result<SimResult, MasterError> {
             }
         }
         recorder.sample(&inst, time, &mut rows)?;
+        if let Some(p) = &o.progress {
+            (p.0)(time);
+        }
         if isclose(time, next_regular) {
             n_steps += 1;
         }

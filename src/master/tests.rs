@@ -445,6 +445,13 @@ fn input_table_validation() {
     assert!(matches!(InputTable::new(h(), vec![]), Err(MasterError::Input(_))));
     let t = InputTable::parse_csv("time,u\n0,1\n# comment\n1,true\n").unwrap();
     assert_eq!(t.column("u").unwrap(), &[1.0, 1.0]);
+    // parse_csv errors name the line of the text (comments and blanks count)
+    let e = |text: &str| InputTable::parse_csv(text).unwrap_err().to_string();
+    assert!(e("time,u\n0,1\n\n0.5,2\n# c\n0.2,3\n").contains("line 6: time 0.2 is before the time 0.5 of line 4"));
+    assert!(e("time,u,v\n0,1,2\n1,2\n").contains("line 3: 2 values, the header has 3 columns (missing v)"));
+    assert!(e("time,u\n0,abc\n").contains("line 2: column \"u\": \"abc\" is not a number"));
+    assert!(e("time,u\n0,NaN\n").contains("line 2"));
+    assert!(e("time,u,u\n0,1,1\n").contains("line 1: column \"u\" appears twice"));
 }
 
 #[test]

@@ -1,0 +1,295 @@
+//! `wheelroad simulate FMU`: one FMU run by the bundled master
+//! ([`wheelroad::master::simulate`], fmpy 0.3.32 semantics), with start
+//! values, CSV input and output, a summary table or a plot.
+
+use std::io::IsTerminal as _;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use anyhow::{anyhow, bail, Context as _, Result};
+use wheelroad::master::instance::coerce;
+use wheelroad::master::md::{Causality, Initial, ModelDescription, ScalarVariable, TypeKind, Value, VarType, Variability};
+use wheelroad::master::simulate::{resolve_times, simulate as run_fmu, ColumnKind, InputTable, Progress, SimOptions, SimResult};
+use wheelroad::master::{open_fmu, MasterError};
+
+/// The FMU log level shown on stderr (fmi2Status order).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum LogLevel {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+    Fatal,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct SimulateArgs {
+    /// The FMI 2.0 Co-Simulation FMU (.fmu archive or extracted folder)
+    pub fmu: PathBuf,
+    /// Start time [s] (default: the FMU's DefaultExperiment, else 0)
+    #[arg(long, allow_negative_numbers = true)]
+    pub start: Option<f64>,
+    /// Stop time [s] (default: the DefaultExperiment's, else start + 1)
+    #[arg(long, allow_negative_numbers = true)]
+    pub stop: Option<f64>,
+    /// Communication step [s] (default: the DefaultExperiment's stepSize, as fmpy)
+    #[arg(long, allow_negative_numbers = true)]
+    pub step: Option<f64>,
+    /// Start value NAME=VALUE (repeatable): numbers, enumeration item names, true/false
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Input signals: a CSV file whose first column is time, the others name input variables
+    #[arg(long, value_name = "CSV")]
+    pub input: Option<PathBuf>,
+    /// Write the result (time + recorded variables) to this CSV file
+    #[arg(long, value_name = "CSV")]
+    pub output: Option<PathBuf>,
+    /// Variables to record, comma separated (default: all outputs)
+    #[arg(long, value_name = "NAME,...", value_delimiter = ',')]
+    pub record: Vec<String>,
+    /// Plot the result to a .png or .svg file (one panel per unit)
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+    /// Show the FMU's log messages at or above this level on stderr
+    #[arg(long, value_enum, default_value = "warning")]
+    pub log: LogLevel,
+    /// Turn on the FMU's debug logging (loggingOn and every log category)
+    #[arg(long)]
+    pub debug_logging: bool,
+}
+
+pub fn simulate(a: &SimulateArgs) -> Result<()> {
+    if let Some(p) = &a.plot {
+        crate::cli::plot::check_extension(p)?;
+    }
+    let fmu = open_fmu(&a.fmu).with_context(|| format!("cannot open {}", a.fmu.display()))?;
+    let md = fmu.model_description();
+
+    let start_values = a.set.iter().map(|s| start_value(md, s)).collect::<Result<Vec<_>>>()?;
+    let inputs = a.input.as_deref().map(|p| read_inputs(md, p)).transpose()?;
+    for name in a.record.iter().filter(|n| !n.is_empty()) {
+        if md.variable_by_name(name).is_none() {
+            bail!("--record: {}", unknown(md, name, |_| true));
+        }
+    }
+    let record: Vec<String> = a.record.iter().filter(|n| !n.is_empty()).cloned().collect();
+
+    let echo = a.log as i32;
+    let mut opts = SimOptions {
+        start: a.start,
+        stop: a.stop,
+        step: a.step,
+        start_values,
+        inputs,
+        record,
+        logging_on: a.debug_logging,
+        echo_min_status: Some(echo),
+        debug_categories: a.debug_logging.then(|| md.log_categories.iter().map(|c| c.name.clone()).collect()),
+        ..Default::default()
+    };
+    let (start, stop, step, _) = resolve_times(md, &opts)?;
+    let bar = progress_bar(start, stop, step, a.debug_logging);
+    if let Some(bar) = &bar {
+        let (bar, span) = (bar.clone(), stop - start);
+        opts.progress = Some(Progress(Arc::new(move |t| bar.set_position(((t - start) / span * 1000.0) as u64))));
+    }
+    let t0 = std::time::Instant::now();
+    let result = run_fmu(&fmu, &opts);
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let r = result.map_err(|e| fmu_error(e, echo))?;
+    let elapsed = t0.elapsed().as_secs_f64();
+
+    if let Some(out) = &a.output {
+        write_atomically(out, |tmp| r.to_csv(tmp).map_err(anyhow::Error::from))?;
+        println!(
+            "wrote {} ({} rows × {} columns, {:.3} s simulated in {elapsed:.3} s)",
+            out.display(),
+            r.rows.len(),
+            r.columns.len(),
+            stop - start
+        );
+    } else {
+        print_summary(md, &r);
+    }
+    if let Some(p) = &a.plot {
+        let units: Vec<String> = r.columns[1..].iter().map(|c| unit_of(md, c)).collect();
+        write_atomically(p, |tmp| crate::cli::plot::plot(&r, &units, tmp))?;
+        println!("wrote {}", p.display());
+    }
+    Ok(())
+}
+
+/// A progress bar on stderr, only for a terminal and a run of ≥ 1000 steps.
+fn progress_bar(start: f64, stop: f64, step: f64, debug_logging: bool) -> Option<indicatif::ProgressBar> {
+    if debug_logging || !std::io::stderr().is_terminal() || (stop - start) / step < 1000.0 {
+        return None;
+    }
+    let bar = indicatif::ProgressBar::new(1000);
+    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% {elapsed} (eta {eta})") {
+        bar.set_style(style);
+    }
+    Some(bar)
+}
+
+/// An fmi2 call that failed: its name and status, and the log lines it
+/// produced that were not already echoed (those below the `--log` level).
+fn fmu_error(e: MasterError, echo: i32) -> anyhow::Error {
+    match e {
+        MasterError::Call { function, status, log } => {
+            let mut s = format!("{function} returned {}", wheelroad::master::error::status_name(status));
+            let unseen: Vec<_> = log.iter().filter(|r| r.status < echo).collect();
+            if log.is_empty() {
+                s.push_str(" (the FMU logged nothing)");
+            } else if !unseen.is_empty() {
+                s.push_str("; the FMU logged:");
+                for r in unseen {
+                    s.push_str(&format!("\n  {r}"));
+                }
+            } else {
+                s.push_str(" (the FMU's messages are above)");
+            }
+            anyhow!(s)
+        }
+        e => e.into(),
+    }
+}
+
+/// Writes `path` through a temporary file in the same folder (same
+/// extension) and renames it, so a failed run leaves no partial file.
+fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let ext = path.extension().map(|e| format!(".{}", e.to_string_lossy())).unwrap_or_default();
+    let tmp = tempfile::Builder::new()
+        .prefix(".wheelroad-")
+        .suffix(&ext)
+        .tempfile_in(dir)
+        .with_context(|| format!("cannot create a file in {}", dir.display()))?;
+    write(tmp.path()).with_context(|| format!("cannot write {}", path.display()))?;
+    tmp.persist(path).with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+/// The unit of a result column ("" for none).
+fn unit_of(md: &ModelDescription, name: &str) -> String {
+    md.variable_by_name(name).and_then(|v| md.effective_unit(v)).unwrap_or("").to_owned()
+}
+
+/// "no variable "x"; did you mean a, b?" among the variables `eligible` allows.
+fn unknown(md: &ModelDescription, name: &str, eligible: impl Fn(&ScalarVariable) -> bool) -> String {
+    let mut close: Vec<(usize, &str)> = md
+        .model_variables
+        .iter()
+        .filter(|v| eligible(v))
+        .map(|v| (strsim::levenshtein(name, &v.name), v.name.as_str()))
+        .filter(|(d, n)| *d <= (name.len().max(n.len()) / 3).max(2))
+        .collect();
+    close.sort();
+    let names: Vec<&str> = close.iter().take(3).map(|(_, n)| *n).collect();
+    if names.is_empty() {
+        format!("no variable {name:?} in {}", md.model_name)
+    } else {
+        format!("no variable {name:?}; did you mean {}?", names.join(", "))
+    }
+}
+
+/// Whether a start value can be given for `v` (fmpy applies them in
+/// instantiated or initialization mode: inputs, and non-constant variables
+/// with initial exact/approx, or tunable ones).
+fn settable(v: &ScalarVariable) -> bool {
+    v.causality == Causality::Input
+        || (v.variability != Variability::Constant
+            && (matches!(v.initial, Some(Initial::Exact | Initial::Approx))
+                || (v.causality != Causality::Parameter && v.variability == Variability::Tunable)))
+}
+
+/// min/max of a variable: its own, else its declared type's.
+fn range(md: &ModelDescription, v: &ScalarVariable) -> (Option<f64>, Option<f64>) {
+    let t = v.declared_type.as_deref().and_then(|t| md.type_definition(t)).map(|t| &t.kind);
+    let (tmin, tmax) = match t {
+        Some(TypeKind::Real(r)) => (r.min, r.max),
+        Some(TypeKind::Integer { min, max, .. }) => (min.map(f64::from), max.map(f64::from)),
+        _ => (None, None),
+    };
+    (v.min.or(tmin), v.max.or(tmax))
+}
+
+/// `--set NAME=VALUE` → (name, typed value), checked against type and range.
+fn start_value(md: &ModelDescription, arg: &str) -> Result<(String, Value)> {
+    let (name, text) = arg.split_once('=').ok_or_else(|| anyhow!("--set {arg:?}: expected NAME=VALUE"))?;
+    let (name, text) = (name.trim(), text.trim());
+    let v = md.variable_by_name(name).ok_or_else(|| anyhow!("--set {arg}: {}", unknown(md, name, settable)))?;
+    if !settable(v) {
+        let what = match v.causality {
+            Causality::Output => "an output",
+            Causality::CalculatedParameter => "a calculated parameter",
+            Causality::Independent => "the independent variable",
+            _ if v.variability == Variability::Constant => "a constant",
+            _ => "computed by the FMU (initial=\"calculated\")",
+        };
+        bail!("--set {arg}: {name} is {what} and cannot be set");
+    }
+    let value = coerce(md, v, &Value::String(text.to_owned())).map_err(|e| anyhow!("--set {arg}: {e}"))?;
+    let x = match value {
+        Value::Real(x) if !x.is_finite() => bail!("--set {arg}: {text:?} is not a finite number"),
+        Value::Real(x) => x,
+        Value::Integer(i) => f64::from(i),
+        _ => return Ok((name.to_owned(), value)),
+    };
+    let (min, max) = range(md, v);
+    if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
+        let unit = md.effective_unit(v).map(|u| format!(" {u}")).unwrap_or_default();
+        let r = match (min, max) {
+            (Some(a), Some(b)) => format!("[{a}, {b}]{unit}"),
+            (Some(a), None) => format!("at least {a}{unit}"),
+            (None, Some(b)) => format!("at most {b}{unit}"),
+            (None, None) => unreachable!("a bound was violated"),
+        };
+        bail!("--set {arg}: {text}{unit} is out of range for {name}: it must be {r}");
+    }
+    Ok((name.to_owned(), value))
+}
+
+/// Reads `--input CSV`; every column after time must name an input (or
+/// tunable) variable.
+fn read_inputs(md: &ModelDescription, path: &Path) -> Result<InputTable> {
+    let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let table = InputTable::parse_csv(&text).with_context(|| format!("--input {}", path.display()))?;
+    let drivable = |v: &ScalarVariable| v.causality == Causality::Input || v.variability == Variability::Tunable;
+    for name in table.names() {
+        match md.variable_by_name(name) {
+            Some(v) if drivable(v) && v.var_type != VarType::String => {}
+            Some(_) => bail!("--input {}: line 1: column {name:?} is not an input variable", path.display()),
+            None => bail!("--input {}: line 1: column {name:?}: {}", path.display(), unknown(md, name, drivable)),
+        }
+    }
+    Ok(table)
+}
+
+/// A short number: fixed for moderate magnitudes, else exponent form.
+fn num(x: f64) -> String {
+    let x = x + 0.0; // no "-0.0000"
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        format!("{x:.4}")
+    } else {
+        format!("{x:.4e}")
+    }
+}
+
+fn print_summary(md: &ModelDescription, r: &SimResult) {
+    let (t0, t1) = (r.rows.first().map_or(0.0, |x| x[0]), r.rows.last().map_or(0.0, |x| x[0]));
+    println!("{}: {} rows, t = {t0} … {t1} s", md.model_name, r.rows.len());
+    let w = r.columns.iter().map(|c| c.len()).max().unwrap_or(8).max(8);
+    println!("{:<w$} {:>13} {:>13} {:>13}  unit", "variable", "min", "max", "final");
+    for (i, name) in r.columns.iter().enumerate().skip(1) {
+        let col = r.rows.iter().map(|row| row[i]);
+        let (mn, mx) = col.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+        let last = r.rows.last().map_or(f64::NAN, |row| row[i]);
+        let f = |x: f64| if r.kinds[i] == ColumnKind::Real { num(x) } else { format!("{}", x as i64) };
+        println!("{name:<w$} {:>13} {:>13} {:>13}  {}", f(mn), f(mx), f(last), unit_of(md, name));
+    }
+}
