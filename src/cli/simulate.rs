@@ -104,7 +104,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<()> {
     if let Some(out) = &a.output {
         write_atomically(out, |tmp| r.to_csv(tmp).map_err(anyhow::Error::from))?;
         println!(
-            "wrote {} ({} rows × {} columns, {:.3} s simulated in {elapsed:.3} s)",
+            "wrote {} ({} rows, {} columns, {:.3} s simulated in {elapsed:.3} s)",
             out.display(),
             r.rows.len(),
             r.columns.len(),

@@ -16,6 +16,9 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
   discard FMU
       runs with solver.maxSubSteps so that a step is discarded and reports
       how fmpy's simulate_fmu ends
+  readcsv FILE
+      fmpy.util.read_csv: the column names, the row count, the first and
+      last rows (as repr strings: exact, whatever the JSON reader does)
 """
 
 import json
@@ -128,6 +131,13 @@ def cmd_discard(fmu):
     print(json.dumps({'rows': len(result), 'last_time': float(result['time'][-1])}))
 
 
+def cmd_readcsv(path):
+    from fmpy.util import read_csv
+    t = read_csv(path)
+    print(json.dumps({'columns': list(t.dtype.names), 'rows': len(t),
+                      'first': [repr(float(v)) for v in t[0]], 'last': [repr(float(v)) for v in t[-1]]}))
+
+
 def main(argv):
     if len(argv) < 2:
         raise SystemExit(__doc__)
@@ -140,6 +150,8 @@ def main(argv):
         cmd_cycles(argv[2], int(argv[3]))
     elif cmd == 'discard':
         cmd_discard(argv[2])
+    elif cmd == 'readcsv':
+        cmd_readcsv(argv[2])
     else:
         raise SystemExit(f'unknown command {cmd}\n{__doc__}')
 
