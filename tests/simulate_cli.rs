@@ -181,8 +181,10 @@ fn bad_start_values() {
     assert!(fails(&["--set", "solver.maxSubSteps=1.5"]).contains("not a 32-bit integer"));
     assert!(fails(&["--set", "body.mass=heavy"]).contains("\"heavy\" is not a number"));
     assert!(fails(&["--set", "body.mass=inf"]).contains("not a finite number"));
-    // an enumeration by number works, a number that is no item does not
+    // an enumeration by number works, a number that is no item does not;
+    // the last --set of a name wins
     ok(&["--stop", "0.01", "--set", "tyre.contactLaw=2"]);
+    ok(&["--stop", "0.01", "--set", "geometry.c=5", "--set", "geometry.c=0.66"]);
     assert!(fails(&["--set", "tyre.contactLaw=3"]).contains("3 is not an item of ContactLaw"));
 }
 

@@ -8,12 +8,20 @@ use std::sync::Once;
 use anyhow::{anyhow, bail, Result};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use wheelroad::master::SimResult;
 
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
-const WIDTH: u32 = 1000;
-const PANEL_HEIGHT: u32 = 300;
+const WIDTH: u32 = 1200;
+/// Right of each panel: room for the legend.
+const LEGEND_WIDTH: u32 = 240;
+const LEGEND_ROW: u32 = 20;
+
+/// A panel's height: at least 300 px, more when the legend needs it.
+fn panel_height(series: usize) -> u32 {
+    (60 + LEGEND_ROW * series as u32).max(300)
+}
 /// matplotlib's tab10: distinct and readable on white.
 const COLOURS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
@@ -60,7 +68,7 @@ pub fn plot(r: &SimResult, units: &[String], path: &Path) -> Result<()> {
     if groups.is_empty() {
         bail!("nothing to plot: no variables recorded");
     }
-    let size = (WIDTH, PANEL_HEIGHT * groups.len() as u32);
+    let size = (WIDTH, groups.iter().map(|(_, c)| panel_height(c.len())).sum());
     let svg = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("svg"));
     if svg {
         draw(SVGBackend::new(path, size).into_drawing_area(), r, &groups)
@@ -78,8 +86,16 @@ where
     let time: Vec<f64> = r.rows.iter().map(|row| row[0]).collect();
     let (t0, t1) = (time.first().copied().unwrap_or(0.0), time.last().copied().unwrap_or(1.0));
     let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
-    let mut colour = 0;
-    for (area, (unit, cols)) in root.split_evenly((groups.len(), 1)).iter().zip(groups) {
+    let breaks: Vec<u32> = groups
+        .iter()
+        .scan(0, |y, (_, c)| {
+            *y += panel_height(c.len());
+            Some(*y)
+        })
+        .collect();
+    let areas = root.split_by_breakpoints([] as [u32; 0], &breaks[..breaks.len() - 1]);
+    for (panel, (unit, cols)) in areas.iter().zip(groups) {
+        let (area, legend) = panel.split_horizontally(WIDTH - LEGEND_WIDTH);
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for row in &r.rows {
             for &c in cols {
@@ -93,7 +109,7 @@ where
             (lo, hi) = (0.0, 1.0);
         }
         let pad = if hi > lo { 0.05 * (hi - lo) } else { 0.5 * lo.abs().max(1.0) };
-        let mut chart = ChartBuilder::on(area)
+        let mut chart = ChartBuilder::on(&area)
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(80)
@@ -108,24 +124,16 @@ where
             .axis_desc_style(("sans-serif", 16))
             .draw()
             .map_err(e)?;
-        for &c in cols {
-            let style = COLOURS[colour % COLOURS.len()].stroke_width(2);
-            colour += 1;
+        // the legend beside the panel: a line sample and the name per series
+        for (k, &c) in cols.iter().enumerate() {
+            let style = COLOURS[k % COLOURS.len()].stroke_width(2);
             let data = time.iter().zip(r.rows.iter().map(|row| row[c])).map(|(t, y)| (*t, y));
-            chart
-                .draw_series(LineSeries::new(data, style))
-                .map_err(e)?
-                .label(r.columns[c].as_str())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+            chart.draw_series(LineSeries::new(data, style)).map_err(e)?;
+            let y = 16 + (LEGEND_ROW * k as u32) as i32;
+            legend.draw(&PathElement::new(vec![(4, y), (28, y)], style)).map_err(e)?;
+            let font = ("sans-serif", 15).into_font().color(&BLACK).pos(Pos::new(HPos::Left, VPos::Center));
+            legend.draw(&Text::new(r.columns[c].as_str(), (34, y), font)).map_err(e)?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 15))
-            .draw()
-            .map_err(e)?;
     }
     root.present().map_err(e)?;
     Ok(())

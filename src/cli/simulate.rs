@@ -32,7 +32,7 @@ pub struct SimulateArgs {
     /// Stop time [s] (default: the DefaultExperiment's, else start + 1)
     #[arg(long, allow_negative_numbers = true)]
     pub stop: Option<f64>,
-    /// Communication step [s] (default: the DefaultExperiment's stepSize, as fmpy)
+    /// Communication step [s] (default, as fmpy: the DefaultExperiment's stepSize, doubled while there are more than 1000 steps)
     #[arg(long, allow_negative_numbers = true)]
     pub step: Option<f64>,
     /// Start value NAME=VALUE (repeatable): numbers, enumeration item names, true/false
@@ -51,7 +51,7 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
     /// Show the FMU's log messages at or above this level on stderr
-    #[arg(long, value_enum, default_value = "warning")]
+    #[arg(long, value_enum, value_name = "LEVEL", default_value = "warning")]
     pub log: LogLevel,
     /// Turn on the FMU's debug logging (loggingOn and every log category)
     #[arg(long)]
@@ -65,7 +65,12 @@ pub fn simulate(a: &SimulateArgs) -> Result<()> {
     let fmu = open_fmu(&a.fmu).with_context(|| format!("cannot open {}", a.fmu.display()))?;
     let md = fmu.model_description();
 
-    let start_values = a.set.iter().map(|s| start_value(md, s)).collect::<Result<Vec<_>>>()?;
+    let mut start_values: Vec<(String, Value)> = Vec::new();
+    for arg in &a.set {
+        let (name, value) = start_value(md, arg)?;
+        start_values.retain(|(n, _)| *n != name); // the last --set of a name wins
+        start_values.push((name, value));
+    }
     let inputs = a.input.as_deref().map(|p| read_inputs(md, p)).transpose()?;
     for name in a.record.iter().filter(|n| !n.is_empty()) {
         if md.variable_by_name(name).is_none() {
@@ -151,6 +156,10 @@ fn fmu_error(e: MasterError, echo: i32) -> anyhow::Error {
                 s.push_str(" (the FMU's messages are above)");
             }
             anyhow!(s)
+        }
+        MasterError::Instantiate { instance, log } => {
+            let unseen: Vec<String> = log.iter().filter(|r| r.status < echo).map(|r| format!("\n  {r}")).collect();
+            anyhow!("fmi2Instantiate returned NULL for instance {instance:?}{}", unseen.concat())
         }
         e => e.into(),
     }
