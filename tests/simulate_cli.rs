@@ -116,7 +116,8 @@ fn summary_defaults_and_debug_logging() {
     // DefaultExperiment: 0 … 10 s; all outputs recorded
     let out = ok(&[]);
     assert!(out.contains("t = 0 … 10 s"), "{out}");
-    for needle in ["variable", "min", "max", "final", "tyre.rearLeft2.Fz", "body.az", "m/s2", "tyre.frontRight.liftOff"] {
+    for needle in ["variable", "min", "max", "final", "tyre.rearLeft2.Fz", "body.az", "m/s2", "tyre.frontRight.liftOff"]
+    {
         assert!(out.contains(needle), "{needle} missing:\n{out}");
     }
     let o = run(&["--stop", "0.002", "--step", "1e-3", "--debug-logging", "--log", "ok"]);
@@ -193,9 +194,15 @@ fn bad_input_csv() {
     let dir = tempfile::tempdir().unwrap();
     let cases = [
         ("time,road.frontRight.z\n0,0\n# note\n1,0.05\n0.5,0\n", "line 5: time 0.5 is before the time 1.0 of line 4"),
-        ("time,road.frontRight.z,vehicle.speed\n0,0,10\n1,0.05\n", "line 3: 2 values, the header has 3 columns (missing vehicle.speed)"),
+        (
+            "time,road.frontRight.z,vehicle.speed\n0,0,10\n1,0.05\n",
+            "line 3: 2 values, the header has 3 columns (missing vehicle.speed)",
+        ),
         ("time,road.frontRight.z\n0,0\n1,high\n", "line 3: column \"road.frontRight.z\": \"high\" is not a number"),
-        ("time,road.frontright.z\n0,0\n", "line 1: column \"road.frontright.z\": no variable \"road.frontright.z\"; did you mean road.frontRight.z"),
+        (
+            "time,road.frontright.z\n0,0\n",
+            "line 1: column \"road.frontright.z\": no variable \"road.frontright.z\"; did you mean road.frontRight.z",
+        ),
         ("time,body.z\n0,0\n", "line 1: column \"body.z\" is not an input variable"),
         ("", "empty CSV"),
     ];

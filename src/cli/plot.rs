@@ -105,7 +105,8 @@ where
                 }
             }
         }
-        if !(lo <= hi) {
+        if lo > hi {
+            // no finite value at all
             (lo, hi) = (0.0, 1.0);
         }
         let pad = if hi > lo { 0.05 * (hi - lo) } else { 0.5 * lo.abs().max(1.0) };

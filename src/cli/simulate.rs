@@ -8,8 +8,12 @@ use std::sync::Arc;
 
 use anyhow::{anyhow, bail, Context as _, Result};
 use wheelroad::master::instance::coerce;
-use wheelroad::master::md::{Causality, Initial, ModelDescription, ScalarVariable, TypeKind, Value, VarType, Variability};
-use wheelroad::master::simulate::{resolve_times, simulate as run_fmu, ColumnKind, InputTable, Progress, SimOptions, SimResult};
+use wheelroad::master::md::{
+    Causality, Initial, ModelDescription, ScalarVariable, TypeKind, Value, VarType, Variability,
+};
+use wheelroad::master::simulate::{
+    resolve_times, simulate as run_fmu, ColumnKind, InputTable, Progress, SimOptions, SimResult,
+};
 use wheelroad::master::{open_fmu, MasterError};
 
 /// The FMU log level shown on stderr (fmi2Status order).

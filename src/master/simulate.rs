@@ -150,7 +150,10 @@ impl InputTable {
                     Some(missing) if !missing.is_empty() => format!("missing {}", missing.join(", ")),
                     _ => "too many fields".to_owned(),
                 };
-                return Err(err(no, format!("{} values, the header has {} columns ({what})", fields.len(), header.len())));
+                return Err(err(
+                    no,
+                    format!("{} values, the header has {} columns ({what})", fields.len(), header.len()),
+                ));
             }
             let mut row = Vec::with_capacity(header.len());
             for (f, name) in fields.iter().zip(&header) {
@@ -168,7 +171,11 @@ impl InputTable {
                 if row[0] < pt {
                     return Err(err(
                         no,
-                        format!("time {:?} is before the time {pt:?} of line {} (times must not decrease)", row[0], pno + 1),
+                        format!(
+                            "time {:?} is before the time {pt:?} of line {} (times must not decrease)",
+                            row[0],
+                            pno + 1
+                        ),
                     ));
                 }
             }
