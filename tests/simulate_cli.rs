@@ -235,3 +235,19 @@ fn fmu_error_exits_non_zero_with_the_fmu_log() {
     let err = fails(&["--set", "geometry.c=5"]);
     assert_eq!(err.matches("geometry.c = 5 m").count(), 1, "{err}");
 }
+
+#[test]
+fn progress_callback_sees_every_step_and_changes_nothing() {
+    use std::sync::{Arc, Mutex};
+    use wheelroad::master::simulate::Progress;
+    let fmu = wheelroad::master::open_fmu(fmu_path("Tatra815")).unwrap();
+    let base = SimOptions { stop: Some(0.5), step: Some(1e-3), ..Default::default() };
+    let plain = simulate(&fmu, &base).unwrap();
+    let seen = Arc::new(Mutex::new(Vec::new()));
+    let s2 = seen.clone();
+    let opts = SimOptions { progress: Some(Progress(Arc::new(move |t| s2.lock().unwrap().push(t)))), ..base };
+    let with = simulate(&fmu, &opts).unwrap();
+    assert_eq!(plain, with);
+    let times: Vec<f64> = with.rows[1..].iter().map(|r| r[0]).collect();
+    assert_eq!(*seen.lock().unwrap(), times);
+}
