@@ -155,6 +155,13 @@ fn plots_png_and_svg() {
             }
         }
     }
+    // ordinary permissions (not the temporary file's 0600)
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt as _;
+        let mode = std::fs::metadata(dir.path().join("plot.png")).unwrap().permissions().mode();
+        assert_ne!(mode & 0o077, 0, "mode {mode:o}");
+    }
     // only the plots: no temporary files left behind
     let mut names: Vec<String> =
         std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();

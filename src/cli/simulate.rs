@@ -177,11 +177,15 @@ fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Res
         _ => Path::new("."),
     };
     let ext = path.extension().map(|e| format!(".{}", e.to_string_lossy())).unwrap_or_default();
-    let tmp = tempfile::Builder::new()
-        .prefix(".wheelroad-")
-        .suffix(&ext)
-        .tempfile_in(dir)
-        .with_context(|| format!("cannot create a file in {}", dir.display()))?;
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".wheelroad-").suffix(&ext);
+    #[cfg(unix)]
+    {
+        // an ordinary file (0666 less the umask), not the temporary file's 0600
+        use std::os::unix::fs::PermissionsExt as _;
+        builder.permissions(std::fs::Permissions::from_mode(0o666));
+    }
+    let tmp = builder.tempfile_in(dir).with_context(|| format!("cannot create a file in {}", dir.display()))?;
     write(tmp.path()).with_context(|| format!("cannot write {}", path.display()))?;
     tmp.persist(path).with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
