@@ -57,6 +57,8 @@ enum Cmd {
         #[arg(long, default_value_t = 36.0, allow_negative_numbers = true)]
         speed: f64,
     },
+    /// Run an FMI 2.0 Co-Simulation FMU through the bundled master
+    Simulate(cli::simulate::SimulateArgs),
     /// Road profiles: generate ISO 8608 roads, statistics of a profile file
     Road(cli_road::RoadArgs),
     /// The Tatra 815 pavement-load study over ISO 8608 classes (MODELS.md §3)
@@ -87,6 +89,7 @@ fn run(args: Args) -> Result<()> {
             }
             cli::demo(&out, height, speed).context("demo failed")
         }
+        Cmd::Simulate(a) => cli::simulate::simulate(&a),
         Cmd::Road(r) => match r.cmd {
             cli_road::RoadCmd::Generate(a) => cli_road::generate_cmd(&a),
             cli_road::RoadCmd::Stats(a) => cli_road::stats_cmd(&a),

@@ -19,7 +19,9 @@ use crate::cli_road::TrackReport;
 static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
 static INIT: Once = Once::new();
 
-fn init_font() {
+/// Registers the embedded font with plotters (once per process); every plot
+/// of the CLI calls it first.
+pub fn init_font() {
     INIT.call_once(|| {
         // A broken embedded font is a build defect; plots then lack text.
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
