@@ -28,7 +28,11 @@ impl Registered {
 }
 
 /// Every model exported by the library (immutable; no global mutable state).
-pub static MODELS: &[Registered] = &[Registered::of::<crate::vehicle::tatra815::Tatra815>()];
+pub static MODELS: &[Registered] = &[
+    Registered::of::<crate::vehicle::tatra815::Tatra815>(),
+    Registered::of::<crate::vehicle::oscillator::OscillatorPosition>(),
+    Registered::of::<crate::vehicle::oscillator::OscillatorVelocity>(),
+];
 
 /// The registered model with this identifier.
 pub fn by_identifier(id: &str) -> Option<&'static Registered> {

@@ -1,3 +1,5 @@
-//! The vehicle models: plain Rust, no FFI, no I/O.
+//! The vehicle models: plain Rust, no FFI, no I/O (and the split
+//! oscillator, the co-simulation master's test system).
 
+pub mod oscillator;
 pub mod tatra815;
