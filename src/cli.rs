@@ -150,3 +150,32 @@ pub fn demo(out: &Path, height: f64, speed_kmh: f64) -> Result<()> {
     println!("time histories: {} ({} rows; forces in N, lift-off 0/1)", csv.display(), r.rows.len());
     Ok(())
 }
+
+/// `wheelroad cosim SYSTEM.ssp`: an SSP system of coupled FMUs.
+pub fn cosim(
+    ssp: &Path,
+    step: f64,
+    stop: Option<f64>,
+    algorithm: &str,
+    rollback: bool,
+    output: Option<&Path>,
+    record: Vec<String>,
+) -> Result<()> {
+    use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions};
+    let algorithm = match algorithm {
+        "jacobi" => Algorithm::Jacobi,
+        "gauss-seidel" | "gauss_seidel" | "gaussseidel" => Algorithm::GaussSeidel,
+        other => bail!("unknown --algorithm {other:?}: give jacobi or gauss-seidel"),
+    };
+    let sys = open_ssp(ssp).with_context(|| format!("cannot open {}", ssp.display()))?;
+    let opts = CosimOptions { step, stop, algorithm, rollback, record, ..Default::default() };
+    let r = cosimulate(&sys, &opts).with_context(|| format!("co-simulation of {} failed", ssp.display()))?;
+    match output {
+        Some(p) => {
+            r.to_csv(p)?;
+            eprintln!("wrote {} ({} rows, {} columns)", p.display(), r.rows.len(), r.columns.len());
+        }
+        None => print!("{}", r.to_csv_string()),
+    }
+    Ok(())
+}

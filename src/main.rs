@@ -43,6 +43,29 @@ enum Cmd {
         #[arg(long)]
         json: bool,
     },
+    /// Run an SSP system of coupled FMUs (SystemStructure.ssd + .fmu files) with a fixed step
+    Cosim {
+        /// The .ssp archive
+        ssp: PathBuf,
+        /// Communication step [s] (required: an SSD has no step size)
+        #[arg(long)]
+        step: f64,
+        /// Stop time [s] (default: the SSD's DefaultExperiment)
+        #[arg(long)]
+        stop: Option<f64>,
+        /// Coupling: jacobi (all step from the same inputs) or gauss-seidel (in connection order)
+        #[arg(long, default_value = "jacobi")]
+        algorithm: String,
+        /// Save all states before each step; on fmi2Discard restore them and redo the step in halves
+        #[arg(long)]
+        rollback: bool,
+        /// Result CSV (default: printed to stdout)
+        #[arg(long)]
+        output: Option<PathBuf>,
+        /// Columns to record, Component.variable,... (default: every connector)
+        #[arg(long, value_delimiter = ',')]
+        record: Vec<String>,
+    },
     /// Build the FMUs and drive the Tatra815 FMU over a bump through the bundled master
     Demo {
         /// Output folder for the .fmu archives and the result CSV
@@ -72,6 +95,9 @@ fn run(args: Args) -> Result<()> {
     match args.command {
         Cmd::Fmu { out, lib, xml_dir } => cli::fmu(&out, lib.as_deref(), xml_dir.as_deref()),
         Cmd::Modal { model, json } => cli::modal(&model, json),
+        Cmd::Cosim { ssp, step, stop, algorithm, rollback, output, record } => {
+            cli::cosim(&ssp, step, stop, &algorithm, rollback, output.as_deref(), record)
+        }
         Cmd::Demo { out, height, speed } => {
             if !(height.is_finite() && height.abs() <= 0.5) {
                 bail!("--height {height} m is out of range: give a bump height between -0.5 and 0.5 m");

@@ -182,7 +182,7 @@ pub fn file_uri(path: &Path) -> String {
 }
 
 /// Checks one entry name and returns the relative path to write it to.
-fn safe_entry_path(name: &str) -> Result<PathBuf, &'static str> {
+pub(crate) fn safe_entry_path(name: &str) -> Result<PathBuf, &'static str> {
     if name.is_empty() {
         return Err("empty name");
     }
@@ -210,7 +210,7 @@ fn safe_entry_path(name: &str) -> Result<PathBuf, &'static str> {
     Ok(out)
 }
 
-fn unpack(path: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), MasterError> {
+pub(crate) fn unpack(path: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), MasterError> {
     let io = |p: &Path| {
         let p = p.to_owned();
         move |source| MasterError::Io { path: p, source }

@@ -43,6 +43,8 @@ pub enum MasterError {
     Input(String),
     #[error("simulation: {0}")]
     Simulation(String),
+    #[error("{path}: {message}")]
+    Ssp { path: PathBuf, message: String },
     #[error("invalid argument: {0}")]
     Argument(String),
 }

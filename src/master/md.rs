@@ -364,11 +364,11 @@ impl ModelDescription {
 // ---------------------------------------------------------------------------
 
 #[derive(Debug)]
-struct Element {
-    name: String,
-    attrs: Vec<(String, String)>,
-    children: Vec<Element>,
-    pos: Pos,
+pub(crate) struct Element {
+    pub(crate) name: String,
+    pub(crate) attrs: Vec<(String, String)>,
+    pub(crate) children: Vec<Element>,
+    pub(crate) pos: Pos,
 }
 
 fn position(src: &str, byte: usize) -> Pos {
@@ -395,7 +395,7 @@ fn start_element(src: &str, e: &BytesStart<'_>, offset: usize) -> Result<Element
     Ok(Element { name, attrs, children: Vec::new(), pos })
 }
 
-fn parse_tree(src: &str) -> Result<Element, ParseError> {
+pub(crate) fn parse_tree(src: &str) -> Result<Element, ParseError> {
     let mut reader = Reader::from_str(src);
     reader.config_mut().trim_text(true);
     let mut stack: Vec<Element> = Vec::new();

@@ -6,9 +6,11 @@
 //! - [`library`]: bind the shared library, all 34 functions up front;
 //! - [`logger`]: the Rust side of the C logger shim (logger_shim.c);
 //! - [`instance`]: one FMU instance, RAII, every status checked;
+//! - [`cosim`]: coupled FMUs of an SSP system (Jacobi, Gauss–Seidel, rollback);
 //! - [`simulate`]: a single-FMU run with fmpy 0.3.32's `simulateCS` semantics.
 
 pub mod archive;
+pub mod cosim;
 pub mod error;
 pub mod instance;
 pub mod library;
@@ -20,6 +22,7 @@ pub mod simulate;
 mod tests;
 
 pub use archive::{open_fmu, ArchiveLimits, Fmu};
+pub use cosim::{cosimulate, open_ssp, Algorithm, CosimOptions, SspSystem};
 pub use error::MasterError;
 pub use instance::{FmuState, Instance, InstanceOptions, StepStatus};
 pub use library::{Binding, Fmi2Functions};

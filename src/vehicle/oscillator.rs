@@ -55,12 +55,17 @@ impl Model for OscillatorPosition {
 
     fn table() -> Table<Self> {
         let mut t: Table<Self> = Table::new();
-        t.real("x0", "Initial position x(t0)", "m", |m: &Self, _| m.x0).parameter(Variability::Fixed, 1.0, |m, _, v| {
-            m.x0 = v
-        });
-        t.real("maxStep", "Largest communication step accepted; a longer one is discarded (0: unlimited)", "s", |m: &Self, _| {
-            m.max_step
-        })
+        t.real("x0", "Initial position x(t0)", "m", |m: &Self, _| m.x0).parameter(
+            Variability::Fixed,
+            1.0,
+            |m, _, v| m.x0 = v,
+        );
+        t.real(
+            "maxStep",
+            "Largest communication step accepted; a longer one is discarded (0: unlimited)",
+            "s",
+            |m: &Self, _| m.max_step,
+        )
         .parameter(Variability::Fixed, 0.0, |m, _, v| m.max_step = v)
         .non_negative();
         t.real("v", "Velocity input, held over a communication step", "m/s", |m: &Self, _| m.v)
@@ -135,12 +140,17 @@ impl Model for OscillatorVelocity {
         t.real("omega", "Angular frequency of the oscillator", "rad/s", |m: &Self, _| m.omega)
             .parameter(Variability::Fixed, 1.0, |m, _, v| m.omega = v)
             .non_negative();
-        t.real("v0", "Initial velocity v(t0)", "m/s", |m: &Self, _| m.v0).parameter(Variability::Fixed, 0.0, |m, _, v| {
-            m.v0 = v
-        });
-        t.real("maxStep", "Largest communication step accepted; a longer one is discarded (0: unlimited)", "s", |m: &Self, _| {
-            m.max_step
-        })
+        t.real("v0", "Initial velocity v(t0)", "m/s", |m: &Self, _| m.v0).parameter(
+            Variability::Fixed,
+            0.0,
+            |m, _, v| m.v0 = v,
+        );
+        t.real(
+            "maxStep",
+            "Largest communication step accepted; a longer one is discarded (0: unlimited)",
+            "s",
+            |m: &Self, _| m.max_step,
+        )
         .parameter(Variability::Fixed, 0.0, |m, _, v| m.max_step = v)
         .non_negative();
         t.real("x", "Position input, held over a communication step", "m", |m: &Self, _| m.x)

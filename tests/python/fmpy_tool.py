@@ -16,6 +16,10 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
   discard FMU
       runs with solver.maxSubSteps so that a step is discarded and reports
       how fmpy's simulate_fmu ends
+  ssp SSP STOP STEP OUT.csv
+      fmpy.ssp.simulation.simulate_ssp(SSP, stop_time=STOP, step_size=STEP)
+      (Jacobi; it ignores parameter bindings, starts every connector at 0,
+      labels the outputs of the step [t, t+h] with t); written as `simulate`
 """
 
 import json
@@ -128,6 +132,14 @@ def cmd_discard(fmu):
     print(json.dumps({'rows': len(result), 'last_time': float(result['time'][-1])}))
 
 
+def cmd_ssp(ssp, stop, step, out):
+    from fmpy.ssp.simulation import simulate_ssp
+    result = simulate_ssp(ssp, stop_time=float(stop), step_size=float(step))
+    write_result(result, out)
+    print(json.dumps({'rows': len(result), 'columns': list(result.dtype.names),
+                      'first_time': float(result['time'][0]), 'last_time': float(result['time'][-1])}))
+
+
 def main(argv):
     if len(argv) < 2:
         raise SystemExit(__doc__)
@@ -140,6 +152,8 @@ def main(argv):
         cmd_cycles(argv[2], int(argv[3]))
     elif cmd == 'discard':
         cmd_discard(argv[2])
+    elif cmd == 'ssp':
+        cmd_ssp(argv[2], argv[3], argv[4], argv[5])
     else:
         raise SystemExit(f'unknown command {cmd}\n{__doc__}')
 

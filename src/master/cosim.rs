@@ -1,0 +1,725 @@
+//! Coupled FMUs: an SSP system (an .ssp archive with SystemStructure.ssd
+//! and the .fmu files it names) run with a fixed communication step by
+//! Jacobi or Gauss–Seidel coupling, optionally with rollback.
+//!
+//! The SSD is read as fmpy 0.3.32's `fmpy.ssp.ssd` reads it: elements are
+//! matched by namespace URI (any prefix) and local name; components are
+//! `ssd:System/ssd:Elements/ssd:Component` with `source` and
+//! `ssd:Connectors/ssd:Connector`; connections
+//! `ssd:Connections/ssd:Connection` (startElement.startConnector →
+//! endElement.endConnector); parameter values inline
+//! (`ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet`)
+//! or in an .ssv file of the archive (`source`). Unlike fmpy the bindings
+//! are applied (as start values, before initialization), connections are
+//! propagated once in initialization mode, and outputs of the step
+//! [t, t+h] are recorded at t+h, including a row at the start time.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+use super::archive::{self, open_fmu, ArchiveLimits, Fmu};
+use super::error::MasterError;
+use super::instance::{FmuState, Instance, StepStatus};
+use super::md::{self, Causality, Element, Value, VarType};
+use super::simulate::{ColumnKind, SimResult};
+
+pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+/// How the components are coupled within a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Algorithm {
+    /// Every component steps from the outputs of the previous communication point.
+    #[default]
+    Jacobi,
+    /// Components step one after another in connection order; each one's
+    /// outputs are passed on before the next steps.
+    GaussSeidel,
+}
+
+/// A connector of a component as the SSD declares it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SsdConnector {
+    pub name: String,
+    pub kind: String,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SsdComponent {
+    pub name: String,
+    pub source: String,
+    pub connectors: Vec<SsdConnector>,
+    /// Parameter values bound to this component: (variable name, value).
+    pub parameters: Vec<(String, Value)>,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct SsdConnection {
+    pub start_element: String,
+    pub start_connector: String,
+    pub end_element: String,
+    pub end_connector: String,
+}
+
+/// The parts of a SystemStructure.ssd the master uses.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Ssd {
+    pub name: String,
+    pub system_name: String,
+    pub components: Vec<SsdComponent>,
+    pub connections: Vec<SsdConnection>,
+    pub start_time: Option<f64>,
+    pub stop_time: Option<f64>,
+}
+
+/// An element with its namespace resolved.
+struct NsEl {
+    ns: String,
+    local: String,
+    attrs: Vec<(String, String)>,
+    children: Vec<NsEl>,
+    line: usize,
+}
+
+impl NsEl {
+    fn resolve(e: &Element, scope: &HashMap<String, String>) -> NsEl {
+        let mut scope = scope.clone();
+        let mut attrs = Vec::new();
+        for (k, v) in &e.attrs {
+            if k == "xmlns" {
+                scope.insert(String::new(), v.clone());
+            } else if let Some(p) = k.strip_prefix("xmlns:") {
+                scope.insert(p.to_owned(), v.clone());
+            } else {
+                attrs.push((k.clone(), v.clone()));
+            }
+        }
+        let (prefix, local) = match e.name.split_once(':') {
+            Some((p, l)) => (p.to_owned(), l.to_owned()),
+            None => (String::new(), e.name.clone()),
+        };
+        let ns = scope.get(&prefix).cloned().unwrap_or_default();
+        let children = e.children.iter().map(|c| NsEl::resolve(c, &scope)).collect();
+        NsEl { ns, local, attrs, children, line: e.pos.line }
+    }
+    fn attr(&self, key: &str) -> Option<&str> {
+        self.attrs.iter().find(|(k, _)| k == key).map(|(_, v)| v.as_str())
+    }
+    fn is(&self, ns: &str, local: &str) -> bool {
+        self.ns == ns && self.local == local
+    }
+    fn child(&self, ns: &str, local: &str) -> Option<&NsEl> {
+        self.children.iter().find(|c| c.is(ns, local))
+    }
+    fn children<'a>(&'a self, ns: &'a str, local: &'a str) -> impl Iterator<Item = &'a NsEl> + 'a {
+        self.children.iter().filter(move |c| c.is(ns, local))
+    }
+    /// `a/b/c` below self, all in namespace `ns` unless a step is `prefix:local`.
+    fn path<'a>(&'a self, steps: &[(&'a str, &'a str)]) -> Vec<&'a NsEl> {
+        let mut cur = vec![self];
+        for (ns, local) in steps {
+            cur = cur.into_iter().flat_map(|e| e.children(ns, local)).collect();
+        }
+        cur
+    }
+}
+
+fn parse_ns_tree(text: &str) -> Result<NsEl, String> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let root = md::parse_tree(text).map_err(|e| format!("malformed XML: {e}"))?;
+    Ok(NsEl::resolve(&root, &HashMap::new()))
+}
+
+fn real_attr(e: &NsEl, key: &str) -> Result<Option<f64>, String> {
+    match e.attr(key) {
+        None => Ok(None),
+        Some(s) => s
+            .trim()
+            .parse::<f64>()
+            .map(Some)
+            .map_err(|_| format!("line {}: <{}> {key}={s:?} is not a number", e.line, e.local)),
+    }
+}
+
+/// The parameters of an `ssv:ParameterSet` element: (name, value).
+fn parameter_set(set: &NsEl) -> Result<Vec<(String, Value)>, String> {
+    let mut out = Vec::new();
+    for p in set.path(&[(NS_SSV, "Parameters"), (NS_SSV, "Parameter")]) {
+        let name = p.attr("name").ok_or_else(|| format!("line {}: <ssv:Parameter> without a name", p.line))?;
+        let typed = p
+            .children
+            .iter()
+            .find(|c| c.ns == NS_SSV)
+            .ok_or_else(|| format!("line {}: parameter {name:?} has no value element", p.line))?;
+        let text = typed
+            .attr("value")
+            .ok_or_else(|| format!("line {}: parameter {name:?}: <ssv:{}> has no value", typed.line, typed.local))?;
+        let bad = || format!("line {}: parameter {name:?}: {text:?} is not a valid {}", typed.line, typed.local);
+        let value = match typed.local.as_str() {
+            "Real" => Value::Real(text.trim().parse().map_err(|_| bad())?),
+            "Integer" | "Enumeration" => match text.trim().parse::<i32>() {
+                Ok(i) => Value::Integer(i),
+                Err(_) if typed.local == "Enumeration" => Value::String(text.to_owned()),
+                Err(_) => return Err(bad()),
+            },
+            "Boolean" => match text.trim() {
+                "true" | "1" => Value::Boolean(true),
+                "false" | "0" => Value::Boolean(false),
+                _ => return Err(bad()),
+            },
+            "String" => Value::String(text.to_owned()),
+            other => return Err(format!("line {}: parameter {name:?}: type {other} is not supported", typed.line)),
+        };
+        out.push((name.to_owned(), value));
+    }
+    Ok(out)
+}
+
+/// The parameter values of the `ssd:ParameterBindings` of `el`; `read`
+/// returns the text of an .ssv file named by a binding's `source`.
+fn bindings(el: &NsEl, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Vec<(String, Value)>, String> {
+    let mut out = Vec::new();
+    for b in el.path(&[(NS_SSD, "ParameterBindings"), (NS_SSD, "ParameterBinding")]) {
+        let prefix = b.attr("prefix").unwrap_or("");
+        let mut values = Vec::new();
+        if let Some(src) = b.attr("source") {
+            let text = read(src)?;
+            let root = parse_ns_tree(&text).map_err(|e| format!("{src}: {e}"))?;
+            if !root.is(NS_SSV, "ParameterSet") {
+                return Err(format!("{src}: the root element is not ssv:ParameterSet"));
+            }
+            values.extend(parameter_set(&root).map_err(|e| format!("{src}: {e}"))?);
+        }
+        for set in b.path(&[(NS_SSD, "ParameterValues"), (NS_SSV, "ParameterSet")]) {
+            values.extend(parameter_set(set)?);
+        }
+        if b.child(NS_SSD, "ParameterMapping").is_some() {
+            return Err(format!("line {}: ParameterMapping is not supported", b.line));
+        }
+        out.extend(values.into_iter().map(|(n, v)| (format!("{prefix}{n}"), v)));
+    }
+    Ok(out)
+}
+
+/// Parses SystemStructure.ssd; `read` gives the text of other files of the
+/// archive (parameter sets bound by `source`).
+pub fn parse_ssd(text: &str, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Ssd, String> {
+    let root = parse_ns_tree(text)?;
+    if !root.is(NS_SSD, "SystemStructureDescription") {
+        return Err(format!(
+            "the root element is <{}> in namespace {:?}, not ssd:SystemStructureDescription ({NS_SSD})",
+            root.local, root.ns
+        ));
+    }
+    let system = root.child(NS_SSD, "System").ok_or("no ssd:System element")?;
+    let mut ssd = Ssd {
+        name: root.attr("name").unwrap_or("").to_owned(),
+        system_name: system.attr("name").unwrap_or("").to_owned(),
+        ..Default::default()
+    };
+    if let Some(de) = root.child(NS_SSD, "DefaultExperiment") {
+        ssd.start_time = real_attr(de, "startTime")?;
+        ssd.stop_time = real_attr(de, "stopTime")?;
+    }
+    let elements = system.child(NS_SSD, "Elements");
+    if let Some(sub) = elements.and_then(|e| e.child(NS_SSD, "System")) {
+        return Err(format!("line {}: nested systems are not supported", sub.line));
+    }
+    for c in elements.into_iter().flat_map(|e| e.children(NS_SSD, "Component")) {
+        let name = c.attr("name").ok_or_else(|| format!("line {}: a component without a name", c.line))?;
+        let source = c.attr("source").ok_or_else(|| format!("line {}: component {name:?} has no source", c.line))?;
+        if let Some(t) = c.attr("type") {
+            if t != "application/x-fmu-sharedlibrary" {
+                return Err(format!("line {}: component {name:?} has type {t:?}; only FMUs are supported", c.line));
+            }
+        }
+        if ssd.components.iter().any(|o| o.name == name) {
+            return Err(format!("line {}: two components are named {name:?}", c.line));
+        }
+        let mut connectors = Vec::new();
+        for k in c.path(&[(NS_SSD, "Connectors"), (NS_SSD, "Connector")]) {
+            let cname = k.attr("name").ok_or_else(|| format!("line {}: a connector without a name", k.line))?;
+            let kind =
+                k.attr("kind").ok_or_else(|| format!("line {}: connector {name}.{cname} has no kind", k.line))?;
+            connectors.push(SsdConnector { name: cname.to_owned(), kind: kind.to_owned() });
+        }
+        let parameters = bindings(c, read)?;
+        ssd.components.push(SsdComponent { name: name.to_owned(), source: source.to_owned(), connectors, parameters });
+    }
+    // System-level bindings name `Component.variable`.
+    for (pname, value) in bindings(system, read)? {
+        let target = ssd
+            .components
+            .iter_mut()
+            .find(|c| pname.strip_prefix(c.name.as_str()).is_some_and(|r| r.starts_with('.')))
+            .ok_or_else(|| format!("parameter {pname:?} of the system names no component (Component.variable)"))?;
+        let var = pname[target.name.len() + 1..].to_owned();
+        target.parameters.push((var, value));
+    }
+    for k in system.path(&[(NS_SSD, "Connections"), (NS_SSD, "Connection")]) {
+        let get = |a: &str| {
+            k.attr(a).map(str::to_owned).ok_or_else(|| {
+                format!(
+                    "line {}: a connection without {a} (connections to the system's own connectors are not supported)",
+                    k.line
+                )
+            })
+        };
+        if k.child(NS_SSD, "LinearTransformation").is_some()
+            || k.children.iter().any(|c| c.local.ends_with("Transformation"))
+        {
+            return Err(format!("line {}: transformations on connections are not supported", k.line));
+        }
+        ssd.connections.push(SsdConnection {
+            start_element: get("startElement")?,
+            start_connector: get("startConnector")?,
+            end_element: get("endElement")?,
+            end_connector: get("endConnector")?,
+        });
+    }
+    if ssd.components.is_empty() {
+        return Err("the system has no components".into());
+    }
+    Ok(ssd)
+}
+
+/// An opened .ssp: its unpacked files, the SSD and one opened FMU per component.
+#[derive(Debug)]
+pub struct SspSystem {
+    pub ssd: Ssd,
+    pub fmus: Vec<Fmu>,
+    path: PathBuf,
+    _dir: tempfile::TempDir,
+}
+
+impl SspSystem {
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+}
+
+/// Opens an .ssp archive: unpacks it safely (as an .fmu), parses
+/// SystemStructure.ssd and opens every component's .fmu.
+pub fn open_ssp(path: impl AsRef<Path>) -> Result<SspSystem, MasterError> {
+    let path = path.as_ref();
+    let err = |message: String| MasterError::Ssp { path: path.to_owned(), message };
+    let meta = std::fs::metadata(path).map_err(|source| MasterError::Io { path: path.to_owned(), source })?;
+    if meta.len() == 0 || meta.is_dir() {
+        return Err(err("not an .ssp archive (an empty file or a directory)".into()));
+    }
+    let parent = std::env::temp_dir();
+    let dir = tempfile::Builder::new()
+        .prefix("wheelroad-ssp-")
+        .tempdir_in(&parent)
+        .map_err(|source| MasterError::Io { path: parent, source })?;
+    archive::unpack(path, dir.path(), ArchiveLimits::default())?;
+    let root = dir.path().to_owned();
+    let ssd_path = root.join("SystemStructure.ssd");
+    if !ssd_path.is_file() {
+        return Err(err("no SystemStructure.ssd at the top level of the archive".into()));
+    }
+    let text = std::fs::read_to_string(&ssd_path).map_err(|e| err(format!("SystemStructure.ssd: {e}")))?;
+    let read = |name: &str| -> Result<String, String> {
+        let rel = archive::safe_entry_path(name).map_err(|r| format!("{name:?}: {r}"))?;
+        std::fs::read_to_string(root.join(rel)).map_err(|e| format!("{name}: cannot read it from the archive: {e}"))
+    };
+    let ssd = parse_ssd(&text, &read).map_err(|m| err(format!("SystemStructure.ssd: {m}")))?;
+    let mut fmus = Vec::new();
+    for c in &ssd.components {
+        let rel = archive::safe_entry_path(&c.source)
+            .map_err(|r| err(format!("component {:?}: source {:?}: {r}", c.name, c.source)))?;
+        let p = root.join(rel);
+        if !p.is_file() {
+            return Err(err(format!("component {:?}: {} is not in the archive", c.name, c.source)));
+        }
+        let fmu = open_fmu(&p).map_err(|e| err(format!("component {:?} ({}): {e}", c.name, c.source)))?;
+        fmus.push(fmu);
+    }
+    Ok(SspSystem { ssd, fmus, path: path.to_owned(), _dir: dir })
+}
+
+/// Options of a coupled run.
+#[derive(Debug, Clone)]
+pub struct CosimOptions {
+    /// Communication step (required: an SSD has none).
+    pub step: f64,
+    /// Default: the SSD's DefaultExperiment, else 0.
+    pub start: Option<f64>,
+    /// Default: the SSD's DefaultExperiment (else an error).
+    pub stop: Option<f64>,
+    pub algorithm: Algorithm,
+    /// Save every state before each step; on fmi2Discard restore all and
+    /// redo the step in halves, down to `step / max_halvings_factor`.
+    pub rollback: bool,
+    /// The smallest step of a rollback is `step / min_step_divisor`.
+    pub min_step_divisor: f64,
+    /// `Component.variable` columns; empty: every connector of the SSD.
+    pub record: Vec<String>,
+}
+
+impl Default for CosimOptions {
+    fn default() -> Self {
+        CosimOptions {
+            step: 0.0,
+            start: None,
+            stop: None,
+            algorithm: Algorithm::Jacobi,
+            rollback: false,
+            min_step_divisor: 1024.0,
+            record: Vec::new(),
+        }
+    }
+}
+
+/// A resolved connection: value references and the base type.
+struct Link {
+    from: usize,
+    from_vr: u32,
+    to: usize,
+    to_vr: u32,
+    ty: VarType,
+}
+
+fn transfer(insts: &[Instance], l: &Link) -> Result<(), MasterError> {
+    let (a, b) = (&insts[l.from], &insts[l.to]);
+    match l.ty {
+        VarType::Real => {
+            let mut v = [0.0];
+            a.get_real(&[l.from_vr], &mut v)?;
+            b.set_real(&[l.to_vr], &v)
+        }
+        VarType::Integer | VarType::Enumeration => {
+            let mut v = [0];
+            a.get_integer(&[l.from_vr], &mut v)?;
+            b.set_integer(&[l.to_vr], &v)
+        }
+        VarType::Boolean => {
+            let mut v = [false];
+            a.get_boolean(&[l.from_vr], &mut v)?;
+            b.set_boolean(&[l.to_vr], &v)
+        }
+        VarType::String => {
+            let v = a.get_string(&[l.from_vr])?;
+            b.set_string(&[l.to_vr], &[v[0].as_str()])
+        }
+    }
+}
+
+struct Runner<'a> {
+    insts: &'a [Instance],
+    names: Vec<&'a str>,
+    links: Vec<Link>,
+    /// Components in stepping order (Gauss–Seidel).
+    order: Vec<usize>,
+    algorithm: Algorithm,
+    states: Option<Vec<FmuState<'a>>>,
+    min_step: f64,
+}
+
+enum MacroOutcome {
+    Done,
+    Discarded(usize),
+}
+
+impl<'a> Runner<'a> {
+    fn push_outputs_of(&self, comp: usize) -> Result<(), MasterError> {
+        for l in self.links.iter().filter(|l| l.from == comp) {
+            transfer(self.insts, l)?;
+        }
+        Ok(())
+    }
+    fn push_all(&self) -> Result<(), MasterError> {
+        for l in &self.links {
+            transfer(self.insts, l)?;
+        }
+        Ok(())
+    }
+
+    /// One attempt of the macro step [t, t+h].
+    fn try_step(&self, t: f64, h: f64) -> Result<MacroOutcome, MasterError> {
+        match self.algorithm {
+            Algorithm::Jacobi => {
+                for &c in &self.order {
+                    if self.insts[c].do_step(t, h)? == StepStatus::Discard {
+                        return Ok(MacroOutcome::Discarded(c));
+                    }
+                }
+                self.push_all()?;
+            }
+            Algorithm::GaussSeidel => {
+                for &c in &self.order {
+                    if self.insts[c].do_step(t, h)? == StepStatus::Discard {
+                        return Ok(MacroOutcome::Discarded(c));
+                    }
+                    self.push_outputs_of(c)?;
+                }
+            }
+        }
+        Ok(MacroOutcome::Done)
+    }
+
+    /// The macro step [t, t+h], halved recursively on discard when states are kept.
+    fn step(&mut self, t: f64, h: f64) -> Result<(), MasterError> {
+        if let Some(states) = self.states.as_mut() {
+            for (inst, s) in self.insts.iter().zip(states.iter_mut()) {
+                inst.update_fmu_state(s)?;
+            }
+        }
+        match self.try_step(t, h)? {
+            MacroOutcome::Done => Ok(()),
+            MacroOutcome::Discarded(c) => {
+                let why = self.insts[c]
+                    .logs()
+                    .iter()
+                    .rev()
+                    .find(|r| r.status == crate::fmi2::types::fmi2Discard)
+                    .map(|r| format!(": {}", r.message))
+                    .unwrap_or_default();
+                let Some(states) = self.states.as_ref() else {
+                    return Err(MasterError::Simulation(format!(
+                        "component {:?} discarded the step from t = {t} s by h = {h} s{why}; run with --rollback to redo such steps with smaller steps",
+                        self.names[c]
+                    )));
+                };
+                for (inst, s) in self.insts.iter().zip(states.iter()) {
+                    inst.set_fmu_state(s)?;
+                }
+                let half = h / 2.0;
+                if half < self.min_step * (1.0 - 1e-12) {
+                    return Err(MasterError::Simulation(format!(
+                        "component {:?} discarded the step from t = {t} s by h = {h} s{why}; halving it would go below the minimum step {} s",
+                        self.names[c], self.min_step
+                    )));
+                }
+                self.step(t, half)?;
+                self.step(t + half, half)
+            }
+        }
+    }
+}
+
+fn column_kind(ty: VarType) -> ColumnKind {
+    match ty {
+        VarType::Real | VarType::String => ColumnKind::Real,
+        VarType::Integer | VarType::Enumeration => ColumnKind::Integer,
+        VarType::Boolean => ColumnKind::Boolean,
+    }
+}
+
+fn read_value(inst: &Instance, vr: u32, ty: VarType) -> Result<f64, MasterError> {
+    Ok(match ty {
+        VarType::Real => {
+            let mut v = [0.0];
+            inst.get_real(&[vr], &mut v)?;
+            v[0]
+        }
+        VarType::Integer | VarType::Enumeration => {
+            let mut v = [0];
+            inst.get_integer(&[vr], &mut v)?;
+            v[0] as f64
+        }
+        VarType::Boolean => {
+            let mut v = [false];
+            inst.get_boolean(&[vr], &mut v)?;
+            v[0] as u8 as f64
+        }
+        VarType::String => f64::NAN,
+    })
+}
+
+/// Runs the system; the result's columns are `time` and `Component.variable`.
+pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, MasterError> {
+    let ssd = &sys.ssd;
+    let bad = |message: String| MasterError::Ssp { path: sys.path.clone(), message };
+    if !(o.step.is_finite() && o.step > 0.0) {
+        return Err(MasterError::Argument(format!("--step {} must be a positive number of seconds", o.step)));
+    }
+    let start = o.start.or(ssd.start_time).unwrap_or(0.0);
+    let stop = o
+        .stop
+        .or(ssd.stop_time)
+        .ok_or_else(|| MasterError::Argument("no --stop given and the SSD has no DefaultExperiment stopTime".into()))?;
+    if !(start.is_finite() && stop.is_finite() && stop > start) {
+        return Err(MasterError::Argument(format!("stop time {stop} s must be after the start time {start} s")));
+    }
+    let index = |name: &str| ssd.components.iter().position(|c| c.name == name);
+    let variable = |comp: usize, name: &str| -> Result<&md::ScalarVariable, MasterError> {
+        let md = sys.fmus[comp].model_description();
+        md.variable_by_name(name).ok_or_else(|| {
+            bad(format!(
+                "component {:?} ({}) has no variable {name:?}",
+                ssd.components[comp].name, ssd.components[comp].source
+            ))
+        })
+    };
+    // Connectors must exist in the FMUs.
+    for (i, c) in ssd.components.iter().enumerate() {
+        for k in &c.connectors {
+            variable(i, &k.name)?;
+        }
+    }
+    // Resolve the connections.
+    let mut links = Vec::new();
+    for k in &ssd.connections {
+        let desc = format!("{}.{} -> {}.{}", k.start_element, k.start_connector, k.end_element, k.end_connector);
+        let from = index(&k.start_element)
+            .ok_or_else(|| bad(format!("connection {desc}: no component named {:?}", k.start_element)))?;
+        let to = index(&k.end_element)
+            .ok_or_else(|| bad(format!("connection {desc}: no component named {:?}", k.end_element)))?;
+        for (ci, cname) in [(from, &k.start_connector), (to, &k.end_connector)] {
+            if !ssd.components[ci].connectors.iter().any(|c| &c.name == cname) {
+                return Err(bad(format!(
+                    "connection {desc}: component {:?} declares no connector {cname:?} (known: {})",
+                    ssd.components[ci].name,
+                    ssd.components[ci].connectors.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
+                )));
+            }
+        }
+        let src = variable(from, &k.start_connector)?;
+        let dst = variable(to, &k.end_connector)?;
+        if !matches!(src.causality, Causality::Output | Causality::Parameter | Causality::CalculatedParameter) {
+            return Err(bad(format!("connection {desc}: {}.{} is not an output", k.start_element, k.start_connector)));
+        }
+        if dst.causality != Causality::Input {
+            return Err(bad(format!(
+                "connection {desc}: {}.{} is not an input (causality {:?})",
+                k.end_element, k.end_connector, dst.causality
+            )));
+        }
+        let numeric = |t: VarType| matches!(t, VarType::Integer | VarType::Enumeration);
+        if src.var_type != dst.var_type && !(numeric(src.var_type) && numeric(dst.var_type)) {
+            return Err(bad(format!(
+                "connection {desc}: a {} output cannot feed a {} input",
+                src.var_type.name(),
+                dst.var_type.name()
+            )));
+        }
+        if links.iter().any(|l: &Link| l.to == to && l.to_vr == dst.value_reference) {
+            return Err(bad(format!("connection {desc}: the input is already connected")));
+        }
+        links.push(Link { from, from_vr: src.value_reference, to, to_vr: dst.value_reference, ty: src.var_type });
+    }
+    // Recorded columns.
+    let mut columns = vec!["time".to_string()];
+    let mut kinds = vec![ColumnKind::Real];
+    let mut rec: Vec<(usize, u32, VarType)> = Vec::new();
+    let names: Vec<String> = if o.record.is_empty() {
+        ssd.components.iter().flat_map(|c| c.connectors.iter().map(move |k| format!("{}.{}", c.name, k.name))).collect()
+    } else {
+        o.record.clone()
+    };
+    for n in &names {
+        let (ci, var) = ssd
+            .components
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| n.strip_prefix(c.name.as_str()).is_some_and(|r| r.starts_with('.')))
+            .map(|(i, c)| (i, &n[c.name.len() + 1..]))
+            .next()
+            .ok_or_else(|| {
+                MasterError::Argument(format!(
+                    "--record {n:?}: no such component (give Component.variable; components: {})",
+                    ssd.components.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
+                ))
+            })?;
+        let v = variable(ci, var)?;
+        columns.push(n.clone());
+        kinds.push(column_kind(v.var_type));
+        rec.push((ci, v.value_reference, v.var_type));
+    }
+    if o.rollback {
+        if let Some((c, _)) = ssd
+            .components
+            .iter()
+            .zip(&sys.fmus)
+            .find(|(_, f)| !f.model_description().co_simulation.can_get_and_set_fmu_state)
+        {
+            return Err(MasterError::Argument(format!(
+                "--rollback needs every FMU to get and set its state; component {:?} ({}) cannot (canGetAndSetFMUstate is false)",
+                c.name, c.source
+            )));
+        }
+    }
+
+    // Instantiate, set parameters, initialize.
+    let mut insts = Vec::with_capacity(sys.fmus.len());
+    for (c, fmu) in ssd.components.iter().zip(&sys.fmus) {
+        let inst = Instance::new(fmu, &c.name, false)?;
+        // Keep the FMU's reasons for discarded steps (for the error message).
+        let cats: Vec<&str> = ["logStatusDiscard", "logStatusWarning"]
+            .into_iter()
+            .filter(|n| fmu.model_description().log_categories.iter().any(|l| l.name == *n))
+            .collect();
+        if !cats.is_empty() {
+            inst.set_debug_logging(true, &cats)?;
+        }
+        insts.push(inst);
+    }
+    for (i, c) in ssd.components.iter().enumerate() {
+        insts[i].setup_experiment(start, Some(stop))?;
+        for (name, value) in &c.parameters {
+            variable(i, name)?;
+            insts[i]
+                .set_by_name(name, value.clone())
+                .map_err(|e| bad(format!("parameter {}.{name} = {value}: {e}", c.name)))?;
+        }
+    }
+    for inst in &insts {
+        inst.enter_initialization_mode()?;
+    }
+    let mut order: Vec<usize> = Vec::new();
+    for l in &links {
+        for c in [l.from, l.to] {
+            if !order.contains(&c) {
+                order.push(c);
+            }
+        }
+    }
+    for c in 0..insts.len() {
+        if !order.contains(&c) {
+            order.push(c);
+        }
+    }
+    let mut runner = Runner {
+        insts: &insts,
+        names: ssd.components.iter().map(|c| c.name.as_str()).collect(),
+        links,
+        order,
+        algorithm: o.algorithm,
+        states: None,
+        min_step: o.step / o.min_step_divisor,
+    };
+    runner.push_all()?;
+    for inst in &insts {
+        inst.exit_initialization_mode()?;
+    }
+    if o.rollback {
+        runner.states = Some(insts.iter().map(|i| i.get_fmu_state()).collect::<Result<_, _>>()?);
+    }
+    let record_row = |t: f64| -> Result<Vec<f64>, MasterError> {
+        let mut row = Vec::with_capacity(rec.len() + 1);
+        row.push(t);
+        for &(c, vr, ty) in &rec {
+            row.push(read_value(&insts[c], vr, ty)?);
+        }
+        Ok(row)
+    };
+    let mut rows = vec![record_row(start)?];
+    // Communication points start + n·h (not repeated additions); every
+    // step is h exactly (as fmpy passes it), except a shorter last one when
+    // stop − start is not a multiple of h; the last row is labelled stop.
+    let n_steps = (((stop - start) / o.step) - 1e-9).ceil().max(1.0) as u64;
+    let mut t = start;
+    for n in 1..=n_steps {
+        let grid = start + n as f64 * o.step;
+        let h = if n == n_steps && (stop - grid).abs() > 1e-9 * o.step { stop - t } else { o.step };
+        runner.step(t, h)?;
+        t = if n == n_steps { stop } else { grid };
+        rows.push(record_row(t)?);
+    }
+    drop(runner);
+    for inst in &insts {
+        inst.terminate()?;
+    }
+    Ok(SimResult { columns, kinds, rows })
+}
