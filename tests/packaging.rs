@@ -61,7 +61,9 @@ fn archive_layout() {
             assert!(html.contains(&format!("<code>{name}</code>")), "{name} missing from the documentation");
             n += 1;
         }
-        assert!(n > 50, "{n} variables");
+        // Tatra815 has its full table; the oscillator test models have 4–5 variables.
+        let least = if m.fmi.identifier == "Tatra815" { 50 } else { 4 };
+        assert!(n >= least, "{}: {n} variables", m.fmi.identifier);
         let mut so = Vec::new();
         z.by_name(&format!("binaries/linux64/{}.so", m.fmi.identifier)).unwrap().read_to_end(&mut so).unwrap();
         assert_eq!(so, std::fs::read(common::library()).unwrap());
