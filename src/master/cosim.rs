@@ -723,3 +723,57 @@ pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, Master
     }
     Ok(SimResult { columns, kinds, rows })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn no_files(name: &str) -> Result<String, String> {
+        Err(format!("{name}: not found"))
+    }
+
+    /// Elements are matched by namespace URI, not by prefix (as lxml does for fmpy).
+    #[test]
+    fn namespaces_not_prefixes_and_bindings() {
+        let text = r#"<SystemStructureDescription xmlns="http://ssp-standard.org/SSP1/SystemStructureDescription"
+              xmlns:v="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="S">
+          <System name="Sys">
+            <Elements>
+              <Component name="A" source="resources/a.fmu">
+                <Connectors><Connector name="y" kind="output"/></Connectors>
+                <ParameterBindings><ParameterBinding source="p.ssv"/></ParameterBindings>
+              </Component>
+              <Component name="B" source="resources/b.fmu">
+                <Connectors><Connector name="u" kind="input"/></Connectors>
+              </Component>
+            </Elements>
+            <ParameterBindings><ParameterBinding><ParameterValues>
+              <v:ParameterSet version="1.0" name="p"><v:Parameters>
+                <v:Parameter name="B.k"><v:Integer value="3"/></v:Parameter>
+                <v:Parameter name="B.on"><v:Boolean value="true"/></v:Parameter>
+              </v:Parameters></v:ParameterSet>
+            </ParameterValues></ParameterBinding></ParameterBindings>
+            <Connections><Connection startElement="A" startConnector="y" endElement="B" endConnector="u"/></Connections>
+          </System>
+          <DefaultExperiment startTime="0.5" stopTime="2"/>
+        </SystemStructureDescription>"#;
+        let ssv = r#"<ssv:ParameterSet xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="q">
+            <ssv:Parameters><ssv:Parameter name="gain"><ssv:Real value="2.5" unit="1"/></ssv:Parameter></ssv:Parameters>
+        </ssv:ParameterSet>"#;
+        let read = |n: &str| if n == "p.ssv" { Ok(ssv.to_string()) } else { no_files(n) };
+        let ssd = parse_ssd(text, &read).unwrap();
+        assert_eq!((ssd.start_time, ssd.stop_time), (Some(0.5), Some(2.0)));
+        assert_eq!(ssd.components[0].parameters, vec![("gain".to_string(), Value::Real(2.5))]);
+        assert_eq!(
+            ssd.components[1].parameters,
+            vec![("k".to_string(), Value::Integer(3)), ("on".to_string(), Value::Boolean(true))]
+        );
+        assert_eq!(ssd.connections[0].end_connector, "u");
+        // The same names in another namespace are not SSD elements.
+        let wrong = text.replace("SSP1/SystemStructureDescription", "SSP1/Other");
+        assert!(parse_ssd(&wrong, &read).unwrap_err().contains("not ssd:SystemStructureDescription"));
+        // A missing .ssv is named.
+        let e = parse_ssd(&text.replace("p.ssv", "q.ssv"), &read).unwrap_err();
+        assert!(e.contains("q.ssv"), "{e}");
+    }
+}
