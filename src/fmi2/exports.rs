@@ -74,30 +74,35 @@ unsafe fn failed(inst_ptr: *mut Instance, func: &'static str, result: std::threa
 }
 
 /// A slice from a C array; NULL is allowed only when `n` is 0.
+#[inline(always)]
 unsafe fn slice<'a, T>(func: &str, what: &str, p: *const T, n: usize) -> Res<&'a [T]> {
     if n == 0 {
         return Ok(&[]);
     }
-    if p.is_null() {
-        return Err(Fail::error(format!("{func}: {what} is NULL (n = {n})")));
-    }
-    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
-        return Err(Fail::error(format!("{func}: n = {n} is too large")));
+    if p.is_null() || n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
+        return Err(bad_array(func, what, p.is_null(), n));
     }
     Ok(std::slice::from_raw_parts(p, n))
 }
 
+#[inline(always)]
 unsafe fn slice_mut<'a, T>(func: &str, what: &str, p: *mut T, n: usize) -> Res<&'a mut [T]> {
     if n == 0 {
         return Ok(&mut []);
     }
-    if p.is_null() {
-        return Err(Fail::error(format!("{func}: {what} is NULL (n = {n})")));
-    }
-    if n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
-        return Err(Fail::error(format!("{func}: n = {n} is too large")));
+    if p.is_null() || n > (isize::MAX as usize) / std::mem::size_of::<T>().max(1) {
+        return Err(bad_array(func, what, p.is_null(), n));
     }
     Ok(std::slice::from_raw_parts_mut(p, n))
+}
+
+#[cold]
+fn bad_array(func: &str, what: &str, null: bool, n: usize) -> Fail {
+    if null {
+        Fail::error(format!("{func}: {what} is NULL (n = {n})"))
+    } else {
+        Fail::error(format!("{func}: n = {n} is too large"))
+    }
 }
 
 unsafe fn out_ptr<'a, T>(func: &str, what: &str, p: *mut T) -> Res<&'a mut T> {

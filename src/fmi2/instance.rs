@@ -453,8 +453,19 @@ impl Instance {
     }
 
     /// Before reading values in initialization mode, bring the initial
-    /// unknowns up to date with the parameters set so far.
+    /// unknowns up to date with the parameters set so far; after an input
+    /// changed while stepping, the outputs that depend on it.
+    #[inline(always)]
     fn refresh_for_get(&mut self, func: &str) -> Res {
+        if self.outputs_dirty || (self.init_dirty && self.state == State::InitializationMode) {
+            self.refresh(func)
+        } else {
+            Ok(())
+        }
+    }
+
+    #[cold]
+    fn refresh(&mut self, func: &str) -> Res {
         if self.state == State::InitializationMode && self.init_dirty {
             self.model.initialize(self.start_time).map_err(|e| Fail::error(format!("{func}: {e}")))?;
             self.init_dirty = false;
@@ -467,6 +478,7 @@ impl Instance {
     }
 
     /// fmi2GetReal/Integer/Boolean: `get` reads all values in one call.
+    #[inline]
     pub fn get_values<T>(
         &mut self,
         func: &str,
@@ -498,6 +510,7 @@ impl Instance {
 
     /// fmi2SetXXX: `set` checks every value (settable in this state, in
     /// range) before storing any, so a rejected value changes nothing.
+    #[inline]
     pub fn set_values<T>(
         &mut self,
         func: &str,
@@ -535,18 +548,11 @@ impl Instance {
         Ok(())
     }
 
+    #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> Res {
-        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
-            return Err(Fail::error(format!(
-                "fmi2DoStep: communicationStepSize must be a positive finite number, got {h} (at t = {t})"
-            )));
-        }
         let tol = 1e-9 * self.time.abs().max(1.0);
-        if (t - self.time).abs() > tol {
-            return Err(Fail::error(format!(
-                "fmi2DoStep: expected currentCommunicationPoint = {} but was {t}",
-                self.time
-            )));
+        if !(t.is_finite() && h.is_finite() && h > 0.0 && (t - self.time).abs() <= tol) {
+            return Err(self.bad_step(t, h));
         }
         self.outputs_dirty = false;
         match self.model.do_step(t, h) {
@@ -567,6 +573,17 @@ impl Instance {
                 self.last_step_status = fmi2Error;
                 Err(Fail::error(format!("fmi2DoStep: {e}")))
             }
+        }
+    }
+
+    #[cold]
+    fn bad_step(&self, t: f64, h: f64) -> Fail {
+        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+            Fail::error(format!(
+                "fmi2DoStep: communicationStepSize must be a positive finite number, got {h} (at t = {t})"
+            ))
+        } else {
+            Fail::error(format!("fmi2DoStep: expected currentCommunicationPoint = {} but was {t}", self.time))
         }
     }
 
