@@ -23,6 +23,15 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
       fmpy.ssp.simulation.simulate_ssp(SSP, stop_time=STOP, step_size=STEP)
       (Jacobi; it ignores parameter bindings, starts every connector at 0,
       labels the outputs of the step [t, t+h] with t); written as `simulate`
+  container IN.fmu OUT.fmu STEP
+      fmpy.container_fmu.cli.create_container_fmu (FMI 2.0 flavour, fmpy's
+      prebuilt container_fmu binary) around one Tatra815 component: variable
+      0 is the independent `time`, then the six road.<tyre>.z inputs, the
+      six tyre.<tyre>.Fz outputs and body.z; fixedInternalStepSize = STEP
+  steploop FMU N
+      FMU2Slave: N communication steps of 1 ms, each setReal of the six road
+      heights, doStep, getReal of ten outputs (six Fz, body.z, body.pitch,
+      body.roll, body.az), timed with time.perf_counter: ns per step
 """
 
 import json
@@ -150,6 +159,85 @@ def cmd_ssp(ssp, stop, step, out):
                       'first_time': float(result['time'][0]), 'last_time': float(result['time'][-1])}))
 
 
+TYRES = ['frontRight', 'frontLeft', 'rearRight1', 'rearRight2', 'rearLeft1', 'rearLeft2']
+
+
+def cmd_container(fmu, out, step):
+    import tempfile
+    from pathlib import Path
+    from fmpy import read_model_description
+    from fmpy.model_description import (ModelDescription, CoSimulation, DefaultExperiment,
+                                        ModelVariable, Unknown)
+    from fmpy.container_fmu.config import Configuration, Component
+    from fmpy.container_fmu.cli import create_container_fmu
+    step = float(step)
+    inner_md = read_model_description(fmu)
+    inner = {v.name: v for v in inner_md.modelVariables}
+    component = Component(name='tatra', filename=Path(fmu), modelDescription=inner_md)
+
+    def var(name, causality, variability, start=None):
+        v = ModelVariable(name=name, type='Real', causality=causality, variability=variability)
+        v.start = start
+        v.unit = inner[name].unit if name in inner else 's'
+        return v
+
+    time = var('time', 'independent', 'continuous')
+    inputs = [var(f'road.{t}.z', 'input', 'continuous', '0.0') for t in TYRES]
+    outputs = [var(n, 'output', 'continuous') for n in [f'tyre.{t}.Fz' for t in TYRES] + ['body.z']]
+    md = ModelDescription(fmiVersion='2.0', modelName='Tatra815Container',
+                          instantiationToken='{5a1f6f2e-3c7b-4d59-9d0a-1c2e3f405060}',
+                          generationTool='fmpy.container_fmu (wheelroad tests)')
+    md.coSimulation = CoSimulation(modelIdentifier='container_fmu', fixedInternalStepSize=step,
+                                   canHandleVariableCommunicationStepSize=True)
+    md.defaultExperiment = DefaultExperiment(startTime='0.0', stopTime='1.0', stepSize=str(step))
+    md.unitDefinitions = inner_md.unitDefinitions
+    md.modelVariables = [time] + inputs + outputs
+    md.outputs = [Unknown(variable=v) for v in outputs]
+    md.initialUnknowns = [Unknown(variable=v) for v in outputs]
+    mappings = {}  # the container reserves value reference 0 for time: no mapping
+    for v in inputs + outputs:
+        mappings[v] = [(component, inner[v.name])]
+    config = Configuration(parallelDoStep=False, modelDescription=md, components=[component],
+                           connections=[], variableMappings=mappings)
+    # create_container_fmu removes and recreates the folder, and renames the
+    # zip to OUT: keep the folder on OUT's file system.
+    out = str(Path(out).resolve())
+    with tempfile.TemporaryDirectory(dir=Path(out).parent) as d:
+        (Path(d) / 'unzip').mkdir()
+        create_container_fmu(config, Path(d) / 'unzip', Path(out))
+    print(json.dumps({'container': out, 'variables': len(md.modelVariables), 'step': step}))
+
+
+def cmd_steploop(fmu, n):
+    import time
+    from fmpy import read_model_description, extract
+    from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    road = [vr[f'road.{t}.z'] for t in TYRES]
+    outs = [vr[f'tyre.{t}.Fz'] for t in TYRES] + [vr[x] for x in ('body.z', 'body.pitch', 'body.roll', 'body.az')]
+    d = extract(fmu)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName='steploop')
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    import math
+    h = 1e-3
+    zs = [[0.01 * math.sin(7.0 * k * h + j) for j in range(6)] for k in range(n)]
+    acc = 0.0
+    t0 = time.perf_counter()
+    for k in range(n):
+        s.setReal(road, zs[k])
+        s.doStep(currentCommunicationPoint=k * h, communicationStepSize=h)
+        acc += s.getReal(outs)[0]
+    t1 = time.perf_counter()
+    s.terminate()
+    s.freeInstance()
+    print(json.dumps({'steps': n, 'ns_per_step': (t1 - t0) * 1e9 / n, 'checksum': acc}))
+
+
 def main(argv):
     if len(argv) < 2:
         raise SystemExit(__doc__)
@@ -166,6 +254,10 @@ def main(argv):
         cmd_readcsv(argv[2])
     elif cmd == 'ssp':
         cmd_ssp(argv[2], argv[3], argv[4], argv[5])
+    elif cmd == 'container':
+        cmd_container(argv[2], argv[3], argv[4])
+    elif cmd == 'steploop':
+        cmd_steploop(argv[2], int(argv[3]))
     else:
         raise SystemExit(f'unknown command {cmd}\n{__doc__}')
 
