@@ -225,7 +225,9 @@ def cmd_steploop(fmu, n):
     s.exitInitializationMode()
     import math
     h = 1e-3
-    zs = [[0.01 * math.sin(7.0 * k * h + j) for j in range(6)] for k in range(n)]
+    # the road table of benches/master.rs (it repeats every 10000 steps there)
+    zs = [[0.01 * math.sin(7.0 * (k % 10000) * h + j) + 0.004 * math.sin(31.0 * (k % 10000) * h + 2.0 * j)
+           for j in range(6)] for k in range(n)]
     acc = 0.0
     t0 = time.perf_counter()
     for k in range(n):
