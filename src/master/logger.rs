@@ -10,6 +10,7 @@ use std::ffi::CStr;
 use std::fmt;
 use std::os::raw::{c_char, c_int, c_void};
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
 use crate::fmi2::types::{fmi2CallbackFunctions, fmi2CallbackLogger};
@@ -65,12 +66,16 @@ impl fmt::Display for LogRecord {
 #[derive(Debug, Default)]
 pub struct LogSink {
     records: Mutex<Vec<LogRecord>>,
+    /// The number of records, kept next to the Vec (updated under its lock)
+    /// so that `len`, which the master reads before every FMI call to mark
+    /// where that call's messages begin, costs a load instead of a lock.
+    count: AtomicUsize,
     echo_min_status: Option<i32>,
 }
 
 impl LogSink {
     pub fn new(echo_min_status: Option<i32>) -> Arc<Self> {
-        Arc::new(LogSink { records: Mutex::new(Vec::new()), echo_min_status })
+        Arc::new(LogSink { records: Mutex::new(Vec::new()), count: AtomicUsize::new(0), echo_min_status })
     }
 
     pub fn push(&self, r: LogRecord) {
@@ -79,10 +84,9 @@ impl LogSink {
                 eprintln!("{r}");
             }
         }
-        match self.records.lock() {
-            Ok(mut v) => v.push(r),
-            Err(poisoned) => poisoned.into_inner().push(r),
-        }
+        let mut v = self.records.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        v.push(r);
+        self.count.store(v.len(), Ordering::Release);
     }
 
     /// A copy of everything logged so far.
@@ -95,7 +99,7 @@ impl LogSink {
 
     /// The number of records so far (to take only what a call added).
     pub fn len(&self) -> usize {
-        self.records.lock().map(|v| v.len()).unwrap_or_else(|p| p.into_inner().len())
+        self.count.load(Ordering::Acquire)
     }
 
     pub fn is_empty(&self) -> bool {
