@@ -163,8 +163,12 @@ pub fn cosim(
     rollback: bool,
     output: Option<&Path>,
     record: Vec<String>,
+    plot_path: Option<&Path>,
 ) -> Result<()> {
     use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions};
+    if let Some(p) = plot_path {
+        plot::check_extension(p)?;
+    }
     let algorithm = match algorithm {
         "jacobi" => Algorithm::Jacobi,
         "gauss-seidel" | "gauss_seidel" | "gaussseidel" => Algorithm::GaussSeidel,
@@ -178,7 +182,25 @@ pub fn cosim(
             r.to_csv(p)?;
             eprintln!("wrote {} ({} rows, {} columns)", p.display(), r.rows.len(), r.columns.len());
         }
-        None => print!("{}", r.to_csv_string()),
+        None if plot_path.is_none() => print!("{}", r.to_csv_string()),
+        None => {}
+    }
+    if let Some(p) = plot_path {
+        // Column "Component.variable": the unit from that component's modelDescription.
+        let units: Vec<String> = r.columns[1..]
+            .iter()
+            .map(|c| {
+                let (comp, var) = c.split_once('.').unwrap_or(("", c.as_str()));
+                sys.ssd
+                    .components
+                    .iter()
+                    .position(|k| k.name == comp)
+                    .map(|i| simulate::unit_of(sys.fmus[i].model_description(), var))
+                    .unwrap_or_default()
+            })
+            .collect();
+        simulate::write_atomically(p, |tmp| plot::plot(&r, &units, tmp))?;
+        eprintln!("wrote {}", p.display());
     }
     Ok(())
 }

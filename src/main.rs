@@ -67,6 +67,9 @@ enum Cmd {
         /// Columns to record, Component.variable,... (default: every connector)
         #[arg(long, value_delimiter = ',')]
         record: Vec<String>,
+        /// Plot the recorded columns, one panel per unit (FILE.png or FILE.svg)
+        #[arg(long)]
+        plot: Option<PathBuf>,
     },
     /// Build the FMUs and drive the Tatra815 FMU over a bump through the bundled master
     Demo {
@@ -103,8 +106,8 @@ fn run(args: Args) -> Result<()> {
     match args.command {
         Cmd::Fmu { out, lib, xml_dir } => cli::fmu(&out, lib.as_deref(), xml_dir.as_deref()),
         Cmd::Modal { model, json } => cli::modal(&model, json),
-        Cmd::Cosim { ssp, step, stop, algorithm, rollback, output, record } => {
-            cli::cosim(&ssp, step, stop, &algorithm, rollback, output.as_deref(), record)
+        Cmd::Cosim { ssp, step, stop, algorithm, rollback, output, record, plot } => {
+            cli::cosim(&ssp, step, stop, &algorithm, rollback, output.as_deref(), record, plot.as_deref())
         }
         Cmd::Demo { out, height, speed } => {
             if !(height.is_finite() && height.abs() <= 0.5) {

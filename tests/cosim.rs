@@ -288,6 +288,22 @@ fn cli_writes_component_columns() {
     let text = std::fs::read_to_string(&csv).unwrap();
     assert!(text.starts_with("time,Position.x,Velocity.v,Velocity.omega\n0.0,1.0,0.0,2.0\n"), "{text}");
     assert_eq!(text.lines().count(), 102, "stop from the SSD's DefaultExperiment (1 s)");
+    // --plot: one panel per unit (m, m/s, rad/s), labelled.
+    let svg = d.path().join("osc.svg");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheelroad"))
+        .args(["cosim", ssp.to_str().unwrap(), "--step", "0.01", "--plot", svg.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for label in ["time [s]", "[m]", "[m/s]", "Position.x", "Velocity.v"] {
+        assert!(text.contains(label), "the plot lacks {label}");
+    }
+    let bad = std::process::Command::new(env!("CARGO_BIN_EXE_wheelroad"))
+        .args(["cosim", ssp.to_str().unwrap(), "--step", "0.01", "--plot", "x.pdf"])
+        .output()
+        .unwrap();
+    assert!(!bad.status.success());
     let bad = std::process::Command::new(env!("CARGO_BIN_EXE_wheelroad"))
         .args(["cosim", ssp.to_str().unwrap(), "--step", "0.01", "--algorithm", "newton"])
         .output()

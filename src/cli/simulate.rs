@@ -171,7 +171,7 @@ fn fmu_error(e: MasterError, echo: i32) -> anyhow::Error {
 
 /// Writes `path` through a temporary file in the same folder (same
 /// extension) and renames it, so a failed run leaves no partial file.
-fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -192,7 +192,7 @@ fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Res
 }
 
 /// The unit of a result column ("" for none).
-fn unit_of(md: &ModelDescription, name: &str) -> String {
+pub(crate) fn unit_of(md: &ModelDescription, name: &str) -> String {
     md.variable_by_name(name).and_then(|v| md.effective_unit(v)).unwrap_or("").to_owned()
 }
 
