@@ -24,19 +24,11 @@ use wheelroad::master::{open_fmu, Instance};
 use wheelroad::model::Model;
 use wheelroad::vehicle::tatra815::{Tatra815, TYRES};
 
-const H: f64 = 1e-3;
+mod common;
+
+use common::H;
 /// Steps per run from a fresh initialization (re-initialized untimed).
 const CHUNK: usize = 10_000;
-
-/// The road heights under the six tyres at every step, tabulated once.
-fn road_table() -> Vec<[f64; 6]> {
-    (0..CHUNK)
-        .map(|k| {
-            let t = k as f64 * H;
-            std::array::from_fn(|j| 0.01 * (7.0 * t + j as f64).sin() + 0.004 * (31.0 * t + 2.0 * j as f64).sin())
-        })
-        .collect()
-}
 
 fn init(inst: &Instance) {
     inst.reset().unwrap();
@@ -87,20 +79,14 @@ fn fmpy_steploop(fmu: &std::path::Path, steps: usize) -> Result<f64, String> {
 }
 
 fn master_step(c: &mut Criterion) {
-    let exe = std::env::current_exe().unwrap();
-    let profile = exe.parent().and_then(|d| d.parent()).unwrap().to_path_buf();
-    let tree = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib = wheelroad::fmu::package::build_library(&tree, true, profile.parent()).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let reg = wheelroad::registry::by_identifier("Tatra815").unwrap();
-    let path = wheelroad::fmu::package::write_fmu(reg, &lib, dir.path()).unwrap();
+    let (_dir, path) = common::packaged_fmu("Tatra815");
     let fmu = open_fmu(&path).unwrap();
     let table = Tatra815::table();
     let road_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
     let mut out_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("tyre.{t}.Fz")).unwrap()).collect();
     out_vr.extend(["body.z", "body.pitch", "body.roll", "body.az"].iter().map(|n| table.vr(n).unwrap()));
     assert_eq!(out_vr.len(), 10);
-    let roads = road_table();
+    let roads = common::road_table(CHUNK);
     let inst = Instance::new(&fmu, "bench", false).unwrap();
 
     let mut g = c.benchmark_group("master_step");

@@ -13,24 +13,15 @@ use wheelroad::master::{open_fmu, Instance};
 use wheelroad::model::{Context, Model};
 use wheelroad::vehicle::tatra815::Tatra815;
 
-const H: f64 = 1e-3;
-const STEPS: usize = 10_000;
+mod common;
 
-/// The road heights under the six tyres at every step: a rough, smooth-ish
-/// signal, tabulated once so that both loops measure stepping, not `sin`.
-fn road_table() -> Vec<[f64; 6]> {
-    (0..STEPS)
-        .map(|k| {
-            let t = k as f64 * H;
-            std::array::from_fn(|j| 0.01 * (7.0 * t + j as f64).sin() + 0.004 * (31.0 * t + 2.0 * j as f64).sin())
-        })
-        .collect()
-}
+use common::H;
+const STEPS: usize = 10_000;
 
 fn pure_rust(c: &mut Criterion) {
     let mut g = c.benchmark_group("tatra815_10s");
     g.measurement_time(Duration::from_secs(10)).sample_size(20);
-    let roads = road_table();
+    let roads = common::road_table(STEPS);
     g.bench_function("a_rust_model_loop", |b| {
         b.iter(|| {
             let mut m = Tatra815::new(&Context::default());
@@ -45,13 +36,7 @@ fn pure_rust(c: &mut Criterion) {
         })
     });
     // (b) the packaged .fmu, built from this source tree, through the loader.
-    let exe = std::env::current_exe().unwrap();
-    let profile = exe.parent().and_then(|d| d.parent()).unwrap().to_path_buf();
-    let tree = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    let lib = wheelroad::fmu::package::build_library(&tree, true, profile.parent()).unwrap();
-    let dir = tempfile::tempdir().unwrap();
-    let reg = wheelroad::registry::by_identifier("Tatra815").unwrap();
-    let path = wheelroad::fmu::package::write_fmu(reg, &lib, dir.path()).unwrap();
+    let (_dir, path) = common::packaged_fmu("Tatra815");
     let fmu = open_fmu(&path).unwrap();
     let table = Tatra815::table();
     let road_vr: Vec<u32> =

@@ -81,13 +81,18 @@ fn tracks(p: &Profile) -> Vec<(&'static str, Track)> {
     }
 }
 
-const COLORS: [RGBColor; 6] = [
+/// matplotlib's tab10: distinct and readable on white (every plot of the CLI uses it).
+pub const COLORS: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
     RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
     RGBColor(148, 103, 189),
     RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
 ];
 
 /// The profile: height [mm] over x [m], each track.

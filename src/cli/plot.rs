@@ -19,19 +19,7 @@ const LEGEND_ROW: u32 = 20;
 fn panel_height(series: usize) -> u32 {
     (60 + LEGEND_ROW * series as u32).max(300)
 }
-/// matplotlib's tab10: distinct and readable on white.
-const COLOURS: [RGBColor; 10] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(127, 127, 127),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
-];
+use crate::plot::COLORS as COLOURS;
 
 /// `--plot` must end in .png or .svg.
 pub fn check_extension(path: &Path) -> Result<()> {

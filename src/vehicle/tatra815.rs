@@ -756,65 +756,38 @@ impl Model for Tatra815 {
                 .positive()
                 .arg(i);
         }
-        for j in 0..4 {
-            t.real(
-                format!("{}.k", spring_name(j)),
-                format!("Stiffness k{} of the {}", j + 1, SUSP_TEXT[j]),
-                "N/m",
-                |m: &Self, j| m.p.k[j],
-            )
-            .parameter(Fixed, def.k[j], |m, j, v| {
-                m.p.k[j] = v;
-                m.mark();
-            })
-            .positive()
-            .arg(j);
-        }
-        for j in 0..4 {
-            t.real(
-                format!("{}.c", spring_name(j)),
-                format!(
-                    "Damping c{} of the {} (not in the source; damping ratio ~0.3 per corner)",
-                    j + 1,
-                    SUSP_TEXT[j]
-                ),
-                "N.s/m",
-                |m: &Self, j| m.p.c[j],
-            )
-            .parameter(Fixed, def.c[j], |m, j, v| {
-                m.p.c[j] = v;
-                m.mark();
-            })
-            .non_negative()
-            .arg(j);
-        }
-        for j in 4..10 {
-            t.real(
-                format!("{}.k", spring_name(j)),
-                format!("Radial stiffness k{} of the {}", j + 1, TYRE_TEXT[j - 4]),
-                "N/m",
-                |m: &Self, j| m.p.k[j],
-            )
-            .parameter(Fixed, def.k[j], |m, j, v| {
-                m.p.k[j] = v;
-                m.mark();
-            })
-            .positive()
-            .arg(j);
-        }
-        for j in 4..10 {
-            t.real(
-                format!("{}.c", spring_name(j)),
-                format!("Radial damping c{} of the {} (not in the source)", j + 1, TYRE_TEXT[j - 4]),
-                "N.s/m",
-                |m: &Self, j| m.p.c[j],
-            )
-            .parameter(Fixed, def.c[j], |m, j, v| {
-                m.p.c[j] = v;
-                m.mark();
-            })
-            .non_negative()
-            .arg(j);
+        // Springs 1–10 (suspension, then tyres): stiffness, then damping, per group.
+        let spring_text = |j: usize| if j < 4 { SUSP_TEXT[j] } else { TYRE_TEXT[j - 4] };
+        for (range, k_word, c_word) in [(0..4, "Stiffness", "Damping"), (4..10, "Radial stiffness", "Radial damping")] {
+            for j in range.clone() {
+                t.real(
+                    format!("{}.k", spring_name(j)),
+                    format!("{k_word} k{} of the {}", j + 1, spring_text(j)),
+                    "N/m",
+                    |m: &Self, j| m.p.k[j],
+                )
+                .parameter(Fixed, def.k[j], |m, j, v| {
+                    m.p.k[j] = v;
+                    m.mark();
+                })
+                .positive()
+                .arg(j);
+            }
+            for j in range {
+                let note = if j < 4 { "not in the source; damping ratio ~0.3 per corner" } else { "not in the source" };
+                t.real(
+                    format!("{}.c", spring_name(j)),
+                    format!("{c_word} c{} of the {} ({note})", j + 1, spring_text(j)),
+                    "N.s/m",
+                    |m: &Self, j| m.p.c[j],
+                )
+                .parameter(Fixed, def.c[j], |m, j, v| {
+                    m.p.c[j] = v;
+                    m.mark();
+                })
+                .non_negative()
+                .arg(j);
+            }
         }
         t.real("vehicle.x0", "Initial longitudinal position X(0) of the front axle", "m", |m: &Self, _| m.x0)
             .parameter(Fixed, 4.87, |m, _, v| {
