@@ -155,6 +155,10 @@ pub enum Kind<M> {
         positive: bool,
         get: GetReal<M>,
         set: Option<SetReal<M>>,
+        /// `get` (and `set`, if any) are [`slot_get`]/[`slot_set`]: the value
+        /// is `Model::slots()[arg]`, which the export layer reads and writes
+        /// directly (no call per value). Only [`Table::real_slot`] sets it.
+        slot: bool,
     },
     Integer {
         start: Option<i32>,
@@ -299,8 +303,17 @@ impl<M> Table<M> {
         get: GetReal<M>,
     ) -> RealBuilder<'_, M> {
         debug_assert!(self::unit(unit).is_some(), "unit {unit} is not in UNITS");
-        let kind =
-            Kind::Real { unit, display_unit: None, start: None, min: None, max: None, positive: false, get, set: None };
+        let kind = Kind::Real {
+            unit,
+            display_unit: None,
+            start: None,
+            min: None,
+            max: None,
+            positive: false,
+            get,
+            set: None,
+            slot: false,
+        };
         let idx = self.push_output(name.into(), description.into(), kind);
         RealBuilder { table: self, idx }
     }
@@ -425,10 +438,11 @@ fn set_real_field<M>(
         &mut bool,
         &mut Option<&'static str>,
         &mut Option<SetReal<M>>,
+        &mut bool,
     ),
 ) {
-    if let Kind::Real { start, min, max, positive, display_unit, set, .. } = &mut v.kind {
-        f(start, min, max, positive, display_unit, set);
+    if let Kind::Real { start, min, max, positive, display_unit, set, slot, .. } = &mut v.kind {
+        f(start, min, max, positive, display_unit, set, slot);
     }
 }
 
@@ -442,9 +456,10 @@ impl<'a, M> RealBuilder<'a, M> {
         v.causality = Causality::Parameter;
         v.variability = variability;
         v.initial = Some(Initial::Exact);
-        set_real_field(v, |st, _, _, _, _, s| {
+        set_real_field(v, |st, _, _, _, _, s, slot| {
             *st = Some(start);
             *s = Some(set);
+            *slot = false; // a setter of its own: not a plain slot
         });
         self
     }
@@ -454,9 +469,10 @@ impl<'a, M> RealBuilder<'a, M> {
         v.causality = Causality::Input;
         v.variability = Variability::Continuous;
         v.initial = None;
-        set_real_field(v, |st, _, _, _, _, s| {
+        set_real_field(v, |st, _, _, _, _, s, slot| {
             *st = Some(start);
             *s = Some(set);
+            *slot = false; // a setter of its own: not a plain slot
         });
         self
     }
@@ -469,16 +485,16 @@ impl<'a, M> RealBuilder<'a, M> {
         self
     }
     pub fn min(mut self, m: f64) -> Self {
-        set_real_field(self.var(), |_, mn, _, _, _, _| *mn = Some(m));
+        set_real_field(self.var(), |_, mn, _, _, _, _, _| *mn = Some(m));
         self
     }
     pub fn max(mut self, m: f64) -> Self {
-        set_real_field(self.var(), |_, _, mx, _, _, _| *mx = Some(m));
+        set_real_field(self.var(), |_, _, mx, _, _, _, _| *mx = Some(m));
         self
     }
     /// Strictly positive: min 0 in the XML, and 0 itself is rejected.
     pub fn positive(mut self) -> Self {
-        set_real_field(self.var(), |_, mn, _, p, _, _| {
+        set_real_field(self.var(), |_, mn, _, p, _, _, _| {
             *mn = Some(0.0);
             *p = true;
         });
@@ -489,7 +505,7 @@ impl<'a, M> RealBuilder<'a, M> {
         self.min(0.0)
     }
     pub fn display_unit(mut self, d: &'static str) -> Self {
-        set_real_field(self.var(), |_, _, _, _, du, _| *du = Some(d));
+        set_real_field(self.var(), |_, _, _, _, du, _, _| *du = Some(d));
         self
     }
     pub fn arg(mut self, a: usize) -> Self {
@@ -500,6 +516,46 @@ impl<'a, M> RealBuilder<'a, M> {
     pub fn depends_on(mut self, inputs: &[&str]) -> Self {
         self.var().depends = Some(inputs.iter().map(|s| s.to_string()).collect());
         self
+    }
+}
+
+/// Reads a Real kept in the model's slot array (see [`Model::slots`]).
+pub fn slot_get<M: Model>(m: &M, i: usize) -> f64 {
+    m.slots()[i]
+}
+/// Writes a Real kept in the model's slot array.
+pub fn slot_set<M: Model>(m: &mut M, i: usize, x: f64) {
+    m.slots_mut()[i] = x;
+}
+
+impl<M: Model> Table<M> {
+    /// A Real variable kept at `slots()[slot]` of the model: its accessors
+    /// are [`slot_get`]/[`slot_set`], and the export layer reads and writes
+    /// the slot directly, without a call per value. For the variables an
+    /// importer sets or reads every step.
+    pub fn real_slot(
+        &mut self,
+        name: impl Into<String>,
+        description: impl Into<String>,
+        unit: &'static str,
+        slot: usize,
+    ) -> RealBuilder<'_, M> {
+        let mut b = self.real(name, description, unit, slot_get::<M>).arg(slot);
+        set_real_field(b.var(), |_, _, _, _, _, _, sl| *sl = true);
+        b
+    }
+}
+
+impl<M: Model> RealBuilder<'_, M> {
+    /// A continuous input kept in its slot (on a row made by
+    /// [`Table::real_slot`]; elsewhere it is an input written by [`slot_set`]
+    /// and read by the row's own getter).
+    pub fn input_slot(mut self, start: f64) -> Self {
+        let mut was_slot = false;
+        set_real_field(self.var(), |_, _, _, _, _, _, sl| was_slot = *sl);
+        let mut b = self.input(start, slot_set::<M>);
+        set_real_field(b.var(), |_, _, _, _, _, _, sl| *sl = was_slot);
+        b
     }
 }
 
@@ -626,6 +682,17 @@ pub trait Model: Clone + Send + 'static {
     /// can change) so that `load_state` restores it bit for bit.
     fn save_state(&self, w: &mut StateWriter);
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String>;
+
+    /// The model's hot Real variables in one array: the rows made by
+    /// [`Table::real_slot`] are `slots()[arg]`, which fmi2SetReal and
+    /// fmi2GetReal read and write without a call per value. Meant for the
+    /// inputs and outputs an importer exchanges every step. None by default.
+    fn slots(&self) -> &[f64] {
+        &[]
+    }
+    fn slots_mut(&mut self) -> &mut [f64] {
+        &mut []
+    }
 }
 
 /// Little-endian binary writer for FMU states.

@@ -518,6 +518,58 @@ fn a_multi_value_set_is_all_or_nothing() {
     assert_eq!(i.get_reals(&vrs), vec![0.0, 0.0]);
 }
 
+/// The lists an importer passes every step are resolved once (a "plan",
+/// src/fmi2/erased.rs): a planned list must behave exactly like a fresh one
+/// — values land in the right variables, a refused value changes nothing and
+/// is reported by name, a buffer reused with other references is not mistaken
+/// for the planned list, and lists that mix slot-backed and other variables work.
+#[test]
+fn repeated_value_reference_lists_behave_like_fresh_ones() {
+    let i = in_state(S::StepComplete);
+    let names = ["road.frontRight.z", "road.frontLeft.z", "road.rearRight1.z"];
+    let mut vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
+    for round in 0..4 {
+        let vals = [0.001 * round as f64, 0.002 * round as f64, -0.003 * round as f64];
+        unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, vals.as_ptr()), fmi2OK) };
+        assert_eq!(i.get_reals(&vrs), vals.to_vec(), "round {round}");
+        for (n, v) in names.iter().zip(vals) {
+            assert_eq!(i.get_real(n), v, "{n} after round {round}");
+        }
+    }
+    // A refused value in the planned list: error naming it, nothing changed.
+    let before = i.get_reals(&vrs);
+    let bad = [0.5, f64::INFINITY, 0.25];
+    unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, bad.as_ptr()), fmi2Error) };
+    assert!(i.cb.any("road.frontLeft.z"), "{:?}", i.cb.messages());
+    assert_eq!(i.get_reals(&vrs), before);
+
+    let i = in_state(S::StepComplete);
+    unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, [0.1, 0.2, 0.3].as_ptr()), fmi2OK) };
+    // The same buffer, other references: the speed (not slot-backed) and two tyres.
+    vrs[0] = vr("vehicle.speed");
+    vrs[2] = vr("road.rearLeft2.z");
+    unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, [12.5, 0.7, 0.9].as_ptr()), fmi2OK) };
+    assert_eq!(i.get_real("vehicle.speed"), 12.5);
+    assert_eq!(i.get_real("road.frontRight.z"), 0.1);
+    assert_eq!(i.get_real("road.frontLeft.z"), 0.7);
+    assert_eq!(i.get_real("road.rearRight1.z"), 0.3);
+    assert_eq!(i.get_real("road.rearLeft2.z"), 0.9);
+    assert_eq!(i.get_reals(&vrs), vec![12.5, 0.7, 0.9]);
+    // A speed out of range in a mixed list is refused by name.
+    unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, [-1.0, 0.0, 0.0].as_ptr()), fmi2Error) };
+    assert!(i.cb.any("vehicle.speed"), "{:?}", i.cb.messages());
+    // Outputs read through a planned list follow the state step by step.
+    let i = in_state(S::StepComplete);
+    let fz: Vec<u32> = ["tyre.frontRight.Fz", "tyre.rearLeft2.Fz"].iter().map(|n| vr(n)).collect();
+    let bump = vr("road.frontRight.z");
+    for k in 0..5 {
+        unsafe { assert_eq!(fmi2SetReal(i.c, &bump, 1, &0.01), fmi2OK) };
+        assert_eq!(i.step(k as f64 * 1e-3, 1e-3), fmi2OK);
+        let planned = i.get_reals(&fz);
+        assert_eq!(planned, vec![i.get_real("tyre.frontRight.Fz"), i.get_real("tyre.rearLeft2.Fz")]);
+    }
+}
+
 #[test]
 fn logging_categories_and_percent_signs() {
     let i = in_state(S::StepComplete);

@@ -108,7 +108,9 @@ pub trait ErasedModel: Send {
     batch_set!(set_reals, set_real, f64);
     batch_set!(set_integers, set_integer, i32);
     batch_set!(set_booleans, set_boolean, bool);
-    batch_get!(get_reals, get_real, f64);
+    /// Reads several Reals in one virtual call (`&mut`: it may keep a plan
+    /// of the list, see `Plans`).
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
     batch_get!(get_integers, get_integer, i32);
     batch_get!(get_booleans, get_boolean, bool);
 }
@@ -120,49 +122,113 @@ pub struct Erased<M: Model> {
     /// The Real rows of the table in a compact form for the hot path of
     /// fmi2SetReal/fmi2GetReal (derived from `table`, indexed by vr).
     fast: Arc<[FastReal<M>]>,
+    /// The value-reference lists of the last fmi2SetReal/fmi2GetReal calls
+    /// that named only slot-backed variables, resolved (see [`Plans`]).
+    set_plans: Plans,
+    get_plans: Plans,
+}
+
+/// A list of value references resolved once: the slot of each variable
+/// and the values it accepts in either phase. Importers pass the same list
+/// every step (fmpy, the bundled master and every co-simulation master
+/// built around a fixed connection set do), so after the first call a
+/// fmi2SetReal or fmi2GetReal of slot-backed variables costs one
+/// comparison of the list and, per value, a range test and a copy.
+struct Plan {
+    vrs: Box<[u32]>,
+    slots: Box<[u32]>,
+    /// Per value, `[lo, hi]` [before initialization ends, while stepping], as
+    /// [`FastReal::accept`].
+    accept: Box<[[[f64; 2]; 2]]>,
+}
+
+/// The few most recently used plans (most recent first).
+#[derive(Default)]
+struct Plans(Vec<Plan>);
+
+impl Plans {
+    /// Plans kept per direction, and the longest list planned.
+    const KEEP: usize = 4;
+    const MAX_LEN: usize = 256;
+
+    #[inline]
+    fn find(&self, vrs: &[u32]) -> Option<&Plan> {
+        self.0.iter().find(|p| p.vrs.len() == vrs.len() && p.vrs.iter().zip(vrs).all(|(a, b)| a == b))
+    }
+    /// Resolves `vrs` if every one is a slot-backed Real of `fast`.
+    #[cold]
+    fn learn<M>(&mut self, fast: &[FastReal<M>], n_slots: usize, vrs: &[u32]) {
+        if vrs.is_empty() || vrs.len() > Self::MAX_LEN {
+            return;
+        }
+        let rows: Option<Vec<&FastReal<M>>> = vrs
+            .iter()
+            .map(|vr| fast.get(*vr as usize).filter(|f| f.slot && f.arg < n_slots.min(u32::MAX as usize)))
+            .collect();
+        let Some(rows) = rows else { return };
+        let plan = Plan {
+            vrs: vrs.into(),
+            slots: rows.iter().map(|f| f.arg as u32).collect(),
+            accept: rows.iter().map(|f| f.accept).collect(),
+        };
+        self.0.truncate(Self::KEEP - 1);
+        self.0.insert(0, plan);
+    }
 }
 
 /// What fmi2SetReal/fmi2GetReal need of a Real variable, without the
 /// strings and enum matching of the full row.
 struct FastReal<M> {
     get: Option<crate::model::GetReal<M>>,
-    set: Option<crate::model::SetReal<M>>,
+    /// The setter; a no-op for rows that cannot be set (never called for
+    /// them: their `accept` range is empty).
+    set: crate::model::SetReal<M>,
     arg: usize,
-    lo: f64,
-    hi: f64,
-    strict_lo: bool,
-    /// Settable [before initialization ends, while stepping] (and has a setter).
-    settable: [bool; 2],
+    /// The value is `slots()[arg]` of the model (read and written directly).
+    slot: bool,
+    /// `[lo, hi]` of the values accepted [before initialization ends, while
+    /// stepping]: the variable's range narrowed to finite numbers (and
+    /// above `min` for strictly positive ones), NaN when the variable cannot
+    /// be set in that phase. So one test `lo <= x && x <= hi` checks that the
+    /// variable is settable, the value finite and in range (NaN fails it).
+    accept: [[f64; 2]; 2],
     /// A tunable parameter (setting it while stepping re-derives the model).
     tunable_parameter: bool,
 }
 
+fn no_set<M>(_: &mut M, _: usize, _: f64) {}
+
 impl<M> FastReal<M> {
     fn of(v: &crate::model::VarDef<M>) -> FastReal<M> {
-        let configuring = SetPhase { stepping: false, state: "" };
         let stepping = SetPhase { stepping: true, state: "" };
         match &v.kind {
-            Kind::Real { get, set, min, max, positive, .. } => FastReal {
-                get: Some(*get),
-                set: *set,
-                arg: v.arg,
-                lo: min.unwrap_or(f64::NEG_INFINITY),
-                hi: max.unwrap_or(f64::INFINITY),
-                strict_lo: *positive,
-                settable: [
-                    set.is_some() && settable_now(v, configuring).is_some(),
-                    set.is_some() && settable_now(v, stepping).is_some(),
-                ],
-                tunable_parameter: settable_now(v, stepping) == Some(true),
-            },
+            Kind::Real { get, set, min, max, positive, slot, .. } => {
+                let lo = match min {
+                    Some(lo) if *positive => lo.next_up(),
+                    Some(lo) => *lo,
+                    None => f64::NEG_INFINITY,
+                }
+                .max(f64::MIN);
+                let hi = max.unwrap_or(f64::INFINITY).min(f64::MAX);
+                let accept = |stepping| match (set, settable_now(v, SetPhase { stepping, state: "" })) {
+                    (Some(_), Some(_)) => [lo, hi],
+                    _ => [f64::NAN; 2],
+                };
+                FastReal {
+                    get: Some(*get),
+                    set: set.unwrap_or(no_set),
+                    arg: v.arg,
+                    slot: *slot,
+                    accept: [accept(false), accept(true)],
+                    tunable_parameter: settable_now(v, stepping) == Some(true),
+                }
+            }
             _ => FastReal {
                 get: None,
-                set: None,
+                set: no_set,
                 arg: 0,
-                lo: 0.0,
-                hi: 0.0,
-                strict_lo: false,
-                settable: [false; 2],
+                slot: false,
+                accept: [[f64::NAN; 2]; 2],
                 tunable_parameter: false,
             },
         }
@@ -186,7 +252,67 @@ impl<M: Model> Erased<M> {
     pub fn boxed(ctx: &Context) -> Box<dyn ErasedModel> {
         let table = M::table();
         let fast: Arc<[FastReal<M>]> = table.vars.iter().map(FastReal::of).collect();
-        Box::new(Erased { model: M::new(ctx), table: Arc::new(table), fast })
+        Box::new(Erased {
+            model: M::new(ctx),
+            table: Arc::new(table),
+            fast,
+            set_plans: Plans::default(),
+            get_plans: Plans::default(),
+        })
+    }
+    /// fmi2SetReal for a list without a plan (or with a refused value):
+    /// one compact-table lookup and one range test per value to check, one
+    /// lookup and the setter to store; the detailed message is built only
+    /// when a value fails (by the per-value path, out of line). Plans the
+    /// list for the next call when it can.
+    #[inline(never)]
+    fn set_reals_unplanned(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
+        let p = phase.stepping as usize;
+        if self.set_plans.find(vrs).is_none() {
+            self.set_plans.learn(&self.fast, self.model.slots().len(), vrs);
+        }
+        let mut tunable = false;
+        for (vr, &x) in vrs.iter().zip(vals) {
+            match self.fast.get(*vr as usize) {
+                Some(f) if f.accept[p][0] <= x && x <= f.accept[p][1] => tunable |= f.tunable_parameter,
+                _ => return Err(self.refusal(vrs, vals, phase)),
+            }
+        }
+        let Erased { model, fast, .. } = self;
+        for (vr, &x) in vrs.iter().zip(vals) {
+            let f = &fast[*vr as usize];
+            if f.slot {
+                model.slots_mut()[f.arg] = x;
+            } else {
+                (f.set)(model, f.arg, x);
+            }
+        }
+        Ok(tunable && phase.stepping)
+    }
+    /// fmi2GetReal for a list without a plan (planned for the next call when it can).
+    #[inline(never)]
+    fn get_reals_unplanned(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        self.get_plans.learn(&self.fast, self.model.slots().len(), vrs);
+        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
+            match self.fast.get(*vr as usize) {
+                Some(FastReal { slot: true, arg, .. }) => *o = self.model.slots()[*arg],
+                Some(FastReal { get: Some(get), arg, .. }) => *o = get(&self.model, *arg),
+                _ => return Err(self.get_real(*vr).err().unwrap_or_default()),
+            }
+        }
+        Ok(())
+    }
+    /// The message for the first value of a set that the fast path refused
+    /// (the per-value path names the variable, the value and the rule).
+    #[cold]
+    #[inline(never)]
+    fn refusal(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> String {
+        for (vr, x) in vrs.iter().zip(vals) {
+            if let Err(e) = self.check_settable(*vr, phase).and_then(|_| self.set_real(*vr, *x, false)) {
+                return e;
+            }
+        }
+        "a value was refused".into() // not reached: the fast and the detailed rules agree
     }
     fn var(&self, vr: u32) -> Result<&crate::model::VarDef<M>, String> {
         self.table
@@ -243,50 +369,32 @@ impl<M: Model> ErasedModel for Erased<M> {
             _ => Err(wrong_type(&v.name, vr, v.base_type(), "String")),
         }
     }
-    /// Fast path of the default: one compact-table lookup per value to
-    /// check, one to store; the detailed message is built only when a value
-    /// fails (by the default, per-value path).
+    /// A planned list (see `Plans`): a range test per value, then a copy
+    /// into the slots; anything else takes `set_reals_unplanned`.
     fn set_reals(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
-        let stepping = phase.stepping as usize;
-        let mut tunable = false;
-        for (vr, x) in vrs.iter().zip(vals.iter()) {
-            let x = *x;
-            match self.fast.get(*vr as usize) {
-                Some(f)
-                    if f.settable[stepping]
-                        && x.is_finite()
-                        && x >= f.lo
-                        && x <= f.hi
-                        && !(f.strict_lo && x == f.lo) =>
-                {
-                    tunable |= f.tunable_parameter & phase.stepping;
-                }
-                _ => {
-                    for (vr, x) in vrs.iter().zip(vals.iter()) {
-                        self.check_settable(*vr, phase)?;
-                        self.set_real(*vr, *x, false)?;
+        let p = phase.stepping as usize;
+        if let Some(plan) = self.set_plans.find(vrs) {
+            if plan.accept.iter().zip(vals).all(|(a, &x)| a[p][0] <= x && x <= a[p][1]) {
+                let slots = self.model.slots_mut();
+                for (&s, &x) in plan.slots.iter().zip(vals) {
+                    if let Some(d) = slots.get_mut(s as usize) {
+                        *d = x;
                     }
-                    return Err("a value was refused".into()); // not reached: the loop above names it
                 }
+                return Ok(false); // slot-backed variables are inputs, not tunable parameters
             }
         }
-        let Erased { model, fast, .. } = self;
-        for (vr, x) in vrs.iter().zip(vals.iter()) {
-            let f = &fast[*vr as usize];
-            if let Some(set) = f.set {
-                set(model, f.arg, *x);
-            }
-        }
-        Ok(tunable)
+        self.set_reals_unplanned(vrs, vals, phase)
     }
-    fn get_reals(&self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        for (vr, o) in vrs.iter().zip(out.iter_mut()) {
-            match self.fast.get(*vr as usize) {
-                Some(FastReal { get: Some(get), arg, .. }) => *o = get(&self.model, *arg),
-                _ => *o = self.get_real(*vr)?, // the error message
+    fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        if let Some(plan) = self.get_plans.find(vrs) {
+            let slots = self.model.slots();
+            for (&s, o) in plan.slots.iter().zip(out.iter_mut()) {
+                *o = slots.get(s as usize).copied().unwrap_or(f64::NAN); // planned: always in range
             }
+            return Ok(());
         }
-        Ok(())
+        self.get_reals_unplanned(vrs, out)
     }
     fn set_real(&mut self, vr: u32, x: f64, commit: bool) -> Result<(), String> {
         let Erased { model, table, .. } = self;
@@ -405,7 +513,13 @@ impl<M: Model> ErasedModel for Erased<M> {
         self.model = M::new(ctx);
     }
     fn clone_box(&self) -> Box<dyn ErasedModel> {
-        Box::new(Erased { model: self.model.clone(), table: Arc::clone(&self.table), fast: Arc::clone(&self.fast) })
+        Box::new(Erased {
+            model: self.model.clone(),
+            table: Arc::clone(&self.table),
+            fast: Arc::clone(&self.fast),
+            set_plans: Plans::default(),
+            get_plans: Plans::default(),
+        })
     }
     fn save_state(&self, w: &mut StateWriter) {
         self.model.save_state(w)

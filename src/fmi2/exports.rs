@@ -59,12 +59,12 @@ unsafe fn failed(inst_ptr: *mut Instance, func: &'static str, result: std::threa
             Ok(Ok(())) => fmi2OK,
             Ok(Err(fail)) => {
                 inst.log_failure(&fail);
-                inst.after_failure(fail.status);
-                fail.status
+                inst.after_failure(fail.status());
+                fail.status()
             }
             Err(p) => {
                 inst.state = State::Fatal;
-                let fail = Fail { status: fmi2Fatal, message: format!("{func}: internal error: {}", panic_text(&*p)) };
+                let fail = Fail::new(fmi2Fatal, format!("{func}: internal error: {}", panic_text(&*p)));
                 inst.log_failure(&fail);
                 fmi2Fatal
             }
@@ -601,7 +601,7 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     const F: &str = "fmi2GetIntegerStatus";
     with_instance(c, F, mask::GET_STATUS, |_inst| {
         out_ptr(F, "value", value)?;
-        Err(Fail { status: fmi2Discard, message: format!("{F}: status kind {s} is not an Integer status") })
+        Err(Fail::new(fmi2Discard, format!("{F}: status kind {s} is not an Integer status")))
     })
 }
 

@@ -126,15 +126,25 @@ const CAT_DISCARD: usize = 3;
 pub const CAT_CALLS: usize = 4;
 pub const CAT_EVENTS: usize = 5;
 
-/// An error of an exported function: status and message (logged by the shim).
-pub struct Fail {
-    pub status: fmi2Status,
-    pub message: String,
-}
+/// An error of an exported function: status and message (logged by the
+/// shim). Boxed, so that `Res` is one word and the success path of every
+/// call moves no message around.
+pub struct Fail(Box<(fmi2Status, String)>);
 
 impl Fail {
+    #[cold]
+    pub fn new(status: fmi2Status, message: impl Into<String>) -> Fail {
+        Fail(Box::new((status, message.into())))
+    }
+    #[cold]
     pub fn error(message: impl Into<String>) -> Fail {
-        Fail { status: fmi2Error, message: message.into() }
+        Fail::new(fmi2Error, message)
+    }
+    pub fn status(&self) -> fmi2Status {
+        self.0 .0
+    }
+    pub fn message(&self) -> &str {
+        &self.0 .1
     }
 }
 
@@ -338,13 +348,13 @@ impl Instance {
         self.log(fmi2OK, CAT_CALLS, &format!("{func} (state {}, t = {})", self.state.name(), self.time));
     }
     pub fn log_failure(&self, f: &Fail) {
-        let cat = match f.status {
+        let cat = match f.status() {
             s if s == fmi2Fatal => CAT_FATAL,
             s if s == fmi2Discard => CAT_DISCARD,
             s if s == fmi2Warning => CAT_WARNING,
             _ => CAT_ERROR,
         };
-        self.log(f.status, cat, &f.message);
+        self.log(f.status(), cat, f.message());
     }
 
     /// Checks that `func` may be called now. Returns the failure to report.
@@ -358,7 +368,7 @@ impl Instance {
     #[cold]
     fn illegal(&self, func: &str) -> Fail {
         let status = if self.state == State::Fatal { fmi2Fatal } else { fmi2Error };
-        Fail { status, message: format!("{func}: illegal call sequence: not allowed in state {}", self.state.name()) }
+        Fail::new(status, format!("{func}: illegal call sequence: not allowed in state {}", self.state.name()))
     }
 
     /// After a failed call: fmi2Error puts the instance into the error state
@@ -484,10 +494,10 @@ impl Instance {
         func: &str,
         vrs: &[fmi2ValueReference],
         out: &mut [T],
-        get: impl Fn(&dyn ErasedModel, &[u32], &mut [T]) -> Result<(), String>,
+        get: impl Fn(&mut dyn ErasedModel, &[u32], &mut [T]) -> Result<(), String>,
     ) -> Res {
         self.refresh_for_get(func)?;
-        get(&*self.model, vrs, out).map_err(|e| Fail::error(format!("{func}: {e}")))
+        get(&mut *self.model, vrs, out).map_err(|e| Fail::error(format!("{func}: {e}")))
     }
 
     pub fn get_strings(&mut self, vrs: &[fmi2ValueReference], out: &mut [fmi2String]) -> Res {
@@ -567,7 +577,7 @@ impl Instance {
                 self.last_successful_time = last_time;
                 self.state = State::StepFailed;
                 self.last_step_status = fmi2Discard;
-                Err(Fail { status: fmi2Discard, message: format!("fmi2DoStep: {message}") })
+                Err(Fail::new(fmi2Discard, format!("fmi2DoStep: {message}")))
             }
             Err(e) => {
                 self.last_step_status = fmi2Error;
@@ -680,10 +690,7 @@ impl Instance {
         if kind == fmi2LastSuccessfulTime {
             Ok(self.last_successful_time)
         } else {
-            Err(Fail {
-                status: fmi2Discard,
-                message: format!("fmi2GetRealStatus: status kind {kind} is not a Real status"),
-            })
+            Err(Fail::new(fmi2Discard, format!("fmi2GetRealStatus: status kind {kind} is not a Real status")))
         }
     }
     pub fn status_bool(&self, kind: fmi2StatusKind) -> Res<bool> {
@@ -692,20 +699,17 @@ impl Instance {
             // importer must restore a state (or end the run).
             Ok(self.state == State::StepFailed || self.state == State::Terminated)
         } else {
-            Err(Fail {
-                status: fmi2Discard,
-                message: format!("fmi2GetBooleanStatus: status kind {kind} is not a Boolean status"),
-            })
+            Err(Fail::new(fmi2Discard, format!("fmi2GetBooleanStatus: status kind {kind} is not a Boolean status")))
         }
     }
     pub fn status_status(&self, kind: fmi2StatusKind) -> Res<fmi2Status> {
         if kind == fmi2DoStepStatus {
             Ok(self.last_step_status)
         } else {
-            Err(Fail {
-                status: fmi2Discard,
-                message: format!("fmi2GetStatus: status kind {kind} is not available (doStep is synchronous)"),
-            })
+            Err(Fail::new(
+                fmi2Discard,
+                format!("fmi2GetStatus: status kind {kind} is not available (doStep is synchronous)"),
+            ))
         }
     }
     pub fn status_string(&mut self, kind: fmi2StatusKind) -> Res<*const c_char> {
@@ -713,10 +717,7 @@ impl Instance {
             self.pending_string = CString::new("no asynchronous step is pending").unwrap_or_default();
             Ok(self.pending_string.as_ptr())
         } else {
-            Err(Fail {
-                status: fmi2Discard,
-                message: format!("fmi2GetStringStatus: status kind {kind} is not a String status"),
-            })
+            Err(Fail::new(fmi2Discard, format!("fmi2GetStringStatus: status kind {kind} is not a String status")))
         }
     }
 }

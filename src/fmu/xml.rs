@@ -57,8 +57,9 @@ impl Xml {
 /// Checks the table against the rules of FMI 2.0 that the XML must meet
 /// (unique names, legal causality/variability/initial, start values where
 /// required, dependencies naming inputs). A failure is a bug in a model.
-pub fn check_table<M>(table: &Table<M>) -> Result<(), String> {
+pub fn check_table<M: Model>(table: &Table<M>) -> Result<(), String> {
     use crate::model::Variability as V;
+    let slots = M::new(&crate::model::Context::default()).slots().len();
     let mut names = std::collections::HashSet::new();
     for v in &table.vars {
         if !names.insert(v.name.as_str()) {
@@ -87,6 +88,9 @@ pub fn check_table<M>(table: &Table<M>) -> Result<(), String> {
         }
         if v.variability == V::Continuous && !matches!(v.kind, Kind::Real { .. }) {
             return Err(format!("variable {}: only Real variables can be continuous", v.name));
+        }
+        if matches!(v.kind, Kind::Real { slot: true, .. }) && v.arg >= slots {
+            return Err(format!("variable {}: slot {} is outside the model's {slots} slots", v.name, v.arg));
         }
         let needs_start =
             matches!(v.initial, Some(Initial::Exact | Initial::Approx)) || v.causality == Causality::Input;
@@ -294,4 +298,26 @@ pub fn model_description<M: Model>() -> String {
     let mut s = String::from_utf8(x.w.into_inner()).expect("the writer produced UTF-8");
     s.push('\n');
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vehicle::tatra815::Tatra815;
+
+    #[test]
+    fn registered_tables_are_valid() {
+        for r in crate::registry::MODELS {
+            assert!((r.model_description)().contains("fmiModelDescription"), "{}", r.description);
+        }
+        assert_eq!(check_table(&Tatra815::table()), Ok(()));
+    }
+
+    #[test]
+    fn a_slot_outside_the_models_slot_array_is_refused() {
+        let mut t = Tatra815::table();
+        t.real_slot("test.beyond", "a slot the model does not have", "m", 12).input_slot(0.0);
+        let e = check_table(&t).unwrap_err();
+        assert!(e.contains("test.beyond") && e.contains("slot 12"), "{e}");
+    }
 }

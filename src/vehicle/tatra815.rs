@@ -405,8 +405,10 @@ pub struct Tatra815 {
     contact_law: i32,
     road_source: i32,
     integrator: i32,
-    // --- inputs
-    road: [f64; 6],
+    // --- inputs and outputs exchanged every step: `io[ROAD + j]` the road
+    // height under tyre j, `io[FORCE + j]` its compressive load (the
+    // model's slot array, see `Model::slots`)
+    io: [f64; 12],
     speed: f64,
     // --- state
     time: f64,
@@ -416,8 +418,7 @@ pub struct Tatra815 {
     dirty: bool,
     // --- derived
     d: Derived,
-    // --- outputs at the current state
-    force: [f64; 6],
+    // --- outputs at the current state (and the forces in `io`)
     lift: [bool; 6],
     acc: [f64; 9],
 }
@@ -428,10 +429,23 @@ impl Default for Tatra815 {
     }
 }
 
+/// Offsets in the slot array `io`: road heights, tyre loads.
+const ROAD: usize = 0;
+const FORCE: usize = 6;
+
 impl Tatra815 {
+    fn road(&self) -> &[f64; 6] {
+        self.io.first_chunk().expect("io holds 12 values")
+    }
+    fn road_mut(&mut self) -> &mut [f64; 6] {
+        self.io.first_chunk_mut().expect("io holds 12 values")
+    }
+    fn force_mut(&mut self) -> &mut [f64; 6] {
+        self.io.last_chunk_mut().expect("io holds 12 values")
+    }
     /// Sets the six road heights under the tyres [m] (tyre order of [`TYRES`]).
     pub fn set_road(&mut self, z: [f64; 6]) {
-        self.road = z;
+        *self.road_mut() = z;
     }
     /// Sets the forward speed [m/s].
     pub fn set_speed(&mut self, v: f64) {
@@ -439,7 +453,7 @@ impl Tatra815 {
     }
     /// Compressive tyre loads F_j [N] at the current state.
     pub fn tyre_forces(&self) -> [f64; 6] {
-        self.force
+        *self.io.last_chunk().expect("io holds 12 values")
     }
     /// Static tyre loads F_j,static [N].
     pub fn static_loads(&self) -> [f64; 6] {
@@ -505,7 +519,7 @@ impl Tatra815 {
             self.y[i] = r[i];
             self.y[9 + i] = 0.0;
         }
-        self.road = z;
+        self.set_road(z);
         self.compute_outputs();
         if let Some(t) = self.lift.iter().position(|&l| l) {
             return Err(format!(
@@ -521,9 +535,11 @@ impl Tatra815 {
     fn compute_outputs(&mut self) {
         let mut dy = [0.0; NS];
         let mut s = [0.0; 10];
-        rhs(&self.d, &self.road, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
-        for t in 0..6 {
-            self.force[t] = self.d.fz0[t] - s[t + 4];
+        let road = *self.road();
+        rhs(&self.d, &road, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
+        let fz0 = self.d.fz0;
+        for (t, f) in self.force_mut().iter_mut().enumerate() {
+            *f = fz0[t] - s[t + 4];
         }
         for i in 0..9 {
             self.acc[i] = dy[9 + i];
@@ -639,13 +655,13 @@ impl Tatra815 {
         self.contact_law = r.i32()?;
         self.road_source = r.i32()?;
         self.integrator = r.i32()?;
-        r.f64s_into(&mut self.road)?;
+        r.f64s_into(self.road_mut())?;
         self.speed = r.f64()?;
         self.time = r.f64()?;
         r.f64s_into(&mut self.y)?;
         self.x_front = r.f64()?;
         self.dirty = r.bool()?;
-        r.f64s_into(&mut self.force)?;
+        r.f64s_into(self.force_mut())?;
         r.bools_into(&mut self.lift)?;
         r.f64s_into(&mut self.acc)?;
         if r.remaining() != 0 {
@@ -700,13 +716,12 @@ impl Model for Tatra815 {
             contact_law: 1,
             road_source: 1,
             integrator: 1,
-            road: [0.0; 6],
+            io: [0.0; 12],
             speed: 10.0,
             time: 0.0,
             y: [0.0; NS],
             x_front: 4.87,
             dirty: false,
-            force: d.fz0,
             lift: [false; 6],
             acc: [0.0; 9],
             d,
@@ -839,14 +854,13 @@ impl Model for Tatra815 {
             });
         // Inputs.
         for j in 0..6 {
-            t.real(
+            t.real_slot(
                 format!("road.{}.z", TYRES[j]),
                 format!("Road height U{} under the {}", j + 5, TYRE_TEXT[j]),
                 "m",
-                |m: &Self, j| m.road[j],
+                ROAD + j,
             )
-            .input(0.0, |m, j, v| m.road[j] = v)
-            .arg(j);
+            .input_slot(0.0);
         }
         t.real("vehicle.speed", "Forward speed v (dX/dt of the front axle)", "m/s", |m: &Self, _| m.speed)
             .input(10.0, |m, _, v| m.speed = v)
@@ -855,14 +869,13 @@ impl Model for Tatra815 {
             .max(100.0);
         // Outputs.
         for j in 0..6 {
-            t.real(
+            t.real_slot(
                 format!("tyre.{}.Fz", TYRES[j]),
                 format!("Compressive load F{} of the {} on the pavement", j + 5, TYRE_TEXT[j]),
                 "N",
-                |m: &Self, j| m.force[j],
+                FORCE + j,
             )
-            .depends_on(&[&format!("road.{}.z", TYRES[j])])
-            .arg(j);
+            .depends_on(&[&format!("road.{}.z", TYRES[j])]);
         }
         for j in 0..6 {
             t.real(
@@ -952,7 +965,7 @@ impl Model for Tatra815 {
         let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
         let dt = h / n as f64;
         let bilateral = self.contact_law == 2;
-        let road = self.road;
+        let road = *self.road();
         let d = &self.d;
         let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
             let mut s = [0.0; 10];
@@ -985,6 +998,13 @@ impl Model for Tatra815 {
         }
     }
 
+    fn slots(&self) -> &[f64] {
+        &self.io
+    }
+    fn slots_mut(&mut self) -> &mut [f64] {
+        &mut self.io
+    }
+
     fn save_state(&self, w: &mut StateWriter) {
         w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
         for p in [&self.p, &self.d.p] {
@@ -999,13 +1019,13 @@ impl Model for Tatra815 {
         w.i32(self.contact_law);
         w.i32(self.road_source);
         w.i32(self.integrator);
-        w.f64s(&self.road);
+        w.f64s(self.road());
         w.f64(self.speed);
         w.f64(self.time);
         w.f64s(&self.y);
         w.f64(self.x_front);
         w.bool(self.dirty);
-        w.f64s(&self.force);
+        w.f64s(&self.io[FORCE..]);
         w.bools(&self.lift);
         w.f64s(&self.acc);
     }
