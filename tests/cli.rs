@@ -82,3 +82,22 @@ fn bad_input_gets_clear_messages() {
     let (ok, _, err) = wheelroad(&["fmu", "--out", out.to_str().unwrap()]);
     assert!(!ok && err.contains("cannot create the output folder"), "{err}");
 }
+
+/// A reader that stops early (`wheelroad … | head -1`) ends the command
+/// quietly (SIGPIPE), not with a panic message about a broken pipe.
+#[test]
+fn a_closed_pipe_ends_the_command_quietly() {
+    use std::io::Read;
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_wheelroad"))
+        .args(["modal", "tatra815", "--json"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader is gone before the first line
+    let mut err = String::new();
+    child.stderr.take().unwrap().read_to_string(&mut err).unwrap();
+    child.wait().unwrap();
+    assert!(!err.contains("panicked") && !err.contains("Broken pipe"), "{err}");
+}
