@@ -5,6 +5,8 @@
 
 use std::sync::Arc;
 
+use super::instance::State;
+
 use crate::model::{
     BaseType, Causality, Context, Kind, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
@@ -24,7 +26,7 @@ pub struct VarInfo<'a> {
 #[derive(Clone, Copy, Debug)]
 pub struct SetPhase {
     pub stepping: bool,
-    pub state: &'static str,
+    pub state: State,
 }
 
 macro_rules! batch_set {
@@ -101,7 +103,7 @@ pub trait ErasedModel: Send {
                 info.name,
                 info.causality.as_str(),
                 info.variability.as_str(),
-                phase.state
+                phase.state.name()
             ))
         }
     }
@@ -129,17 +131,20 @@ pub struct Erased<M: Model> {
 }
 
 /// A list of value references resolved once: the slot of each variable
-/// and the values it accepts in either phase. Importers pass the same list
-/// every step (fmpy, the bundled master and every co-simulation master
-/// built around a fixed connection set do), so after the first call a
-/// fmi2SetReal or fmi2GetReal of slot-backed variables costs one
-/// comparison of the list and, per value, a range test and a copy.
-struct Plan {
-    vrs: Box<[u32]>,
-    slots: Box<[u32]>,
-    /// Per value, `[lo, hi]` [before initialization ends, while stepping], as
-    /// [`FastReal::accept`].
-    accept: Box<[[[f64; 2]; 2]]>,
+/// and the values it accepts. Importers pass the same list every step
+/// (fmpy, the bundled master and every co-simulation master built around a
+/// fixed connection set do), so after the first call a fmi2SetReal or
+/// fmi2GetReal of slot-backed variables costs, per value, a comparison of
+/// its value reference, a range test and a copy.
+struct Plan(Box<[Planned]>);
+
+#[derive(Clone, Copy)]
+struct Planned {
+    vr: u32,
+    slot: u32,
+    /// `[lo, hi]` accepted by fmi2SetReal (as [`FastReal::accept`]; the
+    /// same in both phases: only inputs are slot-backed and settable).
+    accept: [f64; 2],
 }
 
 /// The few most recently used plans (most recent first).
@@ -151,28 +156,34 @@ impl Plans {
     const KEEP: usize = 4;
     const MAX_LEN: usize = 256;
 
+    /// The plan of `vrs`, if it has one.
     #[inline]
-    fn find(&self, vrs: &[u32]) -> Option<&Plan> {
-        self.0.iter().find(|p| p.vrs.len() == vrs.len() && p.vrs.iter().zip(vrs).all(|(a, b)| a == b))
+    fn find(&self, vrs: &[u32]) -> Option<&[Planned]> {
+        self.0.iter().map(|p| &*p.0).find(|p| p.len() == vrs.len() && p.iter().zip(vrs).all(|(a, vr)| a.vr == *vr))
     }
-    /// Resolves `vrs` if every one is a slot-backed Real of `fast`.
+    /// Resolves `vrs` if every one is a slot-backed Real of `fast` that
+    /// accepts the same values in both phases.
     #[cold]
     fn learn<M>(&mut self, fast: &[FastReal<M>], n_slots: usize, vrs: &[u32]) {
         if vrs.is_empty() || vrs.len() > Self::MAX_LEN {
             return;
         }
-        let rows: Option<Vec<&FastReal<M>>> = vrs
+        let planned: Option<Box<[Planned]>> = vrs
             .iter()
-            .map(|vr| fast.get(*vr as usize).filter(|f| f.slot && f.arg < n_slots.min(u32::MAX as usize)))
+            .map(|&vr| {
+                let f = fast.get(vr as usize)?;
+                let same = f.accept[0].iter().zip(&f.accept[1]).all(|(a, b)| a.to_bits() == b.to_bits());
+                (f.slot && same && f.arg < n_slots.min(u32::MAX as usize)).then_some(Planned {
+                    vr,
+                    slot: f.arg as u32,
+                    accept: f.accept[1],
+                })
+            })
             .collect();
-        let Some(rows) = rows else { return };
-        let plan = Plan {
-            vrs: vrs.into(),
-            slots: rows.iter().map(|f| f.arg as u32).collect(),
-            accept: rows.iter().map(|f| f.accept).collect(),
-        };
-        self.0.truncate(Self::KEEP - 1);
-        self.0.insert(0, plan);
+        if let Some(p) = planned {
+            self.0.truncate(Self::KEEP - 1);
+            self.0.insert(0, Plan(p));
+        }
     }
 }
 
@@ -200,7 +211,7 @@ fn no_set<M>(_: &mut M, _: usize, _: f64) {}
 
 impl<M> FastReal<M> {
     fn of(v: &crate::model::VarDef<M>) -> FastReal<M> {
-        let stepping = SetPhase { stepping: true, state: "" };
+        let stepping = SetPhase { stepping: true, state: State::StepComplete };
         match &v.kind {
             Kind::Real { get, set, min, max, positive, slot, .. } => {
                 let lo = match min {
@@ -210,7 +221,8 @@ impl<M> FastReal<M> {
                 }
                 .max(f64::MIN);
                 let hi = max.unwrap_or(f64::INFINITY).min(f64::MAX);
-                let accept = |stepping| match (set, settable_now(v, SetPhase { stepping, state: "" })) {
+                let accept = |stepping| match (set, settable_now(v, SetPhase { stepping, state: State::StepComplete }))
+                {
                     (Some(_), Some(_)) => [lo, hi],
                     _ => [f64::NAN; 2],
                 };
@@ -372,13 +384,12 @@ impl<M: Model> ErasedModel for Erased<M> {
     /// A planned list (see `Plans`): a range test per value, then a copy
     /// into the slots; anything else takes `set_reals_unplanned`.
     fn set_reals(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
-        let p = phase.stepping as usize;
         if let Some(plan) = self.set_plans.find(vrs) {
-            if plan.accept.iter().zip(vals).all(|(a, &x)| a[p][0] <= x && x <= a[p][1]) {
+            if plan.iter().zip(vals).all(|(p, &x)| p.accept[0] <= x && x <= p.accept[1]) {
                 let slots = self.model.slots_mut();
-                for (&s, &x) in plan.slots.iter().zip(vals) {
-                    if let Some(d) = slots.get_mut(s as usize) {
-                        *d = x;
+                for (p, &x) in plan.iter().zip(vals) {
+                    if let Some(d) = slots.get_mut(p.slot as usize) {
+                        *d = x; // planned: always in range
                     }
                 }
                 return Ok(false); // slot-backed variables are inputs, not tunable parameters
@@ -389,8 +400,8 @@ impl<M: Model> ErasedModel for Erased<M> {
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
         if let Some(plan) = self.get_plans.find(vrs) {
             let slots = self.model.slots();
-            for (&s, o) in plan.slots.iter().zip(out.iter_mut()) {
-                *o = slots.get(s as usize).copied().unwrap_or(f64::NAN); // planned: always in range
+            for (p, o) in plan.iter().zip(out.iter_mut()) {
+                *o = slots.get(p.slot as usize).copied().unwrap_or(f64::NAN); // planned: always in range
             }
             return Ok(());
         }

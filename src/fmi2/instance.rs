@@ -515,7 +515,7 @@ impl Instance {
     }
 
     fn set_phase(&self) -> SetPhase {
-        SetPhase { stepping: self.state == State::StepComplete, state: self.state.name() }
+        SetPhase { stepping: self.state == State::StepComplete, state: self.state }
     }
 
     /// fmi2SetXXX: `set` checks every value (settable in this state, in

@@ -1,0 +1,89 @@
+//! The cost of the C boundary for Tatra815, counted instead of timed: runs
+//! `STEPS` communication steps of 1 ms (0.5 ms internal step) either as the
+//! plain Rust model loop (`a`) or through the exported fmi2 functions called
+//! in-process (`c`: one fmi2SetReal of the 6 road heights, one fmi2DoStep,
+//! one fmi2GetReal of the 6 tyre loads per step), like `benches/tatra815.rs`.
+//!
+//! Instructions per step, deterministic on any machine (the README quotes them):
+//!
+//!     cargo build --release --example abi_overhead
+//!     for m in a c; do for n in 1000 3000; do
+//!       valgrind --tool=callgrind --callgrind-out-file=/dev/null \
+//!         target/release/examples/abi_overhead $m $n 2>&1 | grep Collected; done; done
+//!
+//! (count(3000) − count(1000)) / 2000 is the cost of one step; the difference
+//! between `c` and `a` is what the export layer adds. A third argument R
+//! repeats the run R times and prints the best wall time (a rough check only:
+//! criterion in `benches/tatra815.rs` is the measurement).
+
+use wheelroad::model::{Context, Model};
+use wheelroad::vehicle::tatra815::{Tatra815, TYRES};
+
+const H: f64 = 1e-3;
+
+fn main() {
+    let usage = "usage: abi_overhead a|c STEPS [REPEATS]";
+    let mode = std::env::args().nth(1).expect(usage);
+    let steps: usize = std::env::args().nth(2).and_then(|s| s.parse().ok()).expect(usage);
+    let reps: usize = std::env::args().nth(3).map(|s| s.parse().expect(usage)).unwrap_or(1);
+    let roads: Vec<[f64; 6]> =
+        (0..steps).map(|k| std::array::from_fn(|j| 0.01 * (7.0 * k as f64 * H + j as f64).sin())).collect();
+    let mut best = f64::INFINITY;
+    let mut acc = 0.0;
+    for _ in 0..reps {
+        let t0 = std::time::Instant::now();
+        acc += match mode.as_str() {
+            "a" => rust_loop(&roads),
+            "c" => exports_loop(&roads),
+            _ => panic!("{usage}"),
+        };
+        best = best.min(t0.elapsed().as_secs_f64());
+    }
+    println!("checksum {acc}");
+    eprintln!("best of {reps}: {:.3} ms", best * 1e3);
+}
+
+fn rust_loop(roads: &[[f64; 6]]) -> f64 {
+    let mut m = Tatra815::new(&Context::default());
+    m.initialize(0.0).unwrap();
+    let mut acc = 0.0;
+    for (k, z) in roads.iter().enumerate() {
+        m.set_road(*z);
+        m.do_step(k as f64 * H, H).unwrap();
+        acc += m.tyre_forces()[0];
+    }
+    acc
+}
+
+fn exports_loop(roads: &[[f64; 6]]) -> f64 {
+    use wheelroad::fmi2::exports as x;
+    let table = Tatra815::table();
+    let road_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
+    let fz_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("tyre.{t}.Fz")).unwrap()).collect();
+    let cb = wheelroad::fmi2::types::fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: std::ptr::null_mut(),
+    };
+    let guid = std::ffi::CString::new(wheelroad::model::guid::<Tatra815>()).unwrap();
+    let mut acc = 0.0;
+    // SAFETY: a valid instance, arrays of 6 value references and values.
+    unsafe {
+        let c = x::fmi2Instantiate(c"overhead".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        assert!(!c.is_null());
+        assert_eq!(x::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
+        assert_eq!(x::fmi2EnterInitializationMode(c), 0);
+        assert_eq!(x::fmi2ExitInitializationMode(c), 0);
+        let mut out = [0.0f64; 6];
+        for (k, z) in roads.iter().enumerate() {
+            assert_eq!(x::fmi2SetReal(c, road_vr.as_ptr(), 6, z.as_ptr()), 0);
+            assert_eq!(x::fmi2DoStep(c, k as f64 * H, H, 1), 0);
+            assert_eq!(x::fmi2GetReal(c, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
+            acc += out[0];
+        }
+        x::fmi2FreeInstance(c);
+    }
+    acc
+}
