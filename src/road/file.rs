@@ -61,6 +61,21 @@ impl Measured {
         z[i - 1] + f * (z[i] - z[i - 1])
     }
 
+    /// Slope ∂z/∂x at x of the linear interpolation of [`Measured::height`]
+    /// (right-continuous at the points), 0 beyond the ends.
+    pub fn slope(&self, track: Track, x: f64) -> f64 {
+        let z = match (track, &self.right) {
+            (Track::Right, Some(r)) => r,
+            _ => &self.left,
+        };
+        let n = self.x.len();
+        if n < 2 || x < self.x[0] || x >= self.x[n - 1] {
+            return 0.0;
+        }
+        let i = self.x.partition_point(|v| *v <= x);
+        (z[i] - z[i - 1]) / (self.x[i] - self.x[i - 1])
+    }
+
     /// Resample linearly onto `x_k = x_first + k·dx`, k = 0 … ⌊(x_last − x_first)/dx⌋.
     pub fn resample(&self, dx: f64) -> Result<Profile> {
         if !(dx > 0.0 && dx.is_finite()) {

@@ -1,8 +1,9 @@
 //! Road profiles (MODELS.md §1): the ISO 8608 random generator
 //! ([`iso8608`]), the deterministic ADAMS-style surfaces ([`surface`]),
 //! measured profiles from CSV and OpenCRG files ([`file`]), statistics and
-//! PSD estimation ([`stats`]) and the circular-wheel envelope table
-//! ([`envelope`]).
+//! PSD estimation ([`stats`]), the circular-wheel envelope table
+//! ([`envelope`]) and the road source of the FMUs ([`source`]: every road
+//! parameter of a model, the road built once at initialization).
 //!
 //! Everything here is plain Rust without FFI; the only I/O is in the file
 //! readers. The common currency is [`Profile`]: one or two tracks sampled on
@@ -14,6 +15,7 @@
 pub mod envelope;
 pub mod file;
 pub mod iso8608;
+pub mod source;
 pub mod stats;
 pub mod surface;
 
@@ -158,6 +160,29 @@ impl Profile {
             z[i] + f * (z[i + 1] - z[i])
         }
     }
+
+    /// Slope ∂z/∂x of `track` at `x` for the same linear interpolation as
+    /// [`Profile::height`]: the slope of the segment containing x (right-
+    /// continuous at samples); 0 beyond the ends of a non-periodic profile.
+    pub fn slope(&self, track: Track, x: f64) -> f64 {
+        let z = self.track(track);
+        let n = z.len();
+        if n < 2 {
+            return 0.0;
+        }
+        let t = (x - self.x0) / self.dx;
+        if self.periodic {
+            let t = t.rem_euclid(n as f64);
+            let i = (t.floor() as usize).min(n - 1);
+            let j = if i + 1 == n { 0 } else { i + 1 };
+            (z[j] - z[i]) / self.dx
+        } else if t < 0.0 || t >= (n - 1) as f64 {
+            0.0
+        } else {
+            let i = t.floor() as usize;
+            (z[i + 1] - z[i]) / self.dx
+        }
+    }
 }
 
 #[cfg(test)]
@@ -175,6 +200,13 @@ mod tests {
         // period 2 m: x = 2.75 is between sample 3 (2.0) and sample 0 (0.0)
         assert!((p.height(Track::Left, 2.75) - 1.0).abs() < 1e-15);
         assert!((p.height(Track::Left, 1.25 - 2.0) - 0.5).abs() < 1e-15);
+        assert_eq!(p.slope(Track::Left, 2.75), -4.0);
+        assert_eq!(p.slope(Track::Left, 1.25 - 2.0), 2.0);
+        p.periodic = false;
+        assert_eq!(p.slope(Track::Left, 1.25), 2.0);
+        assert_eq!(p.slope(Track::Left, 2.4), -2.0);
+        assert_eq!(p.slope(Track::Left, 0.0), 0.0);
+        assert_eq!(p.slope(Track::Left, 3.0), 0.0);
         assert!(Profile::from_samples(0.0, 0.0, vec![1.0], None).is_err());
         assert!(Profile::from_samples(0.0, 1.0, vec![1.0], Some(vec![])).is_err());
     }

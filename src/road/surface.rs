@@ -260,6 +260,71 @@ impl Surface {
         }
     }
 
+    /// Slope ∂z/∂x of the surface at x on `track`: the derivative of the
+    /// defining formula of [`Surface::height`], right-continuous at kinks
+    /// (the same closed-left convention as the heights). Vertical edges
+    /// (step, plank without bevel, pot-hole) have a slope of 0 on either
+    /// side: the jump itself carries no slope (its derivative would be a
+    /// Dirac impulse).
+    pub fn slope(&self, track: Track, x: f64) -> f64 {
+        match &self.kind {
+            SurfaceKind::Flat | SurfaceKind::Step { .. } | SurfaceKind::PotHole { .. } => 0.0,
+            SurfaceKind::Ramp { slope, height, x0 } => {
+                if x >= *x0 && (slope * (x - x0)).abs() < *height {
+                    *slope
+                } else {
+                    0.0
+                }
+            }
+            SurfaceKind::Plank { height, length, bevel, x0 } => {
+                let s = x - x0;
+                match bevel {
+                    Some(b) if (0.0..*b).contains(&s) => height / b,
+                    Some(b) if s >= length - b && s < *length => -height / b,
+                    _ => 0.0,
+                }
+            }
+            SurfaceKind::Roof { height, length, x0 } => {
+                let s = x - x0;
+                let half = 0.5 * length;
+                if (0.0..half).contains(&s) {
+                    height / half
+                } else if s >= half && s < *length {
+                    -height / half
+                } else {
+                    0.0
+                }
+            }
+            SurfaceKind::Sine { amplitude, wavelength, x0, waves } => {
+                let s = x - x0;
+                if s < 0.0 || waves.is_some_and(|w| s >= w * wavelength) {
+                    0.0
+                } else {
+                    amplitude * TAU / wavelength * (TAU * s / wavelength).cos()
+                }
+            }
+            SurfaceKind::SineSweep { amplitude, wl_start, wl_end, length, x0 } => {
+                let s = x - x0;
+                if s < 0.0 || s >= *length {
+                    0.0
+                } else {
+                    let (n0, n1) = (1.0 / wl_start, 1.0 / wl_end);
+                    let phi = TAU * (n0 * s + (n1 - n0) * s * s / (2.0 * length));
+                    amplitude * (phi).cos() * TAU * (n0 + (n1 - n0) * s / length)
+                }
+            }
+            SurfaceKind::PolyLine { points } => {
+                let z = |p: &(f64, f64, f64)| if track == Track::Left { p.1 } else { p.2 };
+                if x < points[0].0 || x >= points[points.len() - 1].0 {
+                    return 0.0;
+                }
+                let i = points.partition_point(|p| p.0 <= x);
+                let (a, b) = (&points[i - 1], &points[i]);
+                (z(b) - z(a)) / (b.0 - a.0)
+            }
+        }
+    }
+
     /// Friction scale μ_s at x (uniform over the surface).
     pub fn friction_scale(&self, _x: f64) -> f64 {
         self.friction_scale
@@ -373,6 +438,35 @@ mod tests {
         assert_eq!(p.len(), 7);
         close(p.height(Track::Right, 2.0), 0.0);
         assert!(p.right.is_some());
+    }
+
+    #[test]
+    fn slopes_match_central_differences() {
+        let kinds = [
+            SurfaceKind::Ramp { slope: 0.1, height: 0.05, x0: 2.0 },
+            SurfaceKind::Ramp { slope: -0.2, height: 0.04, x0: 2.0 },
+            SurfaceKind::Plank { height: 0.1, length: 1.0, bevel: Some(0.2), x0: 1.0 },
+            SurfaceKind::Roof { height: 0.08, length: 0.4, x0: 1.0 },
+            SurfaceKind::Sine { amplitude: 0.02, wavelength: 2.0, x0: 1.0, waves: Some(2.0) },
+            SurfaceKind::SineSweep { amplitude: 0.01, wl_start: 4.0, wl_end: 1.0, length: 10.0, x0: 0.0 },
+            SurfaceKind::PolyLine { points: vec![(0.0, 0.0, 0.1), (1.0, 0.2, 0.1), (3.0, 0.0, -0.1)] },
+            SurfaceKind::Step { height: 0.05, x0: 1.0 },
+        ];
+        let h = 1e-6;
+        for kind in kinds {
+            let sf = s(kind);
+            let mut nonzero = 0;
+            for k in 0..1200 {
+                let x = -0.5 + k as f64 * 0.01 + 0.00237; // off the kinks
+                for tr in [Track::Left, Track::Right] {
+                    let fd = (sf.height(tr, x + h) - sf.height(tr, x - h)) / (2.0 * h);
+                    let sl = sf.slope(tr, x);
+                    assert!((fd - sl).abs() < 1e-6, "{:?} at {x}: slope {sl}, difference {fd}", sf.kind);
+                    nonzero += (sl != 0.0) as usize;
+                }
+            }
+            assert_eq!(nonzero == 0, matches!(sf.kind, SurfaceKind::Step { .. }), "{:?}", sf.kind);
+        }
     }
 
     #[test]

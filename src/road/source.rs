@@ -1,0 +1,883 @@
+//! The road source of a model: every road parameter of an FMU, in one place
+//! (shared by the vehicle models; the interface agreed in
+//! `notes/road_source_api.md`).
+//!
+//! A model that embeds a [`RoadConfig`] implements [`HasRoad`] and calls
+//! [`add_parameters`] from its `Model::table()`; its `initialize` calls
+//! [`RoadConfig::check`] and [`RoadConfig::build`] (once: rebuild only when
+//! the configuration changed), and its `save_state`/`load_state` call
+//! [`RoadConfig::save`]/[`RoadConfig::load`]. The built road is an immutable
+//! [`BuiltRoad`] shared by `Arc` (FMU states and clones share it).
+//!
+//! # Parameters (all `fixed`, SI units; start value = default)
+//!
+//! | name | type | unit | default | meaning |
+//! |---|---|---|---|---|
+//! | `road.source` | Enumeration `RoadSource` | – | `inputs` | `inputs`: the model's road inputs; `iso8608`, `surface`, `file`: a road inside the FMU |
+//! | `road.iso.class` | Enumeration `RoadClass` | – | `C` | ISO 8608 class A…H: S(Ω0) = the class's geometric mean 1e-6·4^k |
+//! | `road.iso.s0` | Real ≥ 0 | m2/(rad/m) | 0 | S(Ω0) at Ω0 = 1 rad/m; 0 = take the class's |
+//! | `road.iso.waviness` | Real [0, 10] | 1 | 2 | waviness w of S(Ω) = S(Ω0)(Ω/Ω0)^−w |
+//! | `road.iso.seed` | Integer ≥ 0 | – | 1 | seed of the ChaCha20 phase stream ([`super::iso8608`]) |
+//! | `road.iso.correlation` | Real [−1, 1] | 1 | 0 | R: z_right = R·z_left + √(1−R²)·z_indep |
+//! | `road.iso.length` | Real > 0 | m | 102.4 | profile length (period) N·Δx, N = round(length/dx) |
+//! | `road.iso.dx` | Real > 0 | m | 0.01 | sample spacing Δx |
+//! | `road.iso.nMin` | Real ≥ 0 | 1/m | 0 | lower band limit [cycle/m], 0 = none |
+//! | `road.iso.nMax` | Real ≥ 0 | 1/m | 0 | upper band limit [cycle/m], 0 = none (the grid's N/2 − 1) |
+//! | `road.iso.contactLength` | Real ≥ 0 | m | 0 | tyre contact-length filter (moving average), 0 = point contact |
+//! | `road.surface.type` | Enumeration `SurfaceType` | – | `step` | flat, step, rampUp, rampDown, plank, potHole, roof, sine, sineSweep |
+//! | `road.surface.height` | Real | m | 0.02 | step/ramp/plank/roof height, pot-hole depth, sine amplitude |
+//! | `road.surface.length` | Real > 0 | m | 0.5 | plank/pot-hole/roof length, sweep length |
+//! | `road.surface.start` | Real | m | 10 | start x0 of the obstacle (edge of a step) |
+//! | `road.surface.offset` | Real | m | 0 | height offset added everywhere |
+//! | `road.surface.slope` | Real > 0 | 1 | 0.1 | ramp slope |dz/dx| (rampUp rises, rampDown falls) |
+//! | `road.surface.bevel` | Real ≥ 0 | m | 0 | plank edge (bevel) length, 0 = vertical edges |
+//! | `road.surface.wavelength` | Real > 0 | m | 2 | sine wave length; sweep start wave length |
+//! | `road.surface.wavelengthEnd` | Real > 0 | m | 0.5 | sweep end wave length |
+//! | `road.surface.waves` | Real ≥ 0 | 1 | 0 | number of sine waves, 0 = endless |
+//! | `road.surface.frictionScale` | Real ≥ 0 | 1 | 1 | friction scale μ_s of the surface |
+//! | `road.surface.tracks` | Enumeration `SurfaceTracks` | – | `both` | which tracks carry the surface (the other is flat at the offset) |
+//! | `road.file` | String | – | "" | CSV (`x,z` or `x,z_left,z_right`) or OpenCRG `.crg` file; relative to the FMU's `resources` folder unless absolute |
+//! | `road.file.vLeft` | Real | m | 0.98 | OpenCRG: lateral position v of the left track (v > 0 is left) |
+//! | `road.file.vRight` | Real | m | −0.98 | OpenCRG: lateral position v of the right track |
+//!
+//! Single values are checked where they are set (the table's min/max); the
+//! rules across parameters in [`RoadConfig::check`] (at
+//! fmi2ExitInitializationMode): N = round(length/dx) in [4, 10⁸], nMax > nMin,
+//! 2·bevel ≤ plank length, a non-empty `road.file` for the `file` source.
+//!
+//! # Lookup
+//! [`BuiltRoad::z`] is the height of a track at x; [`BuiltRoad::slope`] its
+//! derivative ∂z/∂x (for the road's vertical velocity U̇ = v·∂z/∂x).
+//! * `iso8608`: the generated [`Profile`] (two tracks), linear between the
+//!   samples and **periodic** with period N·Δx (MODELS.md §3: "the profile is
+//!   periodic: wrap it"); x = 0 is sample 0.
+//! * `surface`: the defining formula of [`Surface::height`] (exact, no sampling).
+//! * `file`: the file's points, linear between them, the end values held
+//!   beyond the ends (a one-track file gives the same height on both tracks).
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::file::{read_crg, read_csv, Measured};
+use super::iso8608::{generate, RoadClass, RoadSpec};
+use super::surface::{Surface, SurfaceKind};
+use super::{Profile, Track};
+use crate::model::{EnumType, Model, StateReader, StateWriter, Table, Variability};
+
+/// Where the road heights under the tyres come from (parameter `road.source`).
+/// Items, in this order: inputs, iso8608, surface, file.
+pub static ROAD_SOURCE: EnumType = EnumType {
+    name: "RoadSource",
+    description: "Source of the road heights under the tyres",
+    items: &[
+        ("inputs", "The model's road-height inputs give the road under each tyre"),
+        ("iso8608", "ISO 8608 random profile generated inside the FMU (road.iso.*), two tracks, periodic"),
+        ("surface", "Deterministic surface inside the FMU (road.surface.*)"),
+        ("file", "Measured profile read from road.file (CSV or OpenCRG .crg)"),
+    ],
+};
+
+/// ISO 8608 road class (parameter `road.iso.class`).
+pub static ROAD_CLASS: EnumType = EnumType {
+    name: "RoadClass",
+    description: "ISO 8608 road class (S(1 rad/m) = geometric mean 1e-6*4^k m2/(rad/m), A: k = 0)",
+    items: &[
+        ("A", "S(Omega0) = 1e-6 m2/(rad/m)"),
+        ("B", "S(Omega0) = 4e-6 m2/(rad/m)"),
+        ("C", "S(Omega0) = 16e-6 m2/(rad/m)"),
+        ("D", "S(Omega0) = 64e-6 m2/(rad/m)"),
+        ("E", "S(Omega0) = 256e-6 m2/(rad/m)"),
+        ("F", "S(Omega0) = 1024e-6 m2/(rad/m)"),
+        ("G", "S(Omega0) = 4096e-6 m2/(rad/m)"),
+        ("H", "S(Omega0) = 16384e-6 m2/(rad/m)"),
+    ],
+};
+
+/// Deterministic surface type (parameter `road.surface.type`, MODELS.md §1.2).
+pub static SURFACE_TYPE: EnumType = EnumType {
+    name: "SurfaceType",
+    description: "Deterministic road surface (MODELS.md section 1.2)",
+    items: &[
+        ("flat", "z = offset"),
+        ("step", "z = height for x >= start (vertical edge)"),
+        ("rampUp", "inclined plane rising with road.surface.slope from start until road.surface.height"),
+        ("rampDown", "inclined plane falling with road.surface.slope from start until -road.surface.height"),
+        ("plank", "rectangular bump of height and length, bevelled edges of road.surface.bevel"),
+        ("potHole", "rectangular hole of depth road.surface.height and length"),
+        ("roof", "triangular obstacle of height and length"),
+        ("sine", "z = height*sin(2*pi*(x - start)/wavelength) for x >= start (road.surface.waves waves, 0 = endless)"),
+        ("sineSweep", "sine of amplitude height, wave length from wavelength to wavelengthEnd over length"),
+    ],
+};
+
+/// Which tracks carry a deterministic surface (parameter `road.surface.tracks`).
+pub static SURFACE_TRACKS: EnumType = EnumType {
+    name: "SurfaceTracks",
+    description: "Tracks that carry the deterministic surface (the other one is flat at the offset)",
+    items: &[("both", "Both tracks"), ("left", "Left track only"), ("right", "Right track only")],
+};
+
+/// The road source as a Rust enum (item k of [`ROAD_SOURCE`] is value k + 1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Source {
+    /// The model's inputs.
+    Inputs,
+    /// ISO 8608 random profile.
+    Iso8608,
+    /// Deterministic surface.
+    Surface,
+    /// Measured file.
+    File,
+}
+
+/// Largest N = round(length/dx) an `iso8608` road may have (≈ 1.6 GB for two tracks).
+pub const MAX_SAMPLES: f64 = 1e8;
+
+/// `road.iso.*`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct IsoConfig {
+    /// `road.iso.class`: item of [`ROAD_CLASS`] (1 = A).
+    pub class: i32,
+    /// `road.iso.s0` [m²/(rad/m)]; 0 = the class's geometric mean.
+    pub s0: f64,
+    /// `road.iso.waviness`.
+    pub waviness: f64,
+    /// `road.iso.seed` (≥ 0).
+    pub seed: i32,
+    /// `road.iso.correlation` R in [−1, 1].
+    pub correlation: f64,
+    /// `road.iso.length` [m].
+    pub length: f64,
+    /// `road.iso.dx` [m].
+    pub dx: f64,
+    /// `road.iso.nMin` [cycle/m], 0 = none.
+    pub n_min: f64,
+    /// `road.iso.nMax` [cycle/m], 0 = none.
+    pub n_max: f64,
+    /// `road.iso.contactLength` [m], 0 = point contact.
+    pub contact_length: f64,
+}
+
+/// `road.surface.*`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SurfaceConfig {
+    /// `road.surface.type`: item of [`SURFACE_TYPE`].
+    pub kind: i32,
+    /// `road.surface.height` [m].
+    pub height: f64,
+    /// `road.surface.length` [m].
+    pub length: f64,
+    /// `road.surface.start` [m].
+    pub start: f64,
+    /// `road.surface.offset` [m].
+    pub offset: f64,
+    /// `road.surface.slope` (> 0).
+    pub slope: f64,
+    /// `road.surface.bevel` [m], 0 = none.
+    pub bevel: f64,
+    /// `road.surface.wavelength` [m].
+    pub wavelength: f64,
+    /// `road.surface.wavelengthEnd` [m].
+    pub wavelength_end: f64,
+    /// `road.surface.waves`, 0 = endless.
+    pub waves: f64,
+    /// `road.surface.frictionScale`.
+    pub friction_scale: f64,
+    /// `road.surface.tracks`: item of [`SURFACE_TRACKS`].
+    pub tracks: i32,
+}
+
+/// `road.file*`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FileConfig {
+    /// `road.file`: path, absolute or relative to the resources folder.
+    pub path: String,
+    /// `road.file.vLeft` [m] (OpenCRG only).
+    pub v_left: f64,
+    /// `road.file.vRight` [m] (OpenCRG only).
+    pub v_right: f64,
+}
+
+/// Every road parameter of a model (plain data; `Default` = the documented defaults).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadConfig {
+    /// `road.source`: item of [`ROAD_SOURCE`] (1 = inputs).
+    pub source: i32,
+    /// The ISO 8608 generator's parameters.
+    pub iso: IsoConfig,
+    /// The deterministic surface's parameters.
+    pub surface: SurfaceConfig,
+    /// The measured file.
+    pub file: FileConfig,
+}
+
+impl Default for RoadConfig {
+    fn default() -> Self {
+        RoadConfig {
+            source: 1,
+            iso: IsoConfig {
+                class: 3,
+                s0: 0.0,
+                waviness: 2.0,
+                seed: 1,
+                correlation: 0.0,
+                length: 102.4,
+                dx: 0.01,
+                n_min: 0.0,
+                n_max: 0.0,
+                contact_length: 0.0,
+            },
+            surface: SurfaceConfig {
+                kind: 2,
+                height: 0.02,
+                length: 0.5,
+                start: 10.0,
+                offset: 0.0,
+                slope: 0.1,
+                bevel: 0.0,
+                wavelength: 2.0,
+                wavelength_end: 0.5,
+                waves: 0.0,
+                friction_scale: 1.0,
+                tracks: 1,
+            },
+            file: FileConfig { path: String::new(), v_left: 0.98, v_right: -0.98 },
+        }
+    }
+}
+
+/// A model that carries a [`RoadConfig`].
+pub trait HasRoad {
+    /// The road parameters.
+    fn road(&self) -> &RoadConfig;
+    /// The road parameters, for the setters.
+    fn road_mut(&mut self) -> &mut RoadConfig;
+    /// Called after a road parameter was set (e.g. to mark derived data stale).
+    fn road_changed(&mut self) {}
+}
+
+/// Adds every `road.*` parameter (the table in the module documentation) to
+/// a model's variable table, `road.source` first.
+pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
+    use Variability::Fixed;
+    let d = RoadConfig::default();
+    t.enumeration("road.source", "Source of the road heights under the tyres", &ROAD_SOURCE, |m: &M, _| {
+        m.road().source
+    })
+    .parameter(Fixed)
+    .start_int(d.source, |m: &mut M, _, v| {
+        m.road_mut().source = v;
+        m.road_changed();
+    });
+    // ISO 8608.
+    t.enumeration("road.iso.class", "ISO 8608 road class (source iso8608)", &ROAD_CLASS, |m: &M, _| m.road().iso.class)
+        .parameter(Fixed)
+        .start_int(d.iso.class, |m: &mut M, _, v| {
+            m.road_mut().iso.class = v;
+            m.road_changed();
+        });
+    t.real(
+        "road.iso.s0",
+        "PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class's geometric mean)",
+        "m2/(rad/m)",
+        |m: &M, _| m.road().iso.s0,
+    )
+    .parameter(Fixed, d.iso.s0, |m: &mut M, _, v| {
+        m.road_mut().iso.s0 = v;
+        m.road_changed();
+    })
+    .non_negative();
+    t.real("road.iso.waviness", "Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w", "1", |m: &M, _| {
+        m.road().iso.waviness
+    })
+    .parameter(Fixed, d.iso.waviness, |m: &mut M, _, v| {
+        m.road_mut().iso.waviness = v;
+        m.road_changed();
+    })
+    .min(0.0)
+    .max(10.0);
+    t.integer("road.iso.seed", "Seed of the ChaCha20 random phase stream", |m: &M, _| m.road().iso.seed)
+        .parameter(Fixed)
+        .start_int(d.iso.seed, |m: &mut M, _, v| {
+            m.road_mut().iso.seed = v;
+            m.road_changed();
+        })
+        .int_range(0, i32::MAX);
+    t.real(
+        "road.iso.correlation",
+        "Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep",
+        "1",
+        |m: &M, _| m.road().iso.correlation,
+    )
+    .parameter(Fixed, d.iso.correlation, |m: &mut M, _, v| {
+        m.road_mut().iso.correlation = v;
+        m.road_changed();
+    })
+    .min(-1.0)
+    .max(1.0);
+    t.real("road.iso.length", "Profile length N*dx (the period of the periodic profile)", "m", |m: &M, _| {
+        m.road().iso.length
+    })
+    .parameter(Fixed, d.iso.length, |m: &mut M, _, v| {
+        m.road_mut().iso.length = v;
+        m.road_changed();
+    })
+    .positive();
+    t.real("road.iso.dx", "Sample spacing dx of the generated profile", "m", |m: &M, _| m.road().iso.dx)
+        .parameter(Fixed, d.iso.dx, |m: &mut M, _, v| {
+            m.road_mut().iso.dx = v;
+            m.road_changed();
+        })
+        .positive();
+    t.real("road.iso.nMin", "Lower band limit in cycle/m (0 = none)", "1/m", |m: &M, _| m.road().iso.n_min)
+        .parameter(Fixed, d.iso.n_min, |m: &mut M, _, v| {
+            m.road_mut().iso.n_min = v;
+            m.road_changed();
+        })
+        .non_negative();
+    t.real("road.iso.nMax", "Upper band limit in cycle/m (0 = none: the grid's limit)", "1/m", |m: &M, _| {
+        m.road().iso.n_max
+    })
+    .parameter(Fixed, d.iso.n_max, |m: &mut M, _, v| {
+        m.road_mut().iso.n_max = v;
+        m.road_changed();
+    })
+    .non_negative();
+    t.real(
+        "road.iso.contactLength",
+        "Tyre contact-length filter: moving average over this length (0 = point contact)",
+        "m",
+        |m: &M, _| m.road().iso.contact_length,
+    )
+    .parameter(Fixed, d.iso.contact_length, |m: &mut M, _, v| {
+        m.road_mut().iso.contact_length = v;
+        m.road_changed();
+    })
+    .non_negative();
+    // Deterministic surface.
+    t.enumeration("road.surface.type", "Deterministic surface type (source surface)", &SURFACE_TYPE, |m: &M, _| {
+        m.road().surface.kind
+    })
+    .parameter(Fixed)
+    .start_int(d.surface.kind, |m: &mut M, _, v| {
+        m.road_mut().surface.kind = v;
+        m.road_changed();
+    });
+    /// (name, description, unit, lower bound: None / Some((min, strictly positive)))
+    type Row = (&'static str, &'static str, &'static str, Option<bool>);
+    let rows: [Row; 10] = [
+        ("height", "Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude", "m", None),
+        ("length", "Length of plank, pot-hole and roof; length of the sine sweep", "m", Some(true)),
+        ("start", "Start x0 of the obstacle (the edge of a step)", "m", None),
+        ("offset", "Height offset of the surface", "m", None),
+        ("slope", "Ramp slope |dz/dx|", "1", Some(true)),
+        ("bevel", "Plank edge (bevel) length (0 = vertical edges)", "m", Some(false)),
+        ("wavelength", "Sine wave length; start wave length of the sweep", "m", Some(true)),
+        ("wavelengthEnd", "End wave length of the sine sweep", "m", Some(true)),
+        ("waves", "Number of sine waves (0 = endless)", "1", Some(false)),
+        ("frictionScale", "Friction scale factor mu_s of the surface", "1", Some(false)),
+    ];
+    for (i, (name, text, unit, lower)) in rows.into_iter().enumerate() {
+        let b = t
+            .real(format!("road.surface.{name}"), text, unit, |m: &M, i| *surface_field(&m.road().surface, i))
+            .parameter(Fixed, *surface_field(&d.surface, i), |m: &mut M, i, v| {
+                *surface_field_mut(&mut m.road_mut().surface, i) = v;
+                m.road_changed();
+            })
+            .arg(i);
+        match lower {
+            Some(true) => {
+                b.positive();
+            }
+            Some(false) => {
+                b.non_negative();
+            }
+            None => {}
+        }
+    }
+    t.enumeration(
+        "road.surface.tracks",
+        "Tracks that carry the surface (the other is flat at the offset)",
+        &SURFACE_TRACKS,
+        |m: &M, _| m.road().surface.tracks,
+    )
+    .parameter(Fixed)
+    .start_int(d.surface.tracks, |m: &mut M, _, v| {
+        m.road_mut().surface.tracks = v;
+        m.road_changed();
+    });
+    // Measured file.
+    t.string(
+        "road.file",
+        "Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU's resources folder",
+        |m: &M, _| m.road().file.path.clone(),
+    )
+    .parameter(Fixed)
+    .start_str("", |m: &mut M, _, v| {
+        m.road_mut().file.path = v.to_string();
+        m.road_changed();
+    });
+    t.real("road.file.vLeft", "OpenCRG: lateral position v of the left track (v > 0 is left)", "m", |m: &M, _| {
+        m.road().file.v_left
+    })
+    .parameter(Fixed, d.file.v_left, |m: &mut M, _, v| {
+        m.road_mut().file.v_left = v;
+        m.road_changed();
+    });
+    t.real("road.file.vRight", "OpenCRG: lateral position v of the right track", "m", |m: &M, _| m.road().file.v_right)
+        .parameter(Fixed, d.file.v_right, |m: &mut M, _, v| {
+            m.road_mut().file.v_right = v;
+            m.road_changed();
+        });
+}
+
+/// The Real fields of [`SurfaceConfig`] by index, in the order of the rows in [`add_parameters`].
+fn surface_field(s: &SurfaceConfig, i: usize) -> &f64 {
+    match i {
+        0 => &s.height,
+        1 => &s.length,
+        2 => &s.start,
+        3 => &s.offset,
+        4 => &s.slope,
+        5 => &s.bevel,
+        6 => &s.wavelength,
+        7 => &s.wavelength_end,
+        8 => &s.waves,
+        _ => &s.friction_scale,
+    }
+}
+
+fn surface_field_mut(s: &mut SurfaceConfig, i: usize) -> &mut f64 {
+    match i {
+        0 => &mut s.height,
+        1 => &mut s.length,
+        2 => &mut s.start,
+        3 => &mut s.offset,
+        4 => &mut s.slope,
+        5 => &mut s.bevel,
+        6 => &mut s.wavelength,
+        7 => &mut s.wavelength_end,
+        8 => &mut s.waves,
+        _ => &mut s.friction_scale,
+    }
+}
+
+const SURFACE_FIELDS: usize = 10;
+
+impl RoadConfig {
+    /// The source as an enum (`None` for a value outside [`ROAD_SOURCE`]).
+    pub fn source_kind(&self) -> Option<Source> {
+        match self.source {
+            1 => Some(Source::Inputs),
+            2 => Some(Source::Iso8608),
+            3 => Some(Source::Surface),
+            4 => Some(Source::File),
+            _ => None,
+        }
+    }
+
+    /// True when the road is built inside the model (any source but `inputs`).
+    pub fn is_internal(&self) -> bool {
+        !matches!(self.source_kind(), Some(Source::Inputs))
+    }
+
+    /// The generator spec of the `iso8608` source (two tracks).
+    pub fn iso_spec(&self) -> Result<RoadSpec, String> {
+        let c = &self.iso;
+        if !ROAD_CLASS.contains(c.class) {
+            return Err(format!("road.iso.class = {} is not an item of RoadClass", c.class));
+        }
+        let class = RoadClass::ALL[(c.class - 1) as usize];
+        let s0 = if c.s0 > 0.0 { c.s0 } else { class.s0_mean() };
+        let mut spec = RoadSpec::new(s0, c.length, c.dx, c.seed.max(0) as u64).with_two_tracks(c.correlation);
+        spec.waviness = c.waviness;
+        spec.n_min = (c.n_min > 0.0).then_some(c.n_min);
+        spec.n_max = (c.n_max > 0.0).then_some(c.n_max);
+        spec.contact_length = (c.contact_length > 0.0).then_some(c.contact_length);
+        Ok(spec)
+    }
+
+    /// The deterministic surface of the `surface` source.
+    pub fn surface_spec(&self) -> Result<Surface, String> {
+        let s = &self.surface;
+        let x0 = s.start;
+        let kind = match s.kind {
+            1 => SurfaceKind::Flat,
+            2 => SurfaceKind::Step { height: s.height, x0 },
+            3 => SurfaceKind::Ramp { slope: s.slope, height: s.height.abs(), x0 },
+            4 => SurfaceKind::Ramp { slope: -s.slope, height: s.height.abs(), x0 },
+            5 => {
+                SurfaceKind::Plank { height: s.height, length: s.length, bevel: (s.bevel > 0.0).then_some(s.bevel), x0 }
+            }
+            6 => SurfaceKind::PotHole { depth: s.height, length: s.length, x0 },
+            7 => SurfaceKind::Roof { height: s.height, length: s.length, x0 },
+            8 => SurfaceKind::Sine {
+                amplitude: s.height,
+                wavelength: s.wavelength,
+                x0,
+                waves: (s.waves > 0.0).then_some(s.waves),
+            },
+            9 => SurfaceKind::SineSweep {
+                amplitude: s.height,
+                wl_start: s.wavelength,
+                wl_end: s.wavelength_end,
+                length: s.length,
+                x0,
+            },
+            k => return Err(format!("road.surface.type = {k} is not an item of SurfaceType")),
+        };
+        let surface = Surface { kind, offset: s.offset, friction_scale: s.friction_scale };
+        surface.validate().map_err(|e| format!("road.surface.*: {e}"))?;
+        Ok(surface)
+    }
+
+    /// Multi-parameter rules of the active source (single values are checked
+    /// where they are set). The message names the variables and values.
+    pub fn check(&self) -> Result<(), String> {
+        let finite = |name: &str, v: f64| -> Result<(), String> {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(format!("{name} = {v} is not a finite number"))
+            }
+        };
+        match self.source_kind() {
+            None => Err(format!("road.source = {} is not an item of RoadSource", self.source)),
+            Some(Source::Inputs) => Ok(()),
+            Some(Source::Iso8608) => {
+                let c = &self.iso;
+                for (n, v) in [
+                    ("road.iso.s0", c.s0),
+                    ("road.iso.waviness", c.waviness),
+                    ("road.iso.correlation", c.correlation),
+                    ("road.iso.nMin", c.n_min),
+                    ("road.iso.nMax", c.n_max),
+                    ("road.iso.contactLength", c.contact_length),
+                ] {
+                    finite(n, v)?;
+                }
+                if !(c.length > 0.0 && c.length.is_finite() && c.dx > 0.0 && c.dx.is_finite()) {
+                    return Err(format!(
+                        "road.iso.length = {} m and road.iso.dx = {} m must both be > 0",
+                        c.length, c.dx
+                    ));
+                }
+                let n = (c.length / c.dx).round();
+                if !(4.0..=MAX_SAMPLES).contains(&n) {
+                    return Err(format!(
+                        "road.iso.length / road.iso.dx = {} / {} gives N = {n} samples: N must be in [4, {MAX_SAMPLES:e}]",
+                        c.length, c.dx
+                    ));
+                }
+                if !(-1.0..=1.0).contains(&c.correlation) {
+                    return Err(format!("road.iso.correlation = {} must be in [-1, 1]", c.correlation));
+                }
+                if c.n_min > 0.0 && c.n_max > 0.0 && c.n_max <= c.n_min {
+                    return Err(format!(
+                        "road.iso.nMax = {} 1/m must be > road.iso.nMin = {} 1/m (or 0 for no limit)",
+                        c.n_max, c.n_min
+                    ));
+                }
+                self.iso_spec().map(|_| ())
+            }
+            Some(Source::Surface) => {
+                let s = &self.surface;
+                for i in 0..SURFACE_FIELDS {
+                    finite("road.surface.*", *surface_field(s, i))?;
+                }
+                if !SURFACE_TRACKS.contains(s.tracks) {
+                    return Err(format!("road.surface.tracks = {} is not an item of SurfaceTracks", s.tracks));
+                }
+                if s.kind == 5 && 2.0 * s.bevel > s.length {
+                    return Err(format!(
+                        "road.surface.bevel = {} m is too long: two bevels must fit on road.surface.length = {} m",
+                        s.bevel, s.length
+                    ));
+                }
+                if (s.kind == 3 || s.kind == 4) && s.height == 0.0 {
+                    return Err("road.surface.height = 0 m: a ramp needs a height".into());
+                }
+                self.surface_spec().map(|_| ())
+            }
+            Some(Source::File) => {
+                if self.file.path.trim().is_empty() {
+                    return Err("road.source = file but road.file is empty: give a CSV or .crg file".into());
+                }
+                finite("road.file.vLeft", self.file.v_left)?;
+                finite("road.file.vRight", self.file.v_right)
+            }
+        }
+    }
+
+    /// The file of the `file` source: `road.file` if absolute, else joined to
+    /// `resource_dir` (the FMU's resources folder, `Context::resource_dir`).
+    pub fn file_path(&self, resource_dir: Option<&Path>) -> Result<PathBuf, String> {
+        let p = Path::new(&self.file.path);
+        if p.is_absolute() {
+            return Ok(p.to_path_buf());
+        }
+        match resource_dir {
+            Some(dir) => Ok(dir.join(p)),
+            None => Err(format!(
+                "road.file = \"{}\" is a relative path, but the importer gave no resources location to resolve it against; give an absolute path",
+                self.file.path
+            )),
+        }
+    }
+
+    /// Builds the road once (at initialization): `None` for `inputs`. A
+    /// relative `road.file` is resolved against `resource_dir`. Errors name
+    /// the variable (e.g. the file that cannot be read, with the line of a
+    /// parse error).
+    pub fn build(&self, resource_dir: Option<&Path>) -> Result<Option<Arc<BuiltRoad>>, String> {
+        self.check()?;
+        let road = match self.source_kind() {
+            None | Some(Source::Inputs) => return Ok(None),
+            Some(Source::Iso8608) => {
+                let spec = self.iso_spec()?;
+                let p = generate(&spec).map_err(|e| format!("road.iso.*: {e}"))?;
+                BuiltRoad::from_profile(p)
+            }
+            Some(Source::Surface) => {
+                let tracks = match self.surface.tracks {
+                    2 => Some(Track::Left),
+                    3 => Some(Track::Right),
+                    _ => None,
+                };
+                BuiltRoad { kind: Built::Surface { surface: self.surface_spec()?, only: tracks } }
+            }
+            Some(Source::File) => {
+                let path = self.file_path(resource_dir)?;
+                let crg = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("crg"));
+                let what = |e: super::RoadError| format!("road.file = \"{}\": {e}", self.file.path);
+                let m = if crg {
+                    read_crg(&path).and_then(|c| c.measured(self.file.v_left, Some(self.file.v_right))).map_err(what)?
+                } else {
+                    read_csv(&path).map_err(what)?
+                };
+                BuiltRoad { kind: Built::Measured(m) }
+            }
+        };
+        Ok(Some(Arc::new(road)))
+    }
+
+    /// Appends every road parameter to an FMU state.
+    pub fn save(&self, w: &mut StateWriter) {
+        w.i32(self.source);
+        let c = &self.iso;
+        w.i32(c.class);
+        w.i32(c.seed);
+        w.f64s(&[c.s0, c.waviness, c.correlation, c.length, c.dx, c.n_min, c.n_max, c.contact_length]);
+        let s = &self.surface;
+        w.i32(s.kind);
+        w.i32(s.tracks);
+        let f: Vec<f64> = (0..SURFACE_FIELDS).map(|i| *surface_field(s, i)).collect();
+        w.f64s(&f);
+        w.str(&self.file.path);
+        w.f64(self.file.v_left);
+        w.f64(self.file.v_right);
+    }
+
+    /// Reads what [`RoadConfig::save`] wrote; on error `self` is unchanged.
+    pub fn load(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let mut c = RoadConfig { source: r.i32()?, ..RoadConfig::default() };
+        c.iso.class = r.i32()?;
+        c.iso.seed = r.i32()?;
+        let mut v = [0.0; 8];
+        r.f64s_into(&mut v)?;
+        let [s0, waviness, correlation, length, dx, n_min, n_max, contact_length] = v;
+        c.iso = IsoConfig { s0, waviness, correlation, length, dx, n_min, n_max, contact_length, ..c.iso };
+        c.surface.kind = r.i32()?;
+        c.surface.tracks = r.i32()?;
+        let mut f = [0.0; SURFACE_FIELDS];
+        r.f64s_into(&mut f)?;
+        for (i, x) in f.iter().enumerate() {
+            *surface_field_mut(&mut c.surface, i) = *x;
+        }
+        c.file.path = r.str()?;
+        c.file.v_left = r.f64()?;
+        c.file.v_right = r.f64()?;
+        *self = c;
+        Ok(())
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Built {
+    Profile(Profile),
+    Surface { surface: Surface, only: Option<Track> },
+    Measured(Measured),
+}
+
+/// An immutable road: height and slope of either track at any x [m]
+/// (one-track roads give the same for both). See the module documentation
+/// for the lookup rules of each source.
+#[derive(Debug, Clone)]
+pub struct BuiltRoad {
+    kind: Built,
+}
+
+impl BuiltRoad {
+    /// A road from a sampled profile (periodic if the profile is).
+    pub fn from_profile(p: Profile) -> BuiltRoad {
+        BuiltRoad { kind: Built::Profile(p) }
+    }
+
+    /// Height of `track` at `x` [m].
+    #[inline]
+    pub fn z(&self, track: Track, x: f64) -> f64 {
+        match &self.kind {
+            Built::Profile(p) => p.height(track, x),
+            Built::Surface { surface, only } => match only {
+                Some(t) if *t != track => surface.offset,
+                _ => surface.height(track, x),
+            },
+            Built::Measured(m) => m.height(track, x),
+        }
+    }
+
+    /// Slope ∂z/∂x of `track` at `x` (of the same interpolation as [`BuiltRoad::z`]).
+    #[inline]
+    pub fn slope(&self, track: Track, x: f64) -> f64 {
+        match &self.kind {
+            Built::Profile(p) => p.slope(track, x),
+            Built::Surface { surface, only } => match only {
+                Some(t) if *t != track => 0.0,
+                _ => surface.slope(track, x),
+            },
+            Built::Measured(m) => m.slope(track, x),
+        }
+    }
+
+    /// Friction scale μ_s at x (1 except on a deterministic surface).
+    pub fn friction_scale(&self, x: f64) -> f64 {
+        match &self.kind {
+            Built::Surface { surface, .. } => surface.friction_scale(x),
+            _ => 1.0,
+        }
+    }
+
+    /// The sampled profile of an `iso8608` road.
+    pub fn profile(&self) -> Option<&Profile> {
+        match &self.kind {
+            Built::Profile(p) => Some(p),
+            _ => None,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::io::Write;
+
+    #[test]
+    fn iso_road_is_the_generators_two_tracks() {
+        let mut c = RoadConfig { source: 2, ..Default::default() };
+        c.iso.class = 4;
+        c.iso.seed = 7;
+        c.iso.length = 20.48;
+        let road = c.build(None).unwrap().unwrap();
+        let p = generate(&RoadSpec::from_class(RoadClass::D, 20.48, 0.01, 7).with_two_tracks(0.0)).unwrap();
+        assert_eq!(road.profile().unwrap(), &p);
+        for x in [0.0, 0.005, 3.333, 20.47, 20.48 + 1.2345, -0.5] {
+            assert_eq!(road.z(Track::Left, x), p.height(Track::Left, x));
+            assert_eq!(road.z(Track::Right, x), p.height(Track::Right, x));
+        }
+        // Periodic: one period on, the same height.
+        assert!((road.z(Track::Right, 1.2345) - road.z(Track::Right, 1.2345 + 20.48)).abs() < 1e-15);
+        // s0 overrides the class.
+        c.iso.s0 = 4.0 * RoadClass::D.s0_mean();
+        let r2 = c.build(None).unwrap().unwrap();
+        let ratio = r2.z(Track::Left, 1.0) / road.z(Track::Left, 1.0);
+        assert!((ratio - 2.0).abs() < 1e-12, "{ratio}");
+        // Correlation 1: identical tracks.
+        c.iso.correlation = 1.0;
+        let r3 = c.build(None).unwrap().unwrap();
+        assert_eq!(r3.z(Track::Left, 2.0), r3.z(Track::Right, 2.0));
+    }
+
+    #[test]
+    fn surface_road_and_its_tracks() {
+        let mut c = RoadConfig { source: 3, ..Default::default() };
+        let r = c.build(None).unwrap().unwrap();
+        assert_eq!(r.z(Track::Left, 9.999), 0.0);
+        assert_eq!(r.z(Track::Right, 10.0), 0.02);
+        c.surface.tracks = 2;
+        c.surface.offset = 0.1;
+        let r = c.build(None).unwrap().unwrap();
+        assert!((r.z(Track::Left, 11.0) - 0.12).abs() < 1e-15);
+        assert_eq!(r.z(Track::Right, 11.0), 0.1);
+        c.surface.kind = 8;
+        c.surface.tracks = 1;
+        let r = c.build(None).unwrap().unwrap();
+        let want = 0.02 * std::f64::consts::TAU / 2.0 * (std::f64::consts::TAU * 0.25 / 2.0).cos();
+        assert!((r.slope(Track::Right, 10.25) - want).abs() < 1e-15);
+        c.surface.kind = 4;
+        let r = c.build(None).unwrap().unwrap();
+        assert!((r.z(Track::Left, 10.1) - (0.1 - 0.01)).abs() < 1e-15);
+        c.surface.kind = 5;
+        c.surface.bevel = 0.3;
+        let e = c.check().unwrap_err();
+        assert!(e.contains("road.surface.bevel"), "{e}");
+        c.surface.kind = 42;
+        assert!(c.check().unwrap_err().contains("road.surface.type"));
+    }
+
+    #[test]
+    fn file_road_resolves_relative_paths() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut f = std::fs::File::create(dir.path().join("r.csv")).unwrap();
+        writeln!(f, "x,z_left,z_right\n0,0,0\n1,0.01,0.02\n2,0,0").unwrap();
+        drop(f);
+        let mut c = RoadConfig { source: 4, ..Default::default() };
+        assert!(c.check().unwrap_err().contains("road.file"));
+        c.file.path = "r.csv".into();
+        let e = c.build(None).unwrap_err();
+        assert!(e.contains("road.file") && e.contains("relative"), "{e}");
+        let r = c.build(Some(dir.path())).unwrap().unwrap();
+        assert_eq!(r.z(Track::Left, 0.5), 0.005);
+        assert_eq!(r.z(Track::Right, 1.0), 0.02);
+        assert_eq!(r.slope(Track::Right, 1.5), -0.02);
+        c.file.path = dir.path().join("r.csv").display().to_string();
+        assert!(c.build(None).unwrap().is_some());
+        c.file.path = "missing.csv".into();
+        let e = c.build(Some(dir.path())).unwrap_err();
+        assert!(e.contains("road.file = \"missing.csv\"") && e.contains("cannot read"), "{e}");
+    }
+
+    #[test]
+    fn check_names_the_variables() {
+        let mut c = RoadConfig { source: 2, ..Default::default() };
+        c.iso.dx = 50.0;
+        assert!(c.check().unwrap_err().contains("road.iso.dx"));
+        c.iso.dx = 0.01;
+        c.iso.n_min = 1.0;
+        c.iso.n_max = 0.5;
+        assert!(c.check().unwrap_err().contains("road.iso.nMax"));
+        c.iso.n_max = 0.0;
+        c.iso.correlation = 1.5;
+        assert!(c.check().unwrap_err().contains("road.iso.correlation"));
+        c.source = 9;
+        assert!(c.check().unwrap_err().contains("road.source"));
+        assert_eq!(RoadConfig::default().build(None).unwrap().map(|_| ()), None);
+    }
+
+    #[test]
+    fn save_load_round_trip() {
+        let mut c = RoadConfig { source: 3, ..Default::default() };
+        c.iso.seed = 99;
+        c.iso.contact_length = 0.2;
+        c.surface.waves = 3.0;
+        c.surface.tracks = 3;
+        c.file.path = "dir/ä.crg".into();
+        let mut w = StateWriter::default();
+        c.save(&mut w);
+        let mut d = RoadConfig::default();
+        d.load(&mut StateReader::new(&w.buf)).unwrap();
+        assert_eq!(c, d);
+        let mut e = RoadConfig::default();
+        assert!(e.load(&mut StateReader::new(&w.buf[..w.buf.len() - 3])).is_err());
+        assert_eq!(e, RoadConfig::default());
+    }
+}
