@@ -2,8 +2,10 @@
 //! over ISO 8608 roads of several classes, per-tyre load statistics.
 //!
 //! The model code is driven directly ([`Tatra815`] through the [`Model`]
-//! trait: `initialize`, `set_road`, `set_speed`, `do_step`), not through the
-//! FMU and the master; the numbers are the same model's.
+//! trait and its variable table: `road.source = iso8608` and the `road.iso.*`
+//! parameters, `initialize`, `set_speed`, `do_step`), not through the FMU
+//! and the master; it is the same model and the same road as the FMU with
+//! those parameters (a test in `tests/road_fmu.rs` compares them).
 //!
 //! Run, per class (MODELS.md §3):
 //! - road: two independent tracks (correlation 0) of N samples at Δx
@@ -11,15 +13,16 @@
 //!   w = 2, the same seed for every class (so class k+1's road is exactly
 //!   twice class k's);
 //! - periodic: tyre j at x_j(t) sees `profile.height(track_j, x_j)` with
-//!   wrap-around (right tyres on the right track, left on the left);
+//!   wrap-around (right tyres on the right track, left on the left), at
+//!   every RK4 stage (the vehicle moves during a step), with the road's
+//!   vertical velocity U̇ = v·∂z/∂x in the tyre damper;
 //! - communication step h = Δx/v (each step advances the vehicle by one
-//!   sample; 1 ms at 36 km/h), the road heights taken at the tyre positions
-//!   at the start of the step and held over it (the FMU's input convention),
-//!   the model's RK4 with internal steps of `solver_step` (0.5 ms default, so
-//!   h is split into ⌈h/0.5 ms⌉ equal sub-steps);
-//! - start: the model is initialized, then put at rest in static
-//!   equilibrium on the road heights under its tyres at t = 0
-//!   ([`Tatra815::settle_on_road`]);
+//!   sample; 1 ms at 36 km/h), the model's RK4 with internal steps of
+//!   `solver_step` (0.5 ms default, so h is split into ⌈h/0.5 ms⌉ equal
+//!   sub-steps);
+//! - start: the model builds the road at initialization and puts the
+//!   vehicle at rest in static equilibrium on the road heights under its
+//!   tyres at t = 0 ([`Tatra815::settle_on_road`]);
 //! - one profile length (N steps) of lead-in is discarded, the statistics
 //!   are taken over the next N steps (the forces after each step).
 //!
@@ -32,11 +35,12 @@
 
 use crate::model::{Kind, Model};
 use crate::road::iso8608::{generate, RoadClass, RoadSpec};
+use crate::road::source;
 use crate::road::{Profile, Track};
 use crate::vehicle::tatra815::{Tatra815, TYRES};
 
 /// The track each tyre runs on (tyre order of [`TYRES`]).
-pub const TYRE_TRACK: [Track; 6] = [Track::Right, Track::Left, Track::Right, Track::Right, Track::Left, Track::Left];
+pub use crate::vehicle::tatra815::TYRE_TRACK;
 
 /// Settings of the study.
 #[derive(Debug, Clone, PartialEq)]
@@ -227,22 +231,36 @@ pub fn tyre_stats(name: &'static str, static_load: f64, f: &[f64], lift: &[bool]
     }
 }
 
-/// Runs one class. `progress(done, total)` is called now and then with the
-/// number of steps done.
-pub fn run_class(cfg: &Config, class: RoadClass, progress: &mut dyn FnMut(u64, u64)) -> Result<ClassResult, String> {
+/// The Tatra 815 model of the study for one class, initialized: the road
+/// inside the model (`road.source = iso8608`, the class, seed, N·Δx, Δx,
+/// correlation 0), settled on it.
+pub fn model(cfg: &Config, class: RoadClass) -> Result<Tatra815, String> {
     cfg.validate()?;
-    let profile = road(cfg, class)?;
+    let seed = i32::try_from(cfg.seed)
+        .map_err(|_| format!("seed {} is too large: the model's road.iso.seed is at most {}", cfg.seed, i32::MAX))?;
     let mut m = Tatra815::default();
     set_enum(&mut m, "tyre.contactLaw", if cfg.bilateral { 2 } else { 1 })?;
     set_real(&mut m, "solver.step", cfg.solver_step)?;
+    // The road inside the model (road.source = iso8608), as the FMU builds it.
+    set_enum(&mut m, "road.source", source::ROAD_SOURCE.value_of("iso8608").unwrap_or(2))?;
+    set_enum(&mut m, "road.iso.class", class as i32 + 1)?;
+    set_enum(&mut m, "road.iso.seed", seed)?;
+    set_real(&mut m, "road.iso.length", cfg.samples as f64 * cfg.dx)?;
+    set_real(&mut m, "road.iso.dx", cfg.dx)?;
+    set_real(&mut m, "road.iso.correlation", 0.0)?;
     let v = cfg.speed_kmh / 3.6;
     m.set_speed(v);
-    m.initialize(0.0)?;
-    let heights = |m: &Tatra815| -> [f64; 6] {
-        let x = m.tyre_positions();
-        std::array::from_fn(|j| profile.height(TYRE_TRACK[j], x[j]))
-    };
-    m.settle_on_road(heights(&m)).map_err(|e| format!("class {class:?}: {e}"))?;
+    // Builds the road and settles the vehicle on it.
+    m.initialize(0.0).map_err(|e| format!("class {class:?}: {e}"))?;
+    Ok(m)
+}
+
+/// Runs one class. `progress(done, total)` is called now and then with the
+/// number of steps done.
+pub fn run_class(cfg: &Config, class: RoadClass, progress: &mut dyn FnMut(u64, u64)) -> Result<ClassResult, String> {
+    let mut m = model(cfg, class)?;
+    let road = m.built_road().cloned().ok_or("the model built no road")?;
+    let profile = road.profile().ok_or("the model built no ISO 8608 profile")?;
     let fz0 = m.static_loads();
     let n = cfg.samples;
     let h = cfg.step();
@@ -252,7 +270,6 @@ pub fn run_class(cfg: &Config, class: RoadClass, progress: &mut dyn FnMut(u64, u
     let mut hist = cfg.record.then(History::default);
     for k in 0..2 * n {
         let t = k as f64 * h;
-        m.set_road(heights(&m));
         m.do_step(t, h).map_err(|e| format!("class {class:?}, t = {t} s: {e}"))?;
         if k >= n {
             force.push(m.tyre_forces());
@@ -377,6 +394,23 @@ mod tests {
         assert_eq!(quantile(&v, 0.5), 3.0);
         assert!((quantile(&v, 0.95) - 4.8).abs() < 1e-12);
         assert_eq!(quantile(&v, 1.0), 5.0);
+    }
+
+    #[test]
+    fn the_models_road_is_the_studys_profile() {
+        let cfg = Config { seed: 5, ..small(false) };
+        let m = model(&cfg, RoadClass::C).unwrap();
+        assert_eq!(m.built_road().unwrap().profile().unwrap(), &road(&cfg, RoadClass::C).unwrap());
+        // Settled on the road (ṙ = 0): the spring forces balance the weight;
+        // the tyre dampers (2 000 N·s/m) add c·U̇_j = c·v·∂z/∂x on top.
+        let road = m.built_road().unwrap();
+        let x = m.tyre_positions();
+        let v = cfg.speed_kmh / 3.6;
+        let damping: f64 = (0..6).map(|j| 2000.0 * v * road.slope(TYRE_TRACK[j], x[j])).sum();
+        assert!(damping.abs() > 1.0, "the road slopes under the tyres: {damping}");
+        let sum: f64 = m.tyre_forces().iter().sum();
+        assert!((sum - 255_060.0 - damping).abs() < 1e-6 * 255_060.0, "{sum} vs 255 060 + {damping}");
+        assert!(model(&Config { seed: 1 << 40, ..cfg }, RoadClass::C).unwrap_err().contains("seed"));
     }
 
     #[test]

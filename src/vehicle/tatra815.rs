@@ -56,9 +56,14 @@
 
 use nalgebra::{SMatrix, SVector, SymmetricEigen};
 
+use std::path::PathBuf;
+use std::sync::Arc;
+
 use crate::model::{
     Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
+use crate::road::source::{self, BuiltRoad, HasRoad, RoadConfig};
+use crate::road::Track;
 use crate::solver::rk4_step;
 
 /// Gravity [m/s²] used for the static equilibrium.
@@ -74,12 +79,9 @@ pub static CONTACT_LAW: EnumType = EnumType {
     ],
 };
 
-/// Where the road heights under the tyres come from (parameter `road.source`).
-pub static ROAD_SOURCE: EnumType = EnumType {
-    name: "RoadSource",
-    description: "Source of the road heights under the tyres",
-    items: &[("inputs", "The six inputs road.<tyre>.z give the road height under each tyre")],
-};
+/// Where the road heights under the tyres come from (parameter `road.source`;
+/// the shared enumeration of [`crate::road::source`]).
+pub use crate::road::source::ROAD_SOURCE;
 
 /// Integration method (parameter `solver.integrator`).
 pub static INTEGRATOR: EnumType = EnumType {
@@ -90,6 +92,9 @@ pub static INTEGRATOR: EnumType = EnumType {
 
 /// Tyre names, index 0..5 = spring rows 5..10 of MODELS.md §3.
 pub const TYRES: [&str; 6] = ["frontRight", "frontLeft", "rearRight1", "rearRight2", "rearLeft1", "rearLeft2"];
+/// The track each tyre runs on (tyre order of [`TYRES`]): right tyres on the
+/// right track, left tyres on the left.
+pub const TYRE_TRACK: [Track; 6] = [Track::Right, Track::Left, Track::Right, Track::Right, Track::Left, Track::Left];
 const TYRE_TEXT: [&str; 6] = [
     "front right tyre (spring 5)",
     "front left tyre (spring 6)",
@@ -315,6 +320,8 @@ impl Derived {
 
 /// Right-hand side of M r̈ = −A s (MODELS.md §3) for y = [r, ṙ].
 ///
+/// `road` is U under the six tyres, `road_rate` U̇ (zero for the held road
+/// inputs; v·∂z/∂x for a road inside the model).
 /// Writes ẏ = [ṙ, r̈] into `dy`, the spring forces used in the dynamics into
 /// `s` (rows 1..10 of the §3 table at indices 0..9) and the lift-off flags
 /// into `lift`. The sparse structure of Aᵀ (§3 table) is written out: each
@@ -322,9 +329,11 @@ impl Derived {
 /// [`Params::a_transposed`] is the same table as a dense matrix (used for K,
 /// C and the static equilibrium); a test checks both agree.
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn rhs(
     d: &Derived,
     road: &[f64; 6],
+    road_rate: &[f64; 6],
     bilateral: bool,
     y: &[f64; NS],
     dy: &mut [f64; NS],
@@ -356,8 +365,8 @@ fn rhs(
     }
     for t in 0..6 {
         let j = t + 4;
-        // e = Aᵀ r − U on the tyre rows.
-        let mut sj = k[j] * (e[j] - road[t]) + cd[j] * ed[j];
+        // e = Aᵀ r − U, ė = Aᵀ ṙ − U̇ on the tyre rows.
+        let mut sj = k[j] * (e[j] - road[t]) + cd[j] * (ed[j] - road_rate[t]);
         // F = F_static − s; a tyre cannot pull (unilateral law): total force 0.
         let off = !bilateral && d.fz0[t] - sj <= 0.0;
         if off {
@@ -384,6 +393,22 @@ fn rhs(
     }
 }
 
+/// The road heights U_j and rates U̇_j = v·∂z/∂x under the six tyres for
+/// the front axle at `x_front`: tyre j at x_j = x_front − offset_j on its
+/// track ([`TYRE_TRACK`]; MODELS.md §3: "the rear tyres see the front's
+/// profile at their own position").
+#[inline]
+fn tyre_road(road: &BuiltRoad, offset: &[f64; 6], x_front: f64, v: f64) -> ([f64; 6], [f64; 6]) {
+    let mut u = [0.0; 6];
+    let mut ud = [0.0; 6];
+    for j in 0..6 {
+        let x = x_front - offset[j];
+        u[j] = road.z(TYRE_TRACK[j], x);
+        ud[j] = v * road.slope(TYRE_TRACK[j], x);
+    }
+    (u, ud)
+}
+
 /// Modal analysis result (undamped, MODELS.md §3 "Modal analysis").
 #[derive(Clone, Debug)]
 pub struct Modal {
@@ -403,8 +428,14 @@ pub struct Tatra815 {
     step: f64,
     max_sub_steps: i32,
     contact_law: i32,
-    road_source: i32,
+    /// Every `road.*` parameter ([`crate::road::source`]).
+    road_cfg: RoadConfig,
     integrator: i32,
+    /// The FMU's resources folder (relative `road.file` paths).
+    resource_dir: Option<PathBuf>,
+    /// The road built at initialization (None for `road.source = inputs`)
+    /// and the configuration it was built from (rebuilt only when that changes).
+    built: Option<(RoadConfig, Arc<BuiltRoad>)>,
     // --- inputs
     road: [f64; 6],
     speed: f64,
@@ -480,10 +511,20 @@ impl Tatra815 {
     /// are zero: the state stays put while the road under the tyres is held.
     /// Errors: parameters changed since `initialize`, or (unilateral law) a
     /// road so twisted that a tyre would have to pull.
+    ///
+    /// With a road inside the model (`road.source` ≠ `inputs`),
+    /// [`Model::initialize`] does this itself on the road under the tyres
+    /// at X(0), and `z` must be those heights.
     pub fn settle_on_road(&mut self, z: [f64; 6]) -> Result<(), String> {
         if self.dirty {
             return Err("parameters were changed after initialize(): call initialize() before settle_on_road()".into());
         }
+        self.road = z;
+        self.settle(z)
+    }
+
+    /// The equilibrium solve of [`Tatra815::settle_on_road`] (leaves the road inputs alone).
+    fn settle(&mut self, z: [f64; 6]) -> Result<(), String> {
         if let Some(t) = z.iter().position(|v| !v.is_finite()) {
             return Err(format!("road height under tyre.{} is not finite: {}", TYRES[t], z[t]));
         }
@@ -505,7 +546,6 @@ impl Tatra815 {
             self.y[i] = r[i];
             self.y[9 + i] = 0.0;
         }
-        self.road = z;
         self.compute_outputs();
         if let Some(t) = self.lift.iter().position(|&l| l) {
             return Err(format!(
@@ -516,12 +556,31 @@ impl Tatra815 {
         Ok(())
     }
 
+    /// The road built inside the model (`road.source` ≠ `inputs`), after
+    /// [`Model::initialize`].
+    pub fn built_road(&self) -> Option<&Arc<BuiltRoad>> {
+        self.built.as_ref().map(|(_, r)| r)
+    }
+
+    /// The road heights U [m] under the six tyres that the model uses now:
+    /// the road inputs, or the internal road at the tyre positions.
+    pub fn road_under_tyres(&self) -> [f64; 6] {
+        match &self.built {
+            Some((_, road)) => tyre_road(road, &self.d.offset, self.x_front, self.speed).0,
+            None => self.road,
+        }
+    }
+
     /// Recomputes forces, lift-off and accelerations at the current state
-    /// and inputs.
+    /// and inputs (or the internal road at the current tyre positions).
     fn compute_outputs(&mut self) {
         let mut dy = [0.0; NS];
         let mut s = [0.0; 10];
-        rhs(&self.d, &self.road, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
+        let (u, ud) = match &self.built {
+            Some((_, road)) => tyre_road(road, &self.d.offset, self.x_front, self.speed),
+            None => (self.road, [0.0; 6]),
+        };
+        rhs(&self.d, &u, &ud, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
         for t in 0..6 {
             self.force[t] = self.d.fz0[t] - s[t + 4];
         }
@@ -637,7 +696,14 @@ impl Tatra815 {
         self.step = r.f64()?;
         self.max_sub_steps = r.i32()?;
         self.contact_law = r.i32()?;
-        self.road_source = r.i32()?;
+        self.road_cfg.load(r)?;
+        let built_cfg = if r.bool()? {
+            let mut c = RoadConfig::default();
+            c.load(r)?;
+            Some(c)
+        } else {
+            None
+        };
         self.integrator = r.i32()?;
         r.f64s_into(&mut self.road)?;
         self.speed = r.f64()?;
@@ -654,7 +720,25 @@ impl Tatra815 {
         // Derived data are a deterministic function of the parameters they
         // were built from: rebuilding gives bit-identical matrices.
         self.d = Derived::build(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
+        // The road is a deterministic function of its configuration: keep
+        // the one built already when it matches, else build it again.
+        if self.built.as_ref().map(|(c, _)| c) != built_cfg.as_ref() {
+            self.built = match built_cfg {
+                Some(c) => {
+                    let road = c
+                        .build(self.resource_dir.as_deref())
+                        .map_err(|e| format!("serialized state: cannot rebuild its road: {e}"))?
+                        .ok_or("serialized state: a built road with road.source = inputs")?;
+                    Some((c, road))
+                }
+                None => None,
+            };
+        }
         Ok(())
+    }
+
+    fn road_source_name(&self) -> &'static str {
+        ROAD_SOURCE.item_name(self.road_cfg.source).unwrap_or("?")
     }
 
     fn check_settings(&self) -> Result<(), String> {
@@ -673,9 +757,6 @@ impl Tatra815 {
         if !CONTACT_LAW.contains(self.contact_law) {
             return Err(format!("tyre.contactLaw = {} is not an item of ContactLaw", self.contact_law));
         }
-        if !ROAD_SOURCE.contains(self.road_source) {
-            return Err(format!("road.source = {} is not an item of RoadSource", self.road_source));
-        }
         if !INTEGRATOR.contains(self.integrator) {
             return Err(format!("solver.integrator = {} is not an item of Integrator", self.integrator));
         }
@@ -683,13 +764,25 @@ impl Tatra815 {
     }
 }
 
+impl HasRoad for Tatra815 {
+    fn road(&self) -> &RoadConfig {
+        &self.road_cfg
+    }
+    fn road_mut(&mut self) -> &mut RoadConfig {
+        &mut self.road_cfg
+    }
+    fn road_changed(&mut self) {
+        self.mark();
+    }
+}
+
 impl Model for Tatra815 {
     const IDENTIFIER: &'static str = "Tatra815";
     const DESCRIPTION: &'static str =
         "Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre";
-    const VERSION: &'static str = "1.0";
+    const VERSION: &'static str = "1.1";
 
-    fn new(_ctx: &Context) -> Self {
+    fn new(ctx: &Context) -> Self {
         let p = Params::default();
         let d = Derived::build(&p).expect("default Tatra 815 parameters are valid");
         let mut m = Tatra815 {
@@ -698,8 +791,10 @@ impl Model for Tatra815 {
             step: 5e-4,
             max_sub_steps: 0,
             contact_law: 1,
-            road_source: 1,
+            road_cfg: RoadConfig::default(),
             integrator: 1,
+            resource_dir: ctx.resource_dir.clone(),
+            built: None,
             road: [0.0; 6],
             speed: 10.0,
             time: 0.0,
@@ -823,14 +918,7 @@ impl Model for Tatra815 {
             m.contact_law = v;
             m.mark();
         });
-        t.enumeration("road.source", "Source of the road heights U under the tyres", &ROAD_SOURCE, |m: &Self, _| {
-            m.road_source
-        })
-        .parameter(Fixed)
-        .start_int(1, |m, _, v| {
-            m.road_source = v;
-            m.mark();
-        });
+        source::add_parameters(&mut t);
         t.enumeration("solver.integrator", "Fixed-step integration method", &INTEGRATOR, |m: &Self, _| m.integrator)
             .parameter(Fixed)
             .start_int(1, |m, _, v| {
@@ -841,7 +929,7 @@ impl Model for Tatra815 {
         for j in 0..6 {
             t.real(
                 format!("road.{}.z", TYRES[j]),
-                format!("Road height U{} under the {}", j + 5, TYRE_TEXT[j]),
+                format!("Road height U{} under the {} (used with road.source = inputs)", j + 5, TYRE_TEXT[j]),
                 "m",
                 |m: &Self, j| m.road[j],
             )
@@ -917,14 +1005,28 @@ impl Model for Tatra815 {
         self.compute_outputs();
     }
 
+    /// With a road inside the model the road is built here, once (again
+    /// only when a `road.*` parameter changed), and the vehicle is put in
+    /// static equilibrium on the road under its tyres at X(0)
+    /// ([`Tatra815::settle_on_road`]).
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check_settings()?;
-        self.d = Derived::build(&self.p)?;
+        self.road_cfg.check()?;
+        let d = Derived::build(&self.p)?;
+        if self.built.as_ref().map(|(c, _)| c) != Some(&self.road_cfg) {
+            self.built = self.road_cfg.build(self.resource_dir.as_deref())?.map(|r| (self.road_cfg.clone(), r));
+        }
+        self.d = d;
         self.dirty = false;
         self.time = start_time;
         self.y = [0.0; NS];
         self.x_front = self.x0;
-        self.compute_outputs();
+        if self.built.is_some() {
+            let z = self.road_under_tyres();
+            self.settle(z).map_err(|e| format!("road.source = {}: {e}", self.road_source_name()))?;
+        } else {
+            self.compute_outputs();
+        }
         Ok(())
     }
 
@@ -952,17 +1054,36 @@ impl Model for Tatra815 {
         let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
         let dt = h / n as f64;
         let bilateral = self.contact_law == 2;
-        let road = self.road;
         let d = &self.d;
-        let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-            let mut s = [0.0; 10];
-            let mut lift = [false; 6];
-            rhs(d, &road, bilateral, y, dy, &mut s, &mut lift);
-        };
-        let dx = self.speed * dt;
-        for i in 0..n_do {
-            rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
-            self.x_front += dx;
+        let v = self.speed;
+        let dx = v * dt;
+        if let Some((_, built)) = &self.built {
+            // The road inside the model: every RK4 stage sees the road under
+            // each tyre at the tyre's position at the stage time,
+            // x_j(τ) = X(t_i) + v·(τ − t_i) − offset_j, and U̇_j = v·∂z/∂x.
+            for i in 0..n_do {
+                let ti = t + i as f64 * dt;
+                let xi = self.x_front;
+                let mut f = |tau: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
+                    let (u, ud) = tyre_road(built, &d.offset, xi + v * (tau - ti), v);
+                    let mut s = [0.0; 10];
+                    let mut lift = [false; 6];
+                    rhs(d, &u, &ud, bilateral, y, dy, &mut s, &mut lift);
+                };
+                rk4_step(&mut self.y, ti, dt, &mut f);
+                self.x_front += dx;
+            }
+        } else {
+            let road = self.road;
+            let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
+                let mut s = [0.0; 10];
+                let mut lift = [false; 6];
+                rhs(d, &road, &[0.0; 6], bilateral, y, dy, &mut s, &mut lift);
+            };
+            for i in 0..n_do {
+                rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
+                self.x_front += dx;
+            }
         }
         let end = if limited { t + n_do as f64 * dt } else { t + h };
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
@@ -997,7 +1118,11 @@ impl Model for Tatra815 {
         w.f64(self.step);
         w.i32(self.max_sub_steps);
         w.i32(self.contact_law);
-        w.i32(self.road_source);
+        self.road_cfg.save(w);
+        w.bool(self.built.is_some());
+        if let Some((c, _)) = &self.built {
+            c.save(w);
+        }
         w.i32(self.integrator);
         w.f64s(&self.road);
         w.f64(self.speed);
@@ -1503,15 +1628,16 @@ mod tests {
 
     #[test]
     fn sparse_rhs_matches_dense_matrices() {
-        // r̈ = −M⁻¹ (K r + C ṙ − A diag(k) U) with K, C from the dense Aᵀ table.
+        // r̈ = −M⁻¹ (K r + C ṙ − A diag(k) U − A diag(c) U̇) with K, C from the dense Aᵀ table.
         let mut m = Tatra815::default();
         m.p.geom = [3.0, 1.2, 0.7, 1.01, 0.95]; // distinct values catch swapped symbols
         m.contact_law = 2;
         init(&mut m);
         let y: [f64; NS] = std::array::from_fn(|i| 0.01 * ((i * 7 + 3) as f64).sin());
         let road: [f64; 6] = std::array::from_fn(|t| 0.02 * ((t + 1) as f64).cos());
+        let rate: [f64; 6] = std::array::from_fn(|t| 0.3 * ((2 * t + 1) as f64).sin());
         let (mut dy, mut s, mut lift) = ([0.0; NS], [0.0; 10], [false; 6]);
-        rhs(&m.d, &road, true, &y, &mut dy, &mut s, &mut lift);
+        rhs(&m.d, &road, &rate, true, &y, &mut dy, &mut s, &mut lift);
         let k = m.p.stiffness();
         let c = m.p.assemble(&m.p.c);
         let r = SVector::<f64, 9>::from_column_slice(&y[..9]);
@@ -1520,7 +1646,7 @@ mod tests {
         let mut f = -(k * r + c * v);
         for t in 0..6 {
             for i in 0..9 {
-                f[i] += at[t + 4][i] * m.p.k[t + 4] * road[t];
+                f[i] += at[t + 4][i] * (m.p.k[t + 4] * road[t] + m.p.c[t + 4] * rate[t]);
             }
         }
         for i in 0..9 {

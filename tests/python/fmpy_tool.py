@@ -63,7 +63,11 @@ def parse_value(text):
     try:
         return int(text)
     except ValueError:
+        pass
+    try:
         return float(text)
+    except ValueError:
+        return text  # a String variable (e.g. road.file)
 
 
 def cmd_validate(fmu):
