@@ -318,16 +318,30 @@ fn unit_phase(u: u64) -> f64 {
     (u >> 11) as f64 * (1.0 / (1u64 << 53) as f64) * TAU
 }
 
-/// One inverse real DFT: `u_k = Σ_i A_i cos(2π i k/N + φ_i)` for the given
-/// half-spectrum `X_i = (A_i/2)e^{iφ_i}` (index i, X_0 = X_{N/2} = 0).
-fn inverse(n: usize, spectrum: &mut [Complex<f64>]) -> Vec<f64> {
-    let mut planner = RealFftPlanner::<f64>::new();
-    let c2r = planner.plan_fft_inverse(n);
-    let mut out = c2r.make_output_vec();
-    // X_0 and X_{N/2} are zero (no DC, no Nyquist), so realfft's
-    // requirement of real end bins holds and `process` cannot fail.
-    c2r.process(spectrum, &mut out).expect("real end bins are zero");
-    out
+/// Inverse real DFTs of length `n`, planned once for both tracks, with one
+/// scratch buffer.
+struct Inverse {
+    c2r: std::sync::Arc<dyn realfft::ComplexToReal<f64>>,
+    scratch: Vec<Complex<f64>>,
+}
+
+impl Inverse {
+    fn new(n: usize) -> Inverse {
+        let c2r = RealFftPlanner::<f64>::new().plan_fft_inverse(n);
+        let scratch = c2r.make_scratch_vec();
+        Inverse { c2r, scratch }
+    }
+
+    /// One inverse real DFT: `u_k = Σ_i A_i cos(2π i k/N + φ_i)` for the given
+    /// half-spectrum `X_i = (A_i/2)e^{iφ_i}` (index i, X_0 = X_{N/2} = 0); the
+    /// spectrum is used as work space.
+    fn run(&mut self, spectrum: &mut [Complex<f64>]) -> Vec<f64> {
+        let mut out = self.c2r.make_output_vec();
+        // X_0 and X_{N/2} are zero (no DC, no Nyquist), so realfft's
+        // requirement of real end bins holds and `process` cannot fail.
+        self.c2r.process_with_scratch(spectrum, &mut out, &mut self.scratch).expect("real end bins are zero");
+        out
+    }
 }
 
 /// Generate an ISO 8608 profile (see the module documentation for the
@@ -344,6 +358,7 @@ pub fn generate(spec: &RoadSpec) -> Result<Profile> {
     for (i, (&a, &p)) in amp.iter().zip(&phl).enumerate() {
         xl[i + 1] = half(a, p);
     }
+    let mut fft = Inverse::new(n);
     let right = phi.map(|phi| {
         let r = spec.correlation;
         let q = (1.0 - r * r).max(0.0).sqrt();
@@ -351,9 +366,9 @@ pub fn generate(spec: &RoadSpec) -> Result<Profile> {
         for i in 0..amp.len() {
             xr[i + 1] = xl[i + 1] * r + half(amp[i], phi[i]) * q;
         }
-        inverse(n, &mut xr)
+        fft.run(&mut xr)
     });
-    let left = inverse(n, &mut xl);
+    let left = fft.run(&mut xl);
     Ok(Profile {
         dx: spec.dx,
         x0: 0.0,

@@ -1,0 +1,83 @@
+//! The road library at scale (MODELS.md §1; issue 4's benchmarks):
+//! (a) ISO 8608 generation of N = 10⁷ samples, two tracks (class C, Δx =
+//! 0.01 m: 100 km of road), phases, amplitudes, spectra and two inverse real
+//! FFTs; (b) the circular-wheel envelope table at R = 0.5 m, Δx = 0.01 m for
+//! N = 10⁶ and 10⁷ (the time per sample shows linearity); (c) statistics,
+//! periodogram and ISO fit of one 10⁷-sample track. Criterion reports
+//! samples per second (`Throughput::Elements`). `benches/numpy_iso8608.py`
+//! times numpy's rfft-based equivalent of (a) for comparison.
+//!
+//! Run: `cargo bench --bench road` (about three minutes on a 2-core VM).
+//! Under `cargo test` (`--bench` not given) each routine runs once at
+//! N = 10⁴ as a smoke test.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use wheelroad::road::envelope::envelope;
+use wheelroad::road::iso8608::{generate, RoadClass, RoadSpec};
+use wheelroad::road::stats::{fit_iso, periodogram, Stats};
+use wheelroad::road::Track;
+
+const DX: f64 = 0.01;
+
+/// Full size under `cargo bench`, a quick smoke size otherwise (criterion
+/// runs each routine once in test mode).
+fn size(n: usize) -> usize {
+    if std::env::args().any(|a| a == "--bench") {
+        n
+    } else {
+        10_000
+    }
+}
+
+fn spec(n: usize) -> RoadSpec {
+    RoadSpec::from_class(RoadClass::C, n as f64 * DX, DX, 1).with_two_tracks(0.0)
+}
+
+fn generation(c: &mut Criterion) {
+    let mut g = c.benchmark_group("road_generate_two_tracks");
+    g.sample_size(10).measurement_time(Duration::from_secs(15));
+    let n = size(10_000_000);
+    g.throughput(Throughput::Elements(2 * n as u64));
+    let s = spec(n);
+    g.bench_with_input(BenchmarkId::from_parameter(n), &s, |b, s| b.iter(|| black_box(generate(s).unwrap())));
+    g.finish();
+}
+
+fn envelopes(c: &mut Criterion) {
+    let mut g = c.benchmark_group("road_envelope_r0.5");
+    g.sample_size(10).measurement_time(Duration::from_secs(15));
+    for n in [size(1_000_000), size(10_000_000)] {
+        let mut s = spec(n);
+        s.tracks = 1;
+        let p = generate(&s).unwrap();
+        g.throughput(Throughput::Elements(n as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| {
+            b.iter(|| black_box(envelope(p, Track::Left, 0.5).unwrap()))
+        });
+    }
+    g.finish();
+}
+
+fn statistics(c: &mut Criterion) {
+    let mut g = c.benchmark_group("road_stats_psd_fit");
+    g.sample_size(10).measurement_time(Duration::from_secs(10));
+    let n = size(10_000_000);
+    let mut s = spec(n);
+    s.tracks = 1;
+    let p = generate(&s).unwrap();
+    g.throughput(Throughput::Elements(n as u64));
+    g.bench_with_input(BenchmarkId::from_parameter(n), &p.left, |b, z| {
+        b.iter(|| {
+            let st = Stats::of(z).unwrap();
+            let psd = periodogram(z, DX).unwrap();
+            black_box((st, fit_iso(&psd).unwrap()))
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, generation, envelopes, statistics);
+criterion_main!(benches);
