@@ -97,6 +97,15 @@ pub struct PavementArgs {
     /// Linear (bilateral) tyre law: tyres may pull, no lift-off
     #[arg(long)]
     pub bilateral: bool,
+    /// Tyre contact-length filter [m]: the road averaged over this length (0 = point contact)
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub contact_length: f64,
+    /// Sample spacing of the road [m]
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+    pub dx: f64,
+    /// Samples per track N (the profile length is N·dx)
+    #[arg(long, default_value_t = 10_240)]
+    pub samples: usize,
     /// Print JSON instead of tables
     #[arg(long)]
     pub json: bool,
@@ -360,6 +369,9 @@ pub fn pavement_cmd(a: &PavementArgs) -> Result<()> {
         seed: a.seed,
         bilateral: a.bilateral,
         record: a.out.is_some(),
+        contact_length: a.contact_length,
+        dx: a.dx,
+        samples: a.samples,
         ..Default::default()
     };
     if let Some(dir) = &a.out {
@@ -432,16 +444,21 @@ fn write_history(r: &ClassResult, dir: &Path) -> Result<()> {
 fn print_tables(cfg: &Config, results: &[ClassResult]) {
     println!(
         "Tatra 815 pavement load (model code driven directly, not through the FMU): {} km/h, {} tyre law, \
-         ISO 8608 w = 2, independent left/right tracks, N = {} × Δx = {} m (periodic), seed {} for every class",
+         ISO 8608 w = 2, independent left/right tracks, N = {} × Δx = {} m (periodic), seed {} for every class, {}",
         cfg.speed_kmh,
         if cfg.bilateral { "bilateral (linear)" } else { "unilateral (lift-off)" },
         cfg.samples,
         cfg.dx,
-        cfg.seed
+        cfg.seed,
+        if cfg.contact_length > 0.0 {
+            format!("contact-length filter {} m", cfg.contact_length)
+        } else {
+            "point contact".to_string()
+        }
     );
     println!(
-        "communication step Δx/v = {} ms (road held over the step), RK4 internal step {} ms; settled on the road at t = 0, \
-         one profile length of lead-in discarded, statistics over the next",
+        "communication step Δx/v = {} ms (the road inside the model, at every RK4 stage), RK4 internal step {} ms; \
+         settled on the road at t = 0, one profile length of lead-in discarded, statistics over the next",
         cfg.step() * 1e3,
         cfg.solver_step * 1e3
     );

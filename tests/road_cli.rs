@@ -326,3 +326,35 @@ fn pavement_load_writes_histories() {
     assert_eq!(text.lines().count(), 10_241);
     assert!(dir.path().join("pavement_C.png").exists());
 }
+
+/// Front left dynamic RMS load [kN] of class C over the same 102.4 m road at spacing `dx`.
+fn front_rms(dx: &str, samples: &str, contact: &str) -> f64 {
+    let v = ok_json(&[
+        "pavement-load",
+        "--classes",
+        "C",
+        "--dx",
+        dx,
+        "--samples",
+        samples,
+        "--contact-length",
+        contact,
+        "--json",
+    ]);
+    tyres(&v["classes"][0]).iter().find(|t| t["name"] == "frontLeft").unwrap()["rms_dyn_kN"].as_f64().unwrap()
+}
+
+#[test]
+fn pavement_load_contact_filter_converges_as_dx_shrinks() {
+    // The same seed and length: refining dx keeps every harmonic and adds
+    // shorter ones. Point contact: the damper sees v·dz/dx, which grows with
+    // the added harmonics (MODELS.md §1.1); a 0.2 m contact patch filters them.
+    let (p1, p4) = (front_rms("0.01", "10240", "0"), front_rms("0.0025", "40960", "0"));
+    let (f1, f4) = (front_rms("0.01", "10240", "0.2"), front_rms("0.0025", "40960", "0.2"));
+    println!("front left RMS dyn [kN]: point contact {p1} -> {p4}, 0.2 m contact {f1} -> {f4}");
+    assert!((p4 - p1) / p1 > 0.05, "point contact does not converge: {p1} -> {p4}");
+    assert!(((f4 - f1) / f1).abs() < 0.02, "the filtered run converges: {f1} -> {f4}");
+    assert!(f1 < p1);
+    let (ok, _, err) = wheelroad(&["pavement-load", "--classes", "A", "--contact-length", "-1"]);
+    assert!(!ok && err.contains("contact length -1"), "{err}");
+}

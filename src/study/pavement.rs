@@ -23,6 +23,9 @@
 //! - start: the model builds the road at initialization and puts the
 //!   vehicle at rest in static equilibrium on the road heights under its
 //!   tyres at t = 0 ([`Tatra815::settle_on_road`]);
+//! - optionally the tyre contact-length filter (MODELS.md §1.1,
+//!   [`Config::contact_length`]: the road averaged over the contact length,
+//!   exactly per harmonic, see [`crate::road::iso8608`]);
 //! - one profile length (N steps) of lead-in is discarded, the statistics
 //!   are taken over the next N steps (the forces after each step).
 //!
@@ -59,6 +62,8 @@ pub struct Config {
     pub dx: f64,
     /// The model's internal RK4 step [s].
     pub solver_step: f64,
+    /// Tyre contact-length filter [m] (`road.iso.contactLength`; 0 = point contact).
+    pub contact_length: f64,
     /// Keep the time histories of the evaluated profile length.
     pub record: bool,
 }
@@ -73,6 +78,7 @@ impl Default for Config {
             samples: 10_240,
             dx: 0.01,
             solver_step: 5e-4,
+            contact_length: 0.0,
             record: false,
         }
     }
@@ -96,6 +102,9 @@ impl Config {
         }
         if !(self.dx.is_finite() && self.dx > 0.0) {
             return Err(format!("dx = {} m must be positive", self.dx));
+        }
+        if !(self.contact_length.is_finite() && self.contact_length >= 0.0) {
+            return Err(format!("contact length {} m must be >= 0", self.contact_length));
         }
         if !(self.solver_step.is_finite() && self.solver_step > 0.0) {
             return Err(format!("solver step {} s must be positive", self.solver_step));
@@ -159,7 +168,8 @@ pub struct ClassResult {
 
 /// The road of one class: two independent tracks.
 pub fn road(cfg: &Config, class: RoadClass) -> Result<Profile, String> {
-    let spec = RoadSpec::from_class(class, cfg.samples as f64 * cfg.dx, cfg.dx, cfg.seed).with_two_tracks(0.0);
+    let mut spec = RoadSpec::from_class(class, cfg.samples as f64 * cfg.dx, cfg.dx, cfg.seed).with_two_tracks(0.0);
+    spec.contact_length = (cfg.contact_length > 0.0).then_some(cfg.contact_length);
     generate(&spec).map_err(|e| e.to_string())
 }
 
@@ -248,6 +258,7 @@ pub fn model(cfg: &Config, class: RoadClass) -> Result<Tatra815, String> {
     set_real(&mut m, "road.iso.length", cfg.samples as f64 * cfg.dx)?;
     set_real(&mut m, "road.iso.dx", cfg.dx)?;
     set_real(&mut m, "road.iso.correlation", 0.0)?;
+    set_real(&mut m, "road.iso.contactLength", cfg.contact_length)?;
     let v = cfg.speed_kmh / 3.6;
     m.set_speed(v);
     // Builds the road and settles the vehicle on it.
@@ -398,7 +409,7 @@ mod tests {
 
     #[test]
     fn the_models_road_is_the_studys_profile() {
-        let cfg = Config { seed: 5, ..small(false) };
+        let cfg = Config { seed: 5, contact_length: 0.2, ..small(false) };
         let m = model(&cfg, RoadClass::C).unwrap();
         assert_eq!(m.built_road().unwrap().profile().unwrap(), &road(&cfg, RoadClass::C).unwrap());
         // Settled on the road (ṙ = 0): the spring forces balance the weight;
