@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{e2182faa-46a0-091b-8f5e-2497382feefa}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{96381625-596e-2088-45e3-f256ec38eedc}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tatra815" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -270,16 +270,16 @@
       <Enumeration declaredType="RoadClass" start="3"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="road.iso.s0" valueReference="40" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
+    <ScalarVariable name="road.iso.seed" valueReference="40" description="Seed of the ChaCha20 random phase stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="road.iso.waviness" valueReference="41" description="Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2.0" min="0.0" max="10.0"/>
+    <ScalarVariable name="road.iso.s0" valueReference="41" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="road.iso.seed" valueReference="42" description="Seed of the ChaCha20 random phase stream" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="0" max="2147483647"/>
+    <ScalarVariable name="road.iso.waviness" valueReference="42" description="Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="road.iso.correlation" valueReference="43" description="Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep" causality="parameter" variability="fixed" initial="exact">

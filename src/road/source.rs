@@ -62,7 +62,7 @@ use super::file::{read_crg, read_csv, Measured};
 use super::iso8608::{generate, RoadClass, RoadSpec};
 use super::surface::{Surface, SurfaceKind};
 use super::{Profile, Track};
-use crate::model::{EnumType, Model, StateReader, StateWriter, Table, Variability};
+use crate::model::{EnumType, GetReal, Model, RealBuilder, SetReal, StateReader, StateWriter, Table, Variability};
 
 /// Where the road heights under the tyres come from (parameter `road.source`).
 /// Items, in this order: inputs, iso8608, surface, file.
@@ -276,26 +276,6 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
             m.road_mut().iso.class = v;
             m.road_changed();
         });
-    t.real(
-        "road.iso.s0",
-        "PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class's geometric mean)",
-        "m2/(rad/m)",
-        |m: &M, _| m.road().iso.s0,
-    )
-    .parameter(Fixed, d.iso.s0, |m: &mut M, _, v| {
-        m.road_mut().iso.s0 = v;
-        m.road_changed();
-    })
-    .non_negative();
-    t.real("road.iso.waviness", "Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w", "1", |m: &M, _| {
-        m.road().iso.waviness
-    })
-    .parameter(Fixed, d.iso.waviness, |m: &mut M, _, v| {
-        m.road_mut().iso.waviness = v;
-        m.road_changed();
-    })
-    .min(0.0)
-    .max(10.0);
     t.integer("road.iso.seed", "Seed of the ChaCha20 random phase stream", |m: &M, _| m.road().iso.seed)
         .parameter(Fixed)
         .start_int(d.iso.seed, |m: &mut M, _, v| {
@@ -303,57 +283,37 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
             m.road_changed();
         })
         .int_range(0, i32::MAX);
-    t.real(
-        "road.iso.correlation",
-        "Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep",
-        "1",
-        |m: &M, _| m.road().iso.correlation,
-    )
-    .parameter(Fixed, d.iso.correlation, |m: &mut M, _, v| {
-        m.road_mut().iso.correlation = v;
-        m.road_changed();
-    })
-    .min(-1.0)
-    .max(1.0);
-    t.real("road.iso.length", "Profile length N*dx (the period of the periodic profile)", "m", |m: &M, _| {
-        m.road().iso.length
-    })
-    .parameter(Fixed, d.iso.length, |m: &mut M, _, v| {
-        m.road_mut().iso.length = v;
-        m.road_changed();
-    })
-    .positive();
-    t.real("road.iso.dx", "Sample spacing dx of the generated profile", "m", |m: &M, _| m.road().iso.dx)
-        .parameter(Fixed, d.iso.dx, |m: &mut M, _, v| {
-            m.road_mut().iso.dx = v;
+    let iso_rows: [Row; 8] = [
+        ("s0", "PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class's geometric mean)", "m2/(rad/m)", Bound::NonNegative),
+        ("waviness", "Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w", "1", Bound::Range(0.0, 10.0)),
+        (
+            "correlation",
+            "Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep",
+            "1",
+            Bound::Range(-1.0, 1.0),
+        ),
+        ("length", "Profile length N*dx (the period of the periodic profile)", "m", Bound::Positive),
+        ("dx", "Sample spacing dx of the generated profile", "m", Bound::Positive),
+        ("nMin", "Lower band limit in cycle/m (0 = none)", "1/m", Bound::NonNegative),
+        ("nMax", "Upper band limit in cycle/m (0 = none: the grid's limit)", "1/m", Bound::NonNegative),
+        (
+            "contactLength",
+            "Tyre contact-length filter: moving average over this length (0 = point contact)",
+            "m",
+            Bound::NonNegative,
+        ),
+    ];
+    real_rows(
+        t,
+        "road.iso",
+        &iso_rows,
+        |i| *iso_field(&d.iso, i),
+        |m: &M, i| *iso_field(&m.road().iso, i),
+        |m: &mut M, i, v| {
+            *iso_field_mut(&mut m.road_mut().iso, i) = v;
             m.road_changed();
-        })
-        .positive();
-    t.real("road.iso.nMin", "Lower band limit in cycle/m (0 = none)", "1/m", |m: &M, _| m.road().iso.n_min)
-        .parameter(Fixed, d.iso.n_min, |m: &mut M, _, v| {
-            m.road_mut().iso.n_min = v;
-            m.road_changed();
-        })
-        .non_negative();
-    t.real("road.iso.nMax", "Upper band limit in cycle/m (0 = none: the grid's limit)", "1/m", |m: &M, _| {
-        m.road().iso.n_max
-    })
-    .parameter(Fixed, d.iso.n_max, |m: &mut M, _, v| {
-        m.road_mut().iso.n_max = v;
-        m.road_changed();
-    })
-    .non_negative();
-    t.real(
-        "road.iso.contactLength",
-        "Tyre contact-length filter: moving average over this length (0 = point contact)",
-        "m",
-        |m: &M, _| m.road().iso.contact_length,
-    )
-    .parameter(Fixed, d.iso.contact_length, |m: &mut M, _, v| {
-        m.road_mut().iso.contact_length = v;
-        m.road_changed();
-    })
-    .non_negative();
+        },
+    );
     // Deterministic surface.
     t.enumeration("road.surface.type", "Deterministic surface type (source surface)", &SURFACE_TYPE, |m: &M, _| {
         m.road().surface.kind
@@ -363,38 +323,29 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         m.road_mut().surface.kind = v;
         m.road_changed();
     });
-    /// (name, description, unit, lower bound: None / Some((min, strictly positive)))
-    type Row = (&'static str, &'static str, &'static str, Option<bool>);
     let rows: [Row; 10] = [
-        ("height", "Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude", "m", None),
-        ("length", "Length of plank, pot-hole and roof; length of the sine sweep", "m", Some(true)),
-        ("start", "Start x0 of the obstacle (the edge of a step)", "m", None),
-        ("offset", "Height offset of the surface", "m", None),
-        ("slope", "Ramp slope |dz/dx|", "1", Some(true)),
-        ("bevel", "Plank edge (bevel) length (0 = vertical edges)", "m", Some(false)),
-        ("wavelength", "Sine wave length; start wave length of the sweep", "m", Some(true)),
-        ("wavelengthEnd", "End wave length of the sine sweep", "m", Some(true)),
-        ("waves", "Number of sine waves (0 = endless)", "1", Some(false)),
-        ("frictionScale", "Friction scale factor mu_s of the surface", "1", Some(false)),
+        ("height", "Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude", "m", Bound::Free),
+        ("length", "Length of plank, pot-hole and roof; length of the sine sweep", "m", Bound::Positive),
+        ("start", "Start x0 of the obstacle (the edge of a step)", "m", Bound::Free),
+        ("offset", "Height offset of the surface", "m", Bound::Free),
+        ("slope", "Ramp slope |dz/dx|", "1", Bound::Positive),
+        ("bevel", "Plank edge (bevel) length (0 = vertical edges)", "m", Bound::NonNegative),
+        ("wavelength", "Sine wave length; start wave length of the sweep", "m", Bound::Positive),
+        ("wavelengthEnd", "End wave length of the sine sweep", "m", Bound::Positive),
+        ("waves", "Number of sine waves (0 = endless)", "1", Bound::NonNegative),
+        ("frictionScale", "Friction scale factor mu_s of the surface", "1", Bound::NonNegative),
     ];
-    for (i, (name, text, unit, lower)) in rows.into_iter().enumerate() {
-        let b = t
-            .real(format!("road.surface.{name}"), text, unit, |m: &M, i| *surface_field(&m.road().surface, i))
-            .parameter(Fixed, *surface_field(&d.surface, i), |m: &mut M, i, v| {
-                *surface_field_mut(&mut m.road_mut().surface, i) = v;
-                m.road_changed();
-            })
-            .arg(i);
-        match lower {
-            Some(true) => {
-                b.positive();
-            }
-            Some(false) => {
-                b.non_negative();
-            }
-            None => {}
-        }
-    }
+    real_rows(
+        t,
+        "road.surface",
+        &rows,
+        |i| *surface_field(&d.surface, i),
+        |m: &M, i| *surface_field(&m.road().surface, i),
+        |m: &mut M, i, v| {
+            *surface_field_mut(&mut m.road_mut().surface, i) = v;
+            m.road_changed();
+        },
+    );
     t.enumeration(
         "road.surface.tracks",
         "Tracks that carry the surface (the other is flat at the offset)",
@@ -431,36 +382,76 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         });
 }
 
-/// The Real fields of [`SurfaceConfig`] by index, in the order of the rows in [`add_parameters`].
-fn surface_field(s: &SurfaceConfig, i: usize) -> &f64 {
-    match i {
-        0 => &s.height,
-        1 => &s.length,
-        2 => &s.start,
-        3 => &s.offset,
-        4 => &s.slope,
-        5 => &s.bevel,
-        6 => &s.wavelength,
-        7 => &s.wavelength_end,
-        8 => &s.waves,
-        _ => &s.friction_scale,
+/// A Real parameter row: (name after the prefix, description, unit, range).
+type Row = (&'static str, &'static str, &'static str, Bound);
+
+/// Adds fixed Real parameters `prefix.name` for `rows`, row i with the
+/// accessors' argument i and the start value `default(i)`.
+fn real_rows<M>(
+    t: &mut Table<M>,
+    prefix: &str,
+    rows: &[Row],
+    default: impl Fn(usize) -> f64,
+    get: GetReal<M>,
+    set: SetReal<M>,
+) {
+    for (i, (name, text, unit, b)) in rows.iter().enumerate() {
+        let row =
+            t.real(format!("{prefix}.{name}"), *text, unit, get).parameter(Variability::Fixed, default(i), set).arg(i);
+        b.apply(row);
     }
 }
 
-fn surface_field_mut(s: &mut SurfaceConfig, i: usize) -> &mut f64 {
-    match i {
-        0 => &mut s.height,
-        1 => &mut s.length,
-        2 => &mut s.start,
-        3 => &mut s.offset,
-        4 => &mut s.slope,
-        5 => &mut s.bevel,
-        6 => &mut s.wavelength,
-        7 => &mut s.wavelength_end,
-        8 => &mut s.waves,
-        _ => &mut s.friction_scale,
+/// The range of a Real road parameter (checked where it is set).
+#[derive(Clone, Copy)]
+enum Bound {
+    Free,
+    NonNegative,
+    Positive,
+    Range(f64, f64),
+}
+
+impl Bound {
+    fn apply<M>(self, row: RealBuilder<'_, M>) {
+        match self {
+            Bound::Free => row,
+            Bound::NonNegative => row.non_negative(),
+            Bound::Positive => row.positive(),
+            Bound::Range(lo, hi) => row.min(lo).max(hi),
+        };
     }
 }
+
+/// `$get(c, i)` / `$get_mut(c, i)`: the i-th of the listed f64 fields of
+/// `$ty` (the order of its parameter rows in [`add_parameters`]; the last one
+/// for larger i).
+macro_rules! indexed_fields {
+    ($get:ident, $get_mut:ident, $ty:ty, [$($f:ident),+]) => {
+        fn $get(c: &$ty, i: usize) -> &f64 {
+            let all = [$(&c.$f),+];
+            let last = all.len() - 1;
+            all[i.min(last)]
+        }
+        fn $get_mut(c: &mut $ty, i: usize) -> &mut f64 {
+            let all = [$(&mut c.$f),+];
+            let last = all.len() - 1;
+            all.into_iter().nth(i.min(last)).expect("index clamped to the fields")
+        }
+    };
+}
+
+indexed_fields!(
+    iso_field,
+    iso_field_mut,
+    IsoConfig,
+    [s0, waviness, correlation, length, dx, n_min, n_max, contact_length]
+);
+indexed_fields!(
+    surface_field,
+    surface_field_mut,
+    SurfaceConfig,
+    [height, length, start, offset, slope, bevel, wavelength, wavelength_end, waves, friction_scale]
+);
 
 const SURFACE_FIELDS: usize = 10;
 
