@@ -8,7 +8,7 @@
 //! times numpy's rfft-based equivalent of (a) for comparison.
 //!
 //! Run: `cargo bench --bench road` (about three minutes on a 2-core VM).
-//! Under `cargo test` (`--bench` not given) each routine runs once at
+//! Under `cargo test --benches` (`--bench` not given) each routine runs once at
 //! N = 10⁴ as a smoke test.
 
 use std::hint::black_box;
