@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{96381625-596e-2088-45e3-f256ec38eedc}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{d9f938ca-edf7-064a-0f6c-e8bb824225d1}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tatra815" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -41,6 +41,9 @@
     </Unit>
     <Unit name="1/m">
       <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
     </Unit>
     <Unit name="m2/(rad/m)">
       <BaseUnit m="3" rad="-1"/>
@@ -306,263 +309,266 @@
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="road.surface.type" valueReference="49" description="Deterministic surface type (source surface)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SurfaceType" start="2"/>
+    <ScalarVariable name="road.iso.coherenceWaveNumber" valueReference="49" description="Wave-number dependent coherence gamma = exp(-Omega/Omegac) of the tracks instead of R (0 = constant R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="road.surface.height" valueReference="50" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.02"/>
+    <ScalarVariable name="road.surface.type" valueReference="50" description="Deterministic surface type (source surface)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SurfaceType" start="2"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="road.surface.length" valueReference="51" description="Length of plank, pot-hole and roof; length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5" min="0.0"/>
+    <ScalarVariable name="road.surface.height" valueReference="51" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.02"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="road.surface.start" valueReference="52" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="10.0"/>
-    </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="road.surface.offset" valueReference="53" description="Height offset of the surface" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="road.surface.slope" valueReference="54" description="Ramp slope |dz/dx|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="road.surface.bevel" valueReference="55" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="road.surface.wavelength" valueReference="56" description="Sine wave length; start wave length of the sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="57" description="End wave length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.length" valueReference="52" description="Length of plank, pot-hole and roof; length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.5" min="0.0"/>
     </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="road.surface.waves" valueReference="58" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0"/>
+    <!-- index 54 -->
+    <ScalarVariable name="road.surface.start" valueReference="53" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10.0"/>
     </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="road.surface.frictionScale" valueReference="59" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="road.surface.tracks" valueReference="60" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SurfaceTracks" start="1"/>
-    </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="road.file" valueReference="61" description="Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="road.file.vLeft" valueReference="62" description="OpenCRG: lateral position v of the left track (v &gt; 0 is left)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.98"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="road.file.vRight" valueReference="63" description="OpenCRG: lateral position v of the right track" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-0.98"/>
-    </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="solver.integrator" valueReference="64" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Integrator" start="1"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="road.frontRight.z" valueReference="65" description="Road height U5 under the front right tyre (spring 5) (used with road.source = inputs)" causality="input" variability="continuous">
+    <!-- index 55 -->
+    <ScalarVariable name="road.surface.offset" valueReference="54" description="Height offset of the surface" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="road.surface.slope" valueReference="55" description="Ramp slope |dz/dx|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="road.surface.bevel" valueReference="56" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="road.surface.wavelength" valueReference="57" description="Sine wave length; start wave length of the sweep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="58" description="End wave length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="road.surface.waves" valueReference="59" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="road.surface.frictionScale" valueReference="60" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="road.surface.tracks" valueReference="61" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SurfaceTracks" start="1"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="road.file" valueReference="62" description="Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="road.file.vLeft" valueReference="63" description="OpenCRG: lateral position v of the left track (v &gt; 0 is left)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.98"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="road.file.vRight" valueReference="64" description="OpenCRG: lateral position v of the right track" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.98"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="solver.integrator" valueReference="65" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Integrator" start="1"/>
+    </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="road.frontLeft.z" valueReference="66" description="Road height U6 under the front left tyre (spring 6) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.frontRight.z" valueReference="66" description="Road height U5 under the front right tyre (spring 5) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="road.rearRight1.z" valueReference="67" description="Road height U7 under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.frontLeft.z" valueReference="67" description="Road height U6 under the front left tyre (spring 6) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="road.rearRight2.z" valueReference="68" description="Road height U8 under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearRight1.z" valueReference="68" description="Road height U7 under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="road.rearLeft1.z" valueReference="69" description="Road height U9 under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearRight2.z" valueReference="69" description="Road height U8 under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.rearLeft2.z" valueReference="70" description="Road height U10 under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearLeft1.z" valueReference="70" description="Road height U9 under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="vehicle.speed" valueReference="71" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
+    <ScalarVariable name="road.rearLeft2.z" valueReference="71" description="Road height U10 under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="tyre.frontRight.Fz" valueReference="72" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.speed" valueReference="72" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="73" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.Fz" valueReference="73" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="74" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="74" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="75" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="75" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="76" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="76" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="77" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="77" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="tyre.frontRight.x" valueReference="78" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="78" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="tyre.frontLeft.x" valueReference="79" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.x" valueReference="79" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.rearRight1.x" valueReference="80" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.x" valueReference="80" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.rearRight2.x" valueReference="81" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.x" valueReference="81" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.rearLeft1.x" valueReference="82" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.x" valueReference="82" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="tyre.rearLeft2.x" valueReference="83" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.x" valueReference="83" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="84" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft2.x" valueReference="84" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="85" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="85" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="86" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="86" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="87" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="87" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="88" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="88" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="89" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="89" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="body.z" valueReference="90" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="90" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="body.pitch" valueReference="91" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.z" valueReference="91" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="body.roll" valueReference="92" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="92" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="wheel.frontRight.z" valueReference="93" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="body.roll" valueReference="93" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheel.frontLeft.z" valueReference="94" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.z" valueReference="94" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="bogie.right.z" valueReference="95" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.z" valueReference="95" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="bogie.right.pitch" valueReference="96" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="bogie.right.z" valueReference="96" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="bogie.left.z" valueReference="97" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="bogie.left.pitch" valueReference="98" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie.right.pitch" valueReference="97" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 100 -->
-    <ScalarVariable name="body.az" valueReference="99" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 101 -->
-    <ScalarVariable name="vehicle.x" valueReference="100" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+    <!-- index 99 -->
+    <ScalarVariable name="bogie.left.z" valueReference="98" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="bogie.left.pitch" valueReference="99" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="body.az" valueReference="100" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="101" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.x" valueReference="101" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="102" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="102" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="103" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="103" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="104" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="104" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="105" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="105" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="106" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="106" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="vehicle.weight" valueReference="107" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="107" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="vehicle.weight" valueReference="108" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="73" dependencies="66" dependenciesKind="dependent"/>
       <Unknown index="74" dependencies="67" dependenciesKind="dependent"/>
       <Unknown index="75" dependencies="68" dependenciesKind="dependent"/>
       <Unknown index="76" dependencies="69" dependenciesKind="dependent"/>
       <Unknown index="77" dependencies="70" dependenciesKind="dependent"/>
       <Unknown index="78" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies=""/>
+      <Unknown index="79" dependencies="72" dependenciesKind="dependent"/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies="66" dependenciesKind="dependent"/>
+      <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies="67" dependenciesKind="dependent"/>
       <Unknown index="87" dependencies="68" dependenciesKind="dependent"/>
       <Unknown index="88" dependencies="69" dependenciesKind="dependent"/>
       <Unknown index="89" dependencies="70" dependenciesKind="dependent"/>
       <Unknown index="90" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="91" dependencies=""/>
+      <Unknown index="91" dependencies="72" dependenciesKind="dependent"/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
@@ -571,11 +577,11 @@
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies="66 67 68 69 70 71" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="101" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies="67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="102" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="73"/>
       <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
@@ -611,6 +617,7 @@
       <Unknown index="106"/>
       <Unknown index="107"/>
       <Unknown index="108"/>
+      <Unknown index="109"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -127,6 +127,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "J", kg: 1, m: 2, s: -2, rad: 0, display: &[] },
     Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },
     Unit { name: "1/m", kg: 0, m: -1, s: 0, rad: 0, display: &[] },
+    Unit { name: "rad/m", kg: 0, m: -1, s: 0, rad: 1, display: &[] },
     Unit { name: "m2/(rad/m)", kg: 0, m: 3, s: 0, rad: -1, display: &[] },
 ];
 

@@ -42,6 +42,17 @@
 //!   The blend keeps the PSD in expectation; per seed the right track's
 //!   harmonic i has amplitude² `A_i²(1 + 2Rq cos(φ_i − ψ_i))`, q = sqrt(1−R²),
 //!   so only the left track's variance is Σ S(Ω_i)ΔΩ exactly for every seed.
+//! * Wave-number dependent coherence (optional, MODELS.md §1.1: long waves
+//!   are more correlated than short ones): the blend per harmonic,
+//!   `X_right,i = γ_i X_left,i + sqrt(1 − γ_i²) X_indep,i`, with the
+//!   exponential model `γ(Ω) = exp(−Ω/Ω_c)` of a coherence wave number Ω_c
+//!   [rad/m] (one of the analytical forms fitted to measured parallel tracks
+//!   by Kropáč & Múčka, "Model of coherence function of road unevenness in
+//!   parallel tracks for vehicle simulation", who find two-parameter forms,
+//!   e.g. Ammon & Bormann's, fit better; Ω_c must be fitted to the road and
+//!   track width). The expected squared coherence |S_lr|²/(S_ll S_rr) of
+//!   harmonic i is γ_i², the PSD of each track is kept in expectation, and
+//!   R is not used.
 //! * Band limits `n_min ≤ Ω_i/(2π) ≤ n_max` [cycle/m]: harmonics outside get
 //!   amplitude 0 (ISO 8608's band is 0.011 … 2.83 cycle/m).
 //! * Contact-length filter: the moving average over a length L centred on x,
@@ -185,6 +196,10 @@ pub struct RoadSpec {
     pub tracks: usize,
     /// Correlation R of the right track with the left one, in [−1, 1].
     pub correlation: f64,
+    /// Wave-number dependent coherence instead of the constant R: the
+    /// coherence wave number Ω_c [rad/m] of γ(Ω) = exp(−Ω/Ω_c) (see the
+    /// module documentation); `None` = constant R.
+    pub coherence_wavenumber: Option<f64>,
     /// Lower band limit [cycle/m] (harmonics below are dropped).
     pub n_min: Option<f64>,
     /// Upper band limit [cycle/m] (harmonics above are dropped).
@@ -210,6 +225,7 @@ impl RoadSpec {
             seed,
             tracks: 1,
             correlation: 0.0,
+            coherence_wavenumber: None,
             n_min: None,
             n_max: None,
             contact_length: None,
@@ -256,6 +272,11 @@ impl RoadSpec {
         if !(-1.0..=1.0).contains(&self.correlation) {
             return bad(format!("correlation R = {} must be in [-1, 1]", self.correlation));
         }
+        if let Some(c) = self.coherence_wavenumber {
+            if !(c > 0.0 && c.is_finite()) {
+                return bad(format!("coherence wave number = {c} rad/m must be > 0"));
+            }
+        }
         if let Some(l) = self.contact_length {
             if !(l >= 0.0 && l.is_finite()) {
                 return bad(format!("contact length = {l} must be ≥ 0"));
@@ -293,6 +314,15 @@ impl RoadSpec {
                 a
             })
             .collect()
+    }
+
+    /// The blend factor γ_i of harmonic i (≥ 1) between the tracks: the
+    /// constant R, or γ(Ω_i) = exp(−Ω_i/Ω_c) with a coherence wave number.
+    pub fn coherence(&self, i: usize) -> f64 {
+        match self.coherence_wavenumber {
+            Some(c) => (-(i as f64 * self.d_omega()) / c).exp(),
+            None => self.correlation,
+        }
     }
 
     /// The exact variance of a generated track: `Σ_i A_i²/2`
@@ -360,11 +390,22 @@ pub fn generate(spec: &RoadSpec) -> Result<Profile> {
     }
     let mut fft = Inverse::new(n);
     let right = phi.map(|phi| {
-        let r = spec.correlation;
-        let q = (1.0 - r * r).max(0.0).sqrt();
         let mut xr = vec![Complex::new(0.0, 0.0); bins];
-        for i in 0..amp.len() {
-            xr[i + 1] = xl[i + 1] * r + half(amp[i], phi[i]) * q;
+        match spec.coherence_wavenumber {
+            None => {
+                let r = spec.correlation;
+                let q = (1.0 - r * r).max(0.0).sqrt();
+                for i in 0..amp.len() {
+                    xr[i + 1] = xl[i + 1] * r + half(amp[i], phi[i]) * q;
+                }
+            }
+            Some(_) => {
+                for i in 0..amp.len() {
+                    let g = spec.coherence(i + 1);
+                    let q = (1.0 - g * g).max(0.0).sqrt();
+                    xr[i + 1] = xl[i + 1] * g + half(amp[i], phi[i]) * q;
+                }
+            }
         }
         fft.run(&mut xr)
     });
@@ -483,6 +524,54 @@ mod tests {
         // band limit really removes the low harmonics
         assert!(a[0] == 0.0 && a[1] > 0.0); // n_1 = 0.39 < 0.5 ≤ n_2 = 0.78 cycle/m
         assert!((p.height(Track::Left, 2.56 + 0.05) - p.left[5]).abs() < 1e-15);
+    }
+
+    #[test]
+    fn wave_number_dependent_coherence() {
+        // Per harmonic, Re(X_r X_l*)/|X_l|² = γ_i + q_i cos(ψ_i − φ_i): averaged over
+        // seeds and the harmonics of a band, the random part vanishes.
+        let n = 4096;
+        let omega_c = 20.0;
+        let mut spec = RoadSpec::from_class(RoadClass::C, n as f64 * 0.01, 0.01, 0).with_two_tracks(0.0);
+        spec.coherence_wavenumber = Some(omega_c);
+        let c2r_fwd = realfft::RealFftPlanner::<f64>::new().plan_fft_forward(n);
+        let bands = [(1usize, 40usize), (100, 200), (1200, 2000)];
+        let mut sum = [0.0; 3];
+        let mut count = [0usize; 3];
+        let seeds = 40;
+        for seed in 0..seeds {
+            spec.seed = seed;
+            let p = generate(&spec).unwrap();
+            let fft = |z: &[f64]| {
+                let mut v = z.to_vec();
+                let mut out = c2r_fwd.make_output_vec();
+                c2r_fwd.process(&mut v, &mut out).unwrap();
+                out
+            };
+            let (xl, xr) = (fft(&p.left), fft(p.right.as_ref().unwrap()));
+            for (b, (lo, hi)) in bands.iter().enumerate() {
+                for i in *lo..*hi {
+                    sum[b] += (xr[i] * xl[i].conj()).re / xl[i].norm_sqr();
+                    count[b] += 1;
+                }
+            }
+        }
+        for (b, (lo, hi)) in bands.iter().enumerate() {
+            let want: f64 = (*lo..*hi).map(|i| spec.coherence(i)).sum::<f64>() / (hi - lo) as f64;
+            let got = sum[b] / count[b] as f64;
+            // The random part has mean 0 and standard deviation ≤ 1/sqrt(2 count).
+            let tol = 4.0 / (2.0 * count[b] as f64).sqrt();
+            println!("band {lo}..{hi}: mean gamma {want:.4}, measured {got:.4} (tolerance {tol:.4})");
+            assert!((got - want).abs() < tol, "band {lo}..{hi}: {got} vs {want}");
+        }
+        // Long waves nearly identical, short ones nearly independent.
+        assert!(spec.coherence(1) > 0.99 && spec.coherence(2000) < 0.01);
+        // The left track is the same as without coherence (the blend only touches the right).
+        let mut plain = spec.clone();
+        plain.coherence_wavenumber = None;
+        assert_eq!(generate(&plain).unwrap().left, generate(&spec).unwrap().left);
+        spec.coherence_wavenumber = Some(0.0);
+        assert!(generate(&spec).is_err());
     }
 
     #[test]

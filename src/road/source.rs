@@ -19,6 +19,7 @@
 //! | `road.iso.waviness` | Real [0, 10] | 1 | 2 | waviness w of S(Ω) = S(Ω0)(Ω/Ω0)^−w |
 //! | `road.iso.seed` | Integer ≥ 0 | – | 1 | seed of the ChaCha20 phase stream ([`super::iso8608`]) |
 //! | `road.iso.correlation` | Real [−1, 1] | 1 | 0 | R: z_right = R·z_left + √(1−R²)·z_indep |
+//! | `road.iso.coherenceWaveNumber` | Real ≥ 0 | rad/m | 0 | Ω_c of the wave-number dependent coherence γ(Ω) = exp(−Ω/Ω_c) instead of R; 0 = constant R |
 //! | `road.iso.length` | Real > 0 | m | 102.4 | profile length (period) N·Δx, N = round(length/dx) |
 //! | `road.iso.dx` | Real > 0 | m | 0.01 | sample spacing Δx |
 //! | `road.iso.nMin` | Real ≥ 0 | 1/m | 0 | lower band limit [cycle/m], 0 = none |
@@ -156,6 +157,8 @@ pub struct IsoConfig {
     pub n_max: f64,
     /// `road.iso.contactLength` [m], 0 = point contact.
     pub contact_length: f64,
+    /// `road.iso.coherenceWaveNumber` Ω_c [rad/m], 0 = the constant correlation R.
+    pub coherence_wavenumber: f64,
 }
 
 /// `road.surface.*`.
@@ -226,6 +229,7 @@ impl Default for RoadConfig {
                 n_min: 0.0,
                 n_max: 0.0,
                 contact_length: 0.0,
+                coherence_wavenumber: 0.0,
             },
             surface: SurfaceConfig {
                 kind: 2,
@@ -283,7 +287,7 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
             m.road_changed();
         })
         .int_range(0, i32::MAX);
-    let iso_rows: [Row; 8] = [
+    let iso_rows: [Row; 9] = [
         ("s0", "PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class's geometric mean)", "m2/(rad/m)", Bound::NonNegative),
         ("waviness", "Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w", "1", Bound::Range(0.0, 10.0)),
         (
@@ -300,6 +304,12 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
             "contactLength",
             "Tyre contact-length filter: moving average over this length (0 = point contact)",
             "m",
+            Bound::NonNegative,
+        ),
+        (
+            "coherenceWaveNumber",
+            "Wave-number dependent coherence gamma = exp(-Omega/Omegac) of the tracks instead of R (0 = constant R)",
+            "rad/m",
             Bound::NonNegative,
         ),
     ];
@@ -444,7 +454,7 @@ indexed_fields!(
     iso_field,
     iso_field_mut,
     IsoConfig,
-    [s0, waviness, correlation, length, dx, n_min, n_max, contact_length]
+    [s0, waviness, correlation, length, dx, n_min, n_max, contact_length, coherence_wavenumber]
 );
 indexed_fields!(
     surface_field,
@@ -453,6 +463,7 @@ indexed_fields!(
     [height, length, start, offset, slope, bevel, wavelength, wavelength_end, waves, friction_scale]
 );
 
+const ISO_FIELDS: usize = 9;
 const SURFACE_FIELDS: usize = 10;
 
 impl RoadConfig {
@@ -485,6 +496,7 @@ impl RoadConfig {
         spec.n_min = (c.n_min > 0.0).then_some(c.n_min);
         spec.n_max = (c.n_max > 0.0).then_some(c.n_max);
         spec.contact_length = (c.contact_length > 0.0).then_some(c.contact_length);
+        spec.coherence_wavenumber = (c.coherence_wavenumber > 0.0).then_some(c.coherence_wavenumber);
         Ok(spec)
     }
 
@@ -544,6 +556,7 @@ impl RoadConfig {
                     ("road.iso.nMin", c.n_min),
                     ("road.iso.nMax", c.n_max),
                     ("road.iso.contactLength", c.contact_length),
+                    ("road.iso.coherenceWaveNumber", c.coherence_wavenumber),
                 ] {
                     finite(n, v)?;
                 }
@@ -658,7 +671,8 @@ impl RoadConfig {
         let c = &self.iso;
         w.i32(c.class);
         w.i32(c.seed);
-        w.f64s(&[c.s0, c.waviness, c.correlation, c.length, c.dx, c.n_min, c.n_max, c.contact_length]);
+        let f: Vec<f64> = (0..ISO_FIELDS).map(|i| *iso_field(c, i)).collect();
+        w.f64s(&f);
         let s = &self.surface;
         w.i32(s.kind);
         w.i32(s.tracks);
@@ -674,10 +688,11 @@ impl RoadConfig {
         let mut c = RoadConfig { source: r.i32()?, ..RoadConfig::default() };
         c.iso.class = r.i32()?;
         c.iso.seed = r.i32()?;
-        let mut v = [0.0; 8];
+        let mut v = [0.0; ISO_FIELDS];
         r.f64s_into(&mut v)?;
-        let [s0, waviness, correlation, length, dx, n_min, n_max, contact_length] = v;
-        c.iso = IsoConfig { s0, waviness, correlation, length, dx, n_min, n_max, contact_length, ..c.iso };
+        for (i, x) in v.iter().enumerate() {
+            *iso_field_mut(&mut c.iso, i) = *x;
+        }
         c.surface.kind = r.i32()?;
         c.surface.tracks = r.i32()?;
         let mut f = [0.0; SURFACE_FIELDS];
@@ -782,6 +797,10 @@ mod tests {
         let r2 = c.build(None).unwrap().unwrap();
         let ratio = r2.z(Track::Left, 1.0) / road.z(Track::Left, 1.0);
         assert!((ratio - 2.0).abs() < 1e-12, "{ratio}");
+        // A coherence wave number reaches the generator.
+        c.iso.coherence_wavenumber = 3.0;
+        assert_eq!(c.iso_spec().unwrap().coherence_wavenumber, Some(3.0));
+        c.iso.coherence_wavenumber = 0.0;
         // Correlation 1: identical tracks.
         c.iso.correlation = 1.0;
         let r3 = c.build(None).unwrap().unwrap();
@@ -859,6 +878,7 @@ mod tests {
         let mut c = RoadConfig { source: 3, ..Default::default() };
         c.iso.seed = 99;
         c.iso.contact_length = 0.2;
+        c.iso.coherence_wavenumber = 1.5;
         c.surface.waves = 3.0;
         c.surface.tracks = 3;
         c.file.path = "dir/ä.crg".into();
