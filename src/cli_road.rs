@@ -59,6 +59,9 @@ pub struct GenerateArgs {
     /// Correlation R of the right track with the left, in [−1, 1]
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub correlation: f64,
+    /// Wave-number dependent coherence instead of --correlation: γ(Ω) = exp(−Ω/Ω_c), Ω_c in rad/m
+    #[arg(long, allow_negative_numbers = true)]
+    pub coherence_wavenumber: Option<f64>,
     /// Output CSV file
     #[arg(long)]
     pub out: PathBuf,
@@ -164,10 +167,16 @@ pub fn generate_cmd(a: &GenerateArgs) -> Result<()> {
     if !(a.correlation.is_finite() && (-1.0..=1.0).contains(&a.correlation)) {
         bail!("--correlation {} must be in [-1, 1]", a.correlation);
     }
+    if let Some(c) = a.coherence_wavenumber {
+        if !(c.is_finite() && c > 0.0) || a.tracks != 2 {
+            bail!("--coherence-wavenumber {c} rad/m must be positive, with two tracks");
+        }
+    }
     let mut spec = RoadSpec::new(s0, a.length, a.dx, a.seed);
     spec.waviness = a.waviness;
     if a.tracks == 2 {
         spec = spec.with_two_tracks(a.correlation);
+        spec.coherence_wavenumber = a.coherence_wavenumber;
     }
     let p = generate(&spec).context("cannot generate the road")?;
     write_csv(&p, &a.out)?;

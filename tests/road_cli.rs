@@ -358,3 +358,23 @@ fn pavement_load_contact_filter_converges_as_dx_shrinks() {
     let (ok, _, err) = wheelroad(&["pavement-load", "--classes", "A", "--contact-length", "-1"]);
     assert!(!ok && err.contains("contact length -1"), "{err}");
 }
+
+#[test]
+fn generate_with_wave_number_dependent_coherence() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("coh.csv");
+    let base =
+        ["road", "generate", "--class", "C", "--length", "40.96", "--dx", "0.01", "--seed", "2", "--out", s(&csv)];
+    // Ω_c = 1000 rad/m: every harmonic of this grid (Ω ≤ 314 rad/m) has γ > 0.73.
+    let mut args = base.to_vec();
+    args.extend(["--coherence-wavenumber", "1000"]);
+    let (ok, _, err) = wheelroad(&args);
+    assert!(ok, "{err}");
+    let v = ok_json(&["road", "stats", s(&csv), "--json"]);
+    let r = v["cross_correlation_zero_lag"].as_f64().unwrap();
+    assert!(r > 0.99, "long waves dominate and are nearly identical: {r}");
+    let mut bad = base.to_vec();
+    bad.extend(["--coherence-wavenumber", "1", "--tracks", "1"]);
+    let (ok, _, err) = wheelroad(&bad);
+    assert!(!ok && err.contains("--coherence-wavenumber"), "{err}");
+}

@@ -26,7 +26,8 @@
 //!   suspension rows);
 //! - spring force s = k∘e + c∘ė with ė = Aᵀ ṙ − U̇. The road inputs are held
 //!   constant over a communication step (FMI co-simulation inputs are
-//!   piecewise constant), so U̇ = 0 inside a step;
+//!   piecewise constant), so U̇ = 0 inside a step (for a road inside the
+//!   model, see "Road source" below);
 //! - M r̈ = −A s, M = diag(m1, I_y1, I_x1, m2, m3, m4, I_y4, m5, I_y5);
 //! - compressive tyre force (load on the pavement) F_j = F_j,static − s_j;
 //!   unilateral law: a tyre cannot pull, so when F_j ≤ 0 the force is 0, the
@@ -43,6 +44,18 @@
 //! C = A diag(c) Aᵀ. Defaults (not in the source; damping ratio ≈0.3 per
 //! corner): suspension 13 000 N·s/m front, 51 000 N·s/m rear, tyres
 //! 2 000 N·s/m each.
+//!
+//! Road source (`road.source`, [`crate::road::source`]): `inputs` takes U
+//! from the six `road.<tyre>.z` inputs, held over a communication step
+//! (U̇ = 0). With a road inside the model (`iso8608`, `surface`, `file`) the
+//! road is built once at initialization and the vehicle is put in static
+//! equilibrium on it ([`Tatra815::settle_on_road`]); tyre j then sees its own
+//! track ([`TYRE_TRACK`]) at its own position x_j = X − offset_j (offset 0
+//! for the front axle, a + b ∓ c for the bogie axles: MODELS.md §3, "a
+//! delay in distance, not in time"), at every RK4 stage time τ of a
+//! sub-step from t_i, x_j(τ) = X(t_i) + v·(τ − t_i) − offset_j, and the road
+//! moves under the tyre with U̇_j = v·∂z/∂x(x_j), which enters the tyre
+//! damper through ė = Aᵀṙ − U̇.
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
 //! MODELS.md §5) with internal step `solver.step`, landing exactly on the
@@ -519,7 +532,9 @@ impl Tatra815 {
         if self.dirty {
             return Err("parameters were changed after initialize(): call initialize() before settle_on_road()".into());
         }
-        self.road = z;
+        if z.iter().all(|v| v.is_finite()) {
+            self.road = z;
+        }
         self.settle(z)
     }
 
