@@ -3,7 +3,9 @@
 //! 0.01 m: 100 km of road), phases, amplitudes, spectra and two inverse real
 //! FFTs; (b) the circular-wheel envelope table at R = 0.5 m, Δx = 0.01 m for
 //! N = 10⁶ and 10⁷ (the time per sample shows linearity); (c) statistics,
-//! periodogram and ISO fit of one 10⁷-sample track. Criterion reports
+//! periodogram and ISO fit of one 10⁷-sample track; (d) Tatra815 driven
+//! 10 s over its internal `iso8608` road (the road at every RK4 stage) next
+//! to the same loop fed held road inputs. Criterion reports
 //! samples per second (`Throughput::Elements`). `benches/numpy_iso8608.py`
 //! times numpy's rfft-based equivalent of (a) for comparison.
 //!
@@ -19,6 +21,10 @@ use wheelroad::road::envelope::envelope;
 use wheelroad::road::iso8608::{generate, RoadClass, RoadSpec};
 use wheelroad::road::stats::{fit_iso, periodogram, Stats};
 use wheelroad::road::Track;
+use wheelroad::study::pavement;
+use wheelroad::vehicle::tatra815::Tatra815;
+
+mod common;
 
 const DX: f64 = 0.01;
 
@@ -79,5 +85,43 @@ fn statistics(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, generation, envelopes, statistics);
+fn internal_road(c: &mut Criterion) {
+    use wheelroad::model::Model;
+    let mut g = c.benchmark_group("tatra815_10s_road");
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    let steps = if std::env::args().any(|a| a == "--bench") { 10_000 } else { 10 };
+    let h = common::H;
+    let roads = common::road_table(steps);
+    g.bench_function("held_inputs", |b| {
+        b.iter(|| {
+            let mut m = Tatra815::default();
+            m.initialize(0.0).unwrap();
+            let mut acc = 0.0;
+            for (k, z) in roads.iter().enumerate() {
+                m.set_road(*z);
+                m.do_step(k as f64 * h, h).unwrap();
+                acc += m.tyre_forces()[0];
+            }
+            black_box(acc)
+        })
+    });
+    // The pavement-load study's model: class C inside the model (built once, outside the loop).
+    let cfg = pavement::Config::default();
+    let built = pavement::model(&cfg, RoadClass::C).unwrap();
+    g.bench_function("internal_iso8608", |b| {
+        b.iter(|| {
+            let mut m = built.clone();
+            m.initialize(0.0).unwrap(); // settles again; the road is not rebuilt
+            let mut acc = 0.0;
+            for k in 0..steps {
+                m.do_step(k as f64 * h, h).unwrap();
+                acc += m.tyre_forces()[0];
+            }
+            black_box(acc)
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, generation, envelopes, statistics, internal_road);
 criterion_main!(benches);

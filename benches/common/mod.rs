@@ -1,4 +1,6 @@
 //! Set-up shared by the benchmarks.
+// Each bench uses part of it.
+#![allow(dead_code)]
 
 use std::path::PathBuf;
 

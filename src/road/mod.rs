@@ -138,49 +138,45 @@ impl Profile {
     /// Height of `track` at `x`, linear between samples; periodic wrap for a
     /// periodic profile, the end values beyond the ends otherwise.
     pub fn height(&self, track: Track, x: f64) -> f64 {
-        let z = self.track(track);
-        let n = z.len();
-        if n == 0 {
-            return 0.0;
-        }
-        let t = (x - self.x0) / self.dx;
-        if self.periodic {
-            let t = t.rem_euclid(n as f64);
-            let i = (t.floor() as usize).min(n - 1);
-            let f = t - i as f64;
-            let j = if i + 1 == n { 0 } else { i + 1 };
-            z[i] + f * (z[j] - z[i])
-        } else if t <= 0.0 {
-            z[0]
-        } else if t >= (n - 1) as f64 {
-            z[n - 1]
-        } else {
-            let i = t.floor() as usize;
-            let f = t - i as f64;
-            z[i] + f * (z[i + 1] - z[i])
-        }
+        self.height_slope(track, x).0
     }
 
     /// Slope ∂z/∂x of `track` at `x` for the same linear interpolation as
     /// [`Profile::height`]: the slope of the segment containing x (right-
     /// continuous at samples); 0 beyond the ends of a non-periodic profile.
     pub fn slope(&self, track: Track, x: f64) -> f64 {
+        self.height_slope(track, x).1
+    }
+
+    /// [`Profile::height`] and [`Profile::slope`] in one lookup (what a
+    /// vehicle model needs at every integration stage).
+    #[inline]
+    pub fn height_slope(&self, track: Track, x: f64) -> (f64, f64) {
         let z = self.track(track);
         let n = z.len();
-        if n < 2 {
-            return 0.0;
+        if n == 0 {
+            return (0.0, 0.0);
         }
         let t = (x - self.x0) / self.dx;
         if self.periodic {
-            let t = t.rem_euclid(n as f64);
+            let nf = n as f64;
+            // Inside the first period rem_euclid is the identity: skip its fmod.
+            let t = if (0.0..nf).contains(&t) { t } else { t.rem_euclid(nf) };
             let i = (t.floor() as usize).min(n - 1);
+            let f = t - i as f64;
             let j = if i + 1 == n { 0 } else { i + 1 };
-            (z[j] - z[i]) / self.dx
-        } else if t < 0.0 || t >= (n - 1) as f64 {
-            0.0
+            let d = z[j] - z[i];
+            (z[i] + f * d, d / self.dx)
+        } else if t <= 0.0 {
+            let slope = if t == 0.0 && n > 1 { (z[1] - z[0]) / self.dx } else { 0.0 };
+            (z[0], slope)
+        } else if t >= (n - 1) as f64 {
+            (z[n - 1], 0.0)
         } else {
             let i = t.floor() as usize;
-            (z[i + 1] - z[i]) / self.dx
+            let f = t - i as f64;
+            let d = z[i + 1] - z[i];
+            (z[i] + f * d, d / self.dx)
         }
     }
 }

@@ -755,6 +755,15 @@ impl BuiltRoad {
         }
     }
 
+    /// [`BuiltRoad::z`] and [`BuiltRoad::slope`] in one lookup.
+    #[inline]
+    pub fn z_slope(&self, track: Track, x: f64) -> (f64, f64) {
+        match &self.kind {
+            Built::Profile(p) => p.height_slope(track, x),
+            _ => (self.z(track, x), self.slope(track, x)),
+        }
+    }
+
     /// Friction scale μ_s at x (1 except on a deterministic surface).
     pub fn friction_scale(&self, x: f64) -> f64 {
         match &self.kind {

@@ -415,9 +415,9 @@ fn tyre_road(road: &BuiltRoad, offset: &[f64; 6], x_front: f64, v: f64) -> ([f64
     let mut u = [0.0; 6];
     let mut ud = [0.0; 6];
     for j in 0..6 {
-        let x = x_front - offset[j];
-        u[j] = road.z(TYRE_TRACK[j], x);
-        ud[j] = v * road.slope(TYRE_TRACK[j], x);
+        let (z, slope) = road.z_slope(TYRE_TRACK[j], x_front - offset[j]);
+        u[j] = z;
+        ud[j] = v * slope;
     }
     (u, ud)
 }
