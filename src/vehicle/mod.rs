@@ -1,5 +1,6 @@
 //! The vehicle models: plain Rust, no FFI, no I/O (and the split
 //! oscillator, the co-simulation master's test system).
 
+pub mod mis2;
 pub mod oscillator;
 pub mod tatra815;

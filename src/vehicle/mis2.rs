@@ -1,0 +1,1479 @@
+//! MIS-2: planar vehicle, circular tyre and torsional drive line at variable
+//! speed over a road unevenness (MODELS.md §2; Mišún 1990, "Simulation of the
+//! interaction between vehicle wheel and the unevenness of road surface",
+//! Vehicle System Dynamics 19:4).
+//!
+//! One wheel with its share of the vehicle moves forward over a fixed road
+//! (the "real situation" of §2, not the paper's moving road).
+//!
+//! # State (MODELS.md §2, "Degrees of freedom")
+//! y = [x, ẋ, y0, ẏ0, yK, ẏK, φK, φ̇K, φM, φ̇M, u]: forward position of the
+//! wheel centre and body (they move forward together), body vertical, wheel
+//! centre vertical, wheel rotation (positive rolling forward), engine
+//! rotation, and the tangential tyre deflection u (a first-order state).
+//!
+//! # Tyre contact (MODELS.md §2 "Tyre contact", §1.3)
+//! S = (x, yK). C = the point of the road profile nearest to S, searched
+//! within x ± R starting from the envelope table's contact point (§1.3: the
+//! same point for the undeformed wheel). The road is the polyline through
+//! the samples of a uniform grid ([`Grid`]); the distance to a polyline is
+//! exact, so the radial force below is exactly the gradient of ½ k_R ρ² and
+//! the model conserves energy (§2 says why the undeformed contact point of
+//! §1.3 would not: about 1 % of the kinetic energy on a wavy road).
+//! - n = (S − C)/|S − C|, t = (n_y, −n_x); ρ = R − |S − C|;
+//! - F_R = max(0, k_R ρ − b_R (v_S·n)) for ρ > 0, else 0 (unilateral: lift-off);
+//! - v_t = v_S·t − R φ̇K (slip velocity of the rim point at C);
+//! - u̇ = v_t in contact; F_T = k_T u + b_T v_t, limited to |F_T| ≤ μ F_R:
+//!   when the limit is reached the tyre slides, F_T = ±μ F_R and u stops
+//!   growing (u̇ = 0 unless v_t reduces |u|); after every internal step u is
+//!   projected onto |k_T u| ≤ μ F_R (u = 0 out of contact): F_T and u are
+//!   clamped consistently;
+//! - force of the road on the wheel F = F_R n − F_T t; its moment about the
+//!   wheel centre is the contact moment M_C = R F_T on φK.
+//!
+//! The envelope table of §1.3 ([`crate::road::envelope`]) gives the
+//! excitation functions reported as outputs: y_e, the contact arm
+//! R_y = ξ* − x and the contact angle α.
+//!
+//! # Drive line (MODELS.md §2 "The drive line")
+//! Engine inertia J_M, clutch shaft k_S, a massless gearbox of overall ratio
+//! i, half-axle k_HP, wheel. Reduced to the wheel axle the shafts are in
+//! series: k_D = 1/(1/k_HP + 1/(k_S i²)), b_D = 1/(1/b_HP + 1/(b_S i²))
+//! ("damping alike"; a zero damping gives b_D = 0).
+//! M_D = k_D (φM/i − φK) + b_D (φ̇M/i − φ̇K) (half-axle torque), M_S = M_D/i
+//! (clutch-shaft torque), reported also as M_S/M_ref.
+//!
+//! # Equations of motion (MODELS.md §2)
+//! ```text
+//! (M0 + MK) ẍ = F_x
+//! M0 ÿ0 = −M0 g − F_s,           F_s = k0 (y0 − yK − l0) + b0 (ẏ0 − ẏK)
+//! MK ÿK = −MK g + F_s + F_y
+//! JK φ̈K = M_D + R F_T − M_roll − M_brake
+//! J_M φ̈M = M_engine − M_D / i
+//! ```
+//! M_roll = f_r F_R R·s and M_brake = brake.torque·s with
+//! s = tanh(R φ̇K / v_ε): they oppose the wheel's rotation and vanish
+//! smoothly at standstill (no chatter, no sign flip; v_ε =
+//! `vehicle.standstillSpeed`, a choice of this implementation).
+//!
+//! # Start (MODELS.md §2 "Start")
+//! At x = `vehicle.x0`: vertical static equilibrium on the road (yK solved
+//! by bisection so that the vertical tyre force carries (M0 + MK) g with the
+//! nearest-point contact; the suspension's free length l0 = M0 g / k0, so
+//! that y0 = yK at the start: y0 is the height of the body's reference point,
+//! which coincides with the wheel centre in static equilibrium), rolling
+//! without slip at v0 (φ̇K = (v0 t_x)/R, φ̇M = i φ̇K), no drive-line twist,
+//! u = 0. On a flat road every acceleration is then zero.
+//!
+//! # Energy (the invariant of MODELS.md §2 "Checks")
+//! ```text
+//! E = ½(M0+MK)ẋ² + ½M0ẏ0² + ½MKẏK² + ½JKφ̇K² + ½J_Mφ̇M² + g(M0 y0 + MK yK)
+//!   + ½k0(y0 − yK − l0)² + ½k_R ρ² (ρ > 0) + ½k_T u² + ½k_D(φM/i − φK)²
+//! ```
+//! With all damping zero, unlimited friction and no rolling resistance it is
+//! constant; the tests show the RK4 error shrinking with the internal step.
+//!
+//! # Road sources
+//! `inputs`: the input `road.z` is the profile height at the wheel's
+//! leading edge x + R (output `road.previewX`); the FMU keeps the samples it
+//! received (by distance) on its grid (linear between received samples,
+//! the first value held behind the start) and builds the envelope from them.
+//! `surface`: a deterministic surface of [`crate::road::surface`] sampled on
+//! the grid at initialization (spacing `road.grid.dx`, over
+//! `road.grid.length` from 0.5 m + R behind the start; heights beyond are
+//! held). The planar model uses the left track (`Track::Left`).
+//!
+//! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
+//! MODELS.md §5) with internal step `solver.step`; n = ⌈h/solver.step⌉
+//! equal sub-steps land exactly on the communication point. Inputs are
+//! held over a communication step.
+
+// `!(a > b)` is deliberate throughout: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord, clippy::nonminimal_bool)]
+
+use std::sync::Arc;
+
+use crate::model::{
+    Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
+};
+use crate::road::{envelope, Envelope, Profile, Surface, SurfaceKind, Track};
+use crate::solver::rk4_step;
+use crate::vehicle::tatra815::{G, INTEGRATOR};
+
+/// Gear (parameter `drive.gear`): Mišún's 3rd and 5th gear, or any ratio.
+pub static GEAR: EnumType = EnumType {
+    name: "Gear",
+    description: "Overall gear ratio i (gearbox x final drive)",
+    items: &[
+        ("third", "3rd gear: i = 20.5 (Misun)"),
+        ("fifth", "5th gear: i = 5.5 (Misun)"),
+        ("ratio", "The ratio given by drive.ratio"),
+    ],
+};
+
+/// Overall ratios of the gears of [`GEAR`] (third, fifth).
+pub const GEAR_RATIOS: [f64; 2] = [20.5, 5.5];
+
+/// Longitudinal tyre law (parameter `tyre.law`).
+pub static TYRE_LAW: EnumType = EnumType {
+    name: "TyreLaw",
+    description: "Longitudinal tyre law",
+    items: &[(
+        "tangentialSpring",
+        "Tangential spring-damper k_T, b_T with the friction limit mu*F_R (Misun); the Magic Formula is to come",
+    )],
+};
+
+/// Where the road comes from (parameter `road.source`).
+pub static ROAD_SOURCE: EnumType = EnumType {
+    name: "RoadSource",
+    description: "Source of the road profile under the wheel",
+    items: &[
+        ("inputs", "The input road.z is the profile height at road.previewX = x + R (the wheel's leading edge)"),
+        ("iso8608", "An ISO 8608 random profile built inside the FMU"),
+        ("surface", "A deterministic surface (road.surface.*) built inside the FMU"),
+        ("file", "A profile file (CSV or OpenCRG) read by the FMU"),
+    ],
+};
+
+/// Deterministic surface types (parameter `road.surface.type`).
+pub static SURFACE_TYPE: EnumType = EnumType {
+    name: "SurfaceType",
+    description: "Deterministic road surface (MODELS.md 1.2)",
+    items: &[
+        ("flat", "z = offset"),
+        ("step", "Step of road.surface.height at road.surface.start (a vertical edge)"),
+        ("rampUp", "Inclined plane rising road.surface.height over road.surface.length from road.surface.start"),
+        ("rampDown", "Inclined plane falling road.surface.height over road.surface.length"),
+        ("plank", "Rectangular bump road.surface.height x road.surface.length"),
+        ("potHole", "Rectangular hole of depth road.surface.height (positive) and length road.surface.length"),
+        ("roof", "Triangular obstacle road.surface.height high, road.surface.length long"),
+        ("sine", "Sine of amplitude road.surface.height, wave length road.surface.length, road.surface.waves waves"),
+    ],
+};
+
+// ---------------------------------------------------------------------------
+// Parameters: one table of Real parameters (index, name, unit, default, rule)
+// ---------------------------------------------------------------------------
+
+/// How a Real parameter is checked where it is set.
+#[derive(Clone, Copy)]
+enum Rule {
+    Positive,
+    NonNegative,
+    Any,
+}
+
+struct PDef {
+    name: &'static str,
+    unit: &'static str,
+    text: &'static str,
+    default: f64,
+    rule: Rule,
+    max: Option<f64>,
+    display: Option<&'static str>,
+}
+
+const fn pd(name: &'static str, unit: &'static str, default: f64, rule: Rule, text: &'static str) -> PDef {
+    PDef { name, unit, text, default, rule, max: None, display: None }
+}
+
+// Indices of the Real parameters.
+const M0: usize = 0;
+const MK: usize = 1;
+const JK: usize = 2;
+const RW: usize = 3;
+const K0: usize = 4;
+const B0: usize = 5;
+const KR: usize = 6;
+const BR: usize = 7;
+const KT: usize = 8;
+const BT: usize = 9;
+const MU: usize = 10;
+const FR: usize = 11;
+const JM: usize = 12;
+const KHP: usize = 13;
+const BHP: usize = 14;
+const KS: usize = 15;
+const BS: usize = 16;
+const RATIO: usize = 17;
+const MREF: usize = 18;
+const V0: usize = 19;
+const X0: usize = 20;
+const VEPS: usize = 21;
+const STEP: usize = 22;
+const S_HEIGHT: usize = 23;
+const S_LENGTH: usize = 24;
+const S_START: usize = 25;
+const S_OFFSET: usize = 26;
+const S_WAVES: usize = 27;
+const GRID_DX: usize = 28;
+const GRID_LEN: usize = 29;
+const NPF: usize = 30;
+
+/// The Real parameters in table order. Defaults: MODELS.md §2 table (an
+/// empty 4x2 heavy truck, Mišún); damping, friction and rolling resistance
+/// are not in the source (the §2 suggestions or stated choices).
+const PARAMS: [PDef; NPF] = [
+    pd("body.mass", "kg", 5000.0, Rule::Positive, "Sprung mass M0"),
+    pd("wheel.mass", "kg", 448.0, Rule::Positive, "Wheel (unsprung) mass MK"),
+    pd("wheel.inertia", "kg.m2", 44.0, Rule::Positive, "Wheel moment of inertia JK"),
+    PDef { max: Some(5.0), ..pd("wheel.radius", "m", 0.5, Rule::Positive, "Wheel radius R") },
+    pd("suspension.k", "N/m", 141_500.0, Rule::Positive, "Suspension stiffness k0"),
+    pd("suspension.c", "N.s/m", 16_000.0, Rule::NonNegative, "Suspension damping b0 (not in the source; MODELS.md 2)"),
+    pd("tyre.radial.k", "N/m", 1_200_000.0, Rule::Positive, "Tyre radial stiffness k_R"),
+    pd(
+        "tyre.radial.c",
+        "N.s/m",
+        2_300.0,
+        Rule::NonNegative,
+        "Tyre radial damping b_R (not in the source; MODELS.md 2)",
+    ),
+    pd("tyre.tangential.k", "N/m", 180_000.0, Rule::Positive, "Tyre tangential stiffness k_T"),
+    pd("tyre.tangential.c", "N.s/m", 1_000.0, Rule::NonNegative, "Tyre tangential damping b_T (not in the source)"),
+    pd("tyre.friction", "1", 0.8, Rule::NonNegative, "Friction coefficient mu: |F_T| <= mu*F_R"),
+    pd(
+        "tyre.rollingResistance",
+        "1",
+        0.007,
+        Rule::NonNegative,
+        "Rolling resistance coefficient f_r: M_roll = f_r*F_R*R",
+    ),
+    pd("drive.engine.inertia", "kg.m2", 2.87, Rule::Positive, "Engine-side inertia J_M"),
+    pd("drive.halfAxle.k", "N.m/rad", 32_165.0, Rule::Positive, "Half-axle torsional stiffness k_HP (wheel side)"),
+    pd(
+        "drive.halfAxle.c",
+        "N.m.s/rad",
+        100.0,
+        Rule::NonNegative,
+        "Half-axle torsional damping b_HP (not in the source)",
+    ),
+    pd("drive.clutch.k", "N.m/rad", 1_000_000.0, Rule::Positive, "Clutch-shaft torsional stiffness k_S (engine side)"),
+    pd(
+        "drive.clutch.c",
+        "N.m.s/rad",
+        10.0,
+        Rule::NonNegative,
+        "Clutch-shaft torsional damping b_S (not in the source)",
+    ),
+    pd("drive.ratio", "1", 20.5, Rule::Positive, "Overall gear ratio i used when drive.gear = ratio"),
+    pd(
+        "drive.referenceTorque",
+        "N.m",
+        1000.0,
+        Rule::Positive,
+        "Engine static torque M_ref, the reference of drive stress",
+    ),
+    PDef {
+        max: Some(100.0),
+        display: Some("km/h"),
+        ..pd("vehicle.speed0", "m/s", 10.0 / 3.6, Rule::NonNegative, "Initial forward speed v0 (10 km/h)")
+    },
+    pd("vehicle.x0", "m", 0.0, Rule::Any, "Initial position of the wheel centre"),
+    pd(
+        "vehicle.standstillSpeed",
+        "m/s",
+        0.05,
+        Rule::Positive,
+        "Speed v_eps below which rolling resistance and brake torque fade out: factor tanh(R*omega/v_eps)",
+    ),
+    PDef { max: Some(0.1), ..pd("solver.step", "s", 1e-4, Rule::Positive, "Internal fixed integration step (RK4)") },
+    pd(
+        "road.surface.height",
+        "m",
+        0.05,
+        Rule::Any,
+        "Surface height: step height, ramp rise, plank height, pot-hole depth (positive), roof height, sine amplitude",
+    ),
+    pd(
+        "road.surface.length",
+        "m",
+        0.5,
+        Rule::Positive,
+        "Surface length: ramp run, plank/pot-hole/roof length, sine wave length",
+    ),
+    pd("road.surface.start", "m", 1.0, Rule::Any, "Where the obstacle begins"),
+    pd("road.surface.offset", "m", 0.0, Rule::Any, "Height offset of the whole surface"),
+    pd("road.surface.waves", "1", 3.0, Rule::Positive, "Number of sine waves"),
+    PDef {
+        max: Some(0.1),
+        ..pd("road.grid.dx", "m", 1e-3, Rule::Positive, "Spacing of the wheel's road grid (surface sampling, inputs)")
+    },
+    PDef {
+        max: Some(100_000.0),
+        ..pd("road.grid.length", "m", 100.0, Rule::Positive, "Length of the surface grid ahead of the start")
+    },
+];
+
+// Indices of the Integer/Enumeration parameters.
+const GEAR_I: usize = 0;
+const SOURCE: usize = 1;
+const SURFACE: usize = 2;
+const LAW: usize = 3;
+const INTEGR: usize = 4;
+const MAXSUB: usize = 5;
+const NPI: usize = 6;
+const PI_DEFAULT: [i32; NPI] = [1, 1, 1, 1, 1, 0];
+
+/// Source items (1-based, [`ROAD_SOURCE`]).
+const SRC_INPUTS: i32 = 1;
+const SRC_SURFACE: i32 = 3;
+
+/// Number of states.
+const NS: usize = 11;
+const X: usize = 0;
+const VX: usize = 1;
+const Y0: usize = 2;
+const VY0: usize = 3;
+const YK: usize = 4;
+const VYK: usize = 5;
+const PK: usize = 6;
+const WK: usize = 7;
+const PM: usize = 8;
+const WM: usize = 9;
+const U: usize = 10;
+
+// ---------------------------------------------------------------------------
+// The road grid and the nearest-point search
+// ---------------------------------------------------------------------------
+
+/// Samples per block of the block maxima that prune the nearest-point search.
+const BLOCK: usize = 16;
+
+/// A road profile on a uniform grid x_k = x0 + k·dx, taken as the polyline
+/// through its samples, held flat beyond both ends.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grid {
+    /// Position of the first sample [m].
+    pub x0: f64,
+    /// Spacing [m].
+    pub dx: f64,
+    /// Heights [m].
+    pub z: Vec<f64>,
+    /// Maximum height of the samples of each block of segments
+    /// [bB, (b+1)B] (both ends), B = [`BLOCK`].
+    bmax: Vec<f64>,
+}
+
+/// The road point nearest to the wheel centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Nearest {
+    /// Contact point C.
+    pub cx: f64,
+    pub cy: f64,
+    /// |S − C|.
+    pub dist: f64,
+}
+
+impl Grid {
+    /// A grid from samples (at least one).
+    pub fn new(x0: f64, dx: f64, z: Vec<f64>) -> Grid {
+        let mut g = Grid { x0, dx, z, bmax: Vec::new() };
+        g.rebuild_blocks(0);
+        g
+    }
+
+    fn blocks(&self) -> usize {
+        if self.z.len() < 2 {
+            0
+        } else {
+            (self.z.len() - 2) / BLOCK + 1
+        }
+    }
+
+    fn rebuild_blocks(&mut self, from: usize) {
+        self.bmax.truncate(from);
+        let n = self.z.len();
+        for b in from..self.blocks() {
+            let hi = ((b + 1) * BLOCK).min(n - 1);
+            self.bmax.push(self.z[b * BLOCK..=hi].iter().fold(f64::NEG_INFINITY, |a, &v| a.max(v)));
+        }
+    }
+
+    /// Appends a sample at x0 + len·dx.
+    pub fn push(&mut self, z: f64) {
+        self.z.push(z);
+        let n = self.z.len();
+        if n >= 2 {
+            self.rebuild_blocks(((n - 2) / BLOCK).saturating_sub(1));
+        }
+    }
+
+    /// Position of the last sample.
+    pub fn x_end(&self) -> f64 {
+        self.x0 + (self.z.len() - 1) as f64 * self.dx
+    }
+
+    /// Height at x: linear between samples, the end values beyond the ends.
+    pub fn height(&self, x: f64) -> f64 {
+        let n = self.z.len();
+        let t = (x - self.x0) / self.dx;
+        if !(t > 0.0) {
+            return self.z[0];
+        }
+        if t >= (n - 1) as f64 {
+            return self.z[n - 1];
+        }
+        let i = t.floor() as usize;
+        let f = t - i as f64;
+        self.z[i] + f * (self.z[i + 1] - self.z[i])
+    }
+
+    fn segment_index(&self, x: f64) -> usize {
+        let n = self.z.len();
+        if n < 2 {
+            return 0;
+        }
+        let t = ((x - self.x0) / self.dx).floor();
+        if !(t > 0.0) {
+            0
+        } else {
+            (t as usize).min(n - 2)
+        }
+    }
+
+    /// The point of the polyline (with its flat continuations) nearest to
+    /// S = (sx, sy), searched within sx ± `reach` and starting from the
+    /// segment containing `guess_x` (the envelope's contact point).
+    ///
+    /// Exact: every segment that could hold a nearer point is examined; a
+    /// block (or segment) is skipped only when its distance bound
+    /// hypot(horizontal gap, max(0, sy − its highest sample)) is not below
+    /// the best distance found so far. Ties keep the first point found.
+    pub fn nearest(&self, sx: f64, sy: f64, guess_x: f64, reach: f64) -> Nearest {
+        let n = self.z.len();
+        let (x0, dx) = (self.x0, self.dx);
+        let mut best = (f64::INFINITY, sx, sy);
+        let consider = |cx: f64, cy: f64, best: &mut (f64, f64, f64)| {
+            let d2 = (sx - cx) * (sx - cx) + (sy - cy) * (sy - cy);
+            if d2 < best.0 {
+                *best = (d2, cx, cy);
+            }
+        };
+        let seg = |i: usize| -> (f64, f64) {
+            let (xa, za) = (x0 + i as f64 * dx, self.z[i]);
+            let dz = self.z[i + 1] - za;
+            let s = (((sx - xa) * dx + (sy - za) * dz) / (dx * dx + dz * dz)).clamp(0.0, 1.0);
+            (xa + s * dx, za + s * dz)
+        };
+        if n >= 2 {
+            let g = self.segment_index(guess_x);
+            for i in g.saturating_sub(1)..=(g + 1).min(n - 2) {
+                let (cx, cy) = seg(i);
+                consider(cx, cy, &mut best);
+            }
+        }
+        // The flat continuations beyond the ends.
+        consider(sx.min(x0), self.z[0], &mut best);
+        consider(sx.max(self.x_end()), self.z[n - 1], &mut best);
+        if n >= 2 {
+            let d = best.0.sqrt().min(reach);
+            let (ilo, ihi) = (self.segment_index(sx - d), self.segment_index(sx + d));
+            for b in ilo / BLOCK..=ihi / BLOCK {
+                let (xa, xb) = (x0 + (b * BLOCK) as f64 * dx, x0 + (((b + 1) * BLOCK).min(n - 1)) as f64 * dx);
+                let gx = (xa - sx).max(sx - xb).max(0.0);
+                let gy = (sy - self.bmax[b]).max(0.0);
+                if gx * gx + gy * gy >= best.0 {
+                    continue;
+                }
+                for i in (b * BLOCK).max(ilo)..=((b + 1) * BLOCK - 1).min(ihi) {
+                    let xa = x0 + i as f64 * dx;
+                    let gx = (xa - sx).max(sx - (xa + dx)).max(0.0);
+                    let gy = (sy - self.z[i].max(self.z[i + 1])).max(0.0);
+                    if gx * gx + gy * gy >= best.0 {
+                        continue;
+                    }
+                    let (cx, cy) = seg(i);
+                    consider(cx, cy, &mut best);
+                }
+            }
+        }
+        Nearest { cx: best.1, cy: best.2, dist: best.0.sqrt() }
+    }
+
+    /// The grid as a (non-periodic, single-track) profile.
+    fn profile(&self, lo: usize, hi: usize) -> Result<Profile, String> {
+        Profile::from_samples(self.x0 + lo as f64 * self.dx, self.dx, self.z[lo..=hi].to_vec(), None)
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// The envelope quantities at one position (MODELS.md §1.3).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct EnvelopePoint {
+    /// y_e: centre height of the undeformed wheel resting on the profile.
+    pub ye: f64,
+    /// Contact point ξ* of the undeformed wheel.
+    pub contact_x: f64,
+    /// Contact arm R_y = ξ* − x.
+    pub arm: f64,
+    /// Contact angle α = atan2(R_y, R_x).
+    pub angle: f64,
+}
+
+/// The road as the model sees it: the grid, its envelope table (built once
+/// for a road known in advance) and, for source `inputs`, the last sample
+/// received.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadTable {
+    pub grid: Grid,
+    /// The envelope table on the grid (None for source `inputs`: the
+    /// envelope is then computed from the samples around the wheel).
+    pub env: Option<Envelope>,
+    /// Last received (x, z) for source `inputs`.
+    pub received: Option<(f64, f64)>,
+}
+
+impl RoadTable {
+    fn from_grid(grid: Grid, radius: f64) -> Result<RoadTable, String> {
+        let prof = grid.profile(0, grid.z.len() - 1)?;
+        let env = envelope(&prof, Track::Left, radius).map_err(|e| e.to_string())?;
+        Ok(RoadTable { grid, env: Some(env), received: None })
+    }
+
+    /// A road known in advance: `z(x)` sampled at x_k = x_start + k·dx over
+    /// `length`, with its envelope table for wheel radius `radius`.
+    pub fn sampled(z: impl Fn(f64) -> f64, x_start: f64, length: f64, dx: f64, radius: f64) -> Result<Self, String> {
+        let n = (length / dx).round() as usize + 1;
+        if n > 20_000_000 {
+            return Err(format!(
+                "the road grid would have {n} samples (more than 2e7): raise road.grid.dx or shorten road.grid.length"
+            ));
+        }
+        let zs: Vec<f64> = (0..n).map(|k| z(x_start + k as f64 * dx)).collect();
+        Self::from_grid(Grid::new(x_start, dx, zs), radius)
+    }
+
+    /// A road given as a profile (its left track, resampled when its
+    /// spacing is not `dx`... it is taken on its own grid).
+    pub fn from_profile(p: &Profile, radius: f64) -> Result<Self, String> {
+        Self::from_grid(Grid::new(p.x0, p.dx, p.track(Track::Left).to_vec()), radius)
+    }
+
+    /// Source `inputs` at the start: the grid from x_start − R − 2dx to
+    /// x_start + R, flat at the first received height `z`.
+    fn inputs(x_start: f64, radius: f64, dx: f64, z: f64) -> RoadTable {
+        let x0 = x_start - radius - 2.0 * dx;
+        let n = ((2.0 * radius + 2.0 * dx) / dx).floor() as usize + 1;
+        RoadTable { grid: Grid::new(x0, dx, vec![z; n]), env: None, received: Some((x_start + radius, z)) }
+    }
+
+    /// Source `inputs`: a sample z at xp (ignored unless beyond the last one);
+    /// grid points up to xp are filled linearly from the previous sample.
+    fn ingest(&mut self, xp: f64, z: f64) {
+        let Some((xr, zr)) = self.received else { return };
+        if !(xp > xr) {
+            return;
+        }
+        loop {
+            let xk = self.grid.x0 + self.grid.z.len() as f64 * self.grid.dx;
+            if xk > xp {
+                break;
+            }
+            self.grid.push(zr + (xk - xr) / (xp - xr) * (z - zr));
+        }
+        self.received = Some((xp, z));
+    }
+
+    /// Where the contact search starts for a wheel centre at x.
+    fn guess(&self, x: f64, fallback: f64) -> f64 {
+        match &self.env {
+            Some(e) => {
+                let k = ((x - e.x0) / e.dx).round().clamp(0.0, (e.ye.len() - 1) as f64) as usize;
+                e.contact_x[k]
+            }
+            None => fallback,
+        }
+    }
+
+    /// y_e, contact point, arm and angle at x (§1.3): from the table
+    /// (y_e interpolated, the contact of the nearest entry), or for source
+    /// `inputs` from the envelope of the samples within x ± R.
+    pub fn envelope_at(&self, x: f64, radius: f64) -> Result<EnvelopePoint, String> {
+        let from = |e: &Envelope, x: f64| {
+            let k = ((x - e.x0) / e.dx).round().clamp(0.0, (e.ye.len() - 1) as f64) as usize;
+            EnvelopePoint { ye: e.height_at(x), contact_x: e.contact_x[k], arm: e.ry[k], angle: e.alpha[k] }
+        };
+        match &self.env {
+            Some(e) => Ok(from(e, x)),
+            None => {
+                let g = &self.grid;
+                let n = g.z.len();
+                let idx = |x: f64| ((x - g.x0) / g.dx).floor().clamp(0.0, (n - 1) as f64) as usize;
+                let (lo, hi) = (idx(x - radius).saturating_sub(1), (idx(x + radius) + 2).min(n - 1));
+                let e = envelope(&g.profile(lo, hi)?, Track::Left, radius).map_err(|e| e.to_string())?;
+                Ok(from(&e, x))
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The physics
+// ---------------------------------------------------------------------------
+
+/// The parameters the right-hand side needs, with the derived drive line.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Phys {
+    m0: f64,
+    mk: f64,
+    jk: f64,
+    r: f64,
+    k0: f64,
+    b0: f64,
+    kr: f64,
+    br: f64,
+    kt: f64,
+    bt: f64,
+    mu: f64,
+    fr: f64,
+    jm: f64,
+    i: f64,
+    kd: f64,
+    bd: f64,
+    l0: f64,
+    veps: f64,
+}
+
+impl Phys {
+    fn of(p: &[f64; NPF], ratio: f64) -> Phys {
+        let i2 = ratio * ratio;
+        // Shafts in series reduced to the wheel axle (MODELS.md §2).
+        let series = |a: f64, b: f64| if a > 0.0 && b > 0.0 { 1.0 / (1.0 / a + 1.0 / b) } else { 0.0 };
+        Phys {
+            m0: p[M0],
+            mk: p[MK],
+            jk: p[JK],
+            r: p[RW],
+            k0: p[K0],
+            b0: p[B0],
+            kr: p[KR],
+            br: p[BR],
+            kt: p[KT],
+            bt: p[BT],
+            mu: p[MU],
+            fr: p[FR],
+            jm: p[JM],
+            i: ratio,
+            kd: series(p[KHP], p[KS] * i2),
+            bd: series(p[BHP], p[BS] * i2),
+            l0: p[M0] * G / p[K0],
+            veps: p[VEPS],
+        }
+    }
+}
+
+/// Everything computed at one state: contact, forces, derivatives.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Eval {
+    /// Contact point C (nearest road point).
+    pub cx: f64,
+    pub cy: f64,
+    /// Unit normal n from C to the wheel centre.
+    pub nx: f64,
+    pub ny: f64,
+    /// Radial deflection ρ = R − |S − C|.
+    pub rho: f64,
+    /// Radial force F_R ≥ 0.
+    pub fr: f64,
+    /// Tangential force F_T.
+    pub ft: f64,
+    /// Slip velocity v_t.
+    pub vt: f64,
+    pub in_contact: bool,
+    pub sliding: bool,
+    /// Force of the road on the wheel F = F_R n − F_T t.
+    pub fx: f64,
+    pub fy: f64,
+    /// Half-axle torque M_D.
+    pub md: f64,
+    /// State derivative.
+    pub dy: [f64; NS],
+}
+
+/// The right-hand side of MODELS.md §2 at state y with engine torque `te`
+/// and brake torque `tb` (see the module documentation).
+fn eval(ph: &Phys, road: &RoadTable, guess_x: f64, y: &[f64; NS], te: f64, tb: f64) -> Eval {
+    let (sx, sy) = (y[X], y[YK]);
+    let c = road.grid.nearest(sx, sy, road.guess(sx, guess_x), ph.r);
+    let dist = c.dist.max(1e-300);
+    let (nx, ny) = ((sx - c.cx) / dist, (sy - c.cy) / dist);
+    let (tx, ty) = (ny, -nx);
+    let rho = ph.r - c.dist;
+    let vn = y[VX] * nx + y[VYK] * ny;
+    let vt = y[VX] * tx + y[VYK] * ty - ph.r * y[WK];
+    let in_contact = rho > 0.0;
+    let fr = if in_contact { (ph.kr * rho - ph.br * vn).max(0.0) } else { 0.0 };
+    let lim = ph.mu * fr;
+    let trial = ph.kt * y[U] + ph.bt * vt;
+    let (ft, du, sliding) = if !in_contact {
+        (0.0, 0.0, false)
+    } else if trial.abs() <= lim {
+        (trial, vt, false)
+    } else {
+        // Sliding: the force is the limit; u no longer grows.
+        (lim.copysign(trial), if y[U] * vt < 0.0 { vt } else { 0.0 }, true)
+    };
+    let fx = fr * nx - ft * tx;
+    let fy = fr * ny - ft * ty;
+    let fs = ph.k0 * (y[Y0] - y[YK] - ph.l0) + ph.b0 * (y[VY0] - y[VYK]);
+    let md = ph.kd * (y[PM] / ph.i - y[PK]) + ph.bd * (y[WM] / ph.i - y[WK]);
+    let s = (ph.r * y[WK] / ph.veps).tanh();
+    let m_roll = ph.fr * fr * ph.r * s;
+    let m_brake = tb * s;
+    let mut dy = [0.0; NS];
+    dy[X] = y[VX];
+    dy[VX] = fx / (ph.m0 + ph.mk);
+    dy[Y0] = y[VY0];
+    dy[VY0] = -G - fs / ph.m0;
+    dy[YK] = y[VYK];
+    dy[VYK] = -G + (fs + fy) / ph.mk;
+    dy[PK] = y[WK];
+    dy[WK] = (md + ph.r * ft - m_roll - m_brake) / ph.jk;
+    dy[PM] = y[WM];
+    dy[WM] = (te - md / ph.i) / ph.jm;
+    dy[U] = du;
+    Eval { cx: c.cx, cy: c.cy, nx, ny, rho, fr, ft, vt, in_contact, sliding, fx, fy, md, dy }
+}
+
+/// Total mechanical energy at state y (module documentation, "Energy").
+fn energy(ph: &Phys, y: &[f64; NS], rho: f64) -> f64 {
+    let ke = 0.5 * (ph.m0 + ph.mk) * y[VX] * y[VX]
+        + 0.5 * ph.m0 * y[VY0] * y[VY0]
+        + 0.5 * ph.mk * y[VYK] * y[VYK]
+        + 0.5 * ph.jk * y[WK] * y[WK]
+        + 0.5 * ph.jm * y[WM] * y[WM];
+    let s = y[Y0] - y[YK] - ph.l0;
+    let tw = y[PM] / ph.i - y[PK];
+    let pe = G * (ph.m0 * y[Y0] + ph.mk * y[YK])
+        + 0.5 * ph.k0 * s * s
+        + if rho > 0.0 { 0.5 * ph.kr * rho * rho } else { 0.0 }
+        + 0.5 * ph.kt * y[U] * y[U]
+        + 0.5 * ph.kd * tw * tw;
+    ke + pe
+}
+
+/// The outputs at the current state.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub e: Eval,
+    pub env: EnvelopePoint,
+    pub road_height: f64,
+    pub energy: f64,
+}
+
+/// Everything derived at initialization from the parameters.
+#[derive(Clone, Debug)]
+struct Derived {
+    /// The parameters these were built from.
+    p: [f64; NPF],
+    pi: [i32; NPI],
+    ph: Phys,
+    /// Static radial load (M0 + MK) g.
+    weight: f64,
+}
+
+/// The MIS-2 model. See the module documentation for the equations.
+#[derive(Clone, Debug)]
+pub struct Mis2 {
+    p: [f64; NPF],
+    pi: [i32; NPI],
+    // inputs
+    engine_torque: f64,
+    brake_torque: f64,
+    road_z: f64,
+    // state
+    time: f64,
+    y: [f64; NS],
+    dirty: bool,
+    /// Where the contact search starts when the road has no envelope table.
+    guess_x: f64,
+    d: Derived,
+    road: Arc<RoadTable>,
+    /// A road given in Rust ([`Mis2::set_profile`]): overrides `road.source`.
+    custom: Option<Arc<RoadTable>>,
+    out: Outputs,
+}
+
+impl Default for Mis2 {
+    fn default() -> Self {
+        Self::new(&Context::default())
+    }
+}
+
+fn defaults() -> [f64; NPF] {
+    std::array::from_fn(|k| PARAMS[k].default)
+}
+
+impl Mis2 {
+    /// Sets a Real parameter by its table name (for studies and tests);
+    /// the value is checked like fmi2SetReal checks it.
+    pub fn set_parameter(&mut self, name: &str, v: f64) -> Result<(), String> {
+        let k =
+            PARAMS.iter().position(|d| d.name == name).ok_or_else(|| format!("Mis2 has no Real parameter {name}"))?;
+        check_value(&PARAMS[k], v)?;
+        self.p[k] = v;
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// A Real parameter by its table name.
+    pub fn parameter(&self, name: &str) -> Option<f64> {
+        PARAMS.iter().position(|d| d.name == name).map(|k| self.p[k])
+    }
+
+    /// Sets an enumeration/integer parameter by name to an item name or number.
+    pub fn set_choice(&mut self, name: &str, item: &str) -> Result<(), String> {
+        let (k, ty) = match name {
+            "drive.gear" => (GEAR_I, Some(&GEAR)),
+            "road.source" => (SOURCE, Some(&ROAD_SOURCE)),
+            "road.surface.type" => (SURFACE, Some(&SURFACE_TYPE)),
+            "tyre.law" => (LAW, Some(&TYRE_LAW)),
+            "solver.integrator" => (INTEGR, Some(&INTEGRATOR)),
+            "solver.maxSubSteps" => (MAXSUB, None),
+            _ => return Err(format!("Mis2 has no enumeration parameter {name}")),
+        };
+        let v = match ty {
+            Some(t) => t
+                .value_of(item)
+                .or_else(|| item.parse().ok().filter(|v| t.contains(*v)))
+                .ok_or_else(|| format!("{name} = {item:?} is not an item of {}", t.name))?,
+            None => item.parse().map_err(|_| format!("{name} = {item:?} is not an integer"))?,
+        };
+        self.pi[k] = v;
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// Drives over a road given in Rust (its left track), instead of
+    /// `road.source`; takes effect at the next [`Model::initialize`].
+    pub fn set_profile(&mut self, p: &Profile) -> Result<(), String> {
+        self.custom = Some(Arc::new(RoadTable::from_profile(p, self.p[RW])?));
+        self.dirty = true;
+        Ok(())
+    }
+
+    /// Sets the inputs: engine torque [N·m], brake torque [N·m] (≥ 0).
+    pub fn set_torques(&mut self, engine: f64, brake: f64) {
+        self.engine_torque = engine;
+        self.brake_torque = brake;
+    }
+
+    /// Sets the input road.z [m] (source `inputs`: the height at road.previewX).
+    pub fn set_road_z(&mut self, z: f64) {
+        self.road_z = z;
+    }
+
+    /// The outputs at the current state.
+    pub fn outputs(&self) -> &Outputs {
+        &self.out
+    }
+
+    /// The state y = [x, ẋ, y0, ẏ0, yK, ẏK, φK, φ̇K, φM, φ̇M, u].
+    pub fn state(&self) -> [f64; NS] {
+        self.y
+    }
+
+    /// The overall gear ratio in use.
+    pub fn ratio(&self) -> f64 {
+        self.d.ph.i
+    }
+
+    /// M_S/M_ref of a clutch torque.
+    pub fn reference_torque(&self) -> f64 {
+        self.d.p[MREF]
+    }
+
+    /// The leading edge of the wheel, where source `inputs` reads road.z.
+    pub fn preview_x(&self) -> f64 {
+        self.y[X] + self.d.ph.r
+    }
+
+    /// The road the wheel is on.
+    pub fn road(&self) -> &RoadTable {
+        &self.road
+    }
+
+    fn ratio_of(p: &[f64; NPF], pi: &[i32; NPI]) -> f64 {
+        match pi[GEAR_I] {
+            1 => GEAR_RATIOS[0],
+            2 => GEAR_RATIOS[1],
+            _ => p[RATIO],
+        }
+    }
+
+    /// The deterministic surface of the `road.surface.*` parameters.
+    fn surface(&self) -> Result<Surface, String> {
+        let p = &self.p;
+        let (h, len, x0) = (p[S_HEIGHT], p[S_LENGTH], p[S_START]);
+        let kind = match self.pi[SURFACE] {
+            1 => SurfaceKind::Flat,
+            2 => SurfaceKind::Step { height: h, x0 },
+            3 | 4 => {
+                let sign = if self.pi[SURFACE] == 3 { 1.0 } else { -1.0 };
+                if !(h > 0.0) {
+                    return Err(format!("road.surface.height = {h} m: a ramp needs a rise > 0"));
+                }
+                SurfaceKind::Ramp { slope: sign * h / len, height: h, x0 }
+            }
+            5 => SurfaceKind::Plank { height: h, length: len, bevel: None, x0 },
+            6 => SurfaceKind::PotHole { depth: h, length: len, x0 },
+            7 => SurfaceKind::Roof { height: h, length: len, x0 },
+            8 => SurfaceKind::Sine { amplitude: h, wavelength: len, x0, waves: Some(p[S_WAVES]) },
+            v => return Err(format!("road.surface.type = {v} is not an item of SurfaceType")),
+        };
+        let mut s = Surface::new(kind).map_err(|e| e.to_string())?;
+        s.offset = p[S_OFFSET];
+        Ok(s)
+    }
+
+    /// Builds the road at initialization (the one function to switch to
+    /// `road::source` when it lands).
+    fn build_road(&self) -> Result<Arc<RoadTable>, String> {
+        let (r, dx, xs) = (self.p[RW], self.p[GRID_DX], self.p[X0]);
+        if let Some(c) = &self.custom {
+            return Ok(c.clone());
+        }
+        match self.pi[SOURCE] {
+            SRC_INPUTS => Ok(Arc::new(RoadTable::inputs(xs, r, dx, self.road_z))),
+            SRC_SURFACE => {
+                let s = self.surface()?;
+                let start = xs - r - 0.5;
+                let t = RoadTable::sampled(|x| s.height(Track::Left, x), start, self.p[GRID_LEN] + r + 0.5, dx, r)?;
+                Ok(Arc::new(t))
+            }
+            v => Err(format!(
+                "road.source = {} is not available in Mis2 yet (use inputs or surface)",
+                ROAD_SOURCE.item_name(v).unwrap_or("?")
+            )),
+        }
+    }
+
+    /// Multi-parameter rules (MODELS.md §2, FMU.md: checked at initialization).
+    fn check(&self) -> Result<(), String> {
+        for (k, d) in PARAMS.iter().enumerate() {
+            check_value(d, self.p[k])?;
+        }
+        for (k, ty, name) in [
+            (GEAR_I, &GEAR, "drive.gear"),
+            (SOURCE, &ROAD_SOURCE, "road.source"),
+            (SURFACE, &SURFACE_TYPE, "road.surface.type"),
+            (LAW, &TYRE_LAW, "tyre.law"),
+            (INTEGR, &INTEGRATOR, "solver.integrator"),
+        ] {
+            if !ty.contains(self.pi[k]) {
+                return Err(format!("{name} = {} is not an item of {}", self.pi[k], ty.name));
+            }
+        }
+        if self.pi[MAXSUB] < 0 {
+            return Err(format!("solver.maxSubSteps = {} must be >= 0 (0 = unlimited)", self.pi[MAXSUB]));
+        }
+        let r = self.p[RW];
+        if self.p[GRID_DX] > r / 4.0 {
+            return Err(format!(
+                "road.grid.dx = {} m is too coarse for wheel.radius = {r} m: it must be <= R/4",
+                self.p[GRID_DX]
+            ));
+        }
+        if self.pi[SOURCE] == SRC_SURFACE && self.custom.is_none() {
+            let h = self.p[S_HEIGHT];
+            if self.pi[SURFACE] == 2 && h.abs() >= r {
+                return Err(format!(
+                    "road.surface.height = {h} m must be smaller than wheel.radius = {r} m: a circular wheel cannot climb a step as high as its radius"
+                ));
+            }
+            if self.pi[SURFACE] == 5 && h >= r {
+                return Err(format!(
+                    "road.surface.height = {h} m must be smaller than wheel.radius = {r} m: the wheel cannot climb a plank as high as its radius"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Recomputes the outputs at the current state and inputs.
+    fn compute_outputs(&mut self) -> Result<(), String> {
+        let e = eval(&self.d.ph, &self.road, self.guess_x, &self.y, self.engine_torque, self.brake_torque);
+        let env = self.road.envelope_at(self.y[X], self.d.ph.r)?;
+        self.guess_x = env.contact_x;
+        self.out = Outputs {
+            e,
+            env,
+            road_height: self.road.grid.height(self.y[X]),
+            energy: energy(&self.d.ph, &self.y, e.rho),
+        };
+        Ok(())
+    }
+
+    /// Static equilibrium at x (module documentation, "Start").
+    fn equilibrium(&self, ph: &Phys, road: &RoadTable, x: f64) -> Result<[f64; NS], String> {
+        let weight = (ph.m0 + ph.mk) * G;
+        let ye = road.envelope_at(x, ph.r)?.ye;
+        let mut y = [0.0; NS];
+        y[X] = x;
+        let fy = |yk: f64| {
+            let mut s = y;
+            s[YK] = yk;
+            eval(ph, road, x, &s, 0.0, 0.0).fy
+        };
+        // F_y(yK) falls as yK rises; at y_e it is 0 (the undeformed wheel).
+        let (mut lo, mut hi) = (ye - 2.0 * weight / ph.kr, ye);
+        let mut k = 0;
+        while fy(lo) < weight {
+            lo -= 2.0 * weight / ph.kr;
+            k += 1;
+            if k > 20 || lo < ye - ph.r {
+                return Err(format!(
+                    "no static equilibrium on the road at vehicle.x0 = {x} m: tyre.radial.k = {} N/m cannot carry the weight {weight} N within the wheel radius",
+                    ph.kr
+                ));
+            }
+        }
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                break;
+            }
+            if fy(mid) < weight {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        y[YK] = 0.5 * (lo + hi);
+        y[Y0] = y[YK];
+        let v0 = self.p[V0];
+        y[VX] = v0;
+        let e = eval(ph, road, x, &y, 0.0, 0.0);
+        // Rolling without slip: v_t = v_S·t − R φ̇K = 0, t = (n_y, −n_x).
+        y[WK] = v0 * e.ny / ph.r;
+        y[WM] = ph.i * y[WK];
+        Ok(y)
+    }
+
+    fn load_inner(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let tag = r.str()?;
+        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
+        if tag != want {
+            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
+        }
+        r.f64s_into(&mut self.p)?;
+        let mut built_p = [0.0; NPF];
+        r.f64s_into(&mut built_p)?;
+        let ints = |r: &mut StateReader<'_>| -> Result<[i32; NPI], String> {
+            let mut a = [0; NPI];
+            for v in a.iter_mut() {
+                *v = r.i32()?;
+            }
+            Ok(a)
+        };
+        self.pi = ints(r)?;
+        let built_pi = ints(r)?;
+        self.engine_torque = r.f64()?;
+        self.brake_torque = r.f64()?;
+        self.road_z = r.f64()?;
+        self.time = r.f64()?;
+        r.f64s_into(&mut self.y)?;
+        self.dirty = r.bool()?;
+        self.guess_x = r.f64()?;
+        let has_custom_road = r.bool()?;
+        let inputs_road = r.bool()?;
+        let road = if inputs_road {
+            let x0 = r.f64()?;
+            let dx = r.f64()?;
+            let z = r.f64s()?;
+            let xr = r.f64()?;
+            let zr = r.f64()?;
+            if z.is_empty() || !(dx > 0.0) {
+                return Err("serialized state has an empty or invalid road grid".into());
+            }
+            Some(RoadTable { grid: Grid::new(x0, dx, z), env: None, received: Some((xr, zr)) })
+        } else {
+            None
+        };
+        if r.remaining() != 0 {
+            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
+        }
+        if has_custom_road && self.custom.is_none() {
+            return Err("serialized state used a road given in Rust (set_profile), which this instance lacks".into());
+        }
+        // Derived data and a surface road are deterministic functions of the
+        // parameters they were built from: rebuilding gives the same bits.
+        let mut b = self.clone();
+        b.p = built_p;
+        b.pi = built_pi;
+        self.d = Derived {
+            p: built_p,
+            pi: built_pi,
+            ph: Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi)),
+            weight: (built_p[M0] + built_p[MK]) * G,
+        };
+        self.road = match road {
+            Some(t) => Arc::new(t),
+            None => b.build_road().map_err(|e| format!("serialized state: cannot rebuild the road: {e}"))?,
+        };
+        self.compute_outputs()
+    }
+}
+
+fn check_value(d: &PDef, v: f64) -> Result<(), String> {
+    let bad = |why: &str| Err(format!("{} = {v} {} is not physical: {why}", d.name, d.unit));
+    if !v.is_finite() {
+        return bad("it must be finite");
+    }
+    match d.rule {
+        Rule::Positive if !(v > 0.0) => return bad("it must be > 0"),
+        Rule::NonNegative if !(v >= 0.0) => return bad("it must be >= 0"),
+        _ => {}
+    }
+    if let Some(m) = d.max {
+        if v > m {
+            return Err(format!("{} = {v} {} is out of range: it must be <= {m}", d.name, d.unit));
+        }
+    }
+    Ok(())
+}
+
+impl Model for Mis2 {
+    const IDENTIFIER: &'static str = "Mis2";
+    const DESCRIPTION: &'static str = "MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed";
+    const VERSION: &'static str = "1.0";
+
+    fn new(_ctx: &Context) -> Self {
+        let p = defaults();
+        let pi = PI_DEFAULT;
+        let ratio = Self::ratio_of(&p, &pi);
+        let ph = Phys::of(&p, ratio);
+        let mut m = Mis2 {
+            p,
+            pi,
+            engine_torque: 0.0,
+            brake_torque: 0.0,
+            road_z: 0.0,
+            time: 0.0,
+            y: [0.0; NS],
+            dirty: false,
+            guess_x: 0.0,
+            d: Derived { p, pi, ph, weight: (p[M0] + p[MK]) * G },
+            road: Arc::new(RoadTable::inputs(p[X0], p[RW], p[GRID_DX], 0.0)),
+            custom: None,
+            out: Outputs::default(),
+        };
+        // The defaults are valid (a test checks it): the start is the
+        // static equilibrium on a flat road.
+        if let Ok(y) = m.equilibrium(&ph, &m.road, p[X0]) {
+            m.y = y;
+        }
+        let _ = m.compute_outputs();
+        m
+    }
+
+    fn table() -> Table<Self> {
+        let mut t: Table<Self> = Table::new();
+        use Variability::Fixed;
+        for (k, d) in PARAMS.iter().enumerate() {
+            let mut b = t
+                .real(d.name, d.text, d.unit, |m: &Self, k| m.p[k])
+                .parameter(Fixed, d.default, |m, k, v| {
+                    m.p[k] = v;
+                    m.dirty = true;
+                })
+                .arg(k);
+            b = match d.rule {
+                Rule::Positive => b.positive(),
+                Rule::NonNegative => b.non_negative(),
+                Rule::Any => b,
+            };
+            if let Some(mx) = d.max {
+                b = b.max(mx);
+            }
+            if let Some(du) = d.display {
+                b.display_unit(du);
+            }
+        }
+        let choices: [(&str, &str, &'static EnumType, usize); 5] = [
+            ("drive.gear", "Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio", &GEAR, GEAR_I),
+            ("road.source", "Source of the road profile", &ROAD_SOURCE, SOURCE),
+            ("road.surface.type", "Deterministic surface (road.source = surface)", &SURFACE_TYPE, SURFACE),
+            ("tyre.law", "Longitudinal tyre law", &TYRE_LAW, LAW),
+            ("solver.integrator", "Fixed-step integration method", &INTEGRATOR, INTEGR),
+        ];
+        for (name, text, ty, k) in choices {
+            t.enumeration(name, text, ty, |m: &Self, k| m.pi[k])
+                .parameter(Fixed)
+                .start_int(PI_DEFAULT[k], |m, k, v| {
+                    m.pi[k] = v;
+                    m.dirty = true;
+                })
+                .arg(k);
+        }
+        t.integer(
+            "solver.maxSubSteps",
+            "Maximum internal steps per communication step (0 = unlimited); exceeding it discards the step",
+            |m: &Self, _| m.pi[MAXSUB],
+        )
+        .parameter(Fixed)
+        .start_int(0, |m, _, v| {
+            m.pi[MAXSUB] = v;
+            m.dirty = true;
+        })
+        .int_range(0, 1_000_000_000);
+        // Inputs.
+        t.real("drive.engine.torque", "Engine torque M_engine on the engine inertia", "N.m", |m: &Self, _| {
+            m.engine_torque
+        })
+        .input(0.0, |m, _, v| m.engine_torque = v);
+        t.real(
+            "brake.torque",
+            "Brake torque on the wheel (>= 0; opposes the rotation, fades out at standstill)",
+            "N.m",
+            |m: &Self, _| m.brake_torque,
+        )
+        .input(0.0, |m, _, v| m.brake_torque = v)
+        .non_negative();
+        t.real(
+            "road.z",
+            "Road height at road.previewX (source inputs): the profile at the wheel's leading edge x + R",
+            "m",
+            |m: &Self, _| m.road_z,
+        )
+        .input(0.0, |m, _, v| m.road_z = v);
+        // Outputs (none depends directly on an input: road.z is the height
+        // at the leading edge, which the contact reaches only later).
+        type Get = fn(&Mis2, usize) -> f64;
+        let outs: [(&str, &str, &str, Get); 32] = [
+            ("vehicle.x", "m", "Forward position x of the wheel centre and body", |m, _| m.y[X]),
+            ("vehicle.speed", "m/s", "Forward speed dx/dt", |m, _| m.y[VX]),
+            ("vehicle.ax", "m/s2", "Forward acceleration", |m, _| m.out.e.dy[VX]),
+            (
+                "body.y",
+                "m",
+                "Body vertical position y0 (= wheel centre height in the static equilibrium at the start)",
+                |m, _| m.y[Y0],
+            ),
+            ("body.ay", "m/s2", "Body vertical acceleration", |m, _| m.out.e.dy[VY0]),
+            ("wheel.y", "m", "Wheel centre height yK", |m, _| m.y[YK]),
+            ("wheel.angle", "rad", "Wheel rotation phiK (positive rolling forward)", |m, _| m.y[PK]),
+            ("wheel.speed", "rad/s", "Wheel angular speed", |m, _| m.y[WK]),
+            ("drive.engine.angle", "rad", "Engine rotation phiM", |m, _| m.y[PM]),
+            ("drive.engine.speed", "rad/s", "Engine angular speed", |m, _| m.y[WM]),
+            ("road.height", "m", "Road height y(x) under the wheel centre", |m, _| m.out.road_height),
+            (
+                "road.envelope",
+                "m",
+                "Envelope height y_e(x): centre height of the undeformed wheel on the road (MODELS.md 1.3)",
+                |m, _| m.out.env.ye,
+            ),
+            ("road.contactArm", "m", "Contact arm R_y = xi* - x of the envelope (positive ahead)", |m, _| {
+                m.out.env.arm
+            }),
+            ("road.contactAngle", "rad", "Contact angle alpha = atan2(R_y, R_x) of the envelope", |m, _| {
+                m.out.env.angle
+            }),
+            ("road.previewX", "m", "Where road.z is read (source inputs): the wheel's leading edge x + R", |m, _| {
+                m.y[X] + m.d.ph.r
+            }),
+            ("tyre.contactX", "m", "x of the contact point C: the road point nearest to the wheel centre", |m, _| {
+                m.out.e.cx
+            }),
+            ("tyre.contactY", "m", "Height of the contact point C", |m, _| m.out.e.cy),
+            ("tyre.Fx", "N", "Horizontal force of the road on the wheel", |m, _| m.out.e.fx),
+            ("tyre.Fy", "N", "Vertical force of the road on the wheel", |m, _| m.out.e.fy),
+            ("tyre.FR", "N", "Radial tyre force F_R (>= 0)", |m, _| m.out.e.fr),
+            ("tyre.FT", "N", "Tangential tyre force F_T (positive: the road pushes the wheel backwards)", |m, _| {
+                m.out.e.ft
+            }),
+            ("tyre.contactMoment", "N.m", "Contact moment M_C = R*F_T on the wheel", |m, _| m.d.ph.r * m.out.e.ft),
+            ("tyre.deflection", "m", "Radial deflection rho = R - |S - C|", |m, _| m.out.e.rho),
+            ("tyre.tangentialDeflection", "m", "Tangential deflection u", |m, _| m.y[U]),
+            ("tyre.slipVelocity", "m/s", "Slip velocity v_t of the rim point at C", |m, _| m.out.e.vt),
+            ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps)", |m, _| {
+                -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps)
+            }),
+            ("tyre.frictionInUse", "1", "Friction coefficient in use (tyre.friction x surface scale 1)", |m, _| {
+                m.d.ph.mu
+            }),
+            ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill)", |m, _| {
+                if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
+                    m.y[VX] / m.y[WK]
+                } else {
+                    m.d.ph.r - m.out.e.rho.max(0.0)
+                }
+            }),
+            ("drive.halfAxle.torque", "N.m", "Half-axle torque M_D (on the wheel; negative brakes it)", |m, _| {
+                m.out.e.md
+            }),
+            ("drive.clutch.torque", "N.m", "Clutch-shaft torque M_S = M_D / i", |m, _| m.out.e.md / m.d.ph.i),
+            ("drive.clutch.torqueRatio", "1", "Drive stress M_S / M_ref", |m, _| m.out.e.md / m.d.ph.i / m.d.p[MREF]),
+            ("energy.total", "J", "Total mechanical energy (kinetic, gravity, all springs)", |m, _| m.out.energy),
+        ];
+        for (name, unit, text, get) in outs {
+            let b = t.real(name, text, unit, get).depends_on(&[]);
+            if unit == "m/s" && name == "vehicle.speed" {
+                b.display_unit("km/h");
+            }
+        }
+        t.boolean("tyre.inContact", "The tyre touches the road (rho > 0)", |m: &Self, _| m.out.e.in_contact)
+            .depends_on(&[]);
+        t.boolean("tyre.sliding", "The tangential force is at the friction limit", |m: &Self, _| m.out.e.sliding)
+            .depends_on(&[]);
+        // Calculated parameters.
+        let calc: [(&str, &str, &str, Get); 5] = [
+            ("drive.ratioInUse", "1", "Overall gear ratio i in use", |m, _| m.d.ph.i),
+            (
+                "drive.stiffness",
+                "N.m/rad",
+                "Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))",
+                |m, _| m.d.ph.kd,
+            ),
+            (
+                "drive.damping",
+                "N.m.s/rad",
+                "Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))",
+                |m, _| m.d.ph.bd,
+            ),
+            ("suspension.freeLength", "m", "Suspension free length l0 = M0 g / k0 (static equilibrium)", |m, _| {
+                m.d.ph.l0
+            }),
+            ("tyre.staticLoad", "N", "Static wheel load (M0 + MK) g", |m, _| m.d.weight),
+        ];
+        for (name, unit, text, get) in calc {
+            t.real(name, text, unit, get).calculated_parameter();
+        }
+        t
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment { start: 0.0, stop: 2.0, step: 1e-3 }
+    }
+
+    fn documentation() -> &'static str {
+        "MIS-2 after Misun (1990), MODELS.md section 2: one wheel with its share of a 4x2 truck moving forward at \
+         variable speed over a fixed road. States: forward position and speed, body and wheel vertical, wheel and \
+         engine rotation, tangential tyre deflection. The contact point is the road point nearest to the wheel centre \
+         (searched from the circular-wheel envelope table), which keeps the model energy-conserving; the radial force \
+         is unilateral, the tangential spring is limited by friction; the drive line has the engine inertia, the \
+         clutch shaft, the gear ratio and the half-axle in series. With road.source = inputs, road.z is the height \
+         at road.previewX = x + R, the wheel's leading edge. Fixed-step RK4 with internal step solver.step."
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        self.check()?;
+        let ratio = Self::ratio_of(&self.p, &self.pi);
+        let ph = Phys::of(&self.p, ratio);
+        let road = self.build_road()?;
+        let y = self.equilibrium(&ph, &road, self.p[X0])?;
+        self.d = Derived { p: self.p, pi: self.pi, ph, weight: (self.p[M0] + self.p[MK]) * G };
+        self.road = road;
+        self.y = y;
+        self.time = start_time;
+        self.guess_x = self.p[X0];
+        self.dirty = false;
+        self.compute_outputs()
+    }
+
+    /// Advances by `h` in n = max(1, ⌈h/solver.step − 1e-9⌉) RK4 steps of
+    /// exactly h/n with the inputs held; source `inputs` first stores road.z
+    /// as the height at road.previewX.
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
+        if self.dirty {
+            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("communication step size h = {h} s must be > 0"));
+        }
+        if !self.road_z.is_finite() {
+            return Err(format!("road.z = {} m is not finite", self.road_z));
+        }
+        let step = self.d.p[STEP];
+        let need = (h / step - 1e-9).ceil().max(1.0);
+        if !(need < 1e15) {
+            return Err(format!(
+                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
+            ));
+        }
+        let n = need as u64;
+        let limit = self.d.pi[MAXSUB];
+        let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
+        if self.road.received.is_some() {
+            let xp = self.preview_x();
+            Arc::make_mut(&mut self.road).ingest(xp, self.road_z);
+        }
+        let dt = h / n as f64;
+        let (te, tb) = (self.engine_torque, self.brake_torque);
+        let ph = self.d.ph;
+        let road = &*self.road;
+        let guess = self.guess_x;
+        for k in 0..n_do {
+            let mut clamp = false;
+            let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
+                let e = eval(&ph, road, guess, y, te, tb);
+                clamp |= e.sliding || !e.in_contact;
+                *dy = e.dy;
+            };
+            rk4_step(&mut self.y, t + k as f64 * dt, dt, &mut f);
+            if clamp {
+                // Consistent clamp of u: |k_T u| <= mu F_R (u = 0 off the road).
+                let e = eval(&ph, road, guess, &self.y, te, tb);
+                let lim = if e.in_contact { ph.mu * e.fr / ph.kt } else { 0.0 };
+                self.y[U] = self.y[U].clamp(-lim, lim);
+            }
+        }
+        let end = if limited { t + n_do as f64 * dt } else { t + h };
+        if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
+            return Err(format!(
+                "the state became non-finite (state {i}) in the step from t = {t} s to {end} s; check the parameters and solver.step"
+            ));
+        }
+        self.time = end;
+        self.compute_outputs()?;
+        if limited {
+            Ok(StepOutcome::Discard {
+                last_time: end,
+                message: format!(
+                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
+                ),
+            })
+        } else {
+            Ok(StepOutcome::Done)
+        }
+    }
+
+    fn save_state(&self, w: &mut StateWriter) {
+        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        w.f64s(&self.p);
+        w.f64s(&self.d.p);
+        for v in self.pi.iter().chain(self.d.pi.iter()) {
+            w.i32(*v);
+        }
+        w.f64(self.engine_torque);
+        w.f64(self.brake_torque);
+        w.f64(self.road_z);
+        w.f64(self.time);
+        w.f64s(&self.y);
+        w.bool(self.dirty);
+        w.f64(self.guess_x);
+        w.bool(self.custom.is_some());
+        match self.road.received {
+            Some((xr, zr)) => {
+                w.bool(true);
+                w.f64(self.road.grid.x0);
+                w.f64(self.road.grid.dx);
+                w.f64s(&self.road.grid.z);
+                w.f64(xr);
+                w.f64(zr);
+            }
+            None => w.bool(false),
+        }
+    }
+
+    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let mut m = self.clone();
+        m.load_inner(r)?;
+        *self = m;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;

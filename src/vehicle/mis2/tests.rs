@@ -1,0 +1,352 @@
+//! Physics and interface tests of MIS-2 (MODELS.md §2 "Checks").
+
+use super::*;
+use crate::model::Kind;
+
+/// A model on a surface (`road.source = surface`) over a short grid.
+fn on_surface(kind: &str, height: f64, length: f64, v_kmh: f64) -> Mis2 {
+    let mut m = Mis2::default();
+    m.set_choice("road.source", "surface").unwrap();
+    m.set_choice("road.surface.type", kind).unwrap();
+    m.set_parameter("road.surface.height", height).unwrap();
+    m.set_parameter("road.surface.length", length).unwrap();
+    m.set_parameter("road.grid.length", 8.0).unwrap();
+    m.set_parameter("vehicle.speed0", v_kmh / 3.6).unwrap();
+    m
+}
+
+/// Runs until `t_end` in communication steps `h`; calls `f` after every step.
+fn run(m: &mut Mis2, t_end: f64, h: f64, mut f: impl FnMut(&Mis2)) {
+    let n = (t_end / h).round() as usize;
+    for k in 0..n {
+        assert_eq!(m.do_step(k as f64 * h, h).unwrap(), StepOutcome::Done);
+        f(m);
+    }
+}
+
+/// Every damping zero, no friction limit, no rolling resistance.
+fn conservative(m: &mut Mis2) {
+    for n in ["suspension.c", "tyre.radial.c", "tyre.tangential.c", "drive.halfAxle.c", "drive.clutch.c"] {
+        m.set_parameter(n, 0.0).unwrap();
+    }
+    m.set_parameter("tyre.friction", 1e9).unwrap();
+    m.set_parameter("tyre.rollingResistance", 0.0).unwrap();
+}
+
+/// Largest |E − E0| over a run, relative to the initial kinetic energy.
+fn energy_error(profile: &Profile, step: f64, t_end: f64) -> f64 {
+    let mut m = Mis2::default();
+    conservative(&mut m);
+    m.set_parameter("solver.step", step).unwrap();
+    m.set_profile(profile).unwrap();
+    m.initialize(0.0).unwrap();
+    let e0 = m.outputs().energy;
+    let y = m.state();
+    let ke0 = 0.5 * (5448.0 * y[VX] * y[VX] + 44.0 * y[WK] * y[WK] + 2.87 * y[WM] * y[WM]);
+    let mut worst: f64 = 0.0;
+    let mut lifted = false;
+    run(&mut m, t_end, 1e-3, |m| {
+        worst = worst.max((m.outputs().energy - e0).abs());
+        lifted |= !m.outputs().e.in_contact;
+    });
+    assert!(!lifted, "the wheel left the road: the energy test needs permanent contact");
+    worst / ke0
+}
+
+fn sampled(z: impl Fn(f64) -> f64, len: f64, dx: f64) -> Profile {
+    let n = (len / dx).round() as usize + 1;
+    Profile::from_samples(-1.0, dx, (0..n).map(|k| z(-1.0 + k as f64 * dx)).collect(), None).unwrap()
+}
+
+#[test]
+fn energy_is_conserved_on_smooth_roads_and_the_error_shrinks_with_the_step() {
+    // An endless sine (20 mm, 2 m) and a 0.2 m ramp with rounded ends
+    // (quintic smoother-step over 2 m: zero slope and curvature at both ends).
+    let sine = sampled(|x| 0.02 * (std::f64::consts::TAU * x / 2.0).sin(), 10.0, 1e-3);
+    let ramp = sampled(
+        |x| {
+            let t = ((x - 1.0) / 2.0).clamp(0.0, 1.0);
+            0.2 * t * t * t * (10.0 - 15.0 * t + 6.0 * t * t)
+        },
+        10.0,
+        1e-3,
+    );
+    for (name, p, tol_coarse) in [("sine", &sine, 1e-5), ("ramp", &ramp, 1e-5)] {
+        let coarse = energy_error(p, 4e-4, 1.5);
+        let fine = energy_error(p, 2e-4, 1.5);
+        eprintln!("energy error / KE0 on the {name}: {coarse:.3e} (0.4 ms), {fine:.3e} (0.2 ms)");
+        assert!(coarse < tol_coarse, "{name}: {coarse}");
+        assert!(fine < coarse / 2.0, "{name}: error does not shrink with the step: {coarse} -> {fine}");
+    }
+}
+
+#[test]
+fn flat_road_keeps_v0_rolls_without_slip_and_starts_in_equilibrium() {
+    let mut m = on_surface("flat", 0.0, 1.0, 10.0);
+    m.set_parameter("tyre.rollingResistance", 0.0).unwrap();
+    m.initialize(0.0).unwrap();
+    let o = *m.outputs();
+    for (k, a) in o.e.dy.iter().enumerate().skip(1) {
+        if k != PK && k != PM && k != X {
+            assert!(a.abs() < 1e-9, "initial acceleration of state {k}: {a}");
+        }
+    }
+    let (y0, v0) = (m.state(), 10.0 / 3.6);
+    assert!((o.e.fr - (5448.0 * G)).abs() < 1e-6 * o.e.fr);
+    let mut worst = (0.0f64, 0.0f64, 0.0f64);
+    run(&mut m, 2.0, 1e-3, |m| {
+        let y = m.state();
+        worst.0 = worst.0.max((y[VX] - v0).abs());
+        worst.1 = worst.1.max(m.outputs().e.vt.abs());
+        worst.2 = worst.2.max((y[YK] - y0[YK]).abs().max((y[Y0] - y0[Y0]).abs()));
+    });
+    assert!(worst.0 < 1e-10 && worst.1 < 1e-10 && worst.2 < 1e-10, "{worst:?}");
+    assert!((m.state()[X] - 2.0 * v0).abs() < 1e-9);
+}
+
+/// (x, speed, ax, M_D, M_S) after every 1 ms over the whole run.
+fn history(m: &mut Mis2, t_end: f64) -> Vec<[f64; 8]> {
+    m.initialize(0.0).unwrap();
+    let mut h = Vec::new();
+    run(m, t_end, 1e-3, |m| {
+        let o = m.outputs();
+        let y = m.state();
+        h.push([y[X], y[VX], o.e.dy[VX], o.e.md, o.e.md / m.ratio(), o.e.fx, o.e.fy, y[YK]]);
+    });
+    h
+}
+
+#[test]
+fn ramp_up_slows_wavily_and_ramp_down_speeds_up_against_the_drive() {
+    // 0.2 m at 10 % from x = 1 m: the ramp runs from 1 to 3 m.
+    let mut up = on_surface("rampUp", 0.2, 2.0, 10.0);
+    let h = history(&mut up, 1.6);
+    let on: Vec<&[f64; 8]> = h.iter().filter(|r| r[0] > 1.3 && r[0] < 3.0).collect();
+    assert!(on.len() > 300);
+    let v_end = on.last().unwrap()[1];
+    assert!(v_end < 10.0 / 3.6 - 0.1, "the speed must fall on the ramp: {v_end}");
+    // Not linear: the drive line's oscillation (about 1 Hz: the engine
+    // inertia J_M i² against the vehicle through k_D) is superposed, so the
+    // speed departs from the straight line between its ends and the
+    // deceleration has interior extrema.
+    let (a, b) = (on[0], on[on.len() - 1]);
+    let dev =
+        on.iter().map(|r| (r[1] - (a[1] + (b[1] - a[1]) * (r[0] - a[0]) / (b[0] - a[0]))).abs()).fold(0.0, f64::max);
+    let ax: Vec<f64> = on.iter().map(|r| r[2]).collect();
+    let extrema = ax.windows(3).filter(|w| (w[1] - w[0]) * (w[2] - w[1]) < 0.0).count();
+    eprintln!(
+        "ramp up: speed drop {:.3} m/s, departure from linear {dev:.4} m/s, {extrema} extrema of ax",
+        a[1] - b[1]
+    );
+    assert!(dev > 0.05 * (a[1] - b[1]) && extrema >= 2, "dev {dev}, extrema {extrema}");
+    // Ramp down (leaving the inclined plane): faster, the half-axle brakes.
+    let mut down = on_surface("rampDown", 0.2, 2.0, 5.0);
+    let h = history(&mut down, 2.4);
+    let on: Vec<&[f64; 8]> = h.iter().filter(|r| r[0] > 1.3 && r[0] < 3.0).collect();
+    assert!(on.last().unwrap()[1] > 5.0 / 3.6 + 0.1);
+    let md = on.iter().map(|r| r[3]).sum::<f64>() / on.len() as f64;
+    assert!(md < 0.0, "the half-axle torque must brake the wheel on the way down: mean {md}");
+}
+
+fn step_run(v_kmh: f64, gear: &str) -> (Vec<[f64; 8]>, f64) {
+    let mut m = on_surface("step", 0.05, 1.0, v_kmh);
+    m.set_choice("drive.gear", gear).unwrap();
+    let t = 2.5 / (v_kmh / 3.6);
+    let h = history(&mut m, t);
+    (h, m.y[YK])
+}
+
+#[test]
+fn step_lifts_the_wheel_early_and_loads_the_drive_more_at_higher_speed() {
+    let (h10, _) = step_run(10.0, "third");
+    let yk0 = h10[0][7];
+    // The round wheel meets the corner 0.5·sin(acos(0.9)) = 0.218 m early.
+    let first = h10.iter().find(|r| r[7] - yk0 > 1e-4).unwrap()[0];
+    assert!(first < 1.0 - 0.1 && first > 1.0 - 0.25, "vertical motion starts at x = {first}");
+    let ms_before = h10.iter().filter(|r| r[0] < 0.7).map(|r| r[4].abs()).fold(0.0, f64::max);
+    let ms_peak = h10.iter().map(|r| r[4].abs()).fold(0.0, f64::max);
+    assert!(ms_peak > 5.0 * ms_before.max(1.0), "clutch torque peak {ms_peak} vs before {ms_before}");
+    let peaks = |h: &[[f64; 8]]| {
+        (h.iter().map(|r| r[5].abs()).fold(0.0, f64::max), h.iter().map(|r| r[6]).fold(f64::NEG_INFINITY, f64::max))
+    };
+    let (fx10, fy10) = peaks(&h10);
+    let (h20, _) = step_run(20.0, "third");
+    let (fx20, fy20) = peaks(&h20);
+    eprintln!("step 5 cm: |F_x| {fx10:.0} -> {fx20:.0} N, F_y {fy10:.0} -> {fy20:.0} N (10 -> 20 km/h)");
+    assert!(fx20 > fx10 && fy20 > 1.05 * fy10, "{fx10} {fx20} {fy10} {fy20}");
+}
+
+#[test]
+fn halving_the_step_changes_force_peaks_little() {
+    let peak = |step: f64| {
+        let mut m = on_surface("step", 0.05, 1.0, 10.0);
+        m.set_parameter("solver.step", step).unwrap();
+        let h = history(&mut m, 0.9);
+        (h.iter().map(|r| r[5].abs()).fold(0.0, f64::max), h.iter().map(|r| r[6]).fold(0.0, f64::max))
+    };
+    let (a, b) = (peak(2e-4), peak(1e-4));
+    let rel = ((a.0 - b.0).abs() / b.0).max((a.1 - b.1).abs() / b.1);
+    eprintln!("step peaks 0.2 ms vs 0.1 ms: relative change {rel:.2e}");
+    assert!(rel < 1e-3, "{a:?} vs {b:?}");
+}
+
+#[test]
+fn nearest_point_search_equals_a_full_scan() {
+    let z: Vec<f64> =
+        (0..3000).map(|k| 0.03 * ((k as f64) * 0.013).sin() + if k > 1500 { 0.05 } else { 0.0 }).collect();
+    let g = Grid::new(-0.5, 1e-3, z);
+    for (sx, sy) in [(0.3, 0.48), (1.0, 0.52), (0.99, 0.5), (1.2, 0.53), (-0.3, 0.47), (2.3, 0.55)] {
+        let got = g.nearest(sx, sy, sx, 0.5);
+        let mut best = f64::INFINITY;
+        for i in 0..g.z.len() - 1 {
+            let (xa, za) = (g.x0 + i as f64 * g.dx, g.z[i]);
+            let dz = g.z[i + 1] - za;
+            let s = (((sx - xa) * g.dx + (sy - za) * dz) / (g.dx * g.dx + dz * dz)).clamp(0.0, 1.0);
+            best = best.min((sx - xa - s * g.dx).hypot(sy - za - s * dz));
+        }
+        assert!((got.dist - best).abs() < 1e-14, "({sx}, {sy}): {} vs {best}", got.dist);
+    }
+}
+
+#[test]
+fn inputs_source_builds_the_road_from_the_previewed_samples() {
+    // The step sampled at road.previewX after each 1 ms step, as an
+    // external road model would provide it, against the surface source.
+    let step = |x: f64| if x >= 1.0 { 0.05 } else { 0.0 };
+    let mut a = on_surface("step", 0.05, 1.0, 10.0);
+    a.initialize(0.0).unwrap();
+    let h = 2.5e-4;
+    let mut b = Mis2::default();
+    b.set_road_z(step(b.preview_x()));
+    b.initialize(0.0).unwrap();
+    let (mut peak_a, mut peak_b, mut dyk) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 0..3600 {
+        let t = k as f64 * h;
+        b.set_road_z(step(b.preview_x()));
+        a.do_step(t, h).unwrap();
+        b.do_step(t, h).unwrap();
+        let (oa, ob) = (a.outputs(), b.outputs());
+        peak_a = peak_a.max(oa.e.fy);
+        peak_b = peak_b.max(ob.e.fy);
+        dyk = dyk.max((a.y[YK] - b.y[YK]).abs());
+        assert!((oa.env.ye - ob.env.ye).abs() < 3e-3, "t {t}: envelope {} vs {}", oa.env.ye, ob.env.ye);
+    }
+    let rel = (peak_a - peak_b).abs() / peak_a;
+    eprintln!(
+        "inputs vs surface over a 5 cm step: peak F_y {peak_b:.0} vs {peak_a:.0} N ({rel:.2e}), |d yK| <= {dyk:.3e} m"
+    );
+    // The edge is known only to the grid (1 mm) and the input spacing.
+    assert!(rel < 0.02 && dyk < 5e-4, "{rel} {dyk}");
+}
+
+#[test]
+fn save_load_continues_bit_identically() {
+    for source in ["surface", "inputs"] {
+        let mut m = on_surface("plank", 0.05, 0.3, 10.0);
+        m.set_choice("road.source", source).unwrap();
+        m.initialize(0.0).unwrap();
+        let feed = |m: &mut Mis2| {
+            let x = m.preview_x();
+            m.set_road_z(if (1.0..1.3).contains(&x) { 0.05 } else { 0.0 });
+        };
+        for k in 0..300 {
+            feed(&mut m);
+            m.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let mut w = StateWriter::default();
+        m.save_state(&mut w);
+        let mut c = Mis2::default();
+        c.load_state(&mut StateReader::new(&w.buf)).unwrap();
+        for k in 300..600 {
+            feed(&mut m);
+            feed(&mut c);
+            m.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            c.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        let bits = |m: &Mis2| m.y.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&m), bits(&c), "{source}");
+        assert_eq!(m.outputs(), c.outputs());
+        assert!(c.load_state(&mut StateReader::new(&w.buf[..w.buf.len() - 3])).is_err());
+    }
+}
+
+#[test]
+fn bad_parameters_are_named() {
+    let mut m = Mis2::default();
+    for (name, v) in [("wheel.radius", 0.0), ("drive.ratio", 0.0), ("tyre.radial.k", -1.0), ("vehicle.speed0", -1.0)] {
+        let e = m.set_parameter(name, v).unwrap_err();
+        assert!(e.contains(name) && e.contains(&format!("{v}")), "{e}");
+    }
+    let mut m = on_surface("step", 0.5, 1.0, 10.0);
+    let e = m.initialize(0.0).unwrap_err();
+    assert!(e.contains("road.surface.height") && e.contains("wheel.radius"), "{e}");
+    let mut m = Mis2::default();
+    m.set_choice("road.source", "iso8608").unwrap();
+    assert!(m.initialize(0.0).unwrap_err().contains("road.source"));
+    let mut m = Mis2::default();
+    m.p[RW] = -0.5; // as if set behind the table's back
+    assert!(m.initialize(0.0).unwrap_err().contains("wheel.radius = -0.5"));
+}
+
+#[test]
+fn gears_and_ratio() {
+    let mut m = Mis2::default();
+    m.initialize(0.0).unwrap();
+    assert_eq!(m.ratio(), 20.5);
+    m.set_choice("drive.gear", "fifth").unwrap();
+    m.initialize(0.0).unwrap();
+    assert_eq!(m.ratio(), 5.5);
+    m.set_choice("drive.gear", "ratio").unwrap();
+    m.set_parameter("drive.ratio", 12.0).unwrap();
+    m.initialize(0.0).unwrap();
+    assert_eq!(m.ratio(), 12.0);
+    let ph = m.d.ph;
+    assert!((ph.kd - 1.0 / (1.0 / 32_165.0 + 1.0 / (1e6 * 144.0))).abs() < 1e-9);
+    let y = m.state();
+    assert!((y[WM] - 12.0 * y[WK]).abs() < 1e-12 && (y[WK] * 0.5 - 10.0 / 3.6).abs() < 1e-12);
+}
+
+#[test]
+fn max_sub_steps_discards() {
+    let mut m = Mis2::default();
+    m.set_choice("solver.maxSubSteps", "3").unwrap();
+    m.initialize(0.0).unwrap();
+    assert_eq!(m.do_step(0.0, 3e-4).unwrap(), StepOutcome::Done);
+    match m.do_step(3e-4, 1e-3).unwrap() {
+        StepOutcome::Discard { last_time, .. } => assert!((last_time - 6e-4).abs() < 1e-15),
+        o => panic!("{o:?}"),
+    }
+}
+
+#[test]
+fn table_is_consistent() {
+    let t = Mis2::table();
+    let mut names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
+    names.sort();
+    let n = names.len();
+    names.dedup();
+    assert_eq!(n, names.len(), "duplicate names");
+    for d in PARAMS.iter() {
+        assert!(t.vr(d.name).is_some(), "{}", d.name);
+    }
+    for want in [
+        "drive.engine.torque",
+        "brake.torque",
+        "road.z",
+        "drive.clutch.torque",
+        "drive.clutch.torqueRatio",
+        "road.previewX",
+        "energy.total",
+    ] {
+        assert!(t.vr(want).is_some(), "{want}");
+    }
+    let m = Mis2::default();
+    let (_, v) = t.by_name("vehicle.speed").unwrap();
+    match &v.kind {
+        Kind::Real { display_unit, get, .. } => {
+            assert_eq!(*display_unit, Some("km/h"));
+            assert_eq!(get(&m, 0), 10.0 / 3.6);
+        }
+        _ => panic!(),
+    }
+}
