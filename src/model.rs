@@ -367,6 +367,57 @@ impl<M> Table<M> {
         VarBuilder { table: self, idx }
     }
 
+    /// Sets a Real variable by name in plain Rust (studies, tests), with the
+    /// single-value checks the export layer applies: finite, min, max, and
+    /// strictly positive where the row says so.
+    pub fn set_real(&self, m: &mut M, name: &str, x: f64) -> Result<(), String> {
+        let (_, v) = self.by_name(name).ok_or_else(|| format!("there is no variable {name}"))?;
+        let Kind::Real { set: Some(set), min, max, positive, unit, .. } = v.kind else {
+            return Err(format!("{name} is not a settable Real variable"));
+        };
+        if !x.is_finite() {
+            return Err(format!("{name} = {x} is not a finite number"));
+        }
+        if let Some(lo) = min {
+            if x < lo || (positive && x <= lo) {
+                let rel = if positive { ">" } else { ">=" };
+                return Err(format!("{name} = {x} {unit} is out of range: it must be {rel} {lo} {unit}"));
+            }
+        }
+        if let Some(hi) = max {
+            if x > hi {
+                return Err(format!("{name} = {x} {unit} is out of range: it must be <= {hi} {unit}"));
+            }
+        }
+        set(m, v.arg, x);
+        Ok(())
+    }
+
+    /// Sets an Enumeration (by item name or number) or an Integer by name.
+    pub fn set_choice(&self, m: &mut M, name: &str, item: &str) -> Result<(), String> {
+        let (_, v) = self.by_name(name).ok_or_else(|| format!("there is no variable {name}"))?;
+        match v.kind {
+            Kind::Enumeration { ty, set: Some(set), .. } => {
+                let x =
+                    ty.value_of(item).or_else(|| item.parse().ok().filter(|x| ty.contains(*x))).ok_or_else(|| {
+                        let items: Vec<&str> = ty.items.iter().map(|(n, _)| *n).collect();
+                        format!("{name} = {item:?} is not an item of {} ({})", ty.name, items.join(", "))
+                    })?;
+                set(m, v.arg, x);
+                Ok(())
+            }
+            Kind::Integer { set: Some(set), min, max, .. } => {
+                let x: i32 = item.parse().map_err(|_| format!("{name} = {item:?} is not an integer"))?;
+                if min.is_some_and(|lo| x < lo) || max.is_some_and(|hi| x > hi) {
+                    return Err(format!("{name} = {x} is out of range [{min:?}, {max:?}]"));
+                }
+                set(m, v.arg, x);
+                Ok(())
+            }
+            _ => Err(format!("{name} is not a settable Enumeration or Integer variable")),
+        }
+    }
+
     /// Enumeration types used by the table, each once, in first-use order.
     pub fn enum_types(&self) -> Vec<&'static EnumType> {
         let mut out: Vec<&'static EnumType> = Vec::new();

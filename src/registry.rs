@@ -30,6 +30,7 @@ impl Registered {
 /// Every model exported by the library (immutable; no global mutable state).
 pub static MODELS: &[Registered] = &[
     Registered::of::<crate::vehicle::tatra815::Tatra815>(),
+    Registered::of::<crate::vehicle::mis2::Mis2>(),
     Registered::of::<crate::vehicle::oscillator::OscillatorPosition>(),
     Registered::of::<crate::vehicle::oscillator::OscillatorVelocity>(),
 ];

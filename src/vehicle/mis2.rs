@@ -78,10 +78,11 @@
 //! leading edge x + R (output `road.previewX`); the FMU keeps the samples it
 //! received (by distance) on its grid (linear between received samples,
 //! the first value held behind the start) and builds the envelope from them.
-//! `surface`: a deterministic surface of [`crate::road::surface`] sampled on
-//! the grid at initialization (spacing `road.grid.dx`, over
-//! `road.grid.length` from 0.5 m + R behind the start; heights beyond are
-//! held). The planar model uses the left track (`Track::Left`).
+//! `iso8608`, `surface`, `file`: the road of [`crate::road::source`] (every
+//! `road.*` parameter), sampled on the grid at initialization (spacing
+//! `road.grid.dx`, over `road.grid.length` from 0.5 m + R behind the start;
+//! heights beyond are held), with its envelope table. The planar model uses
+//! the left track (`Track::Left`).
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
 //! MODELS.md §5) with internal step `solver.step`; n = ⌈h/solver.step⌉
@@ -96,7 +97,8 @@ use std::sync::Arc;
 use crate::model::{
     Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
-use crate::road::{envelope, Envelope, Profile, Surface, SurfaceKind, Track};
+use crate::road::source::{add_parameters, HasRoad, RoadConfig};
+use crate::road::{envelope, Envelope, Profile, Track};
 use crate::solver::rk4_step;
 use crate::vehicle::tatra815::{G, INTEGRATOR};
 
@@ -122,34 +124,6 @@ pub static TYRE_LAW: EnumType = EnumType {
         "tangentialSpring",
         "Tangential spring-damper k_T, b_T with the friction limit mu*F_R (Misun); the Magic Formula is to come",
     )],
-};
-
-/// Where the road comes from (parameter `road.source`).
-pub static ROAD_SOURCE: EnumType = EnumType {
-    name: "RoadSource",
-    description: "Source of the road profile under the wheel",
-    items: &[
-        ("inputs", "The input road.z is the profile height at road.previewX = x + R (the wheel's leading edge)"),
-        ("iso8608", "An ISO 8608 random profile built inside the FMU"),
-        ("surface", "A deterministic surface (road.surface.*) built inside the FMU"),
-        ("file", "A profile file (CSV or OpenCRG) read by the FMU"),
-    ],
-};
-
-/// Deterministic surface types (parameter `road.surface.type`).
-pub static SURFACE_TYPE: EnumType = EnumType {
-    name: "SurfaceType",
-    description: "Deterministic road surface (MODELS.md 1.2)",
-    items: &[
-        ("flat", "z = offset"),
-        ("step", "Step of road.surface.height at road.surface.start (a vertical edge)"),
-        ("rampUp", "Inclined plane rising road.surface.height over road.surface.length from road.surface.start"),
-        ("rampDown", "Inclined plane falling road.surface.height over road.surface.length"),
-        ("plank", "Rectangular bump road.surface.height x road.surface.length"),
-        ("potHole", "Rectangular hole of depth road.surface.height (positive) and length road.surface.length"),
-        ("roof", "Triangular obstacle road.surface.height high, road.surface.length long"),
-        ("sine", "Sine of amplitude road.surface.height, wave length road.surface.length, road.surface.waves waves"),
-    ],
 };
 
 // ---------------------------------------------------------------------------
@@ -202,14 +176,9 @@ const V0: usize = 19;
 const X0: usize = 20;
 const VEPS: usize = 21;
 const STEP: usize = 22;
-const S_HEIGHT: usize = 23;
-const S_LENGTH: usize = 24;
-const S_START: usize = 25;
-const S_OFFSET: usize = 26;
-const S_WAVES: usize = 27;
-const GRID_DX: usize = 28;
-const GRID_LEN: usize = 29;
-const NPF: usize = 30;
+const GRID_DX: usize = 23;
+const GRID_LEN: usize = 24;
+const NPF: usize = 25;
 
 /// The Real parameters in table order. Defaults: MODELS.md §2 table (an
 /// empty 4x2 heavy truck, Mišún); damping, friction and rolling resistance
@@ -278,23 +247,6 @@ const PARAMS: [PDef; NPF] = [
         "Speed v_eps below which rolling resistance and brake torque fade out: factor tanh(R*omega/v_eps)",
     ),
     PDef { max: Some(0.1), ..pd("solver.step", "s", 1e-4, Rule::Positive, "Internal fixed integration step (RK4)") },
-    pd(
-        "road.surface.height",
-        "m",
-        0.05,
-        Rule::Any,
-        "Surface height: step height, ramp rise, plank height, pot-hole depth (positive), roof height, sine amplitude",
-    ),
-    pd(
-        "road.surface.length",
-        "m",
-        0.5,
-        Rule::Positive,
-        "Surface length: ramp run, plank/pot-hole/roof length, sine wave length",
-    ),
-    pd("road.surface.start", "m", 1.0, Rule::Any, "Where the obstacle begins"),
-    pd("road.surface.offset", "m", 0.0, Rule::Any, "Height offset of the whole surface"),
-    pd("road.surface.waves", "1", 3.0, Rule::Positive, "Number of sine waves"),
     PDef {
         max: Some(0.1),
         ..pd("road.grid.dx", "m", 1e-3, Rule::Positive, "Spacing of the wheel's road grid (surface sampling, inputs)")
@@ -307,17 +259,11 @@ const PARAMS: [PDef; NPF] = [
 
 // Indices of the Integer/Enumeration parameters.
 const GEAR_I: usize = 0;
-const SOURCE: usize = 1;
-const SURFACE: usize = 2;
-const LAW: usize = 3;
-const INTEGR: usize = 4;
-const MAXSUB: usize = 5;
-const NPI: usize = 6;
-const PI_DEFAULT: [i32; NPI] = [1, 1, 1, 1, 1, 0];
-
-/// Source items (1-based, [`ROAD_SOURCE`]).
-const SRC_INPUTS: i32 = 1;
-const SRC_SURFACE: i32 = 3;
+const LAW: usize = 1;
+const INTEGR: usize = 2;
+const MAXSUB: usize = 3;
+const NPI: usize = 4;
+const PI_DEFAULT: [i32; NPI] = [1, 1, 1, 0];
 
 /// Number of states.
 const NS: usize = 11;
@@ -768,6 +714,7 @@ struct Derived {
     /// The parameters these were built from.
     p: [f64; NPF],
     pi: [i32; NPI],
+    cfg: RoadConfig,
     ph: Phys,
     /// Static radial load (M0 + MK) g.
     weight: f64,
@@ -778,6 +725,10 @@ struct Derived {
 pub struct Mis2 {
     p: [f64; NPF],
     pi: [i32; NPI],
+    /// Every `road.*` parameter of [`crate::road::source`].
+    cfg: RoadConfig,
+    /// The FMU's resources folder (for a relative `road.file`).
+    resource_dir: Option<std::path::PathBuf>,
     // inputs
     engine_torque: f64,
     brake_torque: f64,
@@ -806,43 +757,20 @@ fn defaults() -> [f64; NPF] {
 }
 
 impl Mis2 {
-    /// Sets a Real parameter by its table name (for studies and tests);
-    /// the value is checked like fmi2SetReal checks it.
+    /// Sets a Real parameter by its name in the variable table (for
+    /// studies and tests), checked as fmi2SetReal checks it.
     pub fn set_parameter(&mut self, name: &str, v: f64) -> Result<(), String> {
-        let k =
-            PARAMS.iter().position(|d| d.name == name).ok_or_else(|| format!("Mis2 has no Real parameter {name}"))?;
-        check_value(&PARAMS[k], v)?;
-        self.p[k] = v;
-        self.dirty = true;
-        Ok(())
+        Self::table().set_real(self, name, v)
     }
 
-    /// A Real parameter by its table name.
+    /// A Real parameter by its name (the model's own, not `road.*`).
     pub fn parameter(&self, name: &str) -> Option<f64> {
         PARAMS.iter().position(|d| d.name == name).map(|k| self.p[k])
     }
 
-    /// Sets an enumeration/integer parameter by name to an item name or number.
+    /// Sets an Enumeration (item name or number) or Integer parameter by name.
     pub fn set_choice(&mut self, name: &str, item: &str) -> Result<(), String> {
-        let (k, ty) = match name {
-            "drive.gear" => (GEAR_I, Some(&GEAR)),
-            "road.source" => (SOURCE, Some(&ROAD_SOURCE)),
-            "road.surface.type" => (SURFACE, Some(&SURFACE_TYPE)),
-            "tyre.law" => (LAW, Some(&TYRE_LAW)),
-            "solver.integrator" => (INTEGR, Some(&INTEGRATOR)),
-            "solver.maxSubSteps" => (MAXSUB, None),
-            _ => return Err(format!("Mis2 has no enumeration parameter {name}")),
-        };
-        let v = match ty {
-            Some(t) => t
-                .value_of(item)
-                .or_else(|| item.parse().ok().filter(|v| t.contains(*v)))
-                .ok_or_else(|| format!("{name} = {item:?} is not an item of {}", t.name))?,
-            None => item.parse().map_err(|_| format!("{name} = {item:?} is not an integer"))?,
-        };
-        self.pi[k] = v;
-        self.dirty = true;
-        Ok(())
+        Self::table().set_choice(self, name, item)
     }
 
     /// Drives over a road given in Rust (its left track), instead of
@@ -890,7 +818,7 @@ impl Mis2 {
     }
 
     /// The road the wheel is on.
-    pub fn road(&self) -> &RoadTable {
+    pub fn road_table(&self) -> &RoadTable {
         &self.road
     }
 
@@ -902,50 +830,23 @@ impl Mis2 {
         }
     }
 
-    /// The deterministic surface of the `road.surface.*` parameters.
-    fn surface(&self) -> Result<Surface, String> {
-        let p = &self.p;
-        let (h, len, x0) = (p[S_HEIGHT], p[S_LENGTH], p[S_START]);
-        let kind = match self.pi[SURFACE] {
-            1 => SurfaceKind::Flat,
-            2 => SurfaceKind::Step { height: h, x0 },
-            3 | 4 => {
-                let sign = if self.pi[SURFACE] == 3 { 1.0 } else { -1.0 };
-                if !(h > 0.0) {
-                    return Err(format!("road.surface.height = {h} m: a ramp needs a rise > 0"));
-                }
-                SurfaceKind::Ramp { slope: sign * h / len, height: h, x0 }
-            }
-            5 => SurfaceKind::Plank { height: h, length: len, bevel: None, x0 },
-            6 => SurfaceKind::PotHole { depth: h, length: len, x0 },
-            7 => SurfaceKind::Roof { height: h, length: len, x0 },
-            8 => SurfaceKind::Sine { amplitude: h, wavelength: len, x0, waves: Some(p[S_WAVES]) },
-            v => return Err(format!("road.surface.type = {v} is not an item of SurfaceType")),
-        };
-        let mut s = Surface::new(kind).map_err(|e| e.to_string())?;
-        s.offset = p[S_OFFSET];
-        Ok(s)
-    }
-
-    /// Builds the road at initialization (the one function to switch to
-    /// `road::source` when it lands).
-    fn build_road(&self) -> Result<Arc<RoadTable>, String> {
+    /// Builds the road at initialization: `road.source` through
+    /// [`RoadConfig::build`]; a road known in advance (iso8608, surface,
+    /// file) is sampled on the wheel's grid along its left track
+    /// (`Track::Left`: the planar model has one track) from R + 0.5 m behind
+    /// the start over `road.grid.length`, and its envelope table built.
+    fn build_road(&self, cfg: &RoadConfig) -> Result<Arc<RoadTable>, String> {
         let (r, dx, xs) = (self.p[RW], self.p[GRID_DX], self.p[X0]);
         if let Some(c) = &self.custom {
             return Ok(c.clone());
         }
-        match self.pi[SOURCE] {
-            SRC_INPUTS => Ok(Arc::new(RoadTable::inputs(xs, r, dx, self.road_z))),
-            SRC_SURFACE => {
-                let s = self.surface()?;
+        match cfg.build(self.resource_dir.as_deref())? {
+            None => Ok(Arc::new(RoadTable::inputs(xs, r, dx, self.road_z))),
+            Some(b) => {
                 let start = xs - r - 0.5;
-                let t = RoadTable::sampled(|x| s.height(Track::Left, x), start, self.p[GRID_LEN] + r + 0.5, dx, r)?;
+                let t = RoadTable::sampled(|x| b.z(Track::Left, x), start, self.p[GRID_LEN] + r + 0.5, dx, r)?;
                 Ok(Arc::new(t))
             }
-            v => Err(format!(
-                "road.source = {} is not available in Mis2 yet (use inputs or surface)",
-                ROAD_SOURCE.item_name(v).unwrap_or("?")
-            )),
         }
     }
 
@@ -954,13 +855,10 @@ impl Mis2 {
         for (k, d) in PARAMS.iter().enumerate() {
             check_value(d, self.p[k])?;
         }
-        for (k, ty, name) in [
-            (GEAR_I, &GEAR, "drive.gear"),
-            (SOURCE, &ROAD_SOURCE, "road.source"),
-            (SURFACE, &SURFACE_TYPE, "road.surface.type"),
-            (LAW, &TYRE_LAW, "tyre.law"),
-            (INTEGR, &INTEGRATOR, "solver.integrator"),
-        ] {
+        self.cfg.check()?;
+        for (k, ty, name) in
+            [(GEAR_I, &GEAR, "drive.gear"), (LAW, &TYRE_LAW, "tyre.law"), (INTEGR, &INTEGRATOR, "solver.integrator")]
+        {
             if !ty.contains(self.pi[k]) {
                 return Err(format!("{name} = {} is not an item of {}", self.pi[k], ty.name));
             }
@@ -975,14 +873,14 @@ impl Mis2 {
                 self.p[GRID_DX]
             ));
         }
-        if self.pi[SOURCE] == SRC_SURFACE && self.custom.is_none() {
-            let h = self.p[S_HEIGHT];
-            if self.pi[SURFACE] == 2 && h.abs() >= r {
+        if self.cfg.source == 3 && self.custom.is_none() {
+            let h = self.cfg.surface.height;
+            if self.cfg.surface.kind == 2 && h.abs() >= r {
                 return Err(format!(
                     "road.surface.height = {h} m must be smaller than wheel.radius = {r} m: a circular wheel cannot climb a step as high as its radius"
                 ));
             }
-            if self.pi[SURFACE] == 5 && h >= r {
+            if self.cfg.surface.kind == 5 && h >= r {
                 return Err(format!(
                     "road.surface.height = {h} m must be smaller than wheel.radius = {r} m: the wheel cannot climb a plank as high as its radius"
                 ));
@@ -1069,6 +967,9 @@ impl Mis2 {
         };
         self.pi = ints(r)?;
         let built_pi = ints(r)?;
+        self.cfg.load(r)?;
+        let mut built_cfg = RoadConfig::default();
+        built_cfg.load(r)?;
         self.engine_torque = r.f64()?;
         self.brake_torque = r.f64()?;
         self.road_z = r.f64()?;
@@ -1101,18 +1002,30 @@ impl Mis2 {
         // parameters they were built from: rebuilding gives the same bits.
         let mut b = self.clone();
         b.p = built_p;
-        b.pi = built_pi;
         self.d = Derived {
             p: built_p,
             pi: built_pi,
+            cfg: built_cfg.clone(),
             ph: Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi)),
             weight: (built_p[M0] + built_p[MK]) * G,
         };
         self.road = match road {
             Some(t) => Arc::new(t),
-            None => b.build_road().map_err(|e| format!("serialized state: cannot rebuild the road: {e}"))?,
+            None => b.build_road(&built_cfg).map_err(|e| format!("serialized state: cannot rebuild the road: {e}"))?,
         };
         self.compute_outputs()
+    }
+}
+
+impl HasRoad for Mis2 {
+    fn road(&self) -> &RoadConfig {
+        &self.cfg
+    }
+    fn road_mut(&mut self) -> &mut RoadConfig {
+        &mut self.cfg
+    }
+    fn road_changed(&mut self) {
+        self.dirty = true;
     }
 }
 
@@ -1139,7 +1052,7 @@ impl Model for Mis2 {
     const DESCRIPTION: &'static str = "MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed";
     const VERSION: &'static str = "1.0";
 
-    fn new(_ctx: &Context) -> Self {
+    fn new(ctx: &Context) -> Self {
         let p = defaults();
         let pi = PI_DEFAULT;
         let ratio = Self::ratio_of(&p, &pi);
@@ -1147,6 +1060,8 @@ impl Model for Mis2 {
         let mut m = Mis2 {
             p,
             pi,
+            cfg: RoadConfig::default(),
+            resource_dir: ctx.resource_dir.clone(),
             engine_torque: 0.0,
             brake_torque: 0.0,
             road_z: 0.0,
@@ -1154,7 +1069,7 @@ impl Model for Mis2 {
             y: [0.0; NS],
             dirty: false,
             guess_x: 0.0,
-            d: Derived { p, pi, ph, weight: (p[M0] + p[MK]) * G },
+            d: Derived { p, pi, cfg: RoadConfig::default(), ph, weight: (p[M0] + p[MK]) * G },
             road: Arc::new(RoadTable::inputs(p[X0], p[RW], p[GRID_DX], 0.0)),
             custom: None,
             out: Outputs::default(),
@@ -1191,10 +1106,8 @@ impl Model for Mis2 {
                 b.display_unit(du);
             }
         }
-        let choices: [(&str, &str, &'static EnumType, usize); 5] = [
+        let choices: [(&str, &str, &'static EnumType, usize); 3] = [
             ("drive.gear", "Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio", &GEAR, GEAR_I),
-            ("road.source", "Source of the road profile", &ROAD_SOURCE, SOURCE),
-            ("road.surface.type", "Deterministic surface (road.source = surface)", &SURFACE_TYPE, SURFACE),
             ("tyre.law", "Longitudinal tyre law", &TYRE_LAW, LAW),
             ("solver.integrator", "Fixed-step integration method", &INTEGRATOR, INTEGR),
         ];
@@ -1218,6 +1131,8 @@ impl Model for Mis2 {
             m.dirty = true;
         })
         .int_range(0, 1_000_000_000);
+        // Every road.* parameter (road::source; the planar model reads the left track).
+        add_parameters::<Self>(&mut t);
         // Inputs.
         t.real("drive.engine.torque", "Engine torque M_engine on the engine inertia", "N.m", |m: &Self, _| {
             m.engine_torque
@@ -1361,9 +1276,9 @@ impl Model for Mis2 {
         self.check()?;
         let ratio = Self::ratio_of(&self.p, &self.pi);
         let ph = Phys::of(&self.p, ratio);
-        let road = self.build_road()?;
+        let road = self.build_road(&self.cfg)?;
         let y = self.equilibrium(&ph, &road, self.p[X0])?;
-        self.d = Derived { p: self.p, pi: self.pi, ph, weight: (self.p[M0] + self.p[MK]) * G };
+        self.d = Derived { p: self.p, pi: self.pi, cfg: self.cfg.clone(), ph, weight: (self.p[M0] + self.p[MK]) * G };
         self.road = road;
         self.y = y;
         self.time = start_time;
@@ -1446,6 +1361,8 @@ impl Model for Mis2 {
         for v in self.pi.iter().chain(self.d.pi.iter()) {
             w.i32(*v);
         }
+        self.cfg.save(w);
+        self.d.cfg.save(w);
         w.f64(self.engine_torque);
         w.f64(self.brake_torque);
         w.f64(self.road_z);

@@ -4,12 +4,15 @@ use super::*;
 use crate::model::Kind;
 
 /// A model on a surface (`road.source = surface`) over a short grid.
+/// `length` is the plank/pot-hole/roof length; ramps rise at 10 %.
 fn on_surface(kind: &str, height: f64, length: f64, v_kmh: f64) -> Mis2 {
     let mut m = Mis2::default();
     m.set_choice("road.source", "surface").unwrap();
     m.set_choice("road.surface.type", kind).unwrap();
     m.set_parameter("road.surface.height", height).unwrap();
     m.set_parameter("road.surface.length", length).unwrap();
+    m.set_parameter("road.surface.start", 1.0).unwrap();
+    m.set_parameter("road.surface.slope", 0.1).unwrap();
     m.set_parameter("road.grid.length", 8.0).unwrap();
     m.set_parameter("vehicle.speed0", v_kmh / 3.6).unwrap();
     m
@@ -281,8 +284,9 @@ fn bad_parameters_are_named() {
     let e = m.initialize(0.0).unwrap_err();
     assert!(e.contains("road.surface.height") && e.contains("wheel.radius"), "{e}");
     let mut m = Mis2::default();
-    m.set_choice("road.source", "iso8608").unwrap();
-    assert!(m.initialize(0.0).unwrap_err().contains("road.source"));
+    m.set_choice("road.source", "file").unwrap();
+    let e = m.initialize(0.0).unwrap_err();
+    assert!(e.contains("road.file"), "{e}");
     let mut m = Mis2::default();
     m.p[RW] = -0.5; // as if set behind the table's back
     assert!(m.initialize(0.0).unwrap_err().contains("wheel.radius = -0.5"));
@@ -349,4 +353,26 @@ fn table_is_consistent() {
         }
         _ => panic!(),
     }
+}
+
+#[test]
+fn iso8608_source_is_the_shared_roads_left_track() {
+    let mut m = Mis2::default();
+    m.set_choice("road.source", "iso8608").unwrap();
+    m.set_choice("road.iso.class", "B").unwrap();
+    m.set_parameter("road.grid.length", 20.0).unwrap();
+    m.set_parameter("vehicle.x0", 2.0).unwrap();
+    m.initialize(0.0).unwrap();
+    let built = m.cfg.build(None).unwrap().unwrap();
+    let mut worst: f64 = 0.0;
+    run(&mut m, 1.0, 1e-3, |m| {
+        let x = m.state()[X];
+        // the grid is 1 mm, the generated profile 10 mm: both linear, so equal on the grid points
+        let k = ((x - m.road.grid.x0) / m.road.grid.dx).round();
+        let xk = m.road.grid.x0 + k * m.road.grid.dx;
+        worst = worst.max((m.road.grid.height(xk) - built.z(Track::Left, xk)).abs());
+        assert!(m.outputs().e.in_contact && m.outputs().e.fr > 0.0);
+    });
+    assert!(worst < 1e-15, "{worst}");
+    assert!(m.state()[X] > 4.7);
 }
