@@ -679,3 +679,109 @@ fn eight_threads_give_the_single_instance_result() {
         assert_eq!(h.join().unwrap(), bits(&reference));
     }
 }
+
+// ---------------------------------------------------------------------------
+// Mis2 through the same generic layer (the cases above are Tatra815's)
+// ---------------------------------------------------------------------------
+
+fn mis2_vr(name: &str) -> u32 {
+    use wheelroad::model::Model;
+    wheelroad::vehicle::mis2::Mis2::table().vr(name).unwrap_or_else(|| panic!("no Mis2 variable {name}"))
+}
+
+fn mis2() -> Inst {
+    use wheelroad::vehicle::mis2::Mis2;
+    let i = Inst::with_guid(&CString::new(wheelroad::model::guid::<Mis2>()).unwrap());
+    assert!(!i.c.is_null());
+    i
+}
+
+fn mis2_set(i: &Inst, name: &str, v: f64) -> fmi2Status {
+    let vr = mis2_vr(name);
+    unsafe { fmi2SetReal(i.c, &vr, 1, &v) }
+}
+
+fn mis2_set_int(i: &Inst, name: &str, v: i32) -> fmi2Status {
+    let vr = mis2_vr(name);
+    unsafe { fmi2SetInteger(i.c, &vr, 1, &v) }
+}
+
+#[test]
+fn mis2_refuses_non_physical_parameters_by_name() {
+    for (name, value, words) in [
+        ("wheel.radius", 0.0, "must be > 0"),
+        ("drive.ratio", 0.0, "must be > 0"),
+        ("tyre.radial.k", -1.0, "must be > 0"),
+        ("suspension.c", -10.0, "must be >= 0"),
+        ("vehicle.speed0", -1.0, "must be >= 0"),
+        ("body.mass", f64::NAN, "not a finite number"),
+    ] {
+        let i = mis2();
+        assert_eq!(mis2_set(&i, name, value), fmi2Error, "{name} = {value}");
+        assert!(i.cb.any(name) && i.cb.any(words), "{name}: {:?}", i.cb.messages());
+    }
+    // A step as high as the wheel radius: refused at fmi2ExitInitializationMode.
+    let i = mis2();
+    assert_eq!(mis2_set_int(&i, "road.source", 3), fmi2OK);
+    assert_eq!(mis2_set_int(&i, "road.surface.type", 2), fmi2OK);
+    assert_eq!(mis2_set(&i, "road.surface.height", 0.5), fmi2OK);
+    unsafe {
+        assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+        assert_eq!(fmi2EnterInitializationMode(i.c), fmi2OK);
+        assert_eq!(fmi2ExitInitializationMode(i.c), fmi2Error);
+    }
+    assert!(i.cb.any("road.surface.height = 0.5 m must be smaller than wheel.radius = 0.5 m"), "{:?}", i.cb.messages());
+}
+
+#[test]
+fn mis2_state_round_trips_bit_for_bit_with_its_input_road() {
+    let i = mis2();
+    i.init();
+    let (z, x) = (mis2_vr("road.z"), mis2_vr("road.previewX"));
+    let outs: Vec<u32> =
+        ["vehicle.x", "wheel.y", "tyre.Fy", "drive.clutch.torque"].iter().map(|n| mis2_vr(n)).collect();
+    let drive = |i: &Inst, k0: usize, k1: usize| -> Vec<f64> {
+        let mut all = Vec::new();
+        for k in k0..k1 {
+            let xp = i.get_reals(&[x])[0];
+            let h = if (1.0..1.3).contains(&xp) { 0.05 } else { 0.0 };
+            unsafe { assert_eq!(fmi2SetReal(i.c, &z, 1, &h), fmi2OK) };
+            assert_eq!(i.step(k as f64 * 1e-3, 1e-3), fmi2OK);
+            all.extend(i.get_reals(&outs));
+        }
+        all
+    };
+    drive(&i, 0, 300);
+    let mut s: fmi2FMUstate = null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut s), fmi2OK) };
+    let first = drive(&i, 300, 600);
+    unsafe { assert_eq!(fmi2SetFMUstate(i.c, s), fmi2OK) };
+    assert_eq!(bits(&first), bits(&drive(&i, 300, 600)), "replay from a saved state");
+    let mut size = 0usize;
+    unsafe { assert_eq!(fmi2SerializedFMUstateSize(i.c, s, &mut size), fmi2OK) };
+    let mut buf = vec![0 as fmi2Byte; size];
+    unsafe { assert_eq!(fmi2SerializeFMUstate(i.c, s, buf.as_mut_ptr(), size), fmi2OK) };
+    let j = mis2();
+    let mut s2: fmi2FMUstate = null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(j.c, buf.as_ptr(), size, &mut s2), fmi2OK, "{:?}", j.cb.messages());
+        assert_eq!(fmi2SetFMUstate(j.c, s2), fmi2OK);
+    }
+    assert_eq!(bits(&first), bits(&drive(&j, 300, 600)), "continued in a fresh instance");
+    // A Tatra815 state is refused.
+    let t = in_state(S::StepComplete);
+    let mut ts: fmi2FMUstate = null_mut();
+    unsafe {
+        assert_eq!(fmi2GetFMUstate(t.c, &mut ts), fmi2OK);
+        let mut n = 0usize;
+        assert_eq!(fmi2SerializedFMUstateSize(t.c, ts, &mut n), fmi2OK);
+        let mut tb = vec![0 as fmi2Byte; n];
+        assert_eq!(fmi2SerializeFMUstate(t.c, ts, tb.as_mut_ptr(), n), fmi2OK);
+        let mut s3: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(j.c, tb.as_ptr(), n, &mut s3), fmi2Error);
+        assert!(s3.is_null());
+        assert_eq!(fmi2FreeFMUstate(t.c, &mut ts), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(i.c, &mut s), fmi2OK);
+        assert_eq!(fmi2FreeFMUstate(j.c, &mut s2), fmi2OK);
+    }
+}

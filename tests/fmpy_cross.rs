@@ -10,36 +10,8 @@ use std::path::Path;
 use common::*;
 use wheelroad::master::md::Value;
 use wheelroad::master::open_fmu;
-use wheelroad::master::simulate::{interpolate, simulate, InputTable, SimOptions, SimResult};
-use wheelroad::model::{Kind, Model};
+use wheelroad::master::simulate::{simulate, InputTable, SimOptions, SimResult};
 use wheelroad::vehicle::tatra815::Tatra815;
-
-fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
-    let text = std::fs::read_to_string(path).unwrap();
-    let mut lines = text.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows =
-        lines.filter(|l| !l.is_empty()).map(|l| l.split(',').map(|x| x.parse::<f64>().unwrap()).collect()).collect();
-    (header, rows)
-}
-
-/// Compares two tables column by column (by name): |a − b| ≤ rel·scale,
-/// scale = the column's largest magnitude (so displacements near 0 are
-/// judged against their own size, not against 0).
-fn assert_tables_agree(what: &str, a: (&[String], &[Vec<f64>]), b: (&[String], &[Vec<f64>]), rel: f64) {
-    assert_eq!(a.1.len(), b.1.len(), "{what}: row counts differ");
-    let mut compared = 0;
-    for (ia, name) in a.0.iter().enumerate() {
-        let ib = b.0.iter().position(|n| n == name).unwrap_or_else(|| panic!("{what}: column {name} missing"));
-        let scale = a.1.iter().map(|r| r[ia].abs()).fold(0.0, f64::max).max(1e-300);
-        for (k, (ra, rb)) in a.1.iter().zip(b.1.iter()).enumerate() {
-            let (x, y) = (ra[ia], rb[ib]);
-            assert!((x - y).abs() <= rel * scale, "{what}: {name} row {k} (t = {}): {x} vs {y} (scale {scale})", ra[0]);
-        }
-        compared += 1;
-    }
-    assert_eq!(compared, a.0.len());
-}
 
 /// The road step input: the front tyres rise 20 mm at t = 1.0005 s (between
 /// communication points: fmpy inserts one there), the rear tyres at
@@ -62,63 +34,6 @@ fn step_input() -> InputTable {
         row(3.0, 0.02, 0.02),
     ];
     InputTable::new(header, rows).unwrap()
-}
-
-fn write_input_csv(t: &InputTable, path: &Path) {
-    let mut s = format!("time,{}", t.names().join(","));
-    for (k, time) in t.time().iter().enumerate() {
-        s.push('\n');
-        s.push_str(&format!("{time:?}"));
-        for n in t.names() {
-            s.push_str(&format!(",{:?}", t.column(n).unwrap()[k]));
-        }
-    }
-    std::fs::write(path, s).unwrap();
-}
-
-/// A direct Rust run of the model with fmpy's semantics: the time grid of
-/// `grid`, inputs applied at each step's start (after events), in
-/// initialization with the value before an event at the start time.
-fn direct_run(grid: &[f64], inputs: &InputTable, start_values: &[(&str, f64)], record: &[String]) -> Vec<Vec<f64>> {
-    let table = Tatra815::table();
-    let mut m = Tatra815::default();
-    for (name, v) in start_values {
-        match &table.by_name(name).unwrap().1.kind {
-            Kind::Real { set: Some(set), .. } => set(&mut m, table.by_name(name).unwrap().1.arg, *v),
-            _ => panic!("{name}"),
-        }
-    }
-    let apply = |m: &mut Tatra815, time: f64, after: bool| {
-        for name in inputs.names() {
-            let (_, v) = table.by_name(name).unwrap();
-            let x = interpolate(inputs.time(), inputs.column(name).unwrap(), time, false, after);
-            if let Kind::Real { set: Some(set), .. } = &v.kind {
-                set(m, v.arg, x);
-            }
-        }
-    };
-    let read = |m: &Tatra815, t: f64| -> Vec<f64> {
-        let mut row = vec![t];
-        for name in record {
-            let (_, v) = table.by_name(name).unwrap();
-            row.push(match &v.kind {
-                Kind::Real { get, .. } => get(m, v.arg),
-                Kind::Boolean { get, .. } => get(m, v.arg) as i32 as f64,
-                _ => panic!("{name}"),
-            });
-        }
-        row
-    };
-    apply(&mut m, grid[0], false);
-    m.initialize(grid[0]).unwrap();
-    let mut rows = vec![read(&m, grid[0])];
-    for w in grid.windows(2) {
-        apply(&mut m, w[0], true);
-        m.update_outputs();
-        m.do_step(w[0], w[1] - w[0]).unwrap();
-        rows.push(read(&m, w[1]));
-    }
-    rows
 }
 
 fn tatra_fmu() -> std::path::PathBuf {
@@ -204,7 +119,7 @@ fn step_input_fmpy_master_and_direct_rust_agree() {
 
     // A direct Rust run of the model: the C boundary adds nothing.
     let record: Vec<String> = master.columns[1..].to_vec();
-    let direct = direct_run(&grid, &inputs, &[("tyre.frontLeft.c", 2500.0)], &record);
+    let direct = direct_run::<Tatra815>(&grid, &inputs, &[("tyre.frontLeft.c", 2500.0)], &record);
     assert_tables_agree("master vs direct Rust", (&master.columns, &master.rows), (&master.columns, &direct), 0.0);
 
     let Some(py) = python() else { return };
