@@ -5,8 +5,6 @@
 
 mod common;
 
-use std::path::Path;
-
 use common::*;
 use wheelroad::master::md::Value;
 use wheelroad::master::open_fmu;
