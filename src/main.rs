@@ -7,6 +7,7 @@ use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand};
 
 mod cli;
+mod cli_obstacle;
 mod cli_road;
 mod plot;
 
@@ -89,6 +90,8 @@ enum Cmd {
     Road(cli_road::RoadArgs),
     /// The Tatra 815 pavement-load study over ISO 8608 classes (MODELS.md §3)
     PavementLoad(cli_road::PavementArgs),
+    /// MIS-2 over an obstacle (MODELS.md §2, Mišún's runs); --compare runs the source's set side by side
+    Obstacle(cli_obstacle::ObstacleArgs),
 }
 
 fn main() -> ExitCode {
@@ -124,5 +127,6 @@ fn run(args: Args) -> Result<()> {
             cli_road::RoadCmd::Stats(a) => cli_road::stats_cmd(&a),
         },
         Cmd::PavementLoad(a) => cli_road::pavement_cmd(&a),
+        Cmd::Obstacle(a) => cli_obstacle::obstacle_cmd(&a),
     }
 }

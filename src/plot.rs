@@ -326,3 +326,77 @@ pub fn forces_png(r: &ClassResult, path: &Path) -> Result<()> {
     root.present().map_err(e(path))?;
     Ok(())
 }
+
+/// One panel of stacked charts over a shared x: each chart is (y-axis
+/// label, its series (name, values)).
+type Chart<'a> = (&'a str, Vec<(&'a str, Vec<f64>)>);
+
+fn stacked_png(path: &Path, title: &str, x: &[f64], charts: &[Chart<'_>]) -> Result<()> {
+    init_font();
+    let h = 300 * charts.len() as u32 + 40;
+    let root = BitMapBackend::new(path, (1200, h)).into_drawing_area();
+    root.fill(&WHITE).map_err(e(path))?;
+    let root = root.titled(title, ("sans-serif", 24)).map_err(e(path))?;
+    let areas = root.split_evenly((charts.len(), 1));
+    let (x0, x1) = (x.first().copied().unwrap_or(0.0), x.last().copied().unwrap_or(1.0));
+    for (area, (ylabel, series)) in areas.iter().zip(charts) {
+        let (lo, hi) = bounds(series.iter().flat_map(|(_, v)| v.iter().copied()));
+        let mut ch = ChartBuilder::on(area)
+            .margin(10)
+            .x_label_area_size(40)
+            .y_label_area_size(80)
+            .build_cartesian_2d(x0..x1.max(x0 + 1e-9), lo..hi)
+            .map_err(e(path))?;
+        ch.configure_mesh().x_desc("x [m]").y_desc(*ylabel).draw().map_err(e(path))?;
+        for (k, (name, v)) in series.iter().enumerate() {
+            let c = COLORS[k % COLORS.len()];
+            ch.draw_series(LineSeries::new(decimate(x, v, 3000), c.stroke_width(2)))
+                .map_err(e(path))?
+                .label(*name)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+        }
+        ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
+    }
+    root.present().map_err(e(path))?;
+    Ok(())
+}
+
+/// The source's two figure panels of an obstacle run over the road
+/// distance x (Mišún's figures): (a) y, y0, yK, t, v and (b) y, F_RX,
+/// F_RY, M_S, M_C. Writes `obstacle_<run>_a.png` and `obstacle_<run>_b.png`.
+pub fn obstacle_pngs(r: &wheelroad::study::obstacle::Run, dir: &Path) -> Result<Vec<PathBuf>> {
+    let rows = &r.history.rows;
+    let col = |c: usize| -> Vec<f64> { rows.iter().map(|row| row[c]).collect() };
+    let from_start =
+        |c: usize, scale: f64| -> Vec<f64> { rows.iter().map(|row| (row[c] - rows[0][c]) * scale).collect() };
+    let x = col(1);
+    let road: Vec<f64> = col(3).iter().map(|v| v * 1e3).collect();
+    let label = r.config.label();
+    let a = dir.join(format!("obstacle_{label}_a.png"));
+    stacked_png(
+        &a,
+        &format!("{label} (a): road y, body y0, wheel yK, time t, speed v over x"),
+        &x,
+        &[
+            (
+                "y, y0, yK [mm]",
+                vec![("road y", road.clone()), ("y0 - y0(0)", from_start(5, 1e3)), ("yK - yK(0)", from_start(6, 1e3))],
+            ),
+            ("t [s]", vec![("t", col(0))]),
+            ("v [km/h]", vec![("v", col(2))]),
+        ],
+    )?;
+    let b = dir.join(format!("obstacle_{label}_b.png"));
+    let kn = |c: usize| -> Vec<f64> { col(c).iter().map(|v| v / 1e3).collect() };
+    stacked_png(
+        &b,
+        &format!("{label} (b): road y, wheel-road forces F_RX, F_RY, torques M_S, M_C over x"),
+        &x,
+        &[
+            ("y [mm]", vec![("road y", road)]),
+            ("F [kN]", vec![("F_RX", kn(7)), ("F_RY", kn(8))]),
+            ("M [N·m]", vec![("M_S (clutch shaft)", col(11)), ("M_C (contact)", col(12))]),
+        ],
+    )?;
+    Ok(vec![a, b])
+}
