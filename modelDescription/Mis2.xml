@@ -468,7 +468,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.frictionInUse" valueReference="84" description="Friction coefficient in use (tyre.friction x surface scale 1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frictionInUse" valueReference="84" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 86 -->

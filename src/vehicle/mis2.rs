@@ -835,17 +835,19 @@ impl Mis2 {
     /// file) is sampled on the wheel's grid along its left track
     /// (`Track::Left`: the planar model has one track) from R + 0.5 m behind
     /// the start over `road.grid.length`, and its envelope table built.
-    fn build_road(&self, cfg: &RoadConfig) -> Result<Arc<RoadTable>, String> {
+    /// Also returns the road's friction scale μ_s (1 but on a surface with
+    /// `road.surface.frictionScale`), which multiplies `tyre.friction`.
+    fn build_road(&self, cfg: &RoadConfig) -> Result<(Arc<RoadTable>, f64), String> {
         let (r, dx, xs) = (self.p[RW], self.p[GRID_DX], self.p[X0]);
         if let Some(c) = &self.custom {
-            return Ok(c.clone());
+            return Ok((c.clone(), 1.0));
         }
         match cfg.build(self.resource_dir.as_deref())? {
-            None => Ok(Arc::new(RoadTable::inputs(xs, r, dx, self.road_z))),
+            None => Ok((Arc::new(RoadTable::inputs(xs, r, dx, self.road_z)), 1.0)),
             Some(b) => {
                 let start = xs - r - 0.5;
                 let t = RoadTable::sampled(|x| b.z(Track::Left, x), start, self.p[GRID_LEN] + r + 0.5, dx, r)?;
-                Ok(Arc::new(t))
+                Ok((Arc::new(t), b.friction_scale(xs)))
             }
         }
     }
@@ -1002,17 +1004,14 @@ impl Mis2 {
         // parameters they were built from: rebuilding gives the same bits.
         let mut b = self.clone();
         b.p = built_p;
-        self.d = Derived {
-            p: built_p,
-            pi: built_pi,
-            cfg: built_cfg.clone(),
-            ph: Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi)),
-            weight: (built_p[M0] + built_p[MK]) * G,
-        };
-        self.road = match road {
-            Some(t) => Arc::new(t),
+        let (road, scale) = match road {
+            Some(t) => (Arc::new(t), 1.0),
             None => b.build_road(&built_cfg).map_err(|e| format!("serialized state: cannot rebuild the road: {e}"))?,
         };
+        let mut ph = Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi));
+        ph.mu *= scale;
+        self.d = Derived { p: built_p, pi: built_pi, cfg: built_cfg, ph, weight: (built_p[M0] + built_p[MK]) * G };
+        self.road = road;
         self.compute_outputs()
     }
 }
@@ -1205,9 +1204,12 @@ impl Model for Mis2 {
             ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps)", |m, _| {
                 -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps)
             }),
-            ("tyre.frictionInUse", "1", "Friction coefficient in use (tyre.friction x surface scale 1)", |m, _| {
-                m.d.ph.mu
-            }),
+            (
+                "tyre.frictionInUse",
+                "1",
+                "Friction coefficient in use: tyre.friction x the surface's friction scale mu_s",
+                |m, _| m.d.ph.mu,
+            ),
             ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill)", |m, _| {
                 if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
                     m.y[VX] / m.y[WK]
@@ -1275,8 +1277,9 @@ impl Model for Mis2 {
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check()?;
         let ratio = Self::ratio_of(&self.p, &self.pi);
-        let ph = Phys::of(&self.p, ratio);
-        let road = self.build_road(&self.cfg)?;
+        let mut ph = Phys::of(&self.p, ratio);
+        let (road, scale) = self.build_road(&self.cfg)?;
+        ph.mu *= scale;
         let y = self.equilibrium(&ph, &road, self.p[X0])?;
         self.d = Derived { p: self.p, pi: self.pi, cfg: self.cfg.clone(), ph, weight: (self.p[M0] + self.p[MK]) * G };
         self.road = road;

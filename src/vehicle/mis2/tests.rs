@@ -376,3 +376,17 @@ fn iso8608_source_is_the_shared_roads_left_track() {
     assert!(worst < 1e-15, "{worst}");
     assert!(m.state()[X] > 4.7);
 }
+
+#[test]
+fn the_surface_friction_scale_multiplies_the_tyre_friction() {
+    let mut m = on_surface("flat", 0.0, 1.0, 10.0);
+    m.set_parameter("road.surface.frictionScale", 0.5).unwrap();
+    m.initialize(0.0).unwrap();
+    assert!((m.d.ph.mu - 0.4).abs() < 1e-15);
+    // A saved state rebuilds the same road and the same scaled friction.
+    let mut w = StateWriter::default();
+    m.save_state(&mut w);
+    let mut c = Mis2::default();
+    c.load_state(&mut StateReader::new(&w.buf)).unwrap();
+    assert_eq!(c.d.ph, m.d.ph);
+}
