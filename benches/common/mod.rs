@@ -1,4 +1,5 @@
 //! Set-up shared by the benchmarks.
+#![allow(dead_code)]
 
 use std::path::PathBuf;
 

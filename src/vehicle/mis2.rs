@@ -80,7 +80,7 @@
 //! the first value held behind the start) and builds the envelope from them.
 //! `iso8608`, `surface`, `file`: the road of [`crate::road::source`] (every
 //! `road.*` parameter), sampled on the grid at initialization (spacing
-//! `road.grid.dx`, over `road.grid.length` from 0.5 m + R behind the start;
+//! `road.grid.prof.dx`, over `road.grid.length` from 0.5 m + R behind the start;
 //! heights beyond are held), with its envelope table. The planar model uses
 //! the left track (`Track::Left`).
 //!
@@ -249,7 +249,13 @@ const PARAMS: [PDef; NPF] = [
     PDef { max: Some(0.1), ..pd("solver.step", "s", 1e-4, Rule::Positive, "Internal fixed integration step (RK4)") },
     PDef {
         max: Some(0.1),
-        ..pd("road.grid.dx", "m", 1e-3, Rule::Positive, "Spacing of the wheel's road grid (surface sampling, inputs)")
+        ..pd(
+            "road.grid.prof.dx",
+            "m",
+            1e-3,
+            Rule::Positive,
+            "Spacing of the wheel's road grid (surface sampling, inputs)",
+        )
     },
     PDef {
         max: Some(100_000.0),
@@ -290,12 +296,8 @@ const BLOCK: usize = 16;
 /// through its samples, held flat beyond both ends.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Grid {
-    /// Position of the first sample [m].
-    pub x0: f64,
-    /// Spacing [m].
-    pub dx: f64,
-    /// Heights [m].
-    pub z: Vec<f64>,
+    /// The samples (one track, not periodic): x0, dx and the heights `left`.
+    pub prof: Profile,
     /// Maximum height of the samples of each block of segments
     /// [bB, (b+1)B] (both ends), B = [`BLOCK`].
     bmax: Vec<f64>,
@@ -314,32 +316,33 @@ pub struct Nearest {
 impl Grid {
     /// A grid from samples (at least one).
     pub fn new(x0: f64, dx: f64, z: Vec<f64>) -> Grid {
-        let mut g = Grid { x0, dx, z, bmax: Vec::new() };
+        let prof = Profile { dx, x0, left: z, right: None, periodic: false, s0: None, waviness: None, seed: None };
+        let mut g = Grid { prof, bmax: Vec::new() };
         g.rebuild_blocks(0);
         g
     }
 
     fn blocks(&self) -> usize {
-        if self.z.len() < 2 {
+        if self.prof.left.len() < 2 {
             0
         } else {
-            (self.z.len() - 2) / BLOCK + 1
+            (self.prof.left.len() - 2) / BLOCK + 1
         }
     }
 
     fn rebuild_blocks(&mut self, from: usize) {
         self.bmax.truncate(from);
-        let n = self.z.len();
+        let n = self.prof.left.len();
         for b in from..self.blocks() {
             let hi = ((b + 1) * BLOCK).min(n - 1);
-            self.bmax.push(self.z[b * BLOCK..=hi].iter().fold(f64::NEG_INFINITY, |a, &v| a.max(v)));
+            self.bmax.push(self.prof.left[b * BLOCK..=hi].iter().fold(f64::NEG_INFINITY, |a, &v| a.max(v)));
         }
     }
 
     /// Appends a sample at x0 + len·dx.
     pub fn push(&mut self, z: f64) {
-        self.z.push(z);
-        let n = self.z.len();
+        self.prof.left.push(z);
+        let n = self.prof.left.len();
         if n >= 2 {
             self.rebuild_blocks(((n - 2) / BLOCK).saturating_sub(1));
         }
@@ -347,30 +350,20 @@ impl Grid {
 
     /// Position of the last sample.
     pub fn x_end(&self) -> f64 {
-        self.x0 + (self.z.len() - 1) as f64 * self.dx
+        self.prof.x0 + (self.prof.left.len() - 1) as f64 * self.prof.dx
     }
 
     /// Height at x: linear between samples, the end values beyond the ends.
     pub fn height(&self, x: f64) -> f64 {
-        let n = self.z.len();
-        let t = (x - self.x0) / self.dx;
-        if !(t > 0.0) {
-            return self.z[0];
-        }
-        if t >= (n - 1) as f64 {
-            return self.z[n - 1];
-        }
-        let i = t.floor() as usize;
-        let f = t - i as f64;
-        self.z[i] + f * (self.z[i + 1] - self.z[i])
+        self.prof.height(Track::Left, x)
     }
 
     fn segment_index(&self, x: f64) -> usize {
-        let n = self.z.len();
+        let n = self.prof.left.len();
         if n < 2 {
             return 0;
         }
-        let t = ((x - self.x0) / self.dx).floor();
+        let t = ((x - self.prof.x0) / self.prof.dx).floor();
         if !(t > 0.0) {
             0
         } else {
@@ -387,8 +380,8 @@ impl Grid {
     /// hypot(horizontal gap, max(0, sy − its highest sample)) is not below
     /// the best distance found so far. Ties keep the first point found.
     pub fn nearest(&self, sx: f64, sy: f64, guess_x: f64, reach: f64) -> Nearest {
-        let n = self.z.len();
-        let (x0, dx) = (self.x0, self.dx);
+        let n = self.prof.left.len();
+        let (x0, dx) = (self.prof.x0, self.prof.dx);
         let mut best = (f64::INFINITY, sx, sy);
         let consider = |cx: f64, cy: f64, best: &mut (f64, f64, f64)| {
             let d2 = (sx - cx) * (sx - cx) + (sy - cy) * (sy - cy);
@@ -397,8 +390,8 @@ impl Grid {
             }
         };
         let seg = |i: usize| -> (f64, f64) {
-            let (xa, za) = (x0 + i as f64 * dx, self.z[i]);
-            let dz = self.z[i + 1] - za;
+            let (xa, za) = (x0 + i as f64 * dx, self.prof.left[i]);
+            let dz = self.prof.left[i + 1] - za;
             let s = (((sx - xa) * dx + (sy - za) * dz) / (dx * dx + dz * dz)).clamp(0.0, 1.0);
             (xa + s * dx, za + s * dz)
         };
@@ -410,8 +403,8 @@ impl Grid {
             }
         }
         // The flat continuations beyond the ends.
-        consider(sx.min(x0), self.z[0], &mut best);
-        consider(sx.max(self.x_end()), self.z[n - 1], &mut best);
+        consider(sx.min(x0), self.prof.left[0], &mut best);
+        consider(sx.max(self.x_end()), self.prof.left[n - 1], &mut best);
         if n >= 2 {
             let d = best.0.sqrt().min(reach);
             let (ilo, ihi) = (self.segment_index(sx - d), self.segment_index(sx + d));
@@ -425,7 +418,7 @@ impl Grid {
                 for i in (b * BLOCK).max(ilo)..=((b + 1) * BLOCK - 1).min(ihi) {
                     let xa = x0 + i as f64 * dx;
                     let gx = (xa - sx).max(sx - (xa + dx)).max(0.0);
-                    let gy = (sy - self.z[i].max(self.z[i + 1])).max(0.0);
+                    let gy = (sy - self.prof.left[i].max(self.prof.left[i + 1])).max(0.0);
                     if gx * gx + gy * gy >= best.0 {
                         continue;
                     }
@@ -439,8 +432,13 @@ impl Grid {
 
     /// The grid as a (non-periodic, single-track) profile.
     fn profile(&self, lo: usize, hi: usize) -> Result<Profile, String> {
-        Profile::from_samples(self.x0 + lo as f64 * self.dx, self.dx, self.z[lo..=hi].to_vec(), None)
-            .map_err(|e| e.to_string())
+        Profile::from_samples(
+            self.prof.x0 + lo as f64 * self.prof.dx,
+            self.prof.dx,
+            self.prof.left[lo..=hi].to_vec(),
+            None,
+        )
+        .map_err(|e| e.to_string())
     }
 }
 
@@ -472,8 +470,7 @@ pub struct RoadTable {
 
 impl RoadTable {
     fn from_grid(grid: Grid, radius: f64) -> Result<RoadTable, String> {
-        let prof = grid.profile(0, grid.z.len() - 1)?;
-        let env = envelope(&prof, Track::Left, radius).map_err(|e| e.to_string())?;
+        let env = envelope(&grid.prof, Track::Left, radius).map_err(|e| e.to_string())?;
         Ok(RoadTable { grid, env: Some(env), received: None })
     }
 
@@ -483,7 +480,7 @@ impl RoadTable {
         let n = (length / dx).round() as usize + 1;
         if n > 20_000_000 {
             return Err(format!(
-                "the road grid would have {n} samples (more than 2e7): raise road.grid.dx or shorten road.grid.length"
+                "the road grid would have {n} samples (more than 2e7): raise road.grid.prof.dx or shorten road.grid.length"
             ));
         }
         let zs: Vec<f64> = (0..n).map(|k| z(x_start + k as f64 * dx)).collect();
@@ -512,7 +509,7 @@ impl RoadTable {
             return;
         }
         loop {
-            let xk = self.grid.x0 + self.grid.z.len() as f64 * self.grid.dx;
+            let xk = self.grid.prof.x0 + self.grid.prof.left.len() as f64 * self.grid.prof.dx;
             if xk > xp {
                 break;
             }
@@ -544,8 +541,8 @@ impl RoadTable {
             Some(e) => Ok(from(e, x)),
             None => {
                 let g = &self.grid;
-                let n = g.z.len();
-                let idx = |x: f64| ((x - g.x0) / g.dx).floor().clamp(0.0, (n - 1) as f64) as usize;
+                let n = g.prof.left.len();
+                let idx = |x: f64| ((x - g.prof.x0) / g.prof.dx).floor().clamp(0.0, (n - 1) as f64) as usize;
                 let (lo, hi) = (idx(x - radius).saturating_sub(1), (idx(x + radius) + 2).min(n - 1));
                 let e = envelope(&g.profile(lo, hi)?, Track::Left, radius).map_err(|e| e.to_string())?;
                 Ok(from(&e, x))
@@ -871,7 +868,7 @@ impl Mis2 {
         let r = self.p[RW];
         if self.p[GRID_DX] > r / 4.0 {
             return Err(format!(
-                "road.grid.dx = {} m is too coarse for wheel.radius = {r} m: it must be <= R/4",
+                "road.grid.prof.dx = {} m is too coarse for wheel.radius = {r} m: it must be <= R/4",
                 self.p[GRID_DX]
             ));
         }
@@ -1377,9 +1374,9 @@ impl Model for Mis2 {
         match self.road.received {
             Some((xr, zr)) => {
                 w.bool(true);
-                w.f64(self.road.grid.x0);
-                w.f64(self.road.grid.dx);
-                w.f64s(&self.road.grid.z);
+                w.f64(self.road.grid.prof.x0);
+                w.f64(self.road.grid.prof.dx);
+                w.f64s(&self.road.grid.prof.left);
                 w.f64(xr);
                 w.f64(zr);
             }

@@ -201,11 +201,11 @@ fn nearest_point_search_equals_a_full_scan() {
     for (sx, sy) in [(0.3, 0.48), (1.0, 0.52), (0.99, 0.5), (1.2, 0.53), (-0.3, 0.47), (2.3, 0.55)] {
         let got = g.nearest(sx, sy, sx, 0.5);
         let mut best = f64::INFINITY;
-        for i in 0..g.z.len() - 1 {
-            let (xa, za) = (g.x0 + i as f64 * g.dx, g.z[i]);
-            let dz = g.z[i + 1] - za;
-            let s = (((sx - xa) * g.dx + (sy - za) * dz) / (g.dx * g.dx + dz * dz)).clamp(0.0, 1.0);
-            best = best.min((sx - xa - s * g.dx).hypot(sy - za - s * dz));
+        for i in 0..g.prof.left.len() - 1 {
+            let (xa, za) = (g.prof.x0 + i as f64 * g.prof.dx, g.prof.left[i]);
+            let dz = g.prof.left[i + 1] - za;
+            let s = (((sx - xa) * g.prof.dx + (sy - za) * dz) / (g.prof.dx * g.prof.dx + dz * dz)).clamp(0.0, 1.0);
+            best = best.min((sx - xa - s * g.prof.dx).hypot(sy - za - s * dz));
         }
         assert!((got.dist - best).abs() < 1e-14, "({sx}, {sy}): {} vs {best}", got.dist);
     }
@@ -368,8 +368,8 @@ fn iso8608_source_is_the_shared_roads_left_track() {
     run(&mut m, 1.0, 1e-3, |m| {
         let x = m.state()[X];
         // the grid is 1 mm, the generated profile 10 mm: both linear, so equal on the grid points
-        let k = ((x - m.road.grid.x0) / m.road.grid.dx).round();
-        let xk = m.road.grid.x0 + k * m.road.grid.dx;
+        let k = ((x - m.road.grid.prof.x0) / m.road.grid.prof.dx).round();
+        let xk = m.road.grid.prof.x0 + k * m.road.grid.prof.dx;
         worst = worst.max((m.road.grid.height(xk) - built.z(Track::Left, xk)).abs());
         assert!(m.outputs().e.in_contact && m.outputs().e.fr > 0.0);
     });
