@@ -429,17 +429,6 @@ impl Grid {
         }
         Nearest { cx: best.1, cy: best.2, dist: best.0.sqrt() }
     }
-
-    /// The grid as a (non-periodic, single-track) profile.
-    fn profile(&self, lo: usize, hi: usize) -> Result<Profile, String> {
-        Profile::from_samples(
-            self.prof.x0 + lo as f64 * self.prof.dx,
-            self.prof.dx,
-            self.prof.left[lo..=hi].to_vec(),
-            None,
-        )
-        .map_err(|e| e.to_string())
-    }
 }
 
 /// The envelope quantities at one position (MODELS.md §1.3).
@@ -531,23 +520,59 @@ impl RoadTable {
 
     /// y_e, contact point, arm and angle at x (§1.3): from the table
     /// (y_e interpolated, the contact of the nearest entry), or for source
-    /// `inputs` from the envelope of the samples within x ± R.
+    /// `inputs` the same entries of the table evaluated where they are needed
+    /// ([`Grid::envelope_entry`]: the table grows with every sample).
     pub fn envelope_at(&self, x: f64, radius: f64) -> Result<EnvelopePoint, String> {
-        let from = |e: &Envelope, x: f64| {
-            let k = ((x - e.x0) / e.dx).round().clamp(0.0, (e.ye.len() - 1) as f64) as usize;
-            EnvelopePoint { ye: e.height_at(x), contact_x: e.contact_x[k], arm: e.ry[k], angle: e.alpha[k] }
-        };
         match &self.env {
-            Some(e) => Ok(from(e, x)),
+            Some(e) => {
+                let k = ((x - e.x0) / e.dx).round().clamp(0.0, (e.ye.len() - 1) as f64) as usize;
+                Ok(EnvelopePoint { ye: e.height_at(x), contact_x: e.contact_x[k], arm: e.ry[k], angle: e.alpha[k] })
+            }
             None => {
                 let g = &self.grid;
                 let n = g.prof.left.len();
-                let idx = |x: f64| ((x - g.prof.x0) / g.prof.dx).floor().clamp(0.0, (n - 1) as f64) as usize;
-                let (lo, hi) = (idx(x - radius).saturating_sub(1), (idx(x + radius) + 2).min(n - 1));
-                let e = envelope(&g.profile(lo, hi)?, Track::Left, radius).map_err(|e| e.to_string())?;
-                Ok(from(&e, x))
+                let t = (x - g.prof.x0) / g.prof.dx;
+                let at = |k: usize| g.envelope_entry(k, radius);
+                let ye = if !(t > 0.0) {
+                    at(0).ye
+                } else if t >= (n - 1) as f64 {
+                    at(n - 1).ye
+                } else {
+                    let i = t.floor() as usize;
+                    let (a, b) = (at(i).ye, at(i + 1).ye);
+                    a + (t - i as f64) * (b - a)
+                };
+                let near = at(t.round().clamp(0.0, (n - 1) as f64) as usize);
+                Ok(EnvelopePoint { ye, ..near })
             }
         }
+    }
+}
+
+impl Grid {
+    /// Entry k of the envelope table of this grid for wheel radius R, by
+    /// the definition of MODELS.md §1.3 over the samples within k ± m,
+    /// m = ⌊R/Δx⌋ (the ends held), ties to the larger ξ: the same entry as
+    /// [`crate::road::envelope`]'s table (a test checks it), in O(m).
+    pub fn envelope_entry(&self, k: usize, radius: f64) -> EnvelopePoint {
+        let (z, dx) = (&self.prof.left, self.prof.dx);
+        let n = z.len() as i64;
+        let r2 = radius * radius;
+        let mut m = (radius / dx).floor() as i64;
+        while m > 0 && (m as f64 * dx) * (m as f64 * dx) > r2 {
+            m -= 1;
+        }
+        let (mut best, mut off) = (f64::NEG_INFINITY, 0i64);
+        for o in -m..=m {
+            let t = o as f64 * dx;
+            let v = z[(k as i64 + o).clamp(0, n - 1) as usize] + (r2 - t * t).max(0.0).sqrt();
+            if v >= best {
+                (best, off) = (v, o);
+            }
+        }
+        let arm = off as f64 * dx;
+        let rx = (r2 - arm * arm).max(0.0).sqrt();
+        EnvelopePoint { ye: best, contact_x: self.prof.x0 + (k as i64 + off) as f64 * dx, arm, angle: arm.atan2(rx) }
     }
 }
 

@@ -390,3 +390,21 @@ fn the_surface_friction_scale_multiplies_the_tyre_friction() {
     c.load_state(&mut StateReader::new(&w.buf)).unwrap();
     assert_eq!(c.d.ph, m.d.ph);
 }
+
+#[test]
+fn envelope_entries_equal_the_road_layers_table() {
+    // Rough samples with a step and a spike: many crossings of the caps.
+    let z: Vec<f64> = (0..2500)
+        .map(|k| {
+            let k = k as f64;
+            0.01 * (k * 0.37).sin() + 0.004 * (k * 1.9).cos() + if k > 1200.0 { 0.05 } else { 0.0 }
+        })
+        .collect();
+    let g = Grid::new(-1.0, 1e-3, z);
+    let e = envelope(&g.prof, Track::Left, 0.5).unwrap();
+    for k in (0..2500).step_by(7) {
+        let p = g.envelope_entry(k, 0.5);
+        assert!((p.ye - e.ye[k]).abs() < 1e-15, "k {k}");
+        assert_eq!((p.contact_x, p.arm, p.angle), (e.contact_x[k], e.ry[k], e.alpha[k]), "k {k}");
+    }
+}
