@@ -95,6 +95,27 @@ pub const COLORS: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
+/// One decimated line series of `y` over `x` with its legend entry.
+fn line<DB: DrawingBackend>(
+    ch: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    x: &[f64],
+    y: &[f64],
+    name: &str,
+    c: RGBColor,
+    width: u32,
+    path: &Path,
+) -> Result<()> {
+    ch.draw_series(LineSeries::new(decimate(x, y, 3000), c.stroke_width(width)))
+        .map_err(e(path))?
+        .label(name)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+    Ok(())
+}
+
 /// The profile: height [mm] over x [m], each track.
 pub fn profile_png(p: &Profile, path: &Path) -> Result<()> {
     init_font();
@@ -112,11 +133,7 @@ pub fn profile_png(p: &Profile, path: &Path) -> Result<()> {
     ch.configure_mesh().x_desc("x [m]").y_desc("z [mm]").draw().map_err(e(path))?;
     for (i, (name, t)) in tracks(p).iter().enumerate() {
         let z: Vec<f64> = p.track(*t).iter().map(|v| v * 1e3).collect();
-        let c = COLORS[i];
-        ch.draw_series(LineSeries::new(decimate(&xs, &z, 3000), c.stroke_width(1)))
-            .map_err(e(path))?
-            .label(*name)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+        line(&mut ch, &xs, &z, name, COLORS[i], 1, path)?;
     }
     ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
     root.present().map_err(e(path))?;
@@ -308,12 +325,8 @@ pub fn forces_png(r: &ClassResult, path: &Path) -> Result<()> {
             .map_err(e(path))?;
         ch.configure_mesh().x_desc("time [s]").y_desc("F [kN]").draw().map_err(e(path))?;
         for (k, &j) in tyres.iter().enumerate() {
-            let c = COLORS[k];
             let f: Vec<f64> = h.force.iter().map(|f| f[j] / 1e3).collect();
-            ch.draw_series(LineSeries::new(decimate(&h.time, &f, 3000), c.stroke_width(1)))
-                .map_err(e(path))?
-                .label(TYRES[j])
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+            line(&mut ch, &h.time, &f, TYRES[j], COLORS[k], 1, path)?;
             let off: Vec<f64> = h.time.iter().zip(&h.lift).filter(|(_, l)| l[j]).map(|(t, _)| *t).collect();
             let y = -0.5 - k as f64 * 0.5;
             ch.draw_series(
@@ -349,11 +362,7 @@ fn stacked_png(path: &Path, title: &str, x: &[f64], charts: &[Chart<'_>]) -> Res
             .map_err(e(path))?;
         ch.configure_mesh().x_desc("x [m]").y_desc(*ylabel).draw().map_err(e(path))?;
         for (k, (name, v)) in series.iter().enumerate() {
-            let c = COLORS[k % COLORS.len()];
-            ch.draw_series(LineSeries::new(decimate(x, v, 3000), c.stroke_width(2)))
-                .map_err(e(path))?
-                .label(*name)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c));
+            line(&mut ch, x, v, name, COLORS[k % COLORS.len()], 2, path)?;
         }
         ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
     }

@@ -301,6 +301,8 @@ pub struct Grid {
     /// Maximum height of the samples of each block of segments
     /// [bB, (b+1)B] (both ends), B = [`BLOCK`].
     bmax: Vec<f64>,
+    /// Maximum of each run of [`BLOCK`] blocks (a second level).
+    smax: Vec<f64>,
 }
 
 /// The road point nearest to the wheel centre.
@@ -317,7 +319,7 @@ impl Grid {
     /// A grid from samples (at least one).
     pub fn new(x0: f64, dx: f64, z: Vec<f64>) -> Grid {
         let prof = Profile { dx, x0, left: z, right: None, periodic: false, s0: None, waviness: None, seed: None };
-        let mut g = Grid { prof, bmax: Vec::new() };
+        let mut g = Grid { prof, bmax: Vec::new(), smax: Vec::new() };
         g.rebuild_blocks(0);
         g
     }
@@ -336,6 +338,12 @@ impl Grid {
         for b in from..self.blocks() {
             let hi = ((b + 1) * BLOCK).min(n - 1);
             self.bmax.push(self.prof.left[b * BLOCK..=hi].iter().fold(f64::NEG_INFINITY, |a, &v| a.max(v)));
+        }
+        let s0 = from / BLOCK;
+        self.smax.truncate(s0);
+        for s in s0..self.bmax.len().div_ceil(BLOCK) {
+            let hi = ((s + 1) * BLOCK).min(self.bmax.len());
+            self.smax.push(self.bmax[s * BLOCK..hi].iter().fold(f64::NEG_INFINITY, |a, &v| a.max(v)));
         }
     }
 
@@ -408,22 +416,36 @@ impl Grid {
         if n >= 2 {
             let d = best.0.sqrt().min(reach);
             let (ilo, ihi) = (self.segment_index(sx - d), self.segment_index(sx + d));
-            for b in ilo / BLOCK..=ihi / BLOCK {
-                let (xa, xb) = (x0 + (b * BLOCK) as f64 * dx, x0 + (((b + 1) * BLOCK).min(n - 1)) as f64 * dx);
+            // Distance bound of the samples [lo, hi] whose highest is zmax.
+            let bound = |lo: usize, hi: usize, zmax: f64| {
+                let (xa, xb) = (x0 + lo as f64 * dx, x0 + hi.min(n - 1) as f64 * dx);
                 let gx = (xa - sx).max(sx - xb).max(0.0);
-                let gy = (sy - self.bmax[b]).max(0.0);
-                if gx * gx + gy * gy >= best.0 {
+                let gy = (sy - zmax).max(0.0);
+                gx * gx + gy * gy
+            };
+            let (blo, bhi) = (ilo / BLOCK, ihi / BLOCK);
+            let b2 = BLOCK * BLOCK;
+            for sb in blo / BLOCK..=bhi / BLOCK {
+                if bound(sb * b2, (sb + 1) * b2, self.smax[sb]) >= best.0 {
                     continue;
                 }
-                for i in (b * BLOCK).max(ilo)..=((b + 1) * BLOCK - 1).min(ihi) {
-                    let xa = x0 + i as f64 * dx;
-                    let gx = (xa - sx).max(sx - (xa + dx)).max(0.0);
-                    let gy = (sy - self.prof.left[i].max(self.prof.left[i + 1])).max(0.0);
+                for b in (sb * BLOCK).max(blo)..=((sb + 1) * BLOCK - 1).min(bhi) {
+                    let (xa, xb) = (x0 + (b * BLOCK) as f64 * dx, x0 + (((b + 1) * BLOCK).min(n - 1)) as f64 * dx);
+                    let gx = (xa - sx).max(sx - xb).max(0.0);
+                    let gy = (sy - self.bmax[b]).max(0.0);
                     if gx * gx + gy * gy >= best.0 {
                         continue;
                     }
-                    let (cx, cy) = seg(i);
-                    consider(cx, cy, &mut best);
+                    for i in (b * BLOCK).max(ilo)..=((b + 1) * BLOCK - 1).min(ihi) {
+                        let xa = x0 + i as f64 * dx;
+                        let gx = (xa - sx).max(sx - (xa + dx)).max(0.0);
+                        let gy = (sy - self.prof.left[i].max(self.prof.left[i + 1])).max(0.0);
+                        if gx * gx + gy * gy >= best.0 {
+                            continue;
+                        }
+                        let (cx, cy) = seg(i);
+                        consider(cx, cy, &mut best);
+                    }
                 }
             }
         }
@@ -455,12 +477,15 @@ pub struct RoadTable {
     pub env: Option<Envelope>,
     /// Last received (x, z) for source `inputs`.
     pub received: Option<(f64, f64)>,
+    /// Source `inputs`: the cap heights sqrt(R² − (oΔx)²), o = −m … m, of
+    /// the envelope entries ([`Grid::envelope_entry`]).
+    caps: Vec<f64>,
 }
 
 impl RoadTable {
     fn from_grid(grid: Grid, radius: f64) -> Result<RoadTable, String> {
         let env = envelope(&grid.prof, Track::Left, radius).map_err(|e| e.to_string())?;
-        Ok(RoadTable { grid, env: Some(env), received: None })
+        Ok(RoadTable { grid, env: Some(env), received: None, caps: Vec::new() })
     }
 
     /// A road known in advance: `z(x)` sampled at x_k = x_start + k·dx over
@@ -487,7 +512,19 @@ impl RoadTable {
     fn inputs(x_start: f64, radius: f64, dx: f64, z: f64) -> RoadTable {
         let x0 = x_start - radius - 2.0 * dx;
         let n = ((2.0 * radius + 2.0 * dx) / dx).floor() as usize + 1;
-        RoadTable { grid: Grid::new(x0, dx, vec![z; n]), env: None, received: Some((x_start + radius, z)) }
+        Self::received(Grid::new(x0, dx, vec![z; n]), radius, (x_start + radius, z))
+    }
+
+    /// Source `inputs`: the samples received so far, the last at `last`.
+    fn received(grid: Grid, radius: f64, last: (f64, f64)) -> RoadTable {
+        let dx = grid.prof.dx;
+        let r2 = radius * radius;
+        let mut m = (radius / dx).floor() as i64;
+        while m > 0 && (m as f64 * dx) * (m as f64 * dx) > r2 {
+            m -= 1;
+        }
+        let caps = (-m..=m).map(|o| (r2 - (o as f64 * dx) * (o as f64 * dx)).max(0.0).sqrt()).collect();
+        RoadTable { grid, env: None, received: Some(last), caps }
     }
 
     /// Source `inputs`: a sample z at xp (ignored unless beyond the last one);
@@ -522,56 +559,50 @@ impl RoadTable {
     /// (y_e interpolated, the contact of the nearest entry), or for source
     /// `inputs` the same entries of the table evaluated where they are needed
     /// ([`Grid::envelope_entry`]: the table grows with every sample).
-    pub fn envelope_at(&self, x: f64, radius: f64) -> Result<EnvelopePoint, String> {
+    pub fn envelope_at(&self, x: f64) -> EnvelopePoint {
         match &self.env {
             Some(e) => {
                 let k = ((x - e.x0) / e.dx).round().clamp(0.0, (e.ye.len() - 1) as f64) as usize;
-                Ok(EnvelopePoint { ye: e.height_at(x), contact_x: e.contact_x[k], arm: e.ry[k], angle: e.alpha[k] })
+                EnvelopePoint { ye: e.height_at(x), contact_x: e.contact_x[k], arm: e.ry[k], angle: e.alpha[k] }
             }
             None => {
                 let g = &self.grid;
                 let n = g.prof.left.len();
                 let t = (x - g.prof.x0) / g.prof.dx;
-                let at = |k: usize| g.envelope_entry(k, radius);
-                let ye = if !(t > 0.0) {
-                    at(0).ye
-                } else if t >= (n - 1) as f64 {
-                    at(n - 1).ye
-                } else {
-                    let i = t.floor() as usize;
-                    let (a, b) = (at(i).ye, at(i + 1).ye);
-                    a + (t - i as f64) * (b - a)
-                };
-                let near = at(t.round().clamp(0.0, (n - 1) as f64) as usize);
-                Ok(EnvelopePoint { ye, ..near })
+                let at = |k: usize| g.envelope_entry(k, &self.caps);
+                if !(t > 0.0) {
+                    return at(0);
+                }
+                if t >= (n - 1) as f64 {
+                    return at(n - 1);
+                }
+                let i = t.floor() as usize;
+                let f = t - i as f64;
+                let (a, b) = (at(i), at(i + 1));
+                let near = if t.round() as usize == i { a } else { b };
+                EnvelopePoint { ye: a.ye + f * (b.ye - a.ye), ..near }
             }
         }
     }
 }
 
 impl Grid {
-    /// Entry k of the envelope table of this grid for wheel radius R, by
-    /// the definition of MODELS.md §1.3 over the samples within k ± m,
-    /// m = ⌊R/Δx⌋ (the ends held), ties to the larger ξ: the same entry as
-    /// [`crate::road::envelope`]'s table (a test checks it), in O(m).
-    pub fn envelope_entry(&self, k: usize, radius: f64) -> EnvelopePoint {
+    /// Entry k of the envelope table of this grid, by the definition of
+    /// MODELS.md §1.3 over the samples within k ± m (the ends held), ties to
+    /// the larger ξ: the same entry as [`crate::road::envelope`]'s table (a
+    /// test checks it), in O(m). `caps[o + m]` = sqrt(R² − (oΔx)²).
+    pub fn envelope_entry(&self, k: usize, caps: &[f64]) -> EnvelopePoint {
         let (z, dx) = (&self.prof.left, self.prof.dx);
-        let n = z.len() as i64;
-        let r2 = radius * radius;
-        let mut m = (radius / dx).floor() as i64;
-        while m > 0 && (m as f64 * dx) * (m as f64 * dx) > r2 {
-            m -= 1;
-        }
+        let (n, m) = (z.len() as i64, (caps.len() / 2) as i64);
         let (mut best, mut off) = (f64::NEG_INFINITY, 0i64);
-        for o in -m..=m {
-            let t = o as f64 * dx;
-            let v = z[(k as i64 + o).clamp(0, n - 1) as usize] + (r2 - t * t).max(0.0).sqrt();
+        for (c, o) in caps.iter().zip(-m..=m) {
+            let v = z[(k as i64 + o).clamp(0, n - 1) as usize] + c;
             if v >= best {
                 (best, off) = (v, o);
             }
         }
         let arm = off as f64 * dx;
-        let rx = (r2 - arm * arm).max(0.0).sqrt();
+        let rx = caps[(off + m) as usize];
         EnvelopePoint { ye: best, contact_x: self.prof.x0 + (k as i64 + off) as f64 * dx, arm, angle: arm.atan2(rx) }
     }
 }
@@ -916,7 +947,7 @@ impl Mis2 {
     /// Recomputes the outputs at the current state and inputs.
     fn compute_outputs(&mut self) -> Result<(), String> {
         let e = eval(&self.d.ph, &self.road, self.guess_x, &self.y, self.engine_torque, self.brake_torque);
-        let env = self.road.envelope_at(self.y[X], self.d.ph.r)?;
+        let env = self.road.envelope_at(self.y[X]);
         self.guess_x = env.contact_x;
         self.out = Outputs {
             e,
@@ -930,7 +961,7 @@ impl Mis2 {
     /// Static equilibrium at x (module documentation, "Start").
     fn equilibrium(&self, ph: &Phys, road: &RoadTable, x: f64) -> Result<[f64; NS], String> {
         let weight = (ph.m0 + ph.mk) * G;
-        let ye = road.envelope_at(x, ph.r)?.ye;
+        let ye = road.envelope_at(x).ye;
         let mut y = [0.0; NS];
         y[X] = x;
         let fy = |yk: f64| {
@@ -1012,7 +1043,7 @@ impl Mis2 {
             if z.is_empty() || !(dx > 0.0) {
                 return Err("serialized state has an empty or invalid road grid".into());
             }
-            Some(RoadTable { grid: Grid::new(x0, dx, z), env: None, received: Some((xr, zr)) })
+            Some(RoadTable::received(Grid::new(x0, dx, z), built_p[RW], (xr, zr)))
         } else {
             None
         };

@@ -198,7 +198,12 @@ fn nearest_point_search_equals_a_full_scan() {
     let z: Vec<f64> =
         (0..3000).map(|k| 0.03 * ((k as f64) * 0.013).sin() + if k > 1500 { 0.05 } else { 0.0 }).collect();
     let g = Grid::new(-0.5, 1e-3, z);
-    for (sx, sy) in [(0.3, 0.48), (1.0, 0.52), (0.99, 0.5), (1.2, 0.53), (-0.3, 0.47), (2.3, 0.55)] {
+    let mut pts = vec![(0.3, 0.48), (1.0, 0.52), (0.99, 0.5), (1.2, 0.53), (-0.3, 0.47), (2.3, 0.55)];
+    // and a sweep of centres over the whole grid at several heights
+    for k in 0..120 {
+        pts.push((-0.45 + k as f64 * 0.0247, 0.42 + 0.0013 * (k % 37) as f64));
+    }
+    for (sx, sy) in pts {
         let got = g.nearest(sx, sy, sx, 0.5);
         let mut best = f64::INFINITY;
         for i in 0..g.prof.left.len() - 1 {
@@ -400,10 +405,11 @@ fn envelope_entries_equal_the_road_layers_table() {
             0.01 * (k * 0.37).sin() + 0.004 * (k * 1.9).cos() + if k > 1200.0 { 0.05 } else { 0.0 }
         })
         .collect();
-    let g = Grid::new(-1.0, 1e-3, z);
+    let road = RoadTable::received(Grid::new(-1.0, 1e-3, z), 0.5, (0.0, 0.0));
+    let g = &road.grid;
     let e = envelope(&g.prof, Track::Left, 0.5).unwrap();
     for k in (0..2500).step_by(7) {
-        let p = g.envelope_entry(k, 0.5);
+        let p = g.envelope_entry(k, &road.caps);
         assert!((p.ye - e.ye[k]).abs() < 1e-15, "k {k}");
         assert_eq!((p.contact_x, p.arm, p.angle), (e.contact_x[k], e.ry[k], e.alpha[k]), "k {k}");
     }
