@@ -80,7 +80,7 @@
 //! the first value held behind the start) and builds the envelope from them.
 //! `iso8608`, `surface`, `file`: the road of [`crate::road::source`] (every
 //! `road.*` parameter), sampled on the grid at initialization (spacing
-//! `road.grid.prof.dx`, over `road.grid.length` from 0.5 m + R behind the start;
+//! `road.grid.dx`, over `road.grid.length` from 0.5 m + R behind the start;
 //! heights beyond are held), with its envelope table. The planar model uses
 //! the left track (`Track::Left`).
 //!
@@ -250,7 +250,7 @@ const PARAMS: [PDef; NPF] = [
     PDef {
         max: Some(0.1),
         ..pd(
-            "road.grid.prof.dx",
+            "road.grid.dx",
             "m",
             1e-3,
             Rule::Positive,
@@ -494,7 +494,7 @@ impl RoadTable {
         let n = (length / dx).round() as usize + 1;
         if n > 20_000_000 {
             return Err(format!(
-                "the road grid would have {n} samples (more than 2e7): raise road.grid.prof.dx or shorten road.grid.length"
+                "the road grid would have {n} samples (more than 2e7): raise road.grid.dx or shorten road.grid.length"
             ));
         }
         let zs: Vec<f64> = (0..n).map(|k| z(x_start + k as f64 * dx)).collect();
@@ -924,7 +924,7 @@ impl Mis2 {
         let r = self.p[RW];
         if self.p[GRID_DX] > r / 4.0 {
             return Err(format!(
-                "road.grid.prof.dx = {} m is too coarse for wheel.radius = {r} m: it must be <= R/4",
+                "road.grid.dx = {} m is too coarse for wheel.radius = {r} m: it must be <= R/4",
                 self.p[GRID_DX]
             ));
         }
