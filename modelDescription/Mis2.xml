@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{7a1bef98-3046-bdb4-1067-534878a4c51d}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{5e7cd8e7-1e5c-c3a4-f33e-2f1fb963db75}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -57,6 +57,9 @@
     </Unit>
     <Unit name="1/m">
       <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
     </Unit>
     <Unit name="m2/(rad/m)">
       <BaseUnit m="3" rad="-1"/>
@@ -256,16 +259,16 @@
       <Enumeration declaredType="RoadClass" start="3"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="road.iso.s0" valueReference="31" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
+    <ScalarVariable name="road.iso.seed" valueReference="31" description="Seed of the ChaCha20 random phase stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="road.iso.waviness" valueReference="32" description="Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2.0" min="0.0" max="10.0"/>
+    <ScalarVariable name="road.iso.s0" valueReference="32" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="road.iso.seed" valueReference="33" description="Seed of the ChaCha20 random phase stream" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="0" max="2147483647"/>
+    <ScalarVariable name="road.iso.waviness" valueReference="33" description="Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0" min="0.0" max="10.0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="road.iso.correlation" valueReference="34" description="Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep" causality="parameter" variability="fixed" initial="exact">
@@ -292,237 +295,240 @@
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="road.surface.type" valueReference="40" description="Deterministic surface type (source surface)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SurfaceType" start="2"/>
+    <ScalarVariable name="road.iso.coherenceWaveNumber" valueReference="40" description="Wave-number dependent coherence gamma = exp(-Omega/Omegac) of the tracks instead of R (0 = constant R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="road.surface.height" valueReference="41" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.02"/>
+    <ScalarVariable name="road.surface.type" valueReference="41" description="Deterministic surface type (source surface)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SurfaceType" start="2"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="road.surface.length" valueReference="42" description="Length of plank, pot-hole and roof; length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5" min="0.0"/>
+    <ScalarVariable name="road.surface.height" valueReference="42" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.02"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="road.surface.start" valueReference="43" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="10.0"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="road.surface.offset" valueReference="44" description="Height offset of the surface" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="road.surface.slope" valueReference="45" description="Ramp slope |dz/dx|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="road.surface.bevel" valueReference="46" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="road.surface.wavelength" valueReference="47" description="Sine wave length; start wave length of the sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="48" description="End wave length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.length" valueReference="43" description="Length of plank, pot-hole and roof; length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.5" min="0.0"/>
     </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="road.surface.waves" valueReference="49" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0"/>
+    <!-- index 45 -->
+    <ScalarVariable name="road.surface.start" valueReference="44" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10.0"/>
     </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="road.surface.frictionScale" valueReference="50" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 52 -->
-    <ScalarVariable name="road.surface.tracks" valueReference="51" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="SurfaceTracks" start="1"/>
-    </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="road.file" valueReference="52" description="Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
-    </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="road.file.vLeft" valueReference="53" description="OpenCRG: lateral position v of the left track (v &gt; 0 is left)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.98"/>
-    </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="road.file.vRight" valueReference="54" description="OpenCRG: lateral position v of the right track" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-0.98"/>
-    </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="drive.engine.torque" valueReference="55" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="brake.torque" valueReference="56" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="road.z" valueReference="57" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+    <!-- index 46 -->
+    <ScalarVariable name="road.surface.offset" valueReference="45" description="Height offset of the surface" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="road.surface.slope" valueReference="46" description="Ramp slope |dz/dx|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="road.surface.bevel" valueReference="47" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="road.surface.wavelength" valueReference="48" description="Sine wave length; start wave length of the sweep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="49" description="End wave length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="road.surface.waves" valueReference="50" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="road.surface.frictionScale" valueReference="51" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="road.surface.tracks" valueReference="52" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SurfaceTracks" start="1"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="road.file" valueReference="53" description="Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="road.file.vLeft" valueReference="54" description="OpenCRG: lateral position v of the left track (v &gt; 0 is left)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.98"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="road.file.vRight" valueReference="55" description="OpenCRG: lateral position v of the right track" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.98"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="drive.engine.torque" valueReference="56" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="brake.torque" valueReference="57" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0" min="0.0"/>
+    </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="vehicle.x" valueReference="58" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="road.z" valueReference="58" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="vehicle.speed" valueReference="59" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="vehicle.x" valueReference="59" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="vehicle.ax" valueReference="60" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="vehicle.speed" valueReference="60" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="body.y" valueReference="61" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="body.ay" valueReference="62" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.ax" valueReference="61" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="wheel.y" valueReference="63" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
+    <!-- index 63 -->
+    <ScalarVariable name="body.y" valueReference="62" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="body.ay" valueReference="63" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheel.angle" valueReference="64" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="wheel.speed" valueReference="65" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="drive.engine.angle" valueReference="66" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="drive.engine.speed" valueReference="67" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="road.height" valueReference="68" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.y" valueReference="64" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="wheel.angle" valueReference="65" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="wheel.speed" valueReference="66" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="drive.engine.angle" valueReference="67" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="drive.engine.speed" valueReference="68" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="road.envelope" valueReference="69" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (MODELS.md 1.3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height" valueReference="69" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.contactArm" valueReference="70" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.envelope" valueReference="70" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (MODELS.md 1.3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="road.contactAngle" valueReference="71" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="road.previewX" valueReference="72" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.contactArm" valueReference="71" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="road.contactAngle" valueReference="72" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="tyre.contactX" valueReference="73" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.previewX" valueReference="73" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="tyre.contactY" valueReference="74" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.contactX" valueReference="74" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="tyre.Fx" valueReference="75" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tyre.contactY" valueReference="75" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="tyre.Fy" valueReference="76" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.Fx" valueReference="76" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="tyre.FR" valueReference="77" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.Fy" valueReference="77" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="tyre.FT" valueReference="78" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.FR" valueReference="78" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="tyre.contactMoment" valueReference="79" description="Contact moment M_C = R*F_T on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tyre.FT" valueReference="79" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.deflection" valueReference="80" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.contactMoment" valueReference="80" description="Contact moment M_C = R*F_T on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.tangentialDeflection" valueReference="81" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.deflection" valueReference="81" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.slipVelocity" valueReference="82" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tyre.tangentialDeflection" valueReference="82" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="tyre.slip" valueReference="83" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tyre.slipVelocity" valueReference="83" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.frictionInUse" valueReference="84" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.slip" valueReference="84" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="tyre.rollingRadius" valueReference="85" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frictionInUse" valueReference="85" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="drive.halfAxle.torque" valueReference="86" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tyre.rollingRadius" valueReference="86" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="drive.clutch.torque" valueReference="87" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive.halfAxle.torque" valueReference="87" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="88" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="drive.clutch.torque" valueReference="88" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="energy.total" valueReference="89" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="89" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="tyre.inContact" valueReference="90" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="energy.total" valueReference="90" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="tyre.sliding" valueReference="91" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.inContact" valueReference="91" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="drive.ratioInUse" valueReference="92" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tyre.sliding" valueReference="92" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="drive.stiffness" valueReference="93" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.m/rad"/>
+    <ScalarVariable name="drive.ratioInUse" valueReference="93" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="drive.damping" valueReference="94" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.m.s/rad"/>
+    <ScalarVariable name="drive.stiffness" valueReference="94" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="suspension.freeLength" valueReference="95" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="drive.damping" valueReference="95" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="tyre.staticLoad" valueReference="96" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="suspension.freeLength" valueReference="96" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="tyre.staticLoad" valueReference="97" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
@@ -556,9 +562,9 @@
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
       <Unknown index="62"/>
@@ -597,6 +603,7 @@
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
+      <Unknown index="98"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

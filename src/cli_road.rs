@@ -59,6 +59,9 @@ pub struct GenerateArgs {
     /// Correlation R of the right track with the left, in [−1, 1]
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub correlation: f64,
+    /// Wave-number dependent coherence instead of --correlation: γ(Ω) = exp(−Ω/Ω_c), Ω_c in rad/m
+    #[arg(long, allow_negative_numbers = true)]
+    pub coherence_wavenumber: Option<f64>,
     /// Output CSV file
     #[arg(long)]
     pub out: PathBuf,
@@ -97,6 +100,15 @@ pub struct PavementArgs {
     /// Linear (bilateral) tyre law: tyres may pull, no lift-off
     #[arg(long)]
     pub bilateral: bool,
+    /// Tyre contact-length filter [m]: the road averaged over this length (0 = point contact)
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub contact_length: f64,
+    /// Sample spacing of the road [m]
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
+    pub dx: f64,
+    /// Samples per track N (the profile length is N·dx)
+    #[arg(long, default_value_t = 10_240)]
+    pub samples: usize,
     /// Print JSON instead of tables
     #[arg(long)]
     pub json: bool,
@@ -155,10 +167,16 @@ pub fn generate_cmd(a: &GenerateArgs) -> Result<()> {
     if !(a.correlation.is_finite() && (-1.0..=1.0).contains(&a.correlation)) {
         bail!("--correlation {} must be in [-1, 1]", a.correlation);
     }
+    if let Some(c) = a.coherence_wavenumber {
+        if !(c.is_finite() && c > 0.0) || a.tracks != 2 {
+            bail!("--coherence-wavenumber {c} rad/m must be positive, with two tracks");
+        }
+    }
     let mut spec = RoadSpec::new(s0, a.length, a.dx, a.seed);
     spec.waviness = a.waviness;
     if a.tracks == 2 {
         spec = spec.with_two_tracks(a.correlation);
+        spec.coherence_wavenumber = a.coherence_wavenumber;
     }
     let p = generate(&spec).context("cannot generate the road")?;
     write_csv(&p, &a.out)?;
@@ -360,6 +378,9 @@ pub fn pavement_cmd(a: &PavementArgs) -> Result<()> {
         seed: a.seed,
         bilateral: a.bilateral,
         record: a.out.is_some(),
+        contact_length: a.contact_length,
+        dx: a.dx,
+        samples: a.samples,
         ..Default::default()
     };
     if let Some(dir) = &a.out {
@@ -432,16 +453,21 @@ fn write_history(r: &ClassResult, dir: &Path) -> Result<()> {
 fn print_tables(cfg: &Config, results: &[ClassResult]) {
     println!(
         "Tatra 815 pavement load (model code driven directly, not through the FMU): {} km/h, {} tyre law, \
-         ISO 8608 w = 2, independent left/right tracks, N = {} × Δx = {} m (periodic), seed {} for every class",
+         ISO 8608 w = 2, independent left/right tracks, N = {} × Δx = {} m (periodic), seed {} for every class, {}",
         cfg.speed_kmh,
         if cfg.bilateral { "bilateral (linear)" } else { "unilateral (lift-off)" },
         cfg.samples,
         cfg.dx,
-        cfg.seed
+        cfg.seed,
+        if cfg.contact_length > 0.0 {
+            format!("contact-length filter {} m", cfg.contact_length)
+        } else {
+            "point contact".to_string()
+        }
     );
     println!(
-        "communication step Δx/v = {} ms (road held over the step), RK4 internal step {} ms; settled on the road at t = 0, \
-         one profile length of lead-in discarded, statistics over the next",
+        "communication step Δx/v = {} ms (the road inside the model, at every RK4 stage), RK4 internal step {} ms; \
+         settled on the road at t = 0, one profile length of lead-in discarded, statistics over the next",
         cfg.step() * 1e3,
         cfg.solver_step * 1e3
     );
