@@ -249,13 +249,7 @@ const PARAMS: [PDef; NPF] = [
     PDef { max: Some(0.1), ..pd("solver.step", "s", 1e-4, Rule::Positive, "Internal fixed integration step (RK4)") },
     PDef {
         max: Some(0.1),
-        ..pd(
-            "road.grid.dx",
-            "m",
-            1e-3,
-            Rule::Positive,
-            "Spacing of the wheel's road grid (surface sampling, inputs)",
-        )
+        ..pd("road.grid.dx", "m", 1e-3, Rule::Positive, "Spacing of the wheel's road grid (surface sampling, inputs)")
     },
     PDef {
         max: Some(100_000.0),

@@ -77,9 +77,11 @@ fn energy_is_conserved_on_smooth_roads_and_the_error_shrinks_with_the_step() {
     for (name, p, tol_coarse) in [("sine", &sine, 1e-5), ("ramp", &ramp, 1e-5)] {
         let coarse = energy_error(p, 4e-4, 1.5);
         let fine = energy_error(p, 2e-4, 1.5);
-        eprintln!("energy error / KE0 on the {name}: {coarse:.3e} (0.4 ms), {fine:.3e} (0.2 ms)");
+        let finer = energy_error(p, 1e-4, 1.5);
+        eprintln!("energy error / KE0 on the {name}: {coarse:.3e} (0.4 ms), {fine:.3e} (0.2 ms), {finer:.3e} (0.1 ms)");
         assert!(coarse < tol_coarse, "{name}: {coarse}");
         assert!(fine < coarse / 2.0, "{name}: error does not shrink with the step: {coarse} -> {fine}");
+        assert!(finer < fine / 2.0, "{name}: error does not shrink with the step: {fine} -> {finer}");
     }
 }
 
