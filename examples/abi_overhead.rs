@@ -12,9 +12,14 @@
 //!         target/release/examples/abi_overhead $m $n 2>&1 | grep Collected; done; done
 //!
 //! (count(3000) − count(1000)) / 2000 is the cost of one step; the difference
-//! between `c` and `a` is what the export layer adds. A third argument R
-//! repeats the run R times and prints the best wall time (a rough check only:
-//! criterion in `benches/tatra815.rs` is the measurement).
+//! between `b` (or `c`) and `a` is what the export layer adds. A third
+//! argument R repeats the run R times and prints the best wall time.
+//!
+//! On a noisy machine wall times of separate runs scatter more than the
+//! difference sought; `ratio STEPS R` alternates runs of `a` and `b` R times
+//! and prints the quartiles of the per-pair ratio b/a (neighbours in time
+//! share the machine's state), the figure the README quotes next to
+//! criterion's.
 
 use wheelroad::model::{Context, Model};
 use wheelroad::vehicle::tatra815::{Tatra815, TYRES};
@@ -22,19 +27,24 @@ use wheelroad::vehicle::tatra815::{Tatra815, TYRES};
 const H: f64 = 1e-3;
 
 fn main() {
-    let usage = "usage: abi_overhead a|c STEPS [REPEATS]";
+    let usage = "usage: abi_overhead a|b|c|ratio STEPS [REPEATS]";
     let mode = std::env::args().nth(1).expect(usage);
     let steps: usize = std::env::args().nth(2).and_then(|s| s.parse().ok()).expect(usage);
     let reps: usize = std::env::args().nth(3).map(|s| s.parse().expect(usage)).unwrap_or(1);
     let roads: Vec<[f64; 6]> =
         (0..steps).map(|k| std::array::from_fn(|j| 0.01 * (7.0 * k as f64 * H + j as f64).sin())).collect();
+    if mode == "ratio" {
+        return ratio(&roads, reps);
+    }
     let mut best = f64::INFINITY;
     let mut acc = 0.0;
+    let fmu = (mode == "b").then(packaged);
     for _ in 0..reps {
         let t0 = std::time::Instant::now();
         acc += match mode.as_str() {
-            "a" => rust_loop(&roads),
-            "c" => exports_loop(&roads),
+            "a" => rust_loop(&roads).0,
+            "b" => loader_loop(&fmu.as_ref().unwrap().1, &roads).0,
+            "c" => exports_loop(&roads).0,
             _ => panic!("{usage}"),
         };
         best = best.min(t0.elapsed().as_secs_f64());
@@ -43,19 +53,69 @@ fn main() {
     eprintln!("best of {reps}: {:.3} ms", best * 1e3);
 }
 
-fn rust_loop(roads: &[[f64; 6]]) -> f64 {
+fn ratio(roads: &[[f64; 6]], reps: usize) {
+    let (_dir, fmu) = packaged();
+    let mut r: Vec<f64> = (0..reps)
+        .map(|_| {
+            let a = rust_loop(roads).1;
+            let b = loader_loop(&fmu, roads).1;
+            b / a
+        })
+        .collect();
+    r.sort_by(f64::total_cmp);
+    let q = |p: f64| r[((r.len() - 1) as f64 * p).round() as usize];
+    println!("b/a over {reps} pairs: quartiles {:.3} {:.3} {:.3}", q(0.25), q(0.5), q(0.75));
+}
+
+/// Tatra815.fmu packaged from `target/release/libwheelroad.so` into a temporary folder.
+fn packaged() -> (tempfile::TempDir, wheelroad::master::Fmu) {
+    let exe = std::env::current_exe().unwrap();
+    let lib = exe.parent().and_then(|d| d.parent()).unwrap().join("libwheelroad.so");
+    let dir = tempfile::tempdir().unwrap();
+    let reg = wheelroad::registry::by_identifier("Tatra815").unwrap();
+    let path = wheelroad::fmu::package::write_fmu(reg, &lib, dir.path()).unwrap();
+    let fmu = wheelroad::master::open_fmu(&path).unwrap();
+    (dir, fmu)
+}
+
+fn loader_loop(fmu: &wheelroad::master::Fmu, roads: &[[f64; 6]]) -> (f64, f64) {
+    let table = Tatra815::table();
+    let road_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
+    let fz_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("tyre.{t}.Fz")).unwrap()).collect();
+    let inst = wheelroad::master::Instance::new(fmu, "overhead", false).unwrap();
+    inst.setup_experiment(0.0, None).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    let (f, c) = (inst.functions(), inst.component());
+    let mut out = [0.0f64; 6];
+    let mut acc = 0.0;
+    let t0 = std::time::Instant::now();
+    for (k, z) in roads.iter().enumerate() {
+        // SAFETY: a valid instance, arrays of 6 value references and values.
+        unsafe {
+            assert_eq!((f.fmi2SetReal)(c, road_vr.as_ptr(), 6, z.as_ptr()), 0);
+            assert_eq!((f.fmi2DoStep)(c, k as f64 * H, H, 1), 0);
+            assert_eq!((f.fmi2GetReal)(c, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
+        }
+        acc += out[0];
+    }
+    (acc, t0.elapsed().as_secs_f64())
+}
+
+fn rust_loop(roads: &[[f64; 6]]) -> (f64, f64) {
     let mut m = Tatra815::new(&Context::default());
     m.initialize(0.0).unwrap();
     let mut acc = 0.0;
+    let t0 = std::time::Instant::now();
     for (k, z) in roads.iter().enumerate() {
         m.set_road(*z);
         m.do_step(k as f64 * H, H).unwrap();
         acc += m.tyre_forces()[0];
     }
-    acc
+    (acc, t0.elapsed().as_secs_f64())
 }
 
-fn exports_loop(roads: &[[f64; 6]]) -> f64 {
+fn exports_loop(roads: &[[f64; 6]]) -> (f64, f64) {
     use wheelroad::fmi2::exports as x;
     let table = Tatra815::table();
     let road_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
@@ -77,13 +137,15 @@ fn exports_loop(roads: &[[f64; 6]]) -> f64 {
         assert_eq!(x::fmi2EnterInitializationMode(c), 0);
         assert_eq!(x::fmi2ExitInitializationMode(c), 0);
         let mut out = [0.0f64; 6];
+        let t0 = std::time::Instant::now();
         for (k, z) in roads.iter().enumerate() {
             assert_eq!(x::fmi2SetReal(c, road_vr.as_ptr(), 6, z.as_ptr()), 0);
             assert_eq!(x::fmi2DoStep(c, k as f64 * H, H, 1), 0);
             assert_eq!(x::fmi2GetReal(c, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
             acc += out[0];
         }
+        let dt = t0.elapsed().as_secs_f64();
         x::fmi2FreeInstance(c);
+        (acc, dt)
     }
-    acc
 }

@@ -110,9 +110,17 @@ pub trait ErasedModel: Send {
     batch_set!(set_reals, set_real, f64);
     batch_set!(set_integers, set_integer, i32);
     batch_set!(set_booleans, set_boolean, bool);
-    /// Reads several Reals in one virtual call (`&mut`: it may keep a plan
-    /// of the list, see `Plans`).
+    /// Reads several Reals in one virtual call (`&mut`: it plans the list,
+    /// see `Plans`).
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String>;
+    /// The hot path of fmi2SetReal: if `vrs` is a planned list (an earlier
+    /// `set_reals` of it) and every value is accepted, stores them and
+    /// returns true; otherwise stores nothing and returns false (the caller
+    /// then takes `set_reals`, which reports what is wrong). `vals` has the
+    /// length of `vrs`.
+    fn set_reals_planned(&mut self, vrs: &[u32], vals: &[f64]) -> bool;
+    /// The hot path of fmi2GetReal: reads a planned list, or returns false.
+    fn get_reals_planned(&mut self, vrs: &[u32], out: &mut [f64]) -> bool;
     batch_get!(get_integers, get_integer, i32);
     batch_get!(get_booleans, get_boolean, bool);
 }
@@ -134,18 +142,34 @@ pub struct Erased<M: Model> {
 /// and the values it accepts. Importers pass the same list every step
 /// (fmpy, the bundled master and every co-simulation master built around a
 /// fixed connection set do), so after the first call a fmi2SetReal or
-/// fmi2GetReal of slot-backed variables costs, per value, a comparison of
-/// its value reference, a range test and a copy.
-struct Plan(Box<[Planned]>);
-
-#[derive(Clone, Copy)]
-struct Planned {
-    vr: u32,
-    slot: u32,
-    /// `[lo, hi]` accepted by fmi2SetReal (as [`FastReal::accept`]; the
-    /// same in both phases: only inputs are slot-backed and settable).
-    accept: [f64; 2],
+/// fmi2GetReal of slot-backed variables costs a comparison of the list, a
+/// range test per value and a copy — one `memcpy` when the slots are
+/// consecutive, as a model's hot inputs and outputs usually are.
+struct Plan {
+    vrs: Box<[u32]>,
+    slots: Box<[u32]>,
+    /// `[lo, hi]` accepted by fmi2SetReal per value (as [`FastReal::accept`];
+    /// the same in both phases: only inputs are slot-backed and settable).
+    lo: Box<[f64]>,
+    hi: Box<[f64]>,
+    /// The first slot, when the slots are `first, first + 1, …`.
+    run: Option<usize>,
 }
+
+impl Plan {
+    /// Whether every value is accepted (no early exit: the loop vectorizes).
+    #[inline]
+    fn accepts(&self, vals: &[f64]) -> bool {
+        let mut ok = self.lo.len() == vals.len();
+        for ((lo, hi), x) in self.lo.iter().zip(self.hi.iter()).zip(vals) {
+            ok &= *lo <= *x && *x <= *hi;
+        }
+        ok
+    }
+}
+
+/// The longest value-reference list that is planned.
+pub const PLAN_MAX_LEN: usize = 256;
 
 /// The few most recently used plans (most recent first).
 #[derive(Default)]
@@ -154,12 +178,12 @@ struct Plans(Vec<Plan>);
 impl Plans {
     /// Plans kept per direction, and the longest list planned.
     const KEEP: usize = 4;
-    const MAX_LEN: usize = 256;
+    const MAX_LEN: usize = PLAN_MAX_LEN;
 
     /// The plan of `vrs`, if it has one.
     #[inline]
-    fn find(&self, vrs: &[u32]) -> Option<&[Planned]> {
-        self.0.iter().map(|p| &*p.0).find(|p| p.len() == vrs.len() && p.iter().zip(vrs).all(|(a, vr)| a.vr == *vr))
+    fn find(&self, vrs: &[u32]) -> Option<&Plan> {
+        self.0.iter().find(|p| *p.vrs == *vrs)
     }
     /// Resolves `vrs` if every one is a slot-backed Real of `fast` that
     /// accepts the same values in both phases.
@@ -168,22 +192,25 @@ impl Plans {
         if vrs.is_empty() || vrs.len() > Self::MAX_LEN {
             return;
         }
-        let planned: Option<Box<[Planned]>> = vrs
+        let rows: Option<Vec<&FastReal<M>>> = vrs
             .iter()
             .map(|&vr| {
                 let f = fast.get(vr as usize)?;
                 let same = f.accept[0].iter().zip(&f.accept[1]).all(|(a, b)| a.to_bits() == b.to_bits());
-                (f.slot && same && f.arg < n_slots.min(u32::MAX as usize)).then_some(Planned {
-                    vr,
-                    slot: f.arg as u32,
-                    accept: f.accept[1],
-                })
+                (f.slot && same && f.arg < n_slots.min(u32::MAX as usize)).then_some(f)
             })
             .collect();
-        if let Some(p) = planned {
-            self.0.truncate(Self::KEEP - 1);
-            self.0.insert(0, Plan(p));
-        }
+        let Some(rows) = rows else { return };
+        let first = rows[0].arg;
+        let plan = Plan {
+            vrs: vrs.into(),
+            slots: rows.iter().map(|f| f.arg as u32).collect(),
+            lo: rows.iter().map(|f| f.accept[1][0]).collect(),
+            hi: rows.iter().map(|f| f.accept[1][1]).collect(),
+            run: rows.iter().enumerate().all(|(i, f)| f.arg == first + i).then_some(first),
+        };
+        self.0.truncate(Self::KEEP - 1);
+        self.0.insert(0, plan);
     }
 }
 
@@ -272,13 +299,11 @@ impl<M: Model> Erased<M> {
             get_plans: Plans::default(),
         })
     }
-    /// fmi2SetReal for a list without a plan (or with a refused value):
-    /// one compact-table lookup and one range test per value to check, one
-    /// lookup and the setter to store; the detailed message is built only
-    /// when a value fails (by the per-value path, out of line). Plans the
-    /// list for the next call when it can.
-    #[inline(never)]
-    fn set_reals_unplanned(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
+    /// fmi2SetReal's full path: one compact-table lookup and one range test
+    /// per value to check, one lookup and the setter to store; the detailed
+    /// message is built only when a value fails (by the per-value path, out
+    /// of line). Plans the list for the hot path when it can.
+    fn set_reals_checked(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
         let p = phase.stepping as usize;
         if self.set_plans.find(vrs).is_none() {
             self.set_plans.learn(&self.fast, self.model.slots().len(), vrs);
@@ -301,10 +326,11 @@ impl<M: Model> Erased<M> {
         }
         Ok(tunable && phase.stepping)
     }
-    /// fmi2GetReal for a list without a plan (planned for the next call when it can).
-    #[inline(never)]
-    fn get_reals_unplanned(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        self.get_plans.learn(&self.fast, self.model.slots().len(), vrs);
+    /// fmi2GetReal's full path (plans the list for the hot path when it can).
+    fn get_reals_checked(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
+        if self.get_plans.find(vrs).is_none() {
+            self.get_plans.learn(&self.fast, self.model.slots().len(), vrs);
+        }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.fast.get(*vr as usize) {
                 Some(FastReal { slot: true, arg, .. }) => *o = self.model.slots()[*arg],
@@ -381,31 +407,43 @@ impl<M: Model> ErasedModel for Erased<M> {
             _ => Err(wrong_type(&v.name, vr, v.base_type(), "String")),
         }
     }
-    /// A planned list (see `Plans`): a range test per value, then a copy
-    /// into the slots; anything else takes `set_reals_unplanned`.
-    fn set_reals(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
-        if let Some(plan) = self.set_plans.find(vrs) {
-            if plan.iter().zip(vals).all(|(p, &x)| p.accept[0] <= x && x <= p.accept[1]) {
-                let slots = self.model.slots_mut();
-                for (p, &x) in plan.iter().zip(vals) {
-                    if let Some(d) = slots.get_mut(p.slot as usize) {
+    /// A range test per value, then a copy into the slots.
+    fn set_reals_planned(&mut self, vrs: &[u32], vals: &[f64]) -> bool {
+        let Some(plan) = self.set_plans.find(vrs) else { return false };
+        if !plan.accepts(vals) {
+            return false;
+        }
+        let slots = self.model.slots_mut();
+        match plan.run.and_then(|a| slots.get_mut(a..a + vals.len())) {
+            Some(run) => run.copy_from_slice(vals),
+            None => {
+                for (&s, &x) in plan.slots.iter().zip(vals) {
+                    if let Some(d) = slots.get_mut(s as usize) {
                         *d = x; // planned: always in range
                     }
                 }
-                return Ok(false); // slot-backed variables are inputs, not tunable parameters
             }
         }
-        self.set_reals_unplanned(vrs, vals, phase)
+        true
+    }
+    fn get_reals_planned(&mut self, vrs: &[u32], out: &mut [f64]) -> bool {
+        let Some(plan) = self.get_plans.find(vrs) else { return false };
+        let slots = self.model.slots();
+        match plan.run.and_then(|a| slots.get(a..a + out.len())) {
+            Some(run) => out.copy_from_slice(run),
+            None => {
+                for (&s, o) in plan.slots.iter().zip(out.iter_mut()) {
+                    *o = slots.get(s as usize).copied().unwrap_or(f64::NAN); // planned: always in range
+                }
+            }
+        }
+        true
+    }
+    fn set_reals(&mut self, vrs: &[u32], vals: &[f64], phase: SetPhase) -> Result<bool, String> {
+        self.set_reals_checked(vrs, vals, phase)
     }
     fn get_reals(&mut self, vrs: &[u32], out: &mut [f64]) -> Result<(), String> {
-        if let Some(plan) = self.get_plans.find(vrs) {
-            let slots = self.model.slots();
-            for (p, o) in plan.iter().zip(out.iter_mut()) {
-                *o = slots.get(p.slot as usize).copied().unwrap_or(f64::NAN); // planned: always in range
-            }
-            return Ok(());
-        }
-        self.get_reals_unplanned(vrs, out)
+        self.get_reals_checked(vrs, out)
     }
     fn set_real(&mut self, vr: u32, x: f64, commit: bool) -> Result<(), String> {
         let Erased { model, table, .. } = self;

@@ -48,6 +48,34 @@ unsafe fn with_instance(
     }
 }
 
+/// The hot path of a per-step call (fmi2SetReal, fmi2GetReal): `f` does
+/// the whole call and returns true, or returns false having changed
+/// nothing, and the caller takes the full path, which checks, logs and
+/// reports. `None` also for a pointer that is not an instance (the full path
+/// answers it). A panic is caught and reported as by [`with_instance`].
+#[inline(always)]
+unsafe fn hot_path(c: fmi2Component, func: &'static str, f: impl FnOnce(&mut Instance) -> bool) -> Option<fmi2Status> {
+    let inst: *mut Instance = Instance::from_ptr(c)?;
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(true) => Some(fmi2OK),
+        Ok(false) => None,
+        Err(p) => Some(failed(inst, func, Err(p))),
+    }
+}
+
+/// The arrays of a hot-path call: non-NULL and of a length a plan can have
+/// (so that no size can overflow); anything else takes the full path.
+#[inline(always)]
+unsafe fn hot_slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    (!p.is_null() && n > 0 && n <= HOT_MAX_LEN).then(|| std::slice::from_raw_parts(p, n))
+}
+#[inline(always)]
+unsafe fn hot_slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    (!p.is_null() && n > 0 && n <= HOT_MAX_LEN).then(|| std::slice::from_raw_parts_mut(p, n))
+}
+/// The longest list the hot path takes (the longest a plan holds).
+const HOT_MAX_LEN: usize = super::erased::PLAN_MAX_LEN;
+
 /// Logs a failure (or a caught panic) and moves the instance to the error
 /// or fatal state; returns the status to report.
 #[cold]
@@ -270,6 +298,13 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2GetReal";
+    let hot = hot_path(c, F, |inst| match (hot_slice(vr, nvr), hot_slice_mut(value, nvr)) {
+        (Some(vrs), Some(out)) => inst.get_reals_hot(vrs, out),
+        _ => false,
+    });
+    if let Some(status) = hot {
+        return status;
+    }
     with_instance(c, F, mask::GET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let out = slice_mut(F, "value", value, nvr)?;
@@ -335,6 +370,13 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const fmi2Real,
 ) -> fmi2Status {
     const F: &str = "fmi2SetReal";
+    let hot = hot_path(c, F, |inst| match (hot_slice(vr, nvr), hot_slice(value, nvr)) {
+        (Some(vrs), Some(vals)) => inst.set_reals_hot(vrs, vals),
+        _ => false,
+    });
+    if let Some(status) = hot {
+        return status;
+    }
     with_instance(c, F, mask::SET, |inst| {
         let vrs = slice(F, "vr", vr, nvr)?;
         let vals = slice(F, "value", value, nvr)?;

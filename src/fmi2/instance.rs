@@ -315,7 +315,7 @@ impl Instance {
     /// `c` must be NULL or point to readable memory of at least 8 bytes.
     #[inline]
     pub unsafe fn from_ptr<'a>(c: fmi2Component) -> Option<&'a mut Instance> {
-        if c.is_null() || (c as usize) % std::mem::align_of::<Instance>() != 0 {
+        if c.is_null() || !(c as usize).is_multiple_of(std::mem::align_of::<Instance>()) {
             return None;
         }
         let magic = std::ptr::read_volatile(c as *const u64);
@@ -512,6 +512,27 @@ impl Instance {
             *o = s.as_ptr();
         }
         Ok(())
+    }
+
+    /// fmi2SetReal's hot path (see `ErasedModel::set_reals_planned`):
+    /// true when the values were stored; false to take the full path
+    /// (`set_values`), which also logs the call when calls are logged.
+    #[inline(always)]
+    pub fn set_reals_hot(&mut self, vrs: &[u32], vals: &[f64]) -> bool {
+        if self.state as u32 & mask::SET == 0 || self.logs_calls() || !self.model.set_reals_planned(vrs, vals) {
+            return false;
+        }
+        // What `set_values` does after storing (a planned list holds inputs only: nothing tunable).
+        self.init_dirty = true;
+        self.outputs_dirty = self.state == State::StepComplete;
+        true
+    }
+    /// fmi2GetReal's hot path: true when the values were read; false to
+    /// take the full path (`get_values`, which refreshes stale outputs).
+    #[inline(always)]
+    pub fn get_reals_hot(&mut self, vrs: &[u32], out: &mut [f64]) -> bool {
+        let stale = self.outputs_dirty || (self.init_dirty && self.state == State::InitializationMode);
+        self.state as u32 & mask::GET != 0 && !self.logs_calls() && !stale && self.model.get_reals_planned(vrs, out)
     }
 
     fn set_phase(&self) -> SetPhase {
@@ -726,7 +747,7 @@ impl Snapshot {
     /// # Safety
     /// `p` must be NULL or point to readable memory of at least 8 bytes.
     pub unsafe fn from_ptr<'a>(p: fmi2FMUstate) -> Option<&'a mut Snapshot> {
-        if p.is_null() || (p as usize) % std::mem::align_of::<Snapshot>() != 0 {
+        if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<Snapshot>()) {
             return None;
         }
         if std::ptr::read_volatile(p as *const u64) != SNAPSHOT_MAGIC {
