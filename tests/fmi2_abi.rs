@@ -568,6 +568,23 @@ fn repeated_value_reference_lists_behave_like_fresh_ones() {
         let planned = i.get_reals(&fz);
         assert_eq!(planned, vec![i.get_real("tyre.frontRight.Fz"), i.get_real("tyre.rearLeft2.Fz")]);
     }
+    // A planned read right after a set sees the new input (the outputs are refreshed).
+    let before = i.get_reals(&fz);
+    unsafe { assert_eq!(fmi2SetReal(i.c, &bump, 1, &0.03), fmi2OK) };
+    let after = i.get_reals(&fz);
+    assert!(after[0] > before[0] + 1000.0, "{before:?} -> {after:?}");
+    assert_eq!(after[1], before[1]);
+    // With calls logged, planned calls are logged like any other.
+    let cat = CString::new("logCalls").unwrap();
+    unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 1, 1, &cat.as_ptr()), fmi2OK) };
+    i.cb.clear();
+    unsafe { assert_eq!(fmi2SetReal(i.c, &bump, 1, &0.0), fmi2OK) };
+    i.get_reals(&fz);
+    assert!(i.cb.any("fmi2SetReal") && i.cb.any("fmi2GetReal"), "{:?}", i.cb.messages());
+    // A planned list in a state that allows no set: the state machine still answers.
+    unsafe { assert_eq!(fmi2Terminate(i.c), fmi2OK) };
+    unsafe { assert_eq!(fmi2SetReal(i.c, &bump, 1, &0.01), fmi2Error) };
+    assert!(i.cb.any("illegal call sequence"), "{:?}", i.cb.messages());
 }
 
 #[test]

@@ -162,7 +162,7 @@ impl Plan {
     fn accepts(&self, vals: &[f64]) -> bool {
         let mut ok = self.lo.len() == vals.len();
         for ((lo, hi), x) in self.lo.iter().zip(self.hi.iter()).zip(vals) {
-            ok &= *lo <= *x && *x <= *hi;
+            ok &= (*lo <= *x) & (*x <= *hi);
         }
         ok
     }
