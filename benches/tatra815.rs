@@ -70,13 +70,7 @@ fn pure_rust(c: &mut Criterion) {
     // (c) diagnostic: the same exported functions called in-process (no dlopen).
     {
         use wheelroad::fmi2::exports as x;
-        let cb = wheelroad::fmi2::types::fmi2CallbackFunctions {
-            logger: None,
-            allocateMemory: None,
-            freeMemory: None,
-            stepFinished: None,
-            componentEnvironment: std::ptr::null_mut(),
-        };
+        let cb = wheelroad::fmi2::types::fmi2CallbackFunctions::none();
         let guid = std::ffi::CString::new(wheelroad::model::guid::<Tatra815>()).unwrap();
         let c = unsafe { x::fmi2Instantiate(c"bench".as_ptr(), 1, guid.as_ptr(), std::ptr::null(), &cb, 0, 0) };
         g.bench_function("c_exports_in_process", |b| {

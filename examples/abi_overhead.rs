@@ -120,13 +120,7 @@ fn exports_loop(roads: &[[f64; 6]]) -> (f64, f64) {
     let table = Tatra815::table();
     let road_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("road.{t}.z")).unwrap()).collect();
     let fz_vr: Vec<u32> = TYRES.iter().map(|t| table.vr(&format!("tyre.{t}.Fz")).unwrap()).collect();
-    let cb = wheelroad::fmi2::types::fmi2CallbackFunctions {
-        logger: None,
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
+    let cb = wheelroad::fmi2::types::fmi2CallbackFunctions::none();
     let guid = std::ffi::CString::new(wheelroad::model::guid::<Tatra815>()).unwrap();
     let mut acc = 0.0;
     // SAFETY: a valid instance, arrays of 6 value references and values.

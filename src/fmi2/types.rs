@@ -73,6 +73,19 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
+impl fmi2CallbackFunctions {
+    /// No callbacks at all: the FMU logs nowhere (benchmarks, diagnostics).
+    pub const fn none() -> Self {
+        fmi2CallbackFunctions {
+            logger: None,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        }
+    }
+}
+
 /// The platform string returned by `fmi2GetTypesPlatform` (`fmi2TypesPlatform`).
 pub const TYPES_PLATFORM: &[u8] = b"default\0";
 /// The version string returned by `fmi2GetVersion` (`fmi2Version`).
