@@ -222,7 +222,8 @@ struct FastReal<M> {
     /// them: their `accept` range is empty).
     set: crate::model::SetReal<M>,
     arg: usize,
-    /// The value is `slots()[arg]` of the model (read and written directly).
+    /// The value is `slots()[arg]` of the model (its accessors are
+    /// `slot_get`/`slot_set`): such rows can be planned.
     slot: bool,
     /// `[lo, hi]` of the values accepted [before initialization ends, while
     /// stepping]: the variable's range narrowed to finite numbers (and
@@ -318,11 +319,7 @@ impl<M: Model> Erased<M> {
         let Erased { model, fast, .. } = self;
         for (vr, &x) in vrs.iter().zip(vals) {
             let f = &fast[*vr as usize];
-            if f.slot {
-                model.slots_mut()[f.arg] = x;
-            } else {
-                (f.set)(model, f.arg, x);
-            }
+            (f.set)(model, f.arg, x); // slot rows: `slot_set`
         }
         Ok(tunable && phase.stepping)
     }
@@ -333,7 +330,6 @@ impl<M: Model> Erased<M> {
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.fast.get(*vr as usize) {
-                Some(FastReal { slot: true, arg, .. }) => *o = self.model.slots()[*arg],
                 Some(FastReal { get: Some(get), arg, .. }) => *o = get(&self.model, *arg),
                 _ => return Err(self.get_real(*vr).err().unwrap_or_default()),
             }

@@ -522,9 +522,7 @@ impl Instance {
         if self.state as u32 & mask::SET == 0 || self.logs_calls() || !self.model.set_reals_planned(vrs, vals) {
             return false;
         }
-        // What `set_values` does after storing (a planned list holds inputs only: nothing tunable).
-        self.init_dirty = true;
-        self.outputs_dirty = self.state == State::StepComplete;
+        self.values_set(self.state == State::StepComplete); // a planned list holds inputs only: nothing tunable
         true
     }
     /// fmi2GetReal's hot path: true when the values were read; false to
@@ -533,6 +531,14 @@ impl Instance {
     pub fn get_reals_hot(&mut self, vrs: &[u32], out: &mut [f64]) -> bool {
         let stale = self.outputs_dirty || (self.init_dirty && self.state == State::InitializationMode);
         self.state as u32 & mask::GET != 0 && !self.logs_calls() && !stale && self.model.get_reals_planned(vrs, out)
+    }
+
+    /// After values were stored: initialization must be redone before the
+    /// next read in initialization mode, outputs refreshed while stepping.
+    #[inline(always)]
+    fn values_set(&mut self, stepping: bool) {
+        self.init_dirty = true;
+        self.outputs_dirty = stepping;
     }
 
     fn set_phase(&self) -> SetPhase {
@@ -551,8 +557,7 @@ impl Instance {
     ) -> Res {
         let phase = self.set_phase();
         let tunable = set(&mut *self.model, vrs, vals, phase).map_err(|e| Fail::error(format!("{func}: {e}")))?;
-        self.init_dirty = true;
-        self.outputs_dirty = phase.stepping;
+        self.values_set(phase.stepping);
         if tunable {
             self.model.tunable_changed().map_err(|e| Fail::error(format!("{func}: {e}")))?;
         }
@@ -571,8 +576,7 @@ impl Instance {
         for (vr, v) in vrs.iter().zip(vals.iter()) {
             self.model.set_string(*vr, v, true).map_err(fail)?;
         }
-        self.init_dirty = true;
-        self.outputs_dirty = phase.stepping;
+        self.values_set(phase.stepping);
         if tunable {
             self.model.tunable_changed().map_err(|e| Fail::error(format!("fmi2SetString: {e}")))?;
         }
