@@ -44,7 +44,7 @@ def main():
         t0 = time.perf_counter()
         left, right = generate(n, 0.01, 16e-6, 2.0, 0.0, k)
         times.append(time.perf_counter() - t0)
-    # Check: the left track's variance is sum(A_i^2/2) exactly (MODELS.md 1.1).
+    # Check: the left track's variance is sum(A_i^2/2) exactly (docs/roads.md, "Statistics of a generated profile").
     m = n // 2 - 1
     d_omega = 2 * np.pi / (n * 0.01)
     want = np.sum(16e-6 * (np.arange(1, m + 1) * d_omega) ** -2.0 * d_omega)

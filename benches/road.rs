@@ -1,4 +1,4 @@
-//! The road library at scale (MODELS.md §1; issue 4's benchmarks):
+//! The road library at scale (docs/roads.md; issue 4's benchmarks):
 //! (a) ISO 8608 generation of N = 10⁷ samples, two tracks (class C, Δx =
 //! 0.01 m: 100 km of road), phases, amplitudes, spectra and two inverse real
 //! FFTs; (b) the circular-wheel envelope table at R = 0.5 m, Δx = 0.01 m for

@@ -103,7 +103,7 @@
         <Item name="H" value="8" description="S(Omega0) = 16384e-6 m2/(rad/m)"/>
       </Enumeration>
     </SimpleType>
-    <SimpleType name="SurfaceType" description="Deterministic road surface (MODELS.md section 1.2)">
+    <SimpleType name="SurfaceType" description="Deterministic road surface (docs/roads.md, Deterministic surfaces)">
       <Enumeration>
         <Item name="flat" value="1" description="z = offset"/>
         <Item name="step" value="2" description="z = height for x &gt;= start (vertical edge)"/>
@@ -155,7 +155,7 @@
       <Real unit="N/m" start="141500.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="suspension.c" valueReference="5" description="Suspension damping b0 (not in the source; MODELS.md 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.c" valueReference="5" description="Suspension damping b0 (not in Misun 1990; docs/mis2.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="16000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 7 -->
@@ -163,7 +163,7 @@
       <Real unit="N/m" start="1200000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="tyre.radial.c" valueReference="7" description="Tyre radial damping b_R (not in the source; MODELS.md 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.radial.c" valueReference="7" description="Tyre radial damping b_R (not in Misun 1990; docs/mis2.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="N.s/m" start="2300.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 9 -->
@@ -415,7 +415,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.envelope" valueReference="70" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (MODELS.md 1.3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.envelope" valueReference="70" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 72 -->

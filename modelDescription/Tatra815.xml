@@ -76,7 +76,7 @@
         <Item name="H" value="8" description="S(Omega0) = 16384e-6 m2/(rad/m)"/>
       </Enumeration>
     </SimpleType>
-    <SimpleType name="SurfaceType" description="Deterministic road surface (MODELS.md section 1.2)">
+    <SimpleType name="SurfaceType" description="Deterministic road surface (docs/roads.md, Deterministic surfaces)">
       <Enumeration>
         <Item name="flat" value="1" description="z = offset"/>
         <Item name="step" value="2" description="z = height for x &gt;= start (vertical edge)"/>
@@ -253,7 +253,7 @@
       <Real unit="m" start="4.87"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="solver.step" valueReference="35" description="Internal fixed integration step h_int (MODELS.md section 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="35" description="Internal fixed integration step h_int (docs/tatra815.md)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0.0005" min="0.0" max="0.1"/>
     </ScalarVariable>
     <!-- index 37 -->

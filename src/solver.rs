@@ -1,7 +1,7 @@
 //! Fixed-step integrators.
 //!
-//! [`rk4_step`] is the classical fourth-order Runge–Kutta method (MODELS.md
-//! §5: "fixed-step RK4 … RK4 is fine as the default"), over a state of fixed
+//! [`rk4_step`] is the classical fourth-order Runge–Kutta method (the fixed-step
+//! method of the Tatra 815 and Mišún studies; docs/architecture.md, "Numerics"), over a state of fixed
 //! size `N` held in a stack array: no heap allocation per step.
 
 /// One step of the classical Runge–Kutta method of order 4 for

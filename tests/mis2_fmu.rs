@@ -1,5 +1,5 @@
 //! Mis2.fmu end to end: fmpy, the bundled master and a direct Rust run of
-//! the model over the 5 cm step of MODELS.md §2 (road source `surface`),
+//! the model over the 5 cm step of Mišún 1990 (docs/mis2.md) (road source `surface`),
 //! and the road source `inputs` fed with the same step sampled at
 //! `road.previewX` (fmpy's validation of every FMU, Mis2 included, is in
 //! tests/fmpy_cross.rs).

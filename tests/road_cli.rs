@@ -348,7 +348,7 @@ fn front_rms(dx: &str, samples: &str, contact: &str) -> f64 {
 fn pavement_load_contact_filter_converges_as_dx_shrinks() {
     // The same seed and length: refining dx keeps every harmonic and adds
     // shorter ones. Point contact: the damper sees v·dz/dx, which grows with
-    // the added harmonics (MODELS.md §1.1); a 0.2 m contact patch filters them.
+    // the added harmonics (docs/roads.md, "Band limits and contact-length filter"); a 0.2 m contact patch filters them.
     let (p1, p4) = (front_rms("0.01", "10240", "0"), front_rms("0.0025", "40960", "0"));
     let (f1, f4) = (front_rms("0.01", "10240", "0.2"), front_rms("0.0025", "40960", "0.2"));
     println!("front left RMS dyn [kN]: point contact {p1} -> {p4}, 0.2 m contact {f1} -> {f4}");

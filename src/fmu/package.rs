@@ -1,4 +1,4 @@
-//! Writes .fmu archives (FMU.md, "Archive layout"):
+//! Writes .fmu archives (docs/fmu.md, "Archive layout"):
 //!
 //! ```text
 //! modelDescription.xml

@@ -1,4 +1,4 @@
-//! Circular wheel envelope (equidistant) table (MODELS.md §1.3, Mišún 1990).
+//! Circular wheel envelope (equidistant) table (Mišún 1990; docs/roads.md, "Circular wheel envelope").
 //!
 //! For the wheel centre at x the undeformed circle of radius R resting on the
 //! profile y has its centre at

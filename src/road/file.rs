@@ -1,4 +1,4 @@
-//! Measured profiles from files: CSV and OpenCRG ASCII (MODELS.md §1.2).
+//! Measured profiles from files: CSV and OpenCRG ASCII (docs/roads.md, "Measured profiles").
 //!
 //! # CSV
 //! Columns `x, z` or `x, z_left, z_right` [m], separated by commas,

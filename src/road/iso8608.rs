@@ -1,4 +1,4 @@
-//! ISO 8608 random road profiles (MODELS.md §1.1).
+//! ISO 8608 random road profiles (docs/roads.md, "ISO 8608 random profiles").
 //!
 //! # Spectrum
 //! The displacement PSD in the angular wave number Ω [rad/m] is
@@ -42,7 +42,7 @@
 //!   The blend keeps the PSD in expectation; per seed the right track's
 //!   harmonic i has amplitude² `A_i²(1 + 2Rq cos(φ_i − ψ_i))`, q = sqrt(1−R²),
 //!   so only the left track's variance is Σ S(Ω_i)ΔΩ exactly for every seed.
-//! * Wave-number dependent coherence (optional, MODELS.md §1.1: long waves
+//! * Wave-number dependent coherence (optional, docs/roads.md, "Two tracks": long waves
 //!   are more correlated than short ones): the blend per harmonic,
 //!   `X_right,i = γ_i X_left,i + sqrt(1 − γ_i²) X_indep,i`, with the
 //!   exponential model `γ(Ω) = exp(−Ω/Ω_c)` of a coherence wave number Ω_c
@@ -61,8 +61,8 @@
 //!   (periodic, zero phase; the continuous average of the harmonic sum, not
 //!   a discrete one over samples).
 //!
-//! Source: MODELS.md §1.1 (the "Dynamic load on pavement" study's harmonic
-//! sum); ISO 8608:2016 for classes and band.
+//! Source: the harmonic sum of "Dynamic load on pavement — numerical analysis"
+//! (docs/roads.md, "ISO 8608 random profiles"); ISO 8608:2016 for classes and band.
 
 use super::{Profile, Result, RoadError};
 use rand::{RngCore, SeedableRng};
@@ -423,7 +423,7 @@ pub fn generate(spec: &RoadSpec) -> Result<Profile> {
 }
 
 /// The expected kurtosis of one generated track, `3 − 1.5·ΣA⁴/(ΣA²)²`
-/// (MODELS.md §1.1: a finite sum of random-phase harmonics is not Gaussian).
+/// (docs/roads.md, "Statistics of a generated profile": a finite sum of random-phase harmonics is not Gaussian).
 pub fn expected_kurtosis(spec: &RoadSpec) -> f64 {
     let a = spec.amplitudes();
     let s2: f64 = a.iter().map(|a| a * a).sum();

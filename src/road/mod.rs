@@ -1,4 +1,4 @@
-//! Road profiles (MODELS.md §1): the ISO 8608 random generator
+//! Road profiles (docs/roads.md): the ISO 8608 random generator
 //! ([`iso8608`]), the deterministic ADAMS-style surfaces ([`surface`]),
 //! measured profiles from CSV and OpenCRG files ([`file`]), statistics and
 //! PSD estimation ([`stats`]), the circular-wheel envelope table

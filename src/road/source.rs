@@ -50,8 +50,8 @@
 //! [`BuiltRoad::z`] is the height of a track at x; [`BuiltRoad::slope`] its
 //! derivative ∂z/∂x (for the road's vertical velocity U̇ = v·∂z/∂x).
 //! * `iso8608`: the generated [`Profile`] (two tracks), linear between the
-//!   samples and **periodic** with period N·Δx (MODELS.md §3: "the profile is
-//!   periodic: wrap it"); x = 0 is sample 0.
+//!   samples and **periodic** with period N·Δx (as in "Dynamic load on pavement — numerical
+//!   analysis": the profile is periodic, wrapped; docs/roads.md, "Roads inside the FMUs"); x = 0 is sample 0.
 //! * `surface`: the defining formula of [`Surface::height`] (exact, no sampling).
 //! * `file`: the file's points, linear between them, the end values held
 //!   beyond the ends (a one-track file gives the same height on both tracks).
@@ -94,10 +94,10 @@ pub static ROAD_CLASS: EnumType = EnumType {
     ],
 };
 
-/// Deterministic surface type (parameter `road.surface.type`, MODELS.md §1.2).
+/// Deterministic surface type (parameter `road.surface.type`, docs/roads.md, "Deterministic surfaces").
 pub static SURFACE_TYPE: EnumType = EnumType {
     name: "SurfaceType",
-    description: "Deterministic road surface (MODELS.md section 1.2)",
+    description: "Deterministic road surface (docs/roads.md, Deterministic surfaces)",
     items: &[
         ("flat", "z = offset"),
         ("step", "z = height for x >= start (vertical edge)"),

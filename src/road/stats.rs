@@ -1,4 +1,4 @@
-//! Statistics of a road track (MODELS.md §1.1): amplitude parameters, the
+//! Statistics of a road track (docs/roads.md, "Statistics"): amplitude parameters, the
 //! PSD estimated back from the samples in the Ω convention, the ISO class
 //! fit, the amplitude histogram and normalised auto-/cross-correlations.
 //!

@@ -1,4 +1,4 @@
-//! Deterministic road surfaces, the ADAMS-style set (MODELS.md §1.2).
+//! Deterministic road surfaces, the ADAMS-style set (docs/roads.md, "Deterministic surfaces").
 //!
 //! Each surface is `z(track, x) = offset + shape(track, x)`, with the shape
 //! zero before its start `x0` unless stated. Edges are closed on the left:

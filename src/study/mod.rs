@@ -1,6 +1,6 @@
 //! Studies built on the models and the road layer: the pavement-load study
-//! of MODELS.md §3 ([`pavement`]) and Mišún's obstacle runs of MODELS.md §2
-//! ([`obstacle`]).
+//! of "Dynamic load on pavement — numerical analysis" ([`pavement`],
+//! docs/road-commands.md) and Mišún's obstacle runs ([`obstacle`], docs/obstacle.md).
 
 pub mod obstacle;
 pub mod pavement;

@@ -1,4 +1,4 @@
-//! Mišún's obstacle runs (MODELS.md §2; Mišún 1990): the MIS-2 model over
+//! Mišún's obstacle runs (Mišún 1990; docs/obstacle.md): the MIS-2 model over
 //! one obstacle, and the source's side-by-side set of speeds and gears.
 //!
 //! The model code is driven directly ([`Mis2`] through the [`Model`] trait,
@@ -29,7 +29,7 @@ pub const RUN_OUT: f64 = 3.0;
 pub const MAX_TIME: f64 = 30.0;
 /// Communication step [s].
 pub const STEP: f64 = 1e-3;
-/// The model's wheel radius R [m] (MODELS.md §2 default).
+/// The model's wheel radius R [m] (Mišún 1990's default; docs/mis2.md).
 pub const WHEEL_RADIUS: f64 = 0.5;
 
 /// The obstacles of the command line.
@@ -377,7 +377,7 @@ pub fn run(cfg: &Config, progress: &mut dyn FnMut(f64, f64)) -> Result<Run, Stri
     Ok(Run { config: cfg.clone(), summary, history: History { columns: COLUMNS.to_vec(), rows } })
 }
 
-/// The source's side-by-side set (MODELS.md §2; Mišún's figures): ramp-up
+/// The source's side-by-side set (Mišún 1990's figures; docs/obstacle.md): ramp-up
 /// (3rd, 10 km/h), step (3rd, 10), step (3rd, 20), step (5th, 10),
 /// ramp-down (3rd, 5).
 pub fn compare_set() -> Vec<Config> {

@@ -1,4 +1,5 @@
-//! The pavement-load study (MODELS.md §3, last part): the Tatra 815 driven
+//! The pavement-load study ("Dynamic load on pavement — numerical analysis";
+//! docs/road-commands.md): the Tatra 815 driven
 //! over ISO 8608 roads of several classes, per-tyre load statistics.
 //!
 //! The model code is driven directly ([`Tatra815`] through the [`Model`]
@@ -7,7 +8,7 @@
 //! and the master; it is the same model and the same road as the FMU with
 //! those parameters (a test in `tests/road_fmu.rs` compares them).
 //!
-//! Run, per class (MODELS.md §3):
+//! Run, per class (as in that study):
 //! - road: two independent tracks (correlation 0) of N samples at Δx
 //!   (default N = 10 240, Δx = 0.01 m), S(Ω0) = the class's geometric mean,
 //!   w = 2, the same seed for every class (so class k+1's road is exactly
@@ -23,7 +24,7 @@
 //! - start: the model builds the road at initialization and puts the
 //!   vehicle at rest in static equilibrium on the road heights under its
 //!   tyres at t = 0 ([`Tatra815::settle_on_road`]);
-//! - optionally the tyre contact-length filter (MODELS.md §1.1,
+//! - optionally the tyre contact-length filter (docs/roads.md, "Band limits and contact-length filter",
 //!   [`Config::contact_length`]: the road averaged over the contact length,
 //!   exactly per harmonic, see [`crate::road::iso8608`]);
 //! - one profile length (N steps) of lead-in is discarded, the statistics

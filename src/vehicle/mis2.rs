@@ -1,25 +1,25 @@
 //! MIS-2: planar vehicle, circular tyre and torsional drive line at variable
-//! speed over a road unevenness (MODELS.md §2; Mišún 1990, "Simulation of the
+//! speed over a road unevenness (docs/mis2.md; Mišún 1990, "Simulation of the
 //! interaction between vehicle wheel and the unevenness of road surface",
 //! Vehicle System Dynamics 19:4).
 //!
 //! One wheel with its share of the vehicle moves forward over a fixed road
-//! (the "real situation" of §2, not the paper's moving road).
+//! (Mišún's "real situation", not the paper's moving road; docs/mis2.md).
 //!
-//! # State (MODELS.md §2, "Degrees of freedom")
+//! # State (docs/mis2.md, "Degrees of freedom")
 //! y = [x, ẋ, y0, ẏ0, yK, ẏK, φK, φ̇K, φM, φ̇M, u]: forward position of the
 //! wheel centre and body (they move forward together), body vertical, wheel
 //! centre vertical, wheel rotation (positive rolling forward), engine
 //! rotation, and the tangential tyre deflection u (a first-order state).
 //!
-//! # Tyre contact (MODELS.md §2 "Tyre contact", §1.3)
+//! # Tyre contact (docs/mis2.md, "Contact"; docs/roads.md, "Circular wheel envelope")
 //! S = (x, yK). C = the point of the road profile nearest to S, searched
-//! within x ± R starting from the envelope table's contact point (§1.3: the
+//! within x ± R starting from the envelope table's contact point (which is the
 //! same point for the undeformed wheel). The road is the polyline through
 //! the samples of a uniform grid ([`Grid`]); the distance to a polyline is
 //! exact, so the radial force below is exactly the gradient of ½ k_R ρ² and
-//! the model conserves energy (§2 says why the undeformed contact point of
-//! §1.3 would not: about 1 % of the kinetic energy on a wavy road).
+//! the model conserves energy (docs/mis2.md, "Contact", says why the undeformed
+//! contact point of the envelope would not: about 1 % of the kinetic energy on a wavy road).
 //! - n = (S − C)/|S − C|, t = (n_y, −n_x); ρ = R − |S − C|;
 //! - F_R = max(0, k_R ρ − b_R (v_S·n)) for ρ > 0, else 0 (unilateral: lift-off);
 //! - v_t = v_S·t − R φ̇K (slip velocity of the rim point at C);
@@ -31,11 +31,11 @@
 //! - force of the road on the wheel F = F_R n − F_T t; its moment about the
 //!   wheel centre is the contact moment M_C = R F_T on φK.
 //!
-//! The envelope table of §1.3 ([`crate::road::envelope`]) gives the
+//! The envelope table (docs/roads.md, "Circular wheel envelope"; [`crate::road::envelope`]) gives the
 //! excitation functions reported as outputs: y_e, the contact arm
 //! R_y = ξ* − x and the contact angle α.
 //!
-//! # Drive line (MODELS.md §2 "The drive line")
+//! # Drive line (docs/mis2.md, "Drive line")
 //! Engine inertia J_M, clutch shaft k_S, a massless gearbox of overall ratio
 //! i, half-axle k_HP, wheel. Reduced to the wheel axle the shafts are in
 //! series: k_D = 1/(1/k_HP + 1/(k_S i²)), b_D = 1/(1/b_HP + 1/(b_S i²))
@@ -43,7 +43,7 @@
 //! M_D = k_D (φM/i − φK) + b_D (φ̇M/i − φ̇K) (half-axle torque), M_S = M_D/i
 //! (clutch-shaft torque), reported also as M_S/M_ref.
 //!
-//! # Equations of motion (MODELS.md §2)
+//! # Equations of motion (docs/mis2.md, "Equations of motion")
 //! ```text
 //! (M0 + MK) ẍ = F_x
 //! M0 ÿ0 = −M0 g − F_s,           F_s = k0 (y0 − yK − l0) + b0 (ẏ0 − ẏK)
@@ -56,7 +56,7 @@
 //! smoothly at standstill (no chatter, no sign flip; v_ε =
 //! `vehicle.standstillSpeed`, a choice of this implementation).
 //!
-//! # Start (MODELS.md §2 "Start")
+//! # Start (docs/mis2.md, "Start")
 //! At x = `vehicle.x0`: vertical static equilibrium on the road (yK solved
 //! by bisection so that the vertical tyre force carries (M0 + MK) g with the
 //! nearest-point contact; the suspension's free length l0 = M0 g / k0, so
@@ -65,7 +65,7 @@
 //! without slip at v0 (φ̇K = (v0 t_x)/R, φ̇M = i φ̇K), no drive-line twist,
 //! u = 0. On a flat road every acceleration is then zero.
 //!
-//! # Energy (the invariant of MODELS.md §2 "Checks")
+//! # Energy (the invariant of docs/mis2.md, "Validation")
 //! ```text
 //! E = ½(M0+MK)ẋ² + ½M0ẏ0² + ½MKẏK² + ½JKφ̇K² + ½J_Mφ̇M² + g(M0 y0 + MK yK)
 //!   + ½k0(y0 − yK − l0)² + ½k_R ρ² (ρ > 0) + ½k_T u² + ½k_D(φM/i − φK)²
@@ -85,7 +85,7 @@
 //! the left track (`Track::Left`).
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
-//! MODELS.md §5) with internal step `solver.step`; n = ⌈h/solver.step⌉
+//! docs/architecture.md, "Numerics") with internal step `solver.step`; n = ⌈h/solver.step⌉
 //! equal sub-steps land exactly on the communication point. Inputs are
 //! held over a communication step.
 
@@ -180,23 +180,23 @@ const GRID_DX: usize = 23;
 const GRID_LEN: usize = 24;
 const NPF: usize = 25;
 
-/// The Real parameters in table order. Defaults: MODELS.md §2 table (an
-/// empty 4x2 heavy truck, Mišún); damping, friction and rolling resistance
-/// are not in the source (the §2 suggestions or stated choices).
+/// The Real parameters in table order. Defaults: Mišún 1990 (an
+/// empty 4x2 heavy truck; docs/mis2.md, "Parameters and defaults"); damping,
+/// friction and rolling resistance are not in the paper (stated choices).
 const PARAMS: [PDef; NPF] = [
     pd("body.mass", "kg", 5000.0, Rule::Positive, "Sprung mass M0"),
     pd("wheel.mass", "kg", 448.0, Rule::Positive, "Wheel (unsprung) mass MK"),
     pd("wheel.inertia", "kg.m2", 44.0, Rule::Positive, "Wheel moment of inertia JK"),
     PDef { max: Some(5.0), ..pd("wheel.radius", "m", 0.5, Rule::Positive, "Wheel radius R") },
     pd("suspension.k", "N/m", 141_500.0, Rule::Positive, "Suspension stiffness k0"),
-    pd("suspension.c", "N.s/m", 16_000.0, Rule::NonNegative, "Suspension damping b0 (not in the source; MODELS.md 2)"),
+    pd("suspension.c", "N.s/m", 16_000.0, Rule::NonNegative, "Suspension damping b0 (not in Misun 1990; docs/mis2.md)"),
     pd("tyre.radial.k", "N/m", 1_200_000.0, Rule::Positive, "Tyre radial stiffness k_R"),
     pd(
         "tyre.radial.c",
         "N.s/m",
         2_300.0,
         Rule::NonNegative,
-        "Tyre radial damping b_R (not in the source; MODELS.md 2)",
+        "Tyre radial damping b_R (not in Misun 1990; docs/mis2.md)",
     ),
     pd("tyre.tangential.k", "N/m", 180_000.0, Rule::Positive, "Tyre tangential stiffness k_T"),
     pd("tyre.tangential.c", "N.s/m", 1_000.0, Rule::NonNegative, "Tyre tangential damping b_T (not in the source)"),
@@ -447,7 +447,7 @@ impl Grid {
     }
 }
 
-/// The envelope quantities at one position (MODELS.md §1.3).
+/// The envelope quantities at one position (docs/roads.md, "Circular wheel envelope").
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EnvelopePoint {
     /// y_e: centre height of the undeformed wheel resting on the profile.
@@ -549,7 +549,7 @@ impl RoadTable {
         }
     }
 
-    /// y_e, contact point, arm and angle at x (§1.3): from the table
+    /// y_e, contact point, arm and angle at x (docs/roads.md, "Circular wheel envelope"): from the table
     /// (y_e interpolated, the contact of the nearest entry), or for source
     /// `inputs` the same entries of the table evaluated where they are needed
     /// ([`Grid::envelope_entry`]: the table grows with every sample).
@@ -582,7 +582,7 @@ impl RoadTable {
 
 impl Grid {
     /// Entry k of the envelope table of this grid, by the definition of
-    /// MODELS.md §1.3 over the samples within k ± m (the ends held), ties to
+    /// docs/roads.md, "Circular wheel envelope", over the samples within k ± m (the ends held), ties to
     /// the larger ξ: the same entry as [`crate::road::envelope`]'s table (a
     /// test checks it), in O(m). `caps[o + m]` = sqrt(R² − (oΔx)²).
     pub fn envelope_entry(&self, k: usize, caps: &[f64]) -> EnvelopePoint {
@@ -631,7 +631,7 @@ struct Phys {
 impl Phys {
     fn of(p: &[f64; NPF], ratio: f64) -> Phys {
         let i2 = ratio * ratio;
-        // Shafts in series reduced to the wheel axle (MODELS.md §2).
+        // Shafts in series reduced to the wheel axle (docs/mis2.md, "Drive line").
         let series = |a: f64, b: f64| if a > 0.0 && b > 0.0 { 1.0 / (1.0 / a + 1.0 / b) } else { 0.0 };
         Phys {
             m0: p[M0],
@@ -684,7 +684,7 @@ pub struct Eval {
     pub dy: [f64; NS],
 }
 
-/// The right-hand side of MODELS.md §2 at state y with engine torque `te`
+/// The right-hand side of docs/mis2.md, "Equations of motion", at state y with engine torque `te`
 /// and brake torque `tb` (see the module documentation).
 fn eval(ph: &Phys, road: &RoadTable, guess_x: f64, y: &[f64; NS], te: f64, tb: f64) -> Eval {
     let (sx, sy) = (y[X], y[YK]);
@@ -899,7 +899,7 @@ impl Mis2 {
         }
     }
 
-    /// Multi-parameter rules (MODELS.md §2, FMU.md: checked at initialization).
+    /// Multi-parameter rules (docs/fmu.md, "Behaviour": checked at initialization).
     fn check(&self) -> Result<(), String> {
         for (k, d) in PARAMS.iter().enumerate() {
             check_value(d, self.p[k])?;
@@ -1222,7 +1222,7 @@ impl Model for Mis2 {
             (
                 "road.envelope",
                 "m",
-                "Envelope height y_e(x): centre height of the undeformed wheel on the road (MODELS.md 1.3)",
+                "Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)",
                 |m, _| m.out.env.ye,
             ),
             ("road.contactArm", "m", "Contact arm R_y = xi* - x of the envelope (positive ahead)", |m, _| {
@@ -1312,7 +1312,7 @@ impl Model for Mis2 {
     }
 
     fn documentation() -> &'static str {
-        "MIS-2 after Misun (1990), MODELS.md section 2: one wheel with its share of a 4x2 truck moving forward at \
+        "MIS-2 after Misun (1990; docs/mis2.md): one wheel with its share of a 4x2 truck moving forward at \
          variable speed over a fixed road. States: forward position and speed, body and wheel vertical, wheel and \
          engine rotation, tangential tyre deflection. The contact point is the road point nearest to the wheel centre \
          (searched from the circular-wheel envelope table), which keeps the model energy-conserving; the radial force \

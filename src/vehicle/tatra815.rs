@@ -1,6 +1,7 @@
-//! Tatra 815: spatial 9-DOF lorry model for pavement load (MODELS.md §3).
+//! Tatra 815: spatial 9-DOF lorry model for pavement load ("Dynamic load on pavement —
+//! numerical analysis"; docs/tatra815.md).
 //!
-//! Degrees of freedom (MODELS.md §3, "Nine mass DOF r1..r9"), all measured
+//! Degrees of freedom (docs/tatra815.md, "Degrees of freedom"), all measured
 //! from static equilibrium:
 //!
 //! | r  | meaning                         | output name         | mass/inertia |
@@ -15,13 +16,13 @@
 //! | r8 | left bogie axle vertical        | `bogie.left.z`      | m5           |
 //! | r9 | left bogie pitch                | `bogie.left.pitch`  | I_y5         |
 //!
-//! Ten springs (MODELS.md §3, table of Aᵀ): rows 1–4 the suspension
+//! Ten springs (docs/tatra815.md, "Springs", the table of Aᵀ): rows 1–4 the suspension
 //! (front right, front left, rear right, rear left), rows 5–10 the tyres in
 //! the order used everywhere in this model (index 0..5): frontRight,
 //! frontLeft, rearRight1, rearRight2, rearLeft1, rearLeft2, where 1 is the
 //! leading and 2 the trailing bogie axle.
 //!
-//! Equations (all MODELS.md §3):
+//! Equations (all docs/tatra815.md, "Equations"):
 //! - elongation e = Aᵀ r − U, U the road height under each tyre (0 for the
 //!   suspension rows);
 //! - spring force s = k∘e + c∘ė with ė = Aᵀ ṙ − U̇. The road inputs are held
@@ -40,7 +41,7 @@
 //! K = A diag(k) Aᵀ, spring forces s_s = k∘(Aᵀ r_s), static tyre loads
 //! F_j,static = −s_s,j for rows 5..10.
 //!
-//! Damping is not in the source (MODELS.md §3): a damper beside every spring,
+//! Damping is not in the source (docs/tatra815.md, "Damping"): a damper beside every spring,
 //! C = A diag(c) Aᵀ. Defaults (not in the source; damping ratio ≈0.3 per
 //! corner): suspension 13 000 N·s/m front, 51 000 N·s/m rear, tyres
 //! 2 000 N·s/m each.
@@ -51,14 +52,14 @@
 //! road is built once at initialization and the vehicle is put in static
 //! equilibrium on it ([`Tatra815::settle_on_road`]); tyre j then sees its own
 //! track ([`TYRE_TRACK`]) at its own position x_j = X − offset_j (offset 0
-//! for the front axle, a + b ∓ c for the bogie axles: MODELS.md §3, "a
-//! delay in distance, not in time"), at every RK4 stage time τ of a
+//! for the front axle, a + b ∓ c for the bogie axles: docs/tatra815.md, "Road input":
+//! a delay in distance, not in time), at every RK4 stage time τ of a
 //! sub-step from t_i, x_j(τ) = X(t_i) + v·(τ − t_i) − offset_j, and the road
 //! moves under the tyre with U̇_j = v·∂z/∂x(x_j), which enters the tyre
 //! damper through ė = Aᵀṙ − U̇.
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
-//! MODELS.md §5) with internal step `solver.step`, landing exactly on the
+//! docs/architecture.md, "Numerics") with internal step `solver.step`, landing exactly on the
 //! communication point.
 //!
 //! Performance (measured once by hand, not a test: release build on the
@@ -103,7 +104,7 @@ pub static INTEGRATOR: EnumType = EnumType {
     items: &[("rk4", "Classical fourth-order Runge-Kutta with fixed internal step solver.step")],
 };
 
-/// Tyre names, index 0..5 = spring rows 5..10 of MODELS.md §3.
+/// Tyre names, index 0..5 = spring rows 5..10 of docs/tatra815.md, "Springs".
 pub const TYRES: [&str; 6] = ["frontRight", "frontLeft", "rearRight1", "rearRight2", "rearLeft1", "rearLeft2"];
 /// The track each tyre runs on (tyre order of [`TYRES`]): right tyres on the
 /// right track, left tyres on the left.
@@ -177,9 +178,9 @@ fn spring_name(j: usize) -> String {
 /// The physical parameters every derived matrix depends on.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Params {
-    /// diag(M): m1, I_y1, I_x1, m2, m3, m4, I_y4, m5, I_y5 (MODELS.md §3).
+    /// diag(M): m1, I_y1, I_x1, m2, m3, m4, I_y4, m5, I_y5 (docs/tatra815.md, "Parameters and defaults").
     mass: [f64; 9],
-    /// a, b, c, d, e [m] (MODELS.md §3).
+    /// a, b, c, d, e [m] (docs/tatra815.md, "Parameters and defaults").
     geom: [f64; 5],
     /// Spring stiffnesses k_1..k_10 [N/m].
     k: [f64; 10],
@@ -202,7 +203,7 @@ impl Default for Params {
 
 impl Params {
     /// Aᵀ (10×9), row j = spring j's elongation in terms of r1..r9
-    /// (MODELS.md §3 table).
+    /// (docs/tatra815.md, "Springs").
     fn a_transposed(&self) -> [[f64; 9]; 10] {
         let [a, b, c, d, e] = self.geom;
         [
@@ -236,7 +237,7 @@ impl Params {
         k
     }
 
-    /// The stiffness matrix K = A diag(k) Aᵀ (MODELS.md §3).
+    /// The stiffness matrix K = A diag(k) Aᵀ (docs/tatra815.md, "Equations").
     fn stiffness(&self) -> SMatrix<f64, 9, 9> {
         self.assemble(&self.k)
     }
@@ -331,13 +332,13 @@ impl Derived {
     }
 }
 
-/// Right-hand side of M r̈ = −A s (MODELS.md §3) for y = [r, ṙ].
+/// Right-hand side of M r̈ = −A s (docs/tatra815.md, "Equations") for y = [r, ṙ].
 ///
 /// `road` is U under the six tyres, `road_rate` U̇ (zero for the held road
 /// inputs; v·∂z/∂x for a road inside the model).
 /// Writes ẏ = [ṙ, r̈] into `dy`, the spring forces used in the dynamics into
-/// `s` (rows 1..10 of the §3 table at indices 0..9) and the lift-off flags
-/// into `lift`. The sparse structure of Aᵀ (§3 table) is written out: each
+/// `s` (rows 1..10 of the springs table at indices 0..9) and the lift-off flags
+/// into `lift`. The sparse structure of Aᵀ (docs/tatra815.md, "Springs") is written out: each
 /// row has at most four non-zeros, so an evaluation costs ~100 flops.
 /// [`Params::a_transposed`] is the same table as a dense matrix (used for K,
 /// C and the static equilibrium); a test checks both agree.
@@ -388,7 +389,7 @@ fn rhs(
         lift[t] = off;
         s[j] = sj;
     }
-    // M r̈ = −A s, A = (Aᵀ)ᵀ: column i of the §3 table.
+    // M r̈ = −A s, A = (Aᵀ)ᵀ: column i of the springs table.
     let f = [
         -(s[0] + s[1] + s[2] + s[3]),
         a * (s[0] + s[1]) - b * (s[2] + s[3]),
@@ -408,8 +409,8 @@ fn rhs(
 
 /// The road heights U_j and rates U̇_j = v·∂z/∂x under the six tyres for
 /// the front axle at `x_front`: tyre j at x_j = x_front − offset_j on its
-/// track ([`TYRE_TRACK`]; MODELS.md §3: "the rear tyres see the front's
-/// profile at their own position").
+/// track ([`TYRE_TRACK`]; docs/tatra815.md, "Road input": the rear tyres see the
+/// front's profile at their own position).
 #[inline]
 fn tyre_road(road: &BuiltRoad, offset: &[f64; 6], x_front: f64, v: f64) -> ([f64; 6], [f64; 6]) {
     let mut u = [0.0; 6];
@@ -422,7 +423,7 @@ fn tyre_road(road: &BuiltRoad, offset: &[f64; 6], x_front: f64, v: f64) -> ([f64
     (u, ud)
 }
 
-/// Modal analysis result (undamped, MODELS.md §3 "Modal analysis").
+/// Modal analysis result (undamped, docs/tatra815.md, "Modal analysis").
 #[derive(Clone, Debug)]
 pub struct Modal {
     /// The 9 natural frequencies [Hz], ascending.
@@ -619,7 +620,7 @@ impl Tatra815 {
         }
     }
 
-    /// Undamped modal analysis of (K, M) (MODELS.md §3).
+    /// Undamped modal analysis of (K, M) (docs/tatra815.md, "Modal analysis").
     ///
     /// Method: M is diagonal, so its Cholesky factor is M^½; the symmetric
     /// matrix M^-½ K M^-½ is decomposed with nalgebra's `SymmetricEigen`,
@@ -843,7 +844,7 @@ impl Model for Tatra815 {
         let mut t: Table<Self> = Table::new();
         use Variability::Fixed;
         let def = Params::default();
-        // Masses and inertias (MODELS.md §3), in the order of the public contract.
+        // Masses and inertias (docs/tatra815.md, "Parameters and defaults"), in the order of the public contract.
         let mass_rows: [(usize, &str, &str); 9] = [
             (0, "kg", "Sprung mass m1"),
             (1, "kg.m2", "Sprung mass pitch inertia I_y1"),
@@ -918,7 +919,7 @@ impl Model for Tatra815 {
                 m.x0 = v;
                 m.mark();
             });
-        t.real("solver.step", "Internal fixed integration step h_int (MODELS.md section 5)", "s", |m: &Self, _| m.step)
+        t.real("solver.step", "Internal fixed integration step h_int (docs/tatra815.md)", "s", |m: &Self, _| m.step)
             .parameter(Fixed, 5e-4, |m, _, v| {
                 m.step = v;
                 m.mark();

@@ -1,4 +1,4 @@
-//! Physics and interface tests of MIS-2 (MODELS.md §2 "Checks").
+//! Physics and interface tests of MIS-2 (docs/mis2.md, "Validation").
 
 use super::*;
 use crate::model::Kind;
