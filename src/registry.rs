@@ -12,6 +12,8 @@ pub struct Registered {
     pub model_description: fn() -> String,
     /// documentation/index.html of the model.
     pub documentation: fn() -> String,
+    /// The variable table as Markdown (docs/variables/<modelIdentifier>.md).
+    pub variables_markdown: fn() -> String,
     /// One-line description.
     pub description: &'static str,
 }
@@ -22,6 +24,7 @@ impl Registered {
             fmi: ModelEntry::of::<M>(),
             model_description: crate::fmu::xml::model_description::<M>,
             documentation: crate::fmu::docs::documentation::<M>,
+            variables_markdown: crate::fmu::docs::variables_markdown::<M>,
             description: M::DESCRIPTION,
         }
     }

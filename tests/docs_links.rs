@@ -286,7 +286,10 @@ fn resolve(from: &Path, target: &str) -> Option<PathBuf> {
 
 #[test]
 fn slugs_follow_github() {
-    assert_eq!(slug("Roads inside the FMUs (`road.source`)".replace('`', "").as_str()), "roads-inside-the-fmus-roadsource");
+    assert_eq!(
+        slug("Roads inside the FMUs (`road.source`)".replace('`', "").as_str()),
+        "roads-inside-the-fmus-roadsource"
+    );
     assert_eq!(slug("Tatra815 (cargo bench --bench tatra815)"), "tatra815-cargo-bench---bench-tatra815");
     assert_eq!(slug("The master's own overhead"), "the-masters-own-overhead");
     assert_eq!(slug("MIS-2 — Mišún"), "mis-2--mišún");
@@ -472,7 +475,12 @@ fn help_of(path: &[String]) -> String {
         .arg("--help")
         .output()
         .unwrap_or_else(|e| panic!("cannot run wheelroad {} --help: {e}", path.join(" ")));
-    assert!(out.status.success(), "wheelroad {} --help failed: {}", path.join(" "), String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "wheelroad {} --help failed: {}",
+        path.join(" "),
+        String::from_utf8_lossy(&out.stderr)
+    );
     String::from_utf8_lossy(&out.stdout).into_owned()
 }
 

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use crate::model::{guid, Kind, Model};
+use crate::model::{guid, Kind, Model, VarDef};
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -59,32 +59,7 @@ th{{background:#eee}}code{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{i
 <th>type</th><th>unit</th><th>start</th><th>min</th><th>max</th><th>description</th></tr>\n",
     );
     for (vr, v) in table.vars.iter().enumerate() {
-        let (ty, unit, min, max) = match &v.kind {
-            Kind::Real { unit, display_unit, min, max, .. } => (
-                "Real".to_string(),
-                match display_unit {
-                    Some(d) => format!("{unit} (display {d})"),
-                    None => unit.to_string(),
-                },
-                min.map(|m| m.to_string()).unwrap_or_default(),
-                max.map(|m| m.to_string()).unwrap_or_default(),
-            ),
-            Kind::Integer { min, max, .. } => (
-                "Integer".into(),
-                String::new(),
-                min.map(|m| m.to_string()).unwrap_or_default(),
-                max.map(|m| m.to_string()).unwrap_or_default(),
-            ),
-            Kind::Boolean { .. } => ("Boolean".into(), String::new(), String::new(), String::new()),
-            Kind::Enumeration { ty, .. } => {
-                (format!("Enumeration {}", ty.name), String::new(), String::new(), String::new())
-            }
-            Kind::Str { .. } => ("String".into(), String::new(), String::new(), String::new()),
-        };
-        let start = match (&v.kind, v.start_text()) {
-            (Kind::Enumeration { ty, start: Some(s), .. }, _) => ty.item_name(*s).unwrap_or("?").to_string(),
-            (_, s) => s.unwrap_or_default(),
-        };
+        let (ty, unit, start, min, max) = columns(v);
         let _ = writeln!(
             h,
             "<tr><td>{vr}</td><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
@@ -101,4 +76,119 @@ th{{background:#eee}}code{{background:#f4f4f4}}</style>\n</head>\n<body>\n<h1>{i
     }
     h.push_str("</table>\n</body>\n</html>\n");
     h
+}
+
+/// The columns of one variable row shared by the HTML page and the Markdown
+/// table: (type, unit with display unit, start, min, max).
+fn columns<M>(v: &VarDef<M>) -> (String, String, String, String, String) {
+    let (ty, unit, min, max) = match &v.kind {
+        Kind::Real { unit, display_unit, min, max, .. } => (
+            "Real".to_string(),
+            match display_unit {
+                Some(d) => format!("{unit} (display {d})"),
+                None => unit.to_string(),
+            },
+            min.map(|m| m.to_string()).unwrap_or_default(),
+            max.map(|m| m.to_string()).unwrap_or_default(),
+        ),
+        Kind::Integer { min, max, .. } => (
+            "Integer".into(),
+            String::new(),
+            min.map(|m| m.to_string()).unwrap_or_default(),
+            max.map(|m| m.to_string()).unwrap_or_default(),
+        ),
+        Kind::Boolean { .. } => ("Boolean".into(), String::new(), String::new(), String::new()),
+        Kind::Enumeration { ty, .. } => {
+            (format!("Enumeration {}", ty.name), String::new(), String::new(), String::new())
+        }
+        Kind::Str { .. } => ("String".into(), String::new(), String::new(), String::new()),
+    };
+    let start = match (&v.kind, v.start_text()) {
+        (Kind::Enumeration { ty, start: Some(s), .. }, _) => ty.item_name(*s).unwrap_or("?").to_string(),
+        (_, s) => s.unwrap_or_default(),
+    };
+    (ty, unit, start, min, max)
+}
+
+/// Escapes text for a cell of a GitHub Markdown table: `|` would end the
+/// cell, `*` and `<` could start emphasis or HTML, a line break the row.
+fn md_cell(s: &str) -> String {
+    s.replace('\\', "\\\\").replace('|', "\\|").replace('*', "\\*").replace('<', "&lt;").replace(['\n', '\r'], " ")
+}
+
+/// The variable reference page of model `M` in Markdown (the repository keeps
+/// it as `docs/variables/<modelIdentifier>.md`; `tests/docs_variables.rs`
+/// fails when it is stale): the same table as the XML and the HTML page.
+pub fn variables_markdown<M: Model>() -> String {
+    let table = M::table();
+    let mut md = String::new();
+    let _ = write!(
+        md,
+        "# {id} — variables\n\n\
+<!-- Generated from the model's variable table (Model::table()); do not edit. Regenerate with\n     \
+WHEELROAD_BLESS=1 cargo test --release --test docs_variables -->\n\n\
+{desc}\n\n\
+FMI 2.0 Co-Simulation, modelIdentifier `{id}`, version {ver}, GUID `{guid}` (derived from the\n\
+variable table). Values are SI; display units are for display only. The same table produces\n\
+[`modelDescription/{id}.xml`](../../modelDescription/{id}.xml).\n",
+        id = M::IDENTIFIER,
+        desc = md_cell(M::DESCRIPTION),
+        ver = M::VERSION,
+        guid = guid::<M>(),
+    );
+    let enums = table.enum_types();
+    if !enums.is_empty() {
+        md.push_str("\n## Enumerations\n");
+        for t in enums {
+            let _ = write!(
+                md,
+                "\n### {}\n\n{}\n\n| value | item | meaning |\n|---|---|---|\n",
+                t.name,
+                md_cell(t.description)
+            );
+            for (k, (n, d)) in t.items.iter().enumerate() {
+                let _ = writeln!(md, "| {} | `{}` | {} |", k + 1, n, md_cell(d));
+            }
+        }
+    }
+    md.push_str(
+        "\n## Variables\n\n| vr | name | causality | variability | type | unit | start | min | max | description |\n\
+|---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for (vr, v) in table.vars.iter().enumerate() {
+        let (ty, unit, start, min, max) = columns(v);
+        let _ = writeln!(
+            md,
+            "| {vr} | `{}` | {} | {} | {} | {} | {} | {} | {} | {} |",
+            v.name,
+            v.causality.as_str(),
+            v.variability.as_str(),
+            md_cell(&ty),
+            md_cell(&unit),
+            md_cell(&start),
+            md_cell(&min),
+            md_cell(&max),
+            md_cell(&v.description)
+        );
+    }
+    md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn markdown_cells_cannot_break_the_table() {
+        assert_eq!(md_cell("a|b *c* <d>\nx"), "a\\|b \\*c\\* &lt;d> x");
+        let md = variables_markdown::<crate::vehicle::oscillator::OscillatorPosition>();
+        let rows: Vec<&str> = md.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| vr ")).collect();
+        assert!(!rows.is_empty());
+        for r in rows {
+            // Ten cells per variable row: eleven unescaped bars.
+            let bars = r.match_indices('|').filter(|(i, _)| *i == 0 || &r[i - 1..*i] != "\\").count();
+            assert!(bars == 11 || bars == 4, "{r}");
+        }
+        assert!(md.contains(&guid::<crate::vehicle::oscillator::OscillatorPosition>()));
+    }
 }
