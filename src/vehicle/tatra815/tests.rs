@@ -1,0 +1,579 @@
+//! Unit tests of the Tatra 815 model: physics, interface and solver checks.
+
+use super::*;
+use crate::model::Kind;
+
+/// Runs from the current state for `t_end` s in communication steps `h`,
+/// with road heights `road(t_after_step_start, tyre positions)`; returns
+/// the forces and lift-off flags after every step.
+fn run(
+    m: &mut Tatra815,
+    t0: f64,
+    t_end: f64,
+    h: f64,
+    mut road: impl FnMut(f64, [f64; 6]) -> [f64; 6],
+) -> Vec<([f64; 6], [bool; 6])> {
+    let n = ((t_end - t0) / h).round() as usize;
+    let mut out = Vec::with_capacity(n);
+    for i in 0..n {
+        let t = t0 + i as f64 * h;
+        let z = road(t, m.tyre_positions());
+        m.set_road(z);
+        assert_eq!(m.do_step(t, h).unwrap(), StepOutcome::Done);
+        out.push((m.tyre_forces(), m.lift_off()));
+    }
+    out
+}
+
+fn init(m: &mut Tatra815) {
+    m.initialize(0.0).unwrap();
+}
+
+#[test]
+fn static_loads_sum_to_weight_and_are_positive() {
+    let mut m = Tatra815::default();
+    init(&mut m);
+    let fz0 = m.static_loads();
+    let sum: f64 = fz0.iter().sum();
+    println!("static loads [N]: {fz0:?}, sum {sum}");
+    assert!((sum - 255_060.0).abs() / 255_060.0 < 1e-4, "sum {sum}");
+    assert!((m.d.weight - 255_060.0).abs() < 1e-6, "{}", m.d.weight);
+    assert!(fz0.iter().all(|&f| f > 0.0), "{fz0:?}");
+    // Symmetric vehicle: left = right, and both bogie axles carry the same.
+    assert!((fz0[0] - fz0[1]).abs() < 1e-9 * fz0[0]);
+    assert!((fz0[2] - fz0[3]).abs() < 1e-6 * fz0[2] && (fz0[2] - fz0[4]).abs() < 1e-6 * fz0[2]);
+    // Moment balance about the CG: front load × a = rear load × b.
+    let (front, rear) = (fz0[0] + fz0[1], fz0[2] + fz0[3] + fz0[4] + fz0[5]);
+    let m_front = 910.0 * G;
+    let m_rear = 2140.0 * G;
+    let (a, b) = (3.135, 1.075);
+    assert!(((front - m_front) * a - (rear - m_rear) * b).abs() < 1e-6 * front * a);
+}
+
+#[test]
+fn rest_stays_exactly_at_equilibrium() {
+    for v in [0.0, 10.0, 33.3] {
+        let mut m = Tatra815::default();
+        m.set_speed(v);
+        init(&mut m);
+        let fz0 = m.static_loads();
+        for (f, l) in run(&mut m, 0.0, 5.0, 1e-3, |_, _| [0.0; 6]) {
+            assert_eq!(f, fz0);
+            assert_eq!(l, [false; 6]);
+        }
+        assert_eq!(m.displacements(), [0.0; 9]);
+        assert_eq!(m.acc, [0.0; 9]);
+        let x = m.tyre_positions();
+        assert!((x[0] - (4.87 + 5.0 * v)).abs() < 1e-9, "{x:?}");
+    }
+}
+
+/// Plain cyclic Jacobi eigenvalue iteration for a symmetric matrix
+/// (an independent check of nalgebra's SymmetricEigen).
+fn jacobi_eigenvalues(mut a: [[f64; 9]; 9]) -> Vec<f64> {
+    for _sweep in 0..100 {
+        let off: f64 = (0..9)
+            .flat_map(|i| (0..9).map(move |j| (i, j)))
+            .filter(|(i, j)| i != j)
+            .map(|(i, j)| a[i][j] * a[i][j])
+            .sum();
+        if off < 1e-30 {
+            break;
+        }
+        for p in 0..9 {
+            for q in p + 1..9 {
+                if a[p][q] == 0.0 {
+                    continue;
+                }
+                let theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
+                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
+                let t = if theta == 0.0 { 1.0 } else { t };
+                let c = 1.0 / (t * t + 1.0).sqrt();
+                let s = t * c;
+                for k in 0..9 {
+                    let (akp, akq) = (a[k][p], a[k][q]);
+                    a[k][p] = c * akp - s * akq;
+                    a[k][q] = s * akp + c * akq;
+                }
+                for k in 0..9 {
+                    let (apk, aqk) = (a[p][k], a[q][k]);
+                    a[p][k] = c * apk - s * aqk;
+                    a[q][k] = s * apk + c * aqk;
+                }
+            }
+        }
+    }
+    let mut ev: Vec<f64> = (0..9).map(|i| a[i][i]).collect();
+    ev.sort_by(f64::total_cmp);
+    ev
+}
+
+#[test]
+fn modal_analysis_is_accurate() {
+    let m = Tatra815::default();
+    let modal = m.modal().unwrap();
+    println!("frequencies [Hz]: {:?}", modal.frequencies_hz);
+    let k = m.p.stiffness();
+    let mm = m.p.mass_matrix();
+    assert_eq!(modal.frequencies_hz.len(), 9);
+    assert_eq!(modal.modes.len(), 9);
+    assert!(modal.frequencies_hz.windows(2).all(|w| w[0] <= w[1]));
+    let phis: Vec<SVector<f64, 9>> = modal.modes.iter().map(|v| SVector::<f64, 9>::from_column_slice(v)).collect();
+    for (f, phi) in modal.frequencies_hz.iter().zip(&phis) {
+        let lam = (2.0 * std::f64::consts::PI * f).powi(2);
+        let res = (k * phi - lam * (mm * phi)).norm() / (k * phi).norm();
+        assert!(res < 1e-10, "residual {res} at {f} Hz");
+        // The first of the (near-)largest components is positive.
+        let top = phi.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+        let big = phi.iter().copied().find(|x| x.abs() >= top * (1.0 - 1e-9)).unwrap();
+        assert!(big > 0.0, "sign convention");
+    }
+    for (i, pi) in phis.iter().enumerate() {
+        for (j, pj) in phis.iter().enumerate() {
+            let g = pi.dot(&(mm * pj));
+            let want = if i == j { 1.0 } else { 0.0 };
+            assert!((g - want).abs() < 1e-10, "PhiT M Phi [{i},{j}] = {g}");
+        }
+    }
+    // Independent eigenvalues: Jacobi on M^-1/2 K M^-1/2.
+    let mut a = [[0.0; 9]; 9];
+    for i in 0..9 {
+        for j in 0..9 {
+            a[i][j] = k[(i, j)] / (m.p.mass[i] * m.p.mass[j]).sqrt();
+        }
+    }
+    let ev = jacobi_eigenvalues(a);
+    for (f, lam) in modal.frequencies_hz.iter().zip(&ev) {
+        let fj = lam.sqrt() / (2.0 * std::f64::consts::PI);
+        assert!((f - fj).abs() < 1e-9 * fj, "{f} vs Jacobi {fj}");
+    }
+    // Decoupled bogie pitch: det(K − ω²M) has the root ω² = 2 k_tyre c² / I_y4.
+    let w2 = 2.0 * 2_511_360.0 * 0.66f64.powi(2) / 466.0;
+    let fb = w2.sqrt() / (2.0 * std::f64::consts::PI);
+    let hits: Vec<usize> = (0..9).filter(|&i| (modal.frequencies_hz[i] - fb).abs() < 1e-9 * fb).collect();
+    assert_eq!(hits.len(), 2, "bogie pitch {fb} Hz twice in {:?}", modal.frequencies_hz);
+    assert_eq!(modal.frequencies_hz[hits[0]], modal.frequencies_hz[hits[1]], "exactly equal");
+    let det = |lam: f64| (k - lam * mm).determinant() / k.determinant();
+    assert!(det(w2).abs() < 1e-9, "det(K - w2 M)/det K = {}", det(w2));
+    // Pure right then pure left bogie pitch.
+    for (h, dof) in hits.iter().zip([6, 8]) {
+        let phi = &modal.modes[*h];
+        for (i, x) in phi.iter().enumerate() {
+            if i == dof {
+                assert!((x - 1.0 / 466f64.sqrt()).abs() < 1e-12, "{phi:?}");
+            } else {
+                assert!(x.abs() < 1e-12, "mode {h} not localized: {phi:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn modal_without_degeneracy_still_orthonormal() {
+    let mut m = Tatra815::default();
+    m.p.k[9] = 2_000_000.0; // left bogie trailing tyre softer: no exact pair
+    let modal = m.modal().unwrap();
+    let mm = m.p.mass_matrix();
+    let k = m.p.stiffness();
+    for (f, v) in modal.frequencies_hz.iter().zip(&modal.modes) {
+        let phi = SVector::<f64, 9>::from_column_slice(v);
+        let lam = (2.0 * std::f64::consts::PI * f).powi(2);
+        assert!((k * phi - lam * (mm * phi)).norm() / (k * phi).norm() < 1e-10);
+        assert!((phi.dot(&(mm * phi)) - 1.0).abs() < 1e-12);
+    }
+}
+
+fn step_road(m: &mut Tatra815, amp: f64) -> Vec<[f64; 6]> {
+    let fz0 = m.static_loads();
+    run(m, 0.0, 3.0, 1e-3, |t, _| if t >= 0.5 - 1e-12 { [amp; 6] } else { [0.0; 6] })
+        .into_iter()
+        .map(|(f, l)| {
+            assert_eq!(l, [false; 6], "bilateral never lifts off");
+            std::array::from_fn(|j| f[j] - fz0[j])
+        })
+        .collect()
+}
+
+/// The tyre road heights of a rigid displacement (h, pitch θ, roll φ)
+/// of the whole vehicle, and the r it implies.
+fn rigid_road(h: f64, th: f64, ph: f64) -> ([f64; 6], [f64; 9]) {
+    let [a, b, c, d, e] = Params::default().geom;
+    let z = [
+        h - a * th - d * ph,
+        h - a * th + d * ph,
+        h + (b - c) * th - e * ph,
+        h + (b + c) * th - e * ph,
+        h + (b - c) * th + e * ph,
+        h + (b + c) * th + e * ph,
+    ];
+    let r = [h, th, ph, z[0], z[1], h + b * th - e * ph, th, h + b * th + e * ph, th];
+    (z, r)
+}
+
+#[test]
+fn settle_on_a_plane_road_keeps_the_static_loads_and_stays_put() {
+    for law in [1, 2] {
+        let mut m = Tatra815 { contact_law: law, ..Default::default() };
+        m.set_speed(0.0);
+        init(&mut m);
+        let fz0 = m.static_loads();
+        let (z, r_rigid) = rigid_road(0.04, 0.003, -0.002);
+        m.settle_on_road(z).unwrap();
+        let r = m.displacements();
+        for i in 0..9 {
+            assert!((r[i] - r_rigid[i]).abs() < 1e-12, "r{} = {} vs rigid {}", i + 1, r[i], r_rigid[i]);
+        }
+        for j in 0..6 {
+            assert!((m.tyre_forces()[j] - fz0[j]).abs() < 1e-6, "{:?} vs {fz0:?}", m.tyre_forces());
+        }
+        assert!(m.acc.iter().all(|a| a.abs() < 1e-9), "{:?}", m.acc);
+        // Zero speed, road held: nothing dynamic happens.
+        let out = run(&mut m, 0.0, 2.0, 1e-3, |_, _| z);
+        for (f, l) in out {
+            assert_eq!(l, [false; 6]);
+            for j in 0..6 {
+                assert!((f[j] - fz0[j]).abs() < 1e-6, "{f:?}");
+            }
+        }
+        let r2 = m.displacements();
+        for i in 0..9 {
+            assert!((r2[i] - r[i]).abs() < 1e-12, "r{} drifted {} -> {}", i + 1, r[i], r2[i]);
+        }
+    }
+}
+
+#[test]
+fn settle_on_a_twisted_road_is_an_equilibrium() {
+    let mut m = Tatra815::default();
+    m.set_speed(0.0);
+    init(&mut m);
+    let z = [0.01, -0.004, 0.006, -0.002, 0.0, 0.003];
+    m.settle_on_road(z).unwrap();
+    let f0 = m.tyre_forces();
+    assert!(f0 != m.static_loads(), "a twist redistributes the loads");
+    let sum: f64 = f0.iter().sum();
+    assert!((sum - m.d.weight).abs() < 1e-6 * m.d.weight, "{sum}");
+    assert!(m.acc.iter().all(|a| a.abs() < 1e-9), "{:?}", m.acc);
+    let r = m.displacements();
+    for (f, _) in run(&mut m, 0.0, 2.0, 1e-3, |_, _| z) {
+        for j in 0..6 {
+            assert!((f[j] - f0[j]).abs() < 1e-6, "{f:?} vs {f0:?}");
+        }
+    }
+    let r2 = m.displacements();
+    assert!(r.iter().zip(&r2).all(|(a, b)| (a - b).abs() < 1e-12), "{r:?} -> {r2:?}");
+    // A tyre would have to pull: an error under the unilateral law.
+    assert!(m.settle_on_road([1.0, -1.0, -1.0, -1.0, 1.0, 1.0]).is_err());
+    let mut dirty = Tatra815::default();
+    init(&mut dirty);
+    dirty.mark();
+    assert!(dirty.settle_on_road([0.0; 6]).is_err());
+}
+
+#[test]
+fn bilateral_response_is_linear() {
+    let mut m1 = Tatra815::default();
+    m1.contact_law = 2;
+    init(&mut m1);
+    let mut m2 = m1.clone();
+    let d1 = step_road(&mut m1, 0.01);
+    let d2 = step_road(&mut m2, 0.02);
+    let peak = d2.iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+    assert!(peak > 1e3, "the step must excite the tyres: {peak}");
+    for (a, b) in d1.iter().zip(&d2) {
+        for j in 0..6 {
+            assert!((b[j] - 2.0 * a[j]).abs() <= 1e-9 * peak, "{} vs {}", b[j], 2.0 * a[j]);
+        }
+    }
+}
+
+#[test]
+fn unilateral_tyre_lifts_off_and_never_pulls() {
+    for amp in [-0.3, 0.3] {
+        let mut m = Tatra815::default();
+        init(&mut m);
+        let out = run(&mut m, 0.0, 3.0, 1e-3, |t, _| {
+            let z = if t >= 0.5 - 1e-12 { amp } else { 0.0 };
+            [z, 0.0, 0.0, 0.0, 0.0, 0.0]
+        });
+        let mut airborne = 0;
+        for (f, l) in &out {
+            for j in 0..6 {
+                assert!(f[j] >= 0.0, "negative force {f:?}");
+                assert_eq!(l[j], f[j] == 0.0, "liftOff must be true exactly while F == 0: {f:?} {l:?}");
+            }
+            if l[0] {
+                assert_eq!(f[0].to_bits(), 0.0f64.to_bits());
+                airborne += 1;
+            }
+        }
+        println!("0.3 m step {amp}: front right airborne for {airborne} of {} samples", out.len());
+        assert!(airborne > 10, "a {amp} m step must lift the front right tyre off");
+        // It lands again and settles (the damped wheel comes back).
+        assert!(!out.last().unwrap().1[0]);
+    }
+}
+
+/// Peak tyre force over a 0.05 m, 0.5 m long cosine bump at 10 m/s.
+fn bump_peak(step: f64) -> f64 {
+    let mut m = Tatra815::default();
+    m.step = step;
+    init(&mut m);
+    let bump = |x: f64| {
+        let u = x - 10.0;
+        if (0.0..0.5).contains(&u) {
+            0.025 * (1.0 - (2.0 * std::f64::consts::PI * u / 0.5).cos())
+        } else {
+            0.0
+        }
+    };
+    run(&mut m, 0.0, 2.0, 1e-3, |_, x| std::array::from_fn(|j| bump(x[j])))
+        .iter()
+        .flat_map(|(f, _)| f.iter().copied())
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn halving_the_step_changes_peak_force_little() {
+    let p1 = bump_peak(1e-3);
+    let p2 = bump_peak(5e-4);
+    let rel = (p1 - p2).abs() / p2;
+    // Measured: 184 372.39 N (1 ms) vs 184 374.09 N (0.5 ms), a relative
+    // change of 9.2e-6 (tolerance 0.5 %).
+    println!("bump peak force: {p1} N (1 ms), {p2} N (0.5 ms), relative change {rel:e}");
+    assert!(p2 > 1.2 * 48_000.0, "the bump must load the tyres: {p2}");
+    assert!(rel < 5e-3, "relative change {rel}");
+}
+
+#[test]
+fn save_load_continues_bit_identically() {
+    let road = |t: f64, _x: [f64; 6]| -> [f64; 6] { std::array::from_fn(|j| 0.05 * (7.0 * t + j as f64).sin()) };
+    let mut a = Tatra815::default();
+    a.p.c[4] = 2500.0;
+    a.contact_law = 1;
+    init(&mut a);
+    run(&mut a, 0.0, 1.0, 1e-3, road);
+    let mut w = StateWriter::default();
+    a.save_state(&mut w);
+    let mut b = Tatra815::default();
+    b.load_state(&mut StateReader::new(&w.buf)).unwrap();
+    let fa = run(&mut a, 1.0, 2.0, 1e-3, road);
+    let fb = run(&mut b, 1.0, 2.0, 1e-3, road);
+    for ((x, lx), (y, ly)) in fa.iter().zip(&fb) {
+        assert_eq!(lx, ly);
+        for j in 0..6 {
+            assert_eq!(x[j].to_bits(), y[j].to_bits());
+        }
+    }
+    assert_eq!(a.y.map(f64::to_bits), b.y.map(f64::to_bits));
+    assert_eq!(a.x_front.to_bits(), b.x_front.to_bits());
+    // A truncated buffer is refused and leaves the model untouched.
+    let mut c = Tatra815::default();
+    let before = c.tyre_forces();
+    for cut in [1, 9, w.buf.len() / 2, w.buf.len() - 1] {
+        let e = c.load_state(&mut StateReader::new(&w.buf[..w.buf.len() - cut]));
+        assert!(e.is_err(), "cut {cut}");
+    }
+    assert_eq!(c.tyre_forces(), before);
+    assert_eq!(c.p, Params::default());
+    // Trailing garbage is refused too.
+    let mut long = w.buf.clone();
+    long.push(0);
+    assert!(c.load_state(&mut StateReader::new(&long)).is_err());
+}
+
+#[test]
+fn initialize_rejects_non_physical_values() {
+    let mut m = Tatra815::default();
+    m.p.mass[0] = 0.0;
+    let e = m.initialize(0.0).unwrap_err();
+    assert!(e.contains("body.mass") && e.contains('0'), "{e}");
+
+    let mut m = Tatra815::default();
+    m.p.geom[2] = 4.21; // c >= a + b = 4.21
+    let e = m.initialize(0.0).unwrap_err();
+    assert!(e.contains("geometry.c"), "{e}");
+
+    let mut m = Tatra815::default();
+    m.p.c[5] = -1.0;
+    let e = m.initialize(0.0).unwrap_err();
+    assert!(e.contains("tyre.frontLeft.c"), "{e}");
+
+    let mut m = Tatra815::default();
+    m.p.k[2] = 0.0;
+    let e = m.initialize(0.0).unwrap_err();
+    assert!(e.contains("suspension.rearRight.k"), "{e}");
+
+    let mut m = Tatra815::default();
+    m.step = 0.0;
+    assert!(m.initialize(0.0).unwrap_err().contains("solver.step"));
+
+    // (The static-load check "tyre load <= 0" cannot be triggered with
+    // geometry > 0: the CG always lies inside the support polygon and the
+    // body support is left/right symmetric, so it is a defensive check.)
+
+    // Idempotent: initializing twice gives the same model.
+    let mut m = Tatra815::default();
+    init(&mut m);
+    run(&mut m, 0.0, 0.2, 1e-3, |_, _| [0.01; 6]);
+    init(&mut m);
+    let fresh = {
+        let mut f = Tatra815::default();
+        f.set_road([0.01; 6]);
+        init(&mut f);
+        f
+    };
+    assert_eq!(m.y, fresh.y);
+    assert_eq!(m.tyre_forces(), fresh.tyre_forces());
+    assert_eq!(m.x_front, fresh.x_front);
+}
+
+#[test]
+fn max_sub_steps_discards_and_substeps_land_on_grid() {
+    let mut m = Tatra815::default();
+    m.max_sub_steps = 3;
+    init(&mut m);
+    // 1 ms / 0.5 ms = 2 sub-steps: fine.
+    assert_eq!(m.do_step(0.0, 1e-3).unwrap(), StepOutcome::Done);
+    match m.do_step(1e-3, 1e-2).unwrap() {
+        StepOutcome::Discard { last_time, message } => {
+            assert!((last_time - (1e-3 + 3.0 * 1e-2 / 20.0)).abs() < 1e-15, "{last_time}");
+            assert!(message.contains("solver.maxSubSteps"), "{message}");
+        }
+        o => panic!("expected a discard, got {o:?}"),
+    }
+    // Speed integrates exactly per sub-step: 0.3 s in steps of 0.1 s.
+    let mut m = Tatra815::default();
+    m.set_speed(12.5);
+    init(&mut m);
+    for i in 0..3 {
+        m.do_step(i as f64 * 0.1, 0.1).unwrap();
+    }
+    assert!((m.x_front - (4.87 + 12.5 * 0.3)).abs() < 1e-12);
+    // Stepping with changed, un-initialized parameters is refused.
+    let table = Tatra815::table();
+    let (_, v) = table.by_name("body.mass").unwrap();
+    if let Kind::Real { set: Some(set), .. } = v.kind {
+        set(&mut m, v.arg, 20_000.0);
+    }
+    assert!(m.do_step(0.3, 0.1).is_err());
+    init(&mut m);
+    assert_eq!(m.p.mass[0], 20_000.0);
+}
+
+#[test]
+fn non_finite_state_is_an_error() {
+    let mut m = Tatra815::default();
+    m.step = 0.1; // far beyond RK4's stability limit for the tyre modes
+    init(&mut m);
+    let mut err = None;
+    for i in 0..1000 {
+        m.set_road([0.01; 6]);
+        match m.do_step(i as f64 * 0.1, 0.1) {
+            Ok(_) => {}
+            Err(e) => {
+                err = Some(e);
+                break;
+            }
+        }
+    }
+    let e = err.expect("an unstable step must end in an error");
+    assert!(e.contains("non-finite"), "{e}");
+}
+
+#[test]
+fn sparse_rhs_matches_dense_matrices() {
+    // r̈ = −M⁻¹ (K r + C ṙ − A diag(k) U − A diag(c) U̇) with K, C from the dense Aᵀ table.
+    let mut m = Tatra815::default();
+    m.p.geom = [3.0, 1.2, 0.7, 1.01, 0.95]; // distinct values catch swapped symbols
+    m.contact_law = 2;
+    init(&mut m);
+    let y: [f64; NS] = std::array::from_fn(|i| 0.01 * ((i * 7 + 3) as f64).sin());
+    let road: [f64; 6] = std::array::from_fn(|t| 0.02 * ((t + 1) as f64).cos());
+    let rate: [f64; 6] = std::array::from_fn(|t| 0.3 * ((2 * t + 1) as f64).sin());
+    let (mut dy, mut s, mut lift) = ([0.0; NS], [0.0; 10], [false; 6]);
+    rhs(&m.d, &road, &rate, true, &y, &mut dy, &mut s, &mut lift);
+    let k = m.p.stiffness();
+    let c = m.p.assemble(&m.p.c);
+    let r = SVector::<f64, 9>::from_column_slice(&y[..9]);
+    let v = SVector::<f64, 9>::from_column_slice(&y[9..]);
+    let at = m.p.a_transposed();
+    let mut f = -(k * r + c * v);
+    for t in 0..6 {
+        for i in 0..9 {
+            f[i] += at[t + 4][i] * (m.p.k[t + 4] * road[t] + m.p.c[t + 4] * rate[t]);
+        }
+    }
+    for i in 0..9 {
+        assert_eq!(dy[i], y[9 + i]);
+        let want = f[i] / m.p.mass[i];
+        assert!((dy[9 + i] - want).abs() < 1e-10 * want.abs().max(1.0), "r{}: {} vs {want}", i + 1, dy[9 + i]);
+    }
+}
+
+#[test]
+fn table_is_consistent() {
+    let t = Tatra815::table();
+    let names: Vec<&str> = t.vars.iter().map(|v| v.name.as_str()).collect();
+    for (i, n) in names.iter().enumerate() {
+        assert!(!names[..i].contains(n), "duplicate {n}");
+    }
+    for v in &t.vars {
+        assert!(!v.description.is_empty(), "{}", v.name);
+        if let Some(u) = v.unit() {
+            assert!(crate::model::unit(u).is_some(), "{u}");
+        }
+    }
+    for n in [
+        "body.mass",
+        "bogie.left.pitchInertia",
+        "geometry.e",
+        "suspension.rearLeft.c",
+        "tyre.rearLeft2.k",
+        "tyre.rearRight1.c",
+        "vehicle.x0",
+        "solver.step",
+        "solver.maxSubSteps",
+        "tyre.contactLaw",
+        "road.source",
+        "solver.integrator",
+        "road.frontLeft.z",
+        "vehicle.speed",
+        "tyre.rearLeft1.Fz",
+        "tyre.rearRight2.x",
+        "tyre.frontRight.liftOff",
+        "body.z",
+        "body.pitch",
+        "body.roll",
+        "wheel.frontRight.z",
+        "wheel.frontLeft.z",
+        "bogie.right.z",
+        "bogie.right.pitch",
+        "bogie.left.z",
+        "bogie.left.pitch",
+        "body.az",
+        "vehicle.x",
+        "tyre.frontLeft.Fz0",
+        "vehicle.weight",
+    ] {
+        assert!(t.vr(n).is_some(), "{n} missing");
+    }
+    let m = Tatra815::default();
+    let get = |n: &str| match t.by_name(n).unwrap().1.kind {
+        Kind::Real { get, .. } => get(&m, t.by_name(n).unwrap().1.arg),
+        _ => panic!(),
+    };
+    assert!((get("vehicle.weight") - 255_060.0).abs() < 1e-6);
+    assert_eq!(get("tyre.rearLeft2.k"), 2_511_360.0);
+    assert_eq!(get("bogie.left.pitchInertia"), 466.0);
+    assert_eq!(get("bogie.left.mass"), 1070.0);
+    assert_eq!(get("tyre.rearLeft2.x"), 0.0);
+    assert!((get("tyre.rearRight1.x") - 1.32).abs() < 1e-12);
+    assert_eq!(get("tyre.frontRight.Fz"), m.static_loads()[0]);
+    // Start values equal the defaults read back.
+    for v in &t.vars {
+        if let Kind::Real { start: Some(s), get, .. } = v.kind {
+            assert_eq!(get(&m, v.arg), s, "{}", v.name);
+        }
+    }
+}
