@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 
-use super::instance::State;
+use super::state::State;
 
 use crate::model::{
     BaseType, Causality, Context, Kind, Model, StateReader, StateWriter, StepOutcome, Table, Variability,

@@ -7,6 +7,7 @@ use std::ffi::{CStr, CString};
 use std::os::raw::c_char;
 
 use super::erased::{ErasedModel, ModelEntry, SetPhase};
+pub use super::state::State;
 use super::types::*;
 use crate::model::{Context, StateReader, StateWriter, StepOutcome};
 
@@ -17,54 +18,6 @@ pub const SNAPSHOT_MAGIC: u64 = 0x5752_5354_4154_4531; // "WRSTATE1"
 /// First bytes of a serialized FMU state, then the format version.
 pub const SERIAL_MAGIC: &[u8; 16] = b"wheelroad-fmu-st";
 pub const SERIAL_FORMAT: u64 = 1;
-
-/// The states of the Co-Simulation state machine (FMI 2.0 §4.2.4).
-/// `StepInProgress` and `StepCanceled` are never entered: doStep is synchronous.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u32)]
-pub enum State {
-    Instantiated = 1 << 0,
-    InitializationMode = 1 << 1,
-    StepComplete = 1 << 2,
-    StepInProgress = 1 << 3,
-    StepFailed = 1 << 4,
-    StepCanceled = 1 << 5,
-    Terminated = 1 << 6,
-    Error = 1 << 7,
-    Fatal = 1 << 8,
-}
-
-impl State {
-    fn from_u64(v: u64) -> Option<State> {
-        use State::*;
-        [
-            Instantiated,
-            InitializationMode,
-            StepComplete,
-            StepInProgress,
-            StepFailed,
-            StepCanceled,
-            Terminated,
-            Error,
-            Fatal,
-        ]
-        .into_iter()
-        .find(|s| *s as u64 == v)
-    }
-    pub fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "instantiated",
-            State::InitializationMode => "initializationMode",
-            State::StepComplete => "stepComplete",
-            State::StepInProgress => "stepInProgress",
-            State::StepFailed => "stepFailed",
-            State::StepCanceled => "stepCanceled",
-            State::Terminated => "terminated",
-            State::Error => "error",
-            State::Fatal => "fatal",
-        }
-    }
-}
 
 /// Bitmasks of the states in which each function may be called, from the
 /// standard's Co-Simulation state table; checked in one place, [`Instance::enter`].

@@ -5,4 +5,5 @@
 pub mod erased;
 pub mod exports;
 pub mod instance;
+pub mod state;
 pub mod types;

@@ -39,6 +39,19 @@ pub const fmi2Error: fmi2Status = 3;
 pub const fmi2Fatal: fmi2Status = 4;
 pub const fmi2Pending: fmi2Status = 5;
 
+/// The name of an fmi2Status value.
+pub fn status_name(status: i32) -> &'static str {
+    match status {
+        0 => "fmi2OK",
+        1 => "fmi2Warning",
+        2 => "fmi2Discard",
+        3 => "fmi2Error",
+        4 => "fmi2Fatal",
+        5 => "fmi2Pending",
+        _ => "an unknown fmi2Status",
+    }
+}
+
 /// `typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;`
 pub type fmi2Type = c_int;
 pub const fmi2ModelExchange: fmi2Type = 0;
