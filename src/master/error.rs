@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use super::logger::LogRecord;
+pub use crate::fmi2::types::status_name;
 
 /// Everything that can go wrong while reading, loading or running an FMU.
 #[derive(Debug, thiserror::Error)]
@@ -47,19 +48,6 @@ pub enum MasterError {
     Ssp { path: PathBuf, message: String },
     #[error("invalid argument: {0}")]
     Argument(String),
-}
-
-/// The name of an fmi2Status value.
-pub fn status_name(status: i32) -> &'static str {
-    match status {
-        0 => "fmi2OK",
-        1 => "fmi2Warning",
-        2 => "fmi2Discard",
-        3 => "fmi2Error",
-        4 => "fmi2Fatal",
-        5 => "fmi2Pending",
-        _ => "an unknown fmi2Status",
-    }
 }
 
 fn fmt_log(log: &[LogRecord]) -> String {

@@ -53,7 +53,7 @@ impl fmt::Display for LogRecord {
         write!(
             f,
             "[{}] {} ({}): {}",
-            super::error::status_name(self.status),
+            crate::fmi2::types::status_name(self.status),
             self.instance,
             self.category,
             self.message
