@@ -44,3 +44,13 @@ pub fn by_identifier(id: &str) -> Option<&'static Registered> {
 pub fn identifiers() -> Vec<&'static str> {
     MODELS.iter().map(|r| r.fmi.identifier).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn every_registered_model_describes_itself() {
+        for r in super::MODELS {
+            assert!((r.model_description)().contains("fmiModelDescription"), "{}", r.description);
+        }
+    }
+}

@@ -306,10 +306,7 @@ mod tests {
     use crate::vehicle::tatra815::Tatra815;
 
     #[test]
-    fn registered_tables_are_valid() {
-        for r in crate::registry::MODELS {
-            assert!((r.model_description)().contains("fmiModelDescription"), "{}", r.description);
-        }
+    fn the_tatra815_table_is_valid() {
         assert_eq!(check_table(&Tatra815::table()), Ok(()));
     }
 
