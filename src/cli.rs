@@ -6,7 +6,7 @@ use anyhow::{bail, Context as _, Result};
 use wheelroad::fmu::package;
 use wheelroad::registry;
 
-mod plot;
+pub mod plot;
 pub mod simulate;
 
 /// `wheelroad fmu`: one .fmu per registered model.
@@ -167,7 +167,7 @@ pub fn cosim(
 ) -> Result<()> {
     use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions};
     if let Some(p) = plot_path {
-        plot::check_extension(p)?;
+        plot::series::check_extension(p)?;
     }
     let algorithm = match algorithm {
         "jacobi" => Algorithm::Jacobi,
@@ -199,7 +199,7 @@ pub fn cosim(
                     .unwrap_or_default()
             })
             .collect();
-        simulate::write_atomically(p, |tmp| plot::plot(&r, &units, tmp))?;
+        simulate::write_atomically(p, |tmp| plot::series::plot(&r, &units, tmp))?;
         eprintln!("wrote {}", p.display());
     }
     Ok(())

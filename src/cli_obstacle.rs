@@ -9,7 +9,7 @@ use anyhow::{bail, Context as _, Result};
 use clap::Args;
 use wheelroad::study::obstacle::{self, Config, Gear, Obstacle, Run};
 
-use crate::plot;
+use crate::cli::plot;
 
 /// `wheelroad obstacle …`
 #[derive(Args)]

@@ -8,11 +8,11 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context as _, Result};
 use clap::{ArgGroup, Args, Subcommand};
 use wheelroad::road::iso8608::{gd_from_s0, generate, s0_from_gd, RoadClass, RoadSpec};
-use wheelroad::road::stats::{autocorrelation, cross_correlation, fit_iso, periodogram, welch, IsoFit, Psd};
+use wheelroad::road::stats::{autocorrelation, cross_correlation, fit_iso, periodogram, welch};
 use wheelroad::road::{read_csv, Profile, Stats, Track};
 use wheelroad::study::pavement::{self, ClassResult, Config};
 
-use crate::plot;
+use crate::cli::plot::{self, TrackReport};
 
 /// `wheelroad road …`
 #[derive(Args)]
@@ -226,14 +226,6 @@ fn write_csv(p: &Profile, path: &Path) -> Result<()> {
     }
     w.flush().with_context(err)?;
     Ok(())
-}
-
-/// Per-track results of `road stats`.
-pub struct TrackReport {
-    pub name: &'static str,
-    pub stats: Stats,
-    pub psd: Psd,
-    pub fit: IsoFit,
 }
 
 /// `wheelroad road stats`.

@@ -9,7 +9,6 @@ use clap::{Parser, Subcommand};
 mod cli;
 mod cli_obstacle;
 mod cli_road;
-mod plot;
 
 #[derive(Parser)]
 #[command(

@@ -64,7 +64,7 @@ pub struct SimulateArgs {
 
 pub fn simulate(a: &SimulateArgs) -> Result<()> {
     if let Some(p) = &a.plot {
-        crate::cli::plot::check_extension(p)?;
+        crate::cli::plot::series::check_extension(p)?;
     }
     let fmu = open_fmu(&a.fmu).with_context(|| format!("cannot open {}", a.fmu.display()))?;
     let md = fmu.model_description();
@@ -124,7 +124,7 @@ pub fn simulate(a: &SimulateArgs) -> Result<()> {
     }
     if let Some(p) = &a.plot {
         let units: Vec<String> = r.columns[1..].iter().map(|c| unit_of(md, c)).collect();
-        write_atomically(p, |tmp| crate::cli::plot::plot(&r, &units, tmp))?;
+        write_atomically(p, |tmp| crate::cli::plot::series::plot(&r, &units, tmp))?;
         println!("wrote {}", p.display());
     }
     Ok(())

@@ -19,7 +19,7 @@ const LEGEND_ROW: u32 = 20;
 fn panel_height(series: usize) -> u32 {
     (60 + LEGEND_ROW * series as u32).max(300)
 }
-use crate::plot::COLORS as COLOURS;
+use super::COLORS as COLOURS;
 
 /// `--plot` must end in .png or .svg.
 pub fn check_extension(path: &Path) -> Result<()> {
@@ -31,7 +31,7 @@ pub fn check_extension(path: &Path) -> Result<()> {
 
 /// Plots every column of `r` but time; `units[i]` is the unit of column i + 1.
 pub fn plot(r: &SimResult, units: &[String], path: &Path) -> Result<()> {
-    crate::plot::init_font();
+    super::init_font();
     let mut groups: Vec<(&str, Vec<usize>)> = Vec::new();
     for (i, u) in units.iter().enumerate() {
         match groups.iter_mut().find(|(g, _)| *g == u.as_str()) {

@@ -9,14 +9,22 @@ use std::sync::Once;
 use anyhow::{anyhow, Result};
 use plotters::prelude::*;
 use wheelroad::road::iso8608::{RoadClass, ISO_N_MAX, ISO_N_MIN};
-use wheelroad::road::stats::{histogram, Correlation};
-use wheelroad::road::{Profile, Track};
+use wheelroad::road::stats::{histogram, Correlation, IsoFit};
+use wheelroad::road::{Profile, Psd, Stats, Track};
 use wheelroad::study::pavement::ClassResult;
 use wheelroad::vehicle::tatra815::TYRES;
 
-use crate::cli_road::TrackReport;
+pub mod series;
 
-static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+/// Per-track results of `road stats`.
+pub struct TrackReport {
+    pub name: &'static str,
+    pub stats: Stats,
+    pub psd: Psd,
+    pub fit: IsoFit,
+}
+
+static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 static INIT: Once = Once::new();
 
 /// Registers the embedded font with plotters (once per process); every plot
