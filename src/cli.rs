@@ -6,7 +6,10 @@ use anyhow::{bail, Context as _, Result};
 use wheelroad::fmu::package;
 use wheelroad::registry;
 
+pub mod obstacle;
+pub mod pavement;
 pub mod plot;
+pub mod road;
 pub mod simulate;
 
 /// `wheelroad fmu`: one .fmu per registered model.

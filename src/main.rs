@@ -7,8 +7,6 @@ use anyhow::{bail, Context as _, Result};
 use clap::{Parser, Subcommand};
 
 mod cli;
-mod cli_obstacle;
-mod cli_road;
 
 #[derive(Parser)]
 #[command(
@@ -86,11 +84,11 @@ enum Cmd {
     /// Run an FMI 2.0 Co-Simulation FMU through the bundled master
     Simulate(cli::simulate::SimulateArgs),
     /// Road profiles: generate ISO 8608 roads, statistics of a profile file
-    Road(cli_road::RoadArgs),
+    Road(cli::road::RoadArgs),
     /// The Tatra 815 pavement-load study over ISO 8608 classes (MODELS.md §3)
-    PavementLoad(cli_road::PavementArgs),
+    PavementLoad(cli::pavement::PavementArgs),
     /// MIS-2 over an obstacle (MODELS.md §2, Mišún's runs); --compare runs the source's set side by side
-    Obstacle(cli_obstacle::ObstacleArgs),
+    Obstacle(cli::obstacle::ObstacleArgs),
 }
 
 /// Restores the default SIGPIPE action (the Rust runtime ignores it, so
@@ -139,12 +137,9 @@ fn run(args: Args) -> Result<()> {
             }
             cli::demo(&out, height, speed).context("demo failed")
         }
-        Cmd::Simulate(a) => cli::simulate::simulate(&a),
-        Cmd::Road(r) => match r.cmd {
-            cli_road::RoadCmd::Generate(a) => cli_road::generate_cmd(&a),
-            cli_road::RoadCmd::Stats(a) => cli_road::stats_cmd(&a),
-        },
-        Cmd::PavementLoad(a) => cli_road::pavement_cmd(&a),
-        Cmd::Obstacle(a) => cli_obstacle::obstacle_cmd(&a),
+        Cmd::Simulate(a) => cli::simulate::run(&a),
+        Cmd::Road(a) => cli::road::run(&a),
+        Cmd::PavementLoad(a) => cli::pavement::run(&a),
+        Cmd::Obstacle(a) => cli::obstacle::run(&a),
     }
 }

@@ -62,7 +62,7 @@ pub struct SimulateArgs {
     pub debug_logging: bool,
 }
 
-pub fn simulate(a: &SimulateArgs) -> Result<()> {
+pub fn run(a: &SimulateArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         crate::cli::plot::series::check_extension(p)?;
     }

@@ -80,7 +80,7 @@ fn config(a: &ObstacleArgs) -> Result<Config> {
 }
 
 /// `wheelroad obstacle`.
-pub fn obstacle_cmd(a: &ObstacleArgs) -> Result<()> {
+pub fn run(a: &ObstacleArgs) -> Result<()> {
     let configs = if a.compare {
         let given: Vec<&str> = [
             ("--surface", a.surface.is_some()),
