@@ -1,0 +1,49 @@
+//! `wheelroad fmu`: packages every registered model as a .fmu.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{bail, Context as _, Result};
+use clap::Args;
+use wheelroad::fmu::package;
+use wheelroad::registry;
+
+#[derive(Args)]
+pub struct FmuArgs {
+    /// Output folder for the .fmu archives
+    #[arg(long, default_value = "fmu")]
+    pub out: PathBuf,
+    /// The shared library to package (default: built from the source
+    /// tree, or found next to this executable)
+    #[arg(long)]
+    pub lib: Option<PathBuf>,
+    /// Also write each modelDescription.xml into this folder (the
+    /// repository keeps them in modelDescription/)
+    #[arg(long)]
+    pub xml_dir: Option<PathBuf>,
+}
+
+/// `wheelroad fmu`.
+pub fn run(a: &FmuArgs) -> Result<()> {
+    package_all(&a.out, a.lib.as_deref(), a.xml_dir.as_deref())
+}
+
+/// `wheelroad fmu`: one .fmu per registered model.
+pub fn package_all(out: &Path, lib: Option<&Path>, xml_dir: Option<&Path>) -> Result<()> {
+    if registry::MODELS.is_empty() {
+        bail!("this build registers no models");
+    }
+    let lib = package::find_library(lib)?;
+    for m in registry::MODELS {
+        let path = package::write_fmu(m, &lib, out)?;
+        let size = std::fs::metadata(&path).map(|m| m.len()).unwrap_or(0);
+        println!("wrote {} ({:.1} KiB) — {}", path.display(), size as f64 / 1024.0, m.description);
+        if let Some(dir) = xml_dir {
+            std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+            let p = dir.join(format!("{}.xml", m.fmi.identifier));
+            std::fs::write(&p, (m.model_description)()).with_context(|| format!("cannot write {}", p.display()))?;
+            println!("wrote {}", p.display());
+        }
+    }
+    println!("library: {}", lib.display());
+    Ok(())
+}

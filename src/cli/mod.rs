@@ -1,0 +1,82 @@
+//! The `wheelroad` command line: the clap [`Args`] and [`Cmd`], and [`run`],
+//! which hands each subcommand to its own file. The files only parse, check
+//! and print; the work is in the library (`wheelroad::…`).
+//!
+//! - `fmu.rs`, `modal.rs`, `demo.rs`, `cosim.rs`, `simulate.rs`, `road.rs`
+//!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`:
+//!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
+//! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
+//!   embedded font; `series.rs`: simulate/cosim results, one panel per unit),
+//!   drawn from the library's data types or the plot module's own.
+//!
+//! Adding a subcommand `wheelroad foo` takes one file, one enum variant and
+//! one dispatch line:
+//!
+//! 1. `src/cli/foo.rs` with `#[derive(clap::Args)] pub struct FooArgs { … }`
+//!    (each flag's doc comment is its help) and
+//!    `pub fn run(a: &FooArgs) -> anyhow::Result<()>`;
+//! 2. `pub mod foo;` below and a variant `Foo(foo::FooArgs)` of [`Cmd`], whose
+//!    doc comment is the subcommand's one-line help;
+//! 3. `Cmd::Foo(a) => foo::run(&a),` in [`run`].
+//!
+//! Nothing under `src/cli/` uses this file (it would be a cycle, see
+//! `tests/module_cycles.rs`): a helper two subcommands share lives in one of
+//! them or in a small module of its own.
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+
+pub mod cosim;
+pub mod demo;
+pub mod fmu;
+pub mod modal;
+pub mod obstacle;
+pub mod pavement;
+pub mod plot;
+pub mod road;
+pub mod simulate;
+
+#[derive(Parser)]
+#[command(
+    name = "wheelroad",
+    version,
+    about = "Vehicle–road interaction models as FMI 2.0 co-simulation FMUs, and a co-simulation master that runs them"
+)]
+pub struct Args {
+    #[command(subcommand)]
+    command: Cmd,
+}
+
+#[derive(Subcommand)]
+pub enum Cmd {
+    /// Package every model as an FMI 2.0 Co-Simulation .fmu
+    Fmu(fmu::FmuArgs),
+    /// Natural frequencies and mode shapes of a model (undamped, linear)
+    Modal(modal::ModalArgs),
+    /// Run an SSP system of coupled FMUs (SystemStructure.ssd + .fmu files) with a fixed step
+    Cosim(cosim::CosimArgs),
+    /// Build the FMUs and drive the Tatra815 FMU over a bump through the bundled master
+    Demo(demo::DemoArgs),
+    /// Run an FMI 2.0 Co-Simulation FMU through the bundled master
+    Simulate(simulate::SimulateArgs),
+    /// Road profiles: generate ISO 8608 roads, statistics of a profile file
+    Road(road::RoadArgs),
+    /// The Tatra 815 pavement-load study over ISO 8608 classes (MODELS.md §3)
+    PavementLoad(pavement::PavementArgs),
+    /// MIS-2 over an obstacle (MODELS.md §2, Mišún's runs); --compare runs the source's set side by side
+    Obstacle(obstacle::ObstacleArgs),
+}
+
+/// Runs the subcommand.
+pub fn run(args: Args) -> Result<()> {
+    match args.command {
+        Cmd::Fmu(a) => fmu::run(&a),
+        Cmd::Modal(a) => modal::run(&a),
+        Cmd::Cosim(a) => cosim::run(&a),
+        Cmd::Demo(a) => demo::run(&a),
+        Cmd::Simulate(a) => simulate::run(&a),
+        Cmd::Road(a) => road::run(&a),
+        Cmd::PavementLoad(a) => pavement::run(&a),
+        Cmd::Obstacle(a) => obstacle::run(&a),
+    }
+}
