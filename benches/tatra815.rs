@@ -27,8 +27,8 @@ fn pure_rust(c: &mut Criterion) {
             let mut m = Tatra815::new(&Context::default());
             m.initialize(0.0).unwrap();
             let mut acc = 0.0;
-            for k in 0..STEPS {
-                m.set_road(roads[k]);
+            for (k, z) in roads.iter().enumerate().take(STEPS) {
+                m.set_road(*z);
                 m.do_step(k as f64 * H, H).unwrap();
                 acc += m.tyre_forces()[0];
             }
@@ -54,8 +54,7 @@ fn pure_rust(c: &mut Criterion) {
             let c = inst.component();
             let mut out = [0.0f64; 6];
             let mut acc = 0.0;
-            for k in 0..STEPS {
-                let z = &roads[k];
+            for (k, z) in roads.iter().enumerate().take(STEPS) {
                 // SAFETY: valid instance, arrays of 6 value references and values.
                 unsafe {
                     assert_eq!((f.fmi2SetReal)(c, road_vr.as_ptr(), 6, z.as_ptr()), 0);
@@ -81,8 +80,7 @@ fn pure_rust(c: &mut Criterion) {
                 x::fmi2ExitInitializationMode(c);
                 let mut out = [0.0f64; 6];
                 let mut acc = 0.0;
-                for k in 0..STEPS {
-                    let z = &roads[k];
+                for (k, z) in roads.iter().enumerate().take(STEPS) {
                     assert_eq!(x::fmi2SetReal(c, road_vr.as_ptr(), 6, z.as_ptr()), 0);
                     assert_eq!(x::fmi2DoStep(c, k as f64 * H, H, 1), 0);
                     assert_eq!(x::fmi2GetReal(c, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);

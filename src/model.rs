@@ -111,7 +111,7 @@ pub struct Unit {
 pub const UNITS: &[Unit] = &[
     Unit { name: "s", kg: 0, m: 0, s: 1, rad: 0, display: &[] },
     Unit { name: "m", kg: 0, m: 1, s: 0, rad: 0, display: &[("mm", 1000.0, 0.0)] },
-    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: &[("deg", 57.295779513082323, 0.0)] },
+    Unit { name: "rad", kg: 0, m: 0, s: 0, rad: 1, display: &[("deg", 57.29577951308232, 0.0)] },
     Unit { name: "kg", kg: 1, m: 0, s: 0, rad: 0, display: &[] },
     Unit { name: "kg.m2", kg: 1, m: 2, s: 0, rad: 0, display: &[] },
     Unit { name: "N", kg: 1, m: 1, s: -2, rad: 0, display: &[("kN", 1e-3, 0.0)] },
@@ -122,7 +122,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1, display: &[] },
     Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[("km/h", 3.6, 0.0)] },
     Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
-    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: &[("rpm", 9.5492965855137202, 0.0)] },
+    Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: &[("rpm", 9.549296585513721, 0.0)] },
     Unit { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] },
     Unit { name: "J", kg: 1, m: 2, s: -2, rad: 0, display: &[] },
     Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },

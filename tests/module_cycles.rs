@@ -349,15 +349,9 @@ fn resolve(krate: &Crate, u: &RawUse) -> Option<Vec<String>> {
             }
             b
         }
-        Some(first) => {
-            // Uniform paths: a child module of the current module, or something else (extern, item).
-            if krate.modules.get(&u.module).is_some_and(|m| m.children.contains(first)) {
-                u.module.clone()
-            } else {
-                return None;
-            }
-        }
-        None => return None,
+        // Uniform paths: a child module of the current module, or something else (extern, item).
+        Some(first) if krate.modules.get(&u.module).is_some_and(|m| m.children.contains(first)) => u.module.clone(),
+        _ => return None,
     };
     // The longest prefix that is a module; an item re-exported there leads on to where it lives.
     for s in segs {

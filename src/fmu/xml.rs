@@ -65,18 +65,16 @@ pub fn check_table<M: Model>(table: &Table<M>) -> Result<(), String> {
         if !names.insert(v.name.as_str()) {
             return Err(format!("variable name {} is not unique", v.name));
         }
-        let legal = match (v.causality, v.variability, v.initial) {
-            (Causality::Parameter, V::Fixed | V::Tunable, Some(Initial::Exact)) => true,
-            (Causality::CalculatedParameter, V::Fixed | V::Tunable, Some(Initial::Calculated | Initial::Approx)) => {
-                true
-            }
-            (Causality::Input, V::Discrete | V::Continuous, None) => true,
-            (Causality::Output, V::Constant, Some(Initial::Exact)) => true,
-            (Causality::Output, V::Discrete | V::Continuous, Some(_)) => true,
-            (Causality::Local, _, _) => true,
-            (Causality::Independent, V::Continuous, None) => true,
-            _ => false,
-        };
+        let legal = matches!(
+            (v.causality, v.variability, v.initial),
+            (Causality::Parameter, V::Fixed | V::Tunable, Some(Initial::Exact))
+                | (Causality::CalculatedParameter, V::Fixed | V::Tunable, Some(Initial::Calculated | Initial::Approx))
+                | (Causality::Input, V::Discrete | V::Continuous, None)
+                | (Causality::Output, V::Constant, Some(Initial::Exact))
+                | (Causality::Output, V::Discrete | V::Continuous, Some(_))
+                | (Causality::Local, _, _)
+                | (Causality::Independent, V::Continuous, None)
+        );
         if !legal {
             return Err(format!(
                 "variable {}: causality {} with variability {} and initial {:?} is not allowed",

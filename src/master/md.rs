@@ -434,13 +434,11 @@ pub(crate) fn parse_tree(src: &str) -> Result<Element, ParseError> {
                     None => return Err(ParseError::Xml { pos: el.pos, message: "more than one root element".into() }),
                 }
             }
-            Event::Text(t) => {
-                if stack.is_empty() && !t.as_ref().trim().is_empty() {
-                    return Err(ParseError::Xml {
-                        pos: position(src, offset),
-                        message: "text outside the root element".into(),
-                    });
-                }
+            Event::Text(t) if stack.is_empty() && !t.as_ref().trim().is_empty() => {
+                return Err(ParseError::Xml {
+                    pos: position(src, offset),
+                    message: "text outside the root element".into(),
+                });
             }
             Event::Eof => break,
             _ => {}

@@ -577,9 +577,9 @@ impl Recorder {
         }
         let mut cols = vec!["time".to_owned()];
         let mut kinds = vec![ColumnKind::Real];
-        kinds.extend(std::iter::repeat(ColumnKind::Real).take(rn.len()));
-        kinds.extend(std::iter::repeat(ColumnKind::Integer).take(inn.len()));
-        kinds.extend(std::iter::repeat(ColumnKind::Boolean).take(bn.len()));
+        kinds.extend(std::iter::repeat_n(ColumnKind::Real, rn.len()));
+        kinds.extend(std::iter::repeat_n(ColumnKind::Integer, inn.len()));
+        kinds.extend(std::iter::repeat_n(ColumnKind::Boolean, bn.len()));
         cols.extend(rn);
         cols.extend(inn);
         cols.extend(bn);

@@ -306,9 +306,9 @@ mod tests {
         let bound = r * s * s / (2.0 * (1.0 - r * a * k0 * k0));
         let disc = dx * dx * (1.0 / r + a * k0 * k0) / 2.0; // sample rounding of ξ*
         let mut worst: f64 = 0.0;
-        for k in 0..n {
+        for (k, yk) in y.iter().enumerate().take(n) {
             let x = k as f64 * dx;
-            let d = e.ye[k] - y[k] - r;
+            let d = e.ye[k] - yk - r;
             assert!(d >= -1e-15 && d <= bound + 1e-15, "k {k}: {d} vs {bound}");
             let yp = a * k0 * (k0 * x).cos();
             let ypp = -a * k0 * k0 * (k0 * x).sin();
@@ -337,8 +337,8 @@ mod tests {
             p.periodic = periodic;
             let e = envelope(&p, Track::Left, r).unwrap();
             let b = brute(&p, r);
-            for k in 0..n {
-                assert!((e.ye[k] - b[k].0).abs() < 1e-12, "n {n} k {k}: {} vs {}", e.ye[k], b[k].0);
+            for (k, bk) in b.iter().enumerate().take(n) {
+                assert!((e.ye[k] - bk.0).abs() < 1e-12, "n {n} k {k}: {} vs {}", e.ye[k], bk.0);
             }
         }
         // and a generated rough road

@@ -486,11 +486,11 @@ mod tests {
         // Computed once (v0.1.0) and never to change: guards the ChaCha20
         // stream, the phase conversion and the harmonic layout.
         let pinned = [
-            -8.87810623540324570e-3,
-            -9.22744633545771742e-3,
-            -8.97069350660985830e-3,
-            -9.12649951757982074e-3,
-            -7.84885526414502710e-3,
+            -8.878106235403246e-3,
+            -9.227446335457717e-3,
+            -8.970693506609858e-3,
+            -9.12649951757982e-3,
+            -7.848855264145027e-3,
         ];
         for (k, want) in pinned.iter().enumerate() {
             assert!((p.left[k] - want).abs() < 1e-15, "sample {k}: {:e}", p.left[k]);

@@ -132,7 +132,7 @@ fn windowed(z: &[f64], dx: f64, w: &[f64]) -> (Vec<f64>, Vec<f64>, f64) {
     let mut omega = Vec::with_capacity(last);
     let mut s = Vec::with_capacity(last);
     for (i, x) in spec.iter().enumerate().take(last + 1).skip(1) {
-        let c = if n % 2 == 0 && i == last { 1.0 } else { 2.0 };
+        let c = if n.is_multiple_of(2) && i == last { 1.0 } else { 2.0 };
         omega.push(i as f64 * dw);
         s.push(c * x.norm_sqr() * norm);
     }

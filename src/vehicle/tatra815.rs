@@ -300,10 +300,7 @@ impl Derived {
     fn build(p: &Params) -> Result<Derived, String> {
         p.validate()?;
         let at = p.a_transposed();
-        let mut minv = [0.0; 9];
-        for i in 0..9 {
-            minv[i] = 1.0 / p.mass[i];
-        }
+        let minv = p.mass.map(|m| 1.0 / m);
         // Static equilibrium: K r_s = f_g, f_g = −g·[m1,0,0,m2,m3,m4,0,m5,0].
         let m = &p.mass;
         let fg = SVector::<f64, 9>::from([-G * m[0], 0.0, 0.0, -G * m[3], -G * m[4], -G * m[5], 0.0, -G * m[7], 0.0]);
@@ -317,7 +314,7 @@ impl Derived {
             let j = t + 4;
             let e: f64 = (0..9).map(|q| at[j][q] * rs[q]).sum();
             fz0[t] = -p.k[j] * e;
-            if !(fz0[t] > 0.0) {
+            if fz0[t].is_nan() || fz0[t] <= 0.0 {
                 return Err(format!(
                     "the static load of tyre.{} is {} N (<= 0): the vehicle does not rest on all six tyres with these parameters",
                     TYRES[t], fz0[t]
@@ -614,9 +611,7 @@ impl Tatra815 {
         for (t, f) in self.force_mut().iter_mut().enumerate() {
             *f = fz0[t] - s[t + 4];
         }
-        for i in 0..9 {
-            self.acc[i] = dy[9 + i];
-        }
+        self.acc.copy_from_slice(&dy[9..18]);
     }
 
     /// Undamped modal analysis of (K, M) (MODELS.md §3).
@@ -1070,7 +1065,7 @@ impl Model for Tatra815 {
             return Err(format!("communication step size h = {h} s must be > 0"));
         }
         let need = (h / self.step - 1e-9).ceil().max(1.0);
-        if !(need < 1e15) {
+        if need.is_nan() || need >= 1e15 {
             return Err(format!(
                 "communication step h = {h} s needs too many internal steps of solver.step = {} s",
                 self.step

@@ -90,16 +90,14 @@ fn jacobi_eigenvalues(mut a: [[f64; 9]; 9]) -> Vec<f64> {
                 let t = if theta == 0.0 { 1.0 } else { t };
                 let c = 1.0 / (t * t + 1.0).sqrt();
                 let s = t * c;
-                for k in 0..9 {
-                    let (akp, akq) = (a[k][p], a[k][q]);
-                    a[k][p] = c * akp - s * akq;
-                    a[k][q] = s * akp + c * akq;
+                for row in a.iter_mut() {
+                    let (akp, akq) = (row[p], row[q]);
+                    row[p] = c * akp - s * akq;
+                    row[q] = s * akp + c * akq;
                 }
-                for k in 0..9 {
-                    let (apk, aqk) = (a[p][k], a[q][k]);
-                    a[p][k] = c * apk - s * aqk;
-                    a[q][k] = s * apk + c * aqk;
-                }
+                let (rp, rq) = (a[p], a[q]);
+                a[p] = std::array::from_fn(|k| c * rp[k] - s * rq[k]);
+                a[q] = std::array::from_fn(|k| s * rp[k] + c * rq[k]);
             }
         }
     }
@@ -272,8 +270,7 @@ fn settle_on_a_twisted_road_is_an_equilibrium() {
 
 #[test]
 fn bilateral_response_is_linear() {
-    let mut m1 = Tatra815::default();
-    m1.contact_law = 2;
+    let mut m1 = Tatra815 { contact_law: 2, ..Default::default() };
     init(&mut m1);
     let mut m2 = m1.clone();
     let d1 = step_road(&mut m1, 0.01);
@@ -316,8 +313,7 @@ fn unilateral_tyre_lifts_off_and_never_pulls() {
 
 /// Peak tyre force over a 0.05 m, 0.5 m long cosine bump at 10 m/s.
 fn bump_peak(step: f64) -> f64 {
-    let mut m = Tatra815::default();
-    m.step = step;
+    let mut m = Tatra815 { step, ..Default::default() };
     init(&mut m);
     let bump = |x: f64| {
         let u = x - 10.0;
@@ -404,8 +400,7 @@ fn initialize_rejects_non_physical_values() {
     let e = m.initialize(0.0).unwrap_err();
     assert!(e.contains("suspension.rearRight.k"), "{e}");
 
-    let mut m = Tatra815::default();
-    m.step = 0.0;
+    let mut m = Tatra815 { step: 0.0, ..Default::default() };
     assert!(m.initialize(0.0).unwrap_err().contains("solver.step"));
 
     // (The static-load check "tyre load <= 0" cannot be triggered with
@@ -430,8 +425,7 @@ fn initialize_rejects_non_physical_values() {
 
 #[test]
 fn max_sub_steps_discards_and_substeps_land_on_grid() {
-    let mut m = Tatra815::default();
-    m.max_sub_steps = 3;
+    let mut m = Tatra815 { max_sub_steps: 3, ..Default::default() };
     init(&mut m);
     // 1 ms / 0.5 ms = 2 sub-steps: fine.
     assert_eq!(m.do_step(0.0, 1e-3).unwrap(), StepOutcome::Done);
@@ -463,8 +457,7 @@ fn max_sub_steps_discards_and_substeps_land_on_grid() {
 
 #[test]
 fn non_finite_state_is_an_error() {
-    let mut m = Tatra815::default();
-    m.step = 0.1; // far beyond RK4's stability limit for the tyre modes
+    let mut m = Tatra815 { step: 0.1, ..Default::default() }; // far beyond RK4's stability limit for the tyre modes
     init(&mut m);
     let mut err = None;
     for i in 0..1000 {
