@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite, from a fresh clone: creates .venv with the pinned
 # fmpy (tests/python/requirements.txt) when it is missing or out of date,
-# then runs every Rust test (unit, integration, fmpy cross-checks) in
-# release mode. Extra arguments go to `cargo test`.
+# then checks formatting (cargo fmt --check) and lints (clippy, every target,
+# any warning an error), then runs every Rust test (unit, integration, fmpy
+# cross-checks) in release mode. Extra arguments go to `cargo test`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 req=tests/python/requirements.txt
@@ -15,6 +16,10 @@ if [ ! -x .venv/bin/python ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; th
   .venv/bin/python -m pip install --quiet --disable-pip-version-check --no-cache-dir -r "$req"
   echo "$want" > "$stamp"
 fi
+# Clippy in the release profile shares the build scripts and proc macros the
+# release tests build; the dependencies are only checked (metadata, no code).
+cargo fmt --check
+cargo clippy --release --locked --all-targets -- -D warnings
 export WHEELROAD_PYTHON="$PWD/.venv/bin/python"
 export WHEELROAD_REQUIRE_FMPY=1
 cargo test --release --locked "$@"
