@@ -61,9 +61,9 @@ pub enum Cmd {
     Simulate(simulate::SimulateArgs),
     /// Road profiles: generate ISO 8608 roads, statistics of a profile file
     Road(road::RoadArgs),
-    /// The Tatra 815 pavement-load study over ISO 8608 classes (MODELS.md §3)
+    /// The Tatra 815 pavement-load study over ISO 8608 classes (docs/road-commands.md)
     PavementLoad(pavement::PavementArgs),
-    /// MIS-2 over an obstacle (MODELS.md §2, Mišún's runs); --compare runs the source's set side by side
+    /// MIS-2 over an obstacle (Mišún 1990's runs, docs/obstacle.md); --compare runs Mišún's set side by side
     Obstacle(obstacle::ObstacleArgs),
 }
 
