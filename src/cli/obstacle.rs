@@ -9,7 +9,7 @@ use anyhow::{bail, Context as _, Result};
 use clap::Args;
 use wheelroad::study::obstacle::{self, Config, Gear, Obstacle, Run};
 
-use crate::plot;
+use crate::cli::plot;
 
 /// `wheelroad obstacle …`
 #[derive(Args)]
@@ -80,7 +80,7 @@ fn config(a: &ObstacleArgs) -> Result<Config> {
 }
 
 /// `wheelroad obstacle`.
-pub fn obstacle_cmd(a: &ObstacleArgs) -> Result<()> {
+pub fn run(a: &ObstacleArgs) -> Result<()> {
     let configs = if a.compare {
         let given: Vec<&str> = [
             ("--surface", a.surface.is_some()),
