@@ -198,7 +198,6 @@ coefficients! {
     // [MODEL]
     longvl "LONGVL" Speed U 0.0 => "Measurement speed [m/s] (reference of the M_y speed terms).";
     vxlow "VXLOW" Speed N 1.0 => "Speed below which forces are faded out [m/s] (for the transient layer; MF-Tyre default 1 m/s).";
-    file_version "FILE_VERSION" One N 0.0 => "MDI header file version.";
     // [DIMENSION]
     unloaded_radius "UNLOADED_RADIUS" Length U 0.0 => "Free tyre radius R0 [m].";
     width "WIDTH" Length N 0.0 => "Nominal section width [m].";

@@ -567,3 +567,225 @@ impl fmt::Display for TirReport {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::tyre::mf::{steady_state, SlipInput};
+
+    fn shared_text(name: &str) -> String {
+        let path = crate::tyre::shared_data_dir().join("tyres").join(name);
+        std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    }
+
+    const TRUCK: &str = "truck_315_80R22.5_pac2002.tir";
+    const CAR: &str = "car_245_40R18_pac2002.tir";
+
+    fn line_of(text: &str, needle: &str) -> usize {
+        text.lines().position(|l| l.contains(needle)).map(|i| i + 1).unwrap_or_else(|| panic!("{needle}"))
+    }
+
+    fn err(text: &str) -> String {
+        read(text, "t.tir").map(|_| ()).expect_err("should fail").to_string()
+    }
+
+    /// A small file with every construct: a header block, `$` and `!` comments, quoted strings (both
+    /// quotes), lower-case keys and sections, a comment after a value, a table, an unknown key.
+    const SMALL: &str = "$----- header\n! a comment line\n[mdi_header]\nFILE_TYPE = 'tir'\nfile_version = 3.0\n\
+[Units]\nlength = \"meter\"\nFORCE='newton' $ comment\n[MODEL]\nproperty_file_format = 'PAC2002'\n\
+TYRESIDE = 'RIGHT'\nLONGVL = 20 $ measurement speed\n[DIMENSION]\nUNLOADED_RADIUS = 0.3\n[SHAPE]\n\
+{radial width}\n 1.0 0.0\n 0.9 1.0\n[VERTICAL]\nVERTICAL_STIFFNESS = 2.5e+005\nFNOMIN = 4000\n\
+[LONGITUDINAL_COEFFICIENTS]\nPCX1 = 1.6\nPDX1 = 1.0\nPKX1 = 20\npex1 = -.5\n[LATERAL_COEFFICIENTS]\n\
+PCY1 = 1.3\nPDY1 = 0.9\nPKY1 = -15\nPKY2 = 1.8\nMY_OWN_KEY = 7 $ not MF\n";
+
+    #[test]
+    fn every_construct_reads_with_either_line_end() {
+        let (p, r) = read(SMALL, "small.tir").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!((p.longvl, p.unloaded_radius, p.vertical_stiffness, p.fnomin), (20.0, 0.3, 2.5e5, 4000.0));
+        assert_eq!((p.pcx1, p.pdx1, p.pkx1, p.pex1, p.pky1), (1.6, 1.0, 20.0, -0.5, -15.0));
+        assert_eq!(p.side, TyreSide::Right);
+        assert_eq!(r.property_file_format, "PAC2002");
+        assert_eq!(r.fittyp, None);
+        assert_eq!(r.version, "MF 5.2 / PAC2002");
+        assert_eq!(r.tables.len(), 1);
+        assert_eq!(r.tables[0].section, "SHAPE");
+        assert_eq!(r.tables[0].header, "radial width");
+        assert_eq!(r.tables[0].rows, vec![vec![1.0, 0.0], vec![0.9, 1.0]]);
+        assert_eq!(r.unknown.len(), 1);
+        assert_eq!((r.unknown[0].key.as_str(), r.unknown[0].line), ("MY_OWN_KEY", 32));
+        assert!(r.warning_lines()[0].contains("small.tir:32: unknown key MY_OWN_KEY"), "{:?}", r.warning_lines());
+        // Defaults: scaling factors 1, the rest 0, each listed.
+        assert_eq!((p.lmux, p.lky, p.pdx2, p.rbx1), (1.0, 1.0, 0.0, 0.0));
+        for k in ["LMUX", "PDX2", "RBX1", "QSY1", "FZMIN", "FZMAX"] {
+            assert!(r.defaulted.contains(&k), "{k} not in {:?}", r.defaulted);
+        }
+        assert!(!r.defaulted.contains(&"PDX1") && !r.defaulted.contains(&"TYRESIDE"));
+        assert_eq!((p.fzmin, p.fzmax), (0.0, f64::INFINITY));
+        let crlf = SMALL.replace('\n', "\r\n");
+        let (q, r2) = read(&crlf, "small.tir").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(p, q);
+        assert_eq!(r, r2);
+        // The formula works on it.
+        let f = steady_state(&p, &SlipInput { kappa: 0.05, alpha: 0.05, ..SlipInput::new(4000.0, 20.0) });
+        assert!(f.fx > 0.0 && f.fy < 0.0 && f.fx.is_finite() && f.mz.is_finite());
+    }
+
+    #[test]
+    fn shared_pac2002_files_without_fittyp_read_as_mf52_with_no_unknown_keys() {
+        for (name, n_defaulted_min) in [(TRUCK, 0), (CAR, 20)] {
+            let text = shared_text(name);
+            assert!(!text.contains("FITTYP"));
+            let (p, r) = read(&text, name).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(r.version, "MF 5.2 / PAC2002");
+            assert_eq!(r.property_file_format, "PAC2002");
+            assert!(r.unknown.is_empty(), "{name}: {:?}", r.unknown);
+            assert!(r.defaulted.len() >= n_defaulted_min, "{name}: {:?}", r.defaulted);
+            assert!(p.fnomin > 0.0 && p.fzmax > p.fzmin);
+        }
+        let (_, r) = read(&shared_text(CAR), CAR).unwrap_or_else(|e| panic!("{e}"));
+        assert!(r.defaulted.contains(&"RBX1") && r.defaulted.contains(&"QSY1") && r.defaulted.contains(&"LKG"));
+        assert_eq!(r.tables.len(), 1);
+        assert_eq!(r.tables[0].rows.len(), 4);
+        // The car file's MF 6 keys: none set non-zero; the truck's PTX4 (low-speed damping) is.
+        let (_, rt) = read(&shared_text(TRUCK), TRUCK).unwrap_or_else(|e| panic!("{e}"));
+        assert!(rt.defaulted.is_empty(), "{:?}", rt.defaulted);
+        assert!(rt.unused_nonzero.iter().any(|(k, _)| *k == "PTX4"), "{:?}", rt.unused_nonzero);
+    }
+
+    /// Writes the SI text in mm / kN / degree (and a changed time unit for speed and damping):
+    /// every known dimensional value converted, the MF coefficients left as they are.
+    fn to_mm_kn_deg(si: &str) -> String {
+        let dims: std::collections::HashMap<&str, Dim> = COEFFICIENTS.iter().map(|c| (c.key, c.dim)).collect();
+        let mut out = String::new();
+        for line in si.lines() {
+            let t = line.trim();
+            let new = if let Some((k, v)) = t.split_once('=') {
+                let key = k.trim().to_ascii_uppercase();
+                let v = v.split('$').next().unwrap_or("").trim();
+                match key.as_str() {
+                    "LENGTH" => "LENGTH = 'mm'".to_string(),
+                    "FORCE" => "FORCE = 'kN'".to_string(),
+                    "ANGLE" => "ANGLE = 'degree'".to_string(),
+                    "PRESSURE" => "PRESSURE = 'bar'".to_string(),
+                    "TIME" => "TIME = 'millisecond'".to_string(),
+                    _ => match (dims.get(key.as_str()), v.parse::<f64>()) {
+                        (Some(d), Ok(x)) => {
+                            let f = match d {
+                                Dim::Length => 1e3,
+                                Dim::Force => 1e-3,
+                                Dim::Angle => 180.0 / std::f64::consts::PI,
+                                Dim::Pressure => 1e-5,
+                                Dim::Speed => 1e3 / 1e3, // mm/ms = m/s
+                                Dim::Stiffness => 1e-3 / 1e3,
+                                Dim::Damping => 1e-3 * 1e3 / 1e3,
+                                Dim::Mass | Dim::Time | Dim::One => 1.0,
+                            };
+                            format!("{key} = {:e} $ converted", x * f)
+                        }
+                        _ => line.to_string(),
+                    },
+                }
+            } else {
+                line.to_string()
+            };
+            out.push_str(&new);
+            out.push('\n');
+        }
+        out
+    }
+
+    #[test]
+    fn a_file_in_mm_kn_deg_gives_the_forces_of_its_si_twin() {
+        let si = shared_text(TRUCK);
+        let other = to_mm_kn_deg(&si);
+        assert!(other.contains("FNOMIN = 3.5e1") && other.contains("UNLOADED_RADIUS = 5.48e2"), "{other}");
+        assert!(other.contains("LENGTH = 'mm'") && other.contains("ANGLE = 'degree'"));
+        let (a, _) = read(&si, "si.tir").unwrap_or_else(|e| panic!("{e}"));
+        let (b, rb) = read(&other, "mm.tir").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(rb.units[0].2, 1e-3);
+        for c in COEFFICIENTS {
+            let (x, y) = (a.get(c.key).unwrap_or(0.0), b.get(c.key).unwrap_or(1.0));
+            assert!((x - y).abs() <= 1e-12 * x.abs(), "{}: {x} vs {y}", c.key);
+        }
+        for (k, al, g) in [(0.05, 0.03, 0.0), (-0.2, -0.1, 0.02), (0.0, 0.2, -0.05)] {
+            let s = SlipInput { kappa: k, alpha: al, gamma: g, ..SlipInput::new(40e3, 20.0) };
+            let (fa, fb) = (steady_state(&a, &s), steady_state(&b, &s));
+            for (x, y) in [(fa.fx, fb.fx), (fa.fy, fb.fy), (fa.mz, fb.mz), (fa.my, fb.my), (fa.mx, fb.mx)] {
+                assert!((x - y).abs() <= 1e-9 * x.abs().max(1e-6), "{fa:?} vs {fb:?}");
+            }
+            assert!((a.effective_rolling_radius(40e3) - b.effective_rolling_radius(40e3)).abs() < 1e-12);
+        }
+        // Inch / lbf / psi spellings are known too.
+        let t = SMALL.replace("length = \"meter\"", "length = 'inch'").replace("FORCE='newton'", "FORCE='lbf'");
+        let (p, _) = read(&t, "in.tir").unwrap_or_else(|e| panic!("{e}"));
+        assert!((p.unloaded_radius - 0.3 * 0.0254).abs() < 1e-15);
+        assert!((p.fnomin - 4000.0 * 4.448_221_615_260_5).abs() < 1e-9);
+    }
+
+    #[test]
+    fn a_missing_required_key_is_an_error_naming_it() {
+        let text = shared_text(TRUCK);
+        for (key, _) in crate::tyre::mf::REQUIRED {
+            let cut: String = text
+                .lines()
+                .filter(|l| l.split('=').next().map(|k| k.trim()) != Some(*key))
+                .map(|l| format!("{l}\n"))
+                .collect();
+            let e = err(&cut);
+            assert!(e.contains(&format!("required key {key} is missing")), "{key}: {e}");
+        }
+    }
+
+    #[test]
+    fn errors_name_the_file_and_line() {
+        let text = shared_text(TRUCK);
+        let l = line_of(&text, "PDX1 ");
+        let broken = text.replace("0.77751 ", "0.7x    ");
+        let e = read(&broken, "truck.tir").map(|_| ()).expect_err("broken number");
+        assert_eq!(e.to_string(), format!("truck.tir:{l}: PDX1 = 0.7x: not a number"));
+        let l = line_of(&text, "LENGTH");
+        let e = err(&text.replace("'meter'", "'furlong'"));
+        assert!(e.starts_with(&format!("t.tir:{l}: LENGTH = 'furlong': unknown length unit")), "{e}");
+        let e = err(&text.replace("'pascal'", "'atm'"));
+        assert!(e.contains("unknown pressure unit"), "{e}");
+        let l = line_of(&text, "PROPERTY_FILE_FORMAT");
+        let e = err(&text.replace("'PAC2002'", "'MF_05'"));
+        assert!(e.starts_with(&format!("t.tir:{l}: PROPERTY_FILE_FORMAT = 'MF_05': unsupported version")), "{e}");
+        let with_fit = |n: &str| text.replace("USE_MODE ", &format!("FITTYP = {n}\nUSE_MODE "));
+        let lf = line_of(&with_fit("61"), "FITTYP");
+        let e = err(&with_fit("61"));
+        assert!(e.starts_with(&format!("t.tir:{lf}: FITTYP = 61: MF 6.1/6.2 is not implemented")), "{e}");
+        assert!(err(&with_fit("7")).contains("FITTYP = 7: unsupported Magic Formula version"));
+        // FITTYP 5 or 52 with another format name reads as MF 5.2.
+        for n in ["5", "52"] {
+            let t = with_fit(n).replace("'PAC2002'", "'MF_05'");
+            let (_, r) = read(&t, "t.tir").unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!((r.fittyp, r.version.as_str()), (Some(n.parse().unwrap_or(0)), "MF 5.2 / PAC2002"));
+        }
+        assert!(err("[MODEL]\nLONGVL = 1\n").contains("required key PROPERTY_FILE_FORMAT is missing"));
+        assert!(err("[MODEL\n").contains("t.tir:1: [MODEL: a section header"));
+        assert!(err("[MODEL]\njust words\n").contains("t.tir:2: \"just words\": expected KEY = value"));
+        assert!(err("[MODEL]\nTYRESIDE = 'UP'\n").contains("t.tir:2: TYRESIDE = 'UP'"));
+        assert!(err("[MODEL]\nX = 'open\n").contains("t.tir:2: X = 'open: unterminated"));
+        assert!(err("[SHAPE]\n{a b}\n1 2\n1 zz\n").contains("t.tir:4: table row \"1 zz\": zz is not a number"));
+        // A value that would divide: named with its line.
+        let l = line_of(&text, "PKY2 ");
+        let e = err(&text.replace("3.3343 ", "0      "));
+        assert!(e.starts_with(&format!("t.tir:{l}: PKY2 = 0: must not be 0")), "{e}");
+        let e = err(&text.replace("35000  ", "-35000 "));
+        assert!(e.contains("FNOMIN = -35000: must be > 0"), "{e}");
+    }
+
+    #[test]
+    fn unknown_and_duplicate_keys_are_reported_not_fatal() {
+        let text = shared_text(TRUCK).replace("QSY1 ", "FOO_BAR = 1.5\nQSY1 ");
+        let (_, r) = read(&text, "t.tir").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(r.unknown.len(), 1);
+        assert_eq!((r.unknown[0].key.as_str(), r.unknown[0].value.as_str()), ("FOO_BAR", "1.5"));
+        assert_eq!(r.unknown[0].section, "ROLLING_COEFFICIENTS");
+        let text = shared_text(TRUCK).replace("QSY1 ", "QSY1 = 0.5\nQSY1 ");
+        let (p, r) = read(&text, "t.tir").unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(p.qsy1, 0.008);
+        assert!(r.warnings.iter().any(|w| w.contains("QSY1 given again")), "{:?}", r.warnings);
+    }
+}
