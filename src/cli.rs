@@ -8,6 +8,7 @@ use wheelroad::registry;
 
 mod plot;
 pub mod simulate;
+pub mod tyre;
 
 /// `wheelroad fmu`: one .fmu per registered model.
 pub fn fmu(out: &Path, lib: Option<&Path>, xml_dir: Option<&Path>) -> Result<()> {

@@ -92,6 +92,8 @@ enum Cmd {
     PavementLoad(cli_road::PavementArgs),
     /// MIS-2 over an obstacle (MODELS.md §2, Mišún's runs); --compare runs the source's set side by side
     Obstacle(cli_obstacle::ObstacleArgs),
+    /// Tyre forces from a .tir file (Magic Formula MF 5.2 / PAC2002): eval, curves, check
+    Tyre(cli::tyre::TyreArgs),
 }
 
 /// Restores the default SIGPIPE action (the Rust runtime ignores it, so
@@ -147,5 +149,6 @@ fn run(args: Args) -> Result<()> {
         },
         Cmd::PavementLoad(a) => cli_road::pavement_cmd(&a),
         Cmd::Obstacle(a) => cli_obstacle::obstacle_cmd(&a),
+        Cmd::Tyre(a) => cli::tyre::run(&a),
     }
 }

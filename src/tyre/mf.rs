@@ -106,14 +106,25 @@ pub enum TyreSide {
     Right,
 }
 
+/// What a known key is for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Role {
+    /// A term of the MF 5.2 / PAC2002 equations of this module (forces, moments, R_e, relaxation lengths).
+    Formula,
+    /// Recorded for other layers: dimensions, validity ranges, damping, low-speed and belt terms.
+    Info,
+    /// Not part of MF 5.2 (MF 6.x, inflation-pressure terms): read and kept, not used.
+    Ignored,
+}
+
 /// One known numeric key of a property file: its dimension (for `[UNITS]`), the standard's default, and
-/// whether the MF 5.2 equations of this module use it.
+/// its [`Role`].
 #[derive(Debug, Clone, Copy)]
 pub struct Coef {
     pub key: &'static str,
     pub dim: Dim,
     pub default: f64,
-    pub used: bool,
+    pub role: Role,
     pub doc: &'static str,
 }
 
@@ -134,7 +145,7 @@ pub const REQUIRED: &[(&str, &str)] = &[
 ];
 
 macro_rules! coefficients {
-    ($( $field:ident $key:literal $dim:ident $used:ident $default:expr => $doc:literal; )*) => {
+    ($( $field:ident $key:literal $dim:ident $role:ident $default:expr => $doc:literal; )*) => {
         /// Every coefficient of an MF 5.2 / PAC2002 property file, in SI after unit conversion. The fields
         /// are named after the .tir keys in lower snake case; absent keys hold the standard's default
         /// (0; scaling factors 1). Build one with [`TyreParams::from_tir_str`], [`TyreParams::from_file`],
@@ -154,9 +165,9 @@ macro_rules! coefficients {
             pub name: String,
         }
 
-        /// The table of known numeric keys: key, dimension, default, used by MF 5.2.
+        /// The table of known numeric keys: key, dimension, default, role.
         pub const COEFFICIENTS: &[Coef] = &[
-            $( Coef { key: $key, dim: Dim::$dim, default: $default, used: $used, doc: $doc }, )*
+            $( Coef { key: $key, dim: Dim::$dim, default: $default, role: $role, doc: $doc }, )*
         ];
 
         impl TyreParams {
@@ -191,200 +202,204 @@ macro_rules! coefficients {
     };
 }
 
-const U: bool = true;
-const N: bool = false;
+/// Used by the MF 5.2 equations of this module.
+const F: Role = Role::Formula;
+/// Recorded for other layers (dimensions, validity ranges, damping, low-speed and belt terms).
+const I: Role = Role::Info;
+/// Not part of MF 5.2 (MF 6.x, pressure terms): read, not used; reported when not at its default.
+const X: Role = Role::Ignored;
 
 coefficients! {
     // [MODEL]
-    longvl "LONGVL" Speed U 0.0 => "Measurement speed [m/s] (reference of the M_y speed terms).";
-    vxlow "VXLOW" Speed N 1.0 => "Speed below which forces are faded out [m/s] (for the transient layer; MF-Tyre default 1 m/s).";
+    longvl "LONGVL" Speed F 0.0 => "Measurement speed [m/s] (reference of the M_y speed terms).";
+    vxlow "VXLOW" Speed I 1.0 => "Speed below which forces are faded out [m/s] (for the transient layer; MF-Tyre default 1 m/s).";
     // [DIMENSION]
-    unloaded_radius "UNLOADED_RADIUS" Length U 0.0 => "Free tyre radius R0 [m].";
-    width "WIDTH" Length N 0.0 => "Nominal section width [m].";
-    aspect_ratio "ASPECT_RATIO" One N 0.0 => "Nominal aspect ratio [1].";
-    rim_radius "RIM_RADIUS" Length N 0.0 => "Nominal rim radius [m].";
-    rim_width "RIM_WIDTH" Length N 0.0 => "Rim width [m].";
-    bottoming_radius "BOTTOMING_RADIUS" Length N 0.0 => "Radius at which the rim hits the road [m].";
+    unloaded_radius "UNLOADED_RADIUS" Length F 0.0 => "Free tyre radius R0 [m].";
+    width "WIDTH" Length I 0.0 => "Nominal section width [m].";
+    aspect_ratio "ASPECT_RATIO" One I 0.0 => "Nominal aspect ratio [1].";
+    rim_radius "RIM_RADIUS" Length I 0.0 => "Nominal rim radius [m].";
+    rim_width "RIM_WIDTH" Length I 0.0 => "Rim width [m].";
+    bottoming_radius "BOTTOMING_RADIUS" Length I 0.0 => "Radius at which the rim hits the road [m].";
     // [TIRE_CONDITIONS]
-    ip "IP" Pressure N 0.0 => "Inflation pressure [Pa] (MF 6.x; not used by MF 5.2).";
-    ip_nom "IP_NOM" Pressure N 0.0 => "Nominal inflation pressure [Pa] (MF 6.x; not used by MF 5.2).";
+    ip "IP" Pressure I 0.0 => "Inflation pressure [Pa] (MF 6.x; not used by MF 5.2).";
+    ip_nom "IP_NOM" Pressure I 0.0 => "Nominal inflation pressure [Pa] (MF 6.x; not used by MF 5.2).";
     // [VERTICAL]
-    vertical_stiffness "VERTICAL_STIFFNESS" Stiffness U 0.0 => "Vertical stiffness C_z [N/m].";
-    vertical_damping "VERTICAL_DAMPING" Damping N 0.0 => "Vertical damping K_z [N·s/m] (for the vertical model of a vehicle).";
-    breff "BREFF" One U 0.0 => "Low-load stiffness factor of the effective rolling radius.";
-    dreff "DREFF" One U 0.0 => "Peak value factor of the effective rolling radius.";
-    freff "FREFF" One U 0.0 => "High-load stiffness factor of the effective rolling radius.";
-    fnomin "FNOMIN" Force U 0.0 => "Nominal wheel load F_z0 [N].";
-    dynamic_stiffness "DYNAMIC_STIFFNESS" Stiffness N 0.0 => "Dynamic stiffness rate (not used).";
-    dynamic_damping "DYNAMIC_DAMPING" Damping N 0.0 => "Dynamic damping (not used).";
+    vertical_stiffness "VERTICAL_STIFFNESS" Stiffness F 0.0 => "Vertical stiffness C_z [N/m].";
+    vertical_damping "VERTICAL_DAMPING" Damping I 0.0 => "Vertical damping K_z [N·s/m] (for the vertical model of a vehicle).";
+    breff "BREFF" One F 0.0 => "Low-load stiffness factor of the effective rolling radius.";
+    dreff "DREFF" One F 0.0 => "Peak value factor of the effective rolling radius.";
+    freff "FREFF" One F 0.0 => "High-load stiffness factor of the effective rolling radius.";
+    fnomin "FNOMIN" Force F 0.0 => "Nominal wheel load F_z0 [N].";
+    dynamic_stiffness "DYNAMIC_STIFFNESS" Stiffness I 0.0 => "Dynamic stiffness rate (not used).";
+    dynamic_damping "DYNAMIC_DAMPING" Damping I 0.0 => "Dynamic damping (not used).";
     // [LONG_SLIP_RANGE], [SLIP_ANGLE_RANGE], [INCLINATION_ANGLE_RANGE] (validity ranges, recorded)
-    kpumin "KPUMIN" One N 0.0 => "Minimum valid longitudinal slip [1] (recorded, the input is not limited).";
-    kpumax "KPUMAX" One N 0.0 => "Maximum valid longitudinal slip [1] (recorded).";
-    alpmin "ALPMIN" Angle N 0.0 => "Minimum valid slip angle [rad] (recorded).";
-    alpmax "ALPMAX" Angle N 0.0 => "Maximum valid slip angle [rad] (recorded).";
-    cammin "CAMMIN" Angle N 0.0 => "Minimum valid camber [rad] (recorded).";
-    cammax "CAMMAX" Angle N 0.0 => "Maximum valid camber [rad] (recorded).";
+    kpumin "KPUMIN" One I 0.0 => "Minimum valid longitudinal slip [1] (recorded, the input is not limited).";
+    kpumax "KPUMAX" One I 0.0 => "Maximum valid longitudinal slip [1] (recorded).";
+    alpmin "ALPMIN" Angle I 0.0 => "Minimum valid slip angle [rad] (recorded).";
+    alpmax "ALPMAX" Angle I 0.0 => "Maximum valid slip angle [rad] (recorded).";
+    cammin "CAMMIN" Angle I 0.0 => "Minimum valid camber [rad] (recorded).";
+    cammax "CAMMAX" Angle I 0.0 => "Maximum valid camber [rad] (recorded).";
     // [VERTICAL_FORCE_RANGE]
-    fzmin "FZMIN" Force U 0.0 => "Minimum load of the formula [N] (default 0: no lower limit).";
-    fzmax "FZMAX" Force U f64::INFINITY => "Maximum load of the formula [N] (absent: no upper limit).";
+    fzmin "FZMIN" Force F 0.0 => "Minimum load of the formula [N] (default 0: no lower limit).";
+    fzmax "FZMAX" Force F f64::INFINITY => "Maximum load of the formula [N] (absent: no upper limit).";
     // [SCALING_COEFFICIENTS]
-    lfzo "LFZO" One U 1.0 => "Scale factor of the nominal (rated) load.";
-    lcx "LCX" One U 1.0 => "Scale factor of the F_x shape factor.";
-    lmux "LMUX" One U 1.0 => "Scale factor of the F_x peak friction.";
-    lex "LEX" One U 1.0 => "Scale factor of the F_x curvature factor.";
-    lkx "LKX" One U 1.0 => "Scale factor of the F_x slip stiffness.";
-    lhx "LHX" One U 1.0 => "Scale factor of the F_x horizontal shift.";
-    lvx "LVX" One U 1.0 => "Scale factor of the F_x vertical shift.";
-    lgax "LGAX" One U 1.0 => "Scale factor of camber for F_x.";
-    lcy "LCY" One U 1.0 => "Scale factor of the F_y shape factor.";
-    lmuy "LMUY" One U 1.0 => "Scale factor of the F_y peak friction.";
-    ley "LEY" One U 1.0 => "Scale factor of the F_y curvature factor.";
-    lky "LKY" One U 1.0 => "Scale factor of the cornering stiffness.";
-    lhy "LHY" One U 1.0 => "Scale factor of the F_y horizontal shift.";
-    lvy "LVY" One U 1.0 => "Scale factor of the F_y vertical shift.";
-    lgay "LGAY" One U 1.0 => "Scale factor of camber for F_y.";
-    lkg "LKG" One N 1.0 => "Scale factor of camber stiffness (MF 5.2 scales camber through LGAY; read, not used).";
-    ltr "LTR" One U 1.0 => "Scale factor of the peak of the pneumatic trail.";
-    lres "LRES" One U 1.0 => "Scale factor of the offset of the residual torque.";
-    lgaz "LGAZ" One U 1.0 => "Scale factor of camber for M_z.";
-    lxal "LXAL" One U 1.0 => "Scale factor of the α influence on F_x.";
-    lyka "LYKA" One U 1.0 => "Scale factor of the κ influence on F_y.";
-    lvyka "LVYKA" One U 1.0 => "Scale factor of the κ-induced F_y.";
-    ls "LS" One U 1.0 => "Scale factor of the moment arm of F_x.";
-    lsgkp "LSGKP" One U 1.0 => "Scale factor of the relaxation length of F_x.";
-    lsgal "LSGAL" One U 1.0 => "Scale factor of the relaxation length of F_y.";
-    lgyr "LGYR" One N 1.0 => "Scale factor of the gyroscopic torque (not used by the steady state).";
-    lmx "LMX" One U 1.0 => "Scale factor of the overturning couple.";
-    lvmx "LVMX" One U 1.0 => "Scale factor of the M_x vertical shift.";
-    lmy "LMY" One U 1.0 => "Scale factor of the rolling resistance torque.";
-    lcz "LCZ" One U 1.0 => "Scale factor of the vertical stiffness (C_z of the rolling radius).";
-    lip "LIP" One N 1.0 => "Scale factor of the inflation pressure (MF 6.x; not used).";
+    lfzo "LFZO" One F 1.0 => "Scale factor of the nominal (rated) load.";
+    lcx "LCX" One F 1.0 => "Scale factor of the F_x shape factor.";
+    lmux "LMUX" One F 1.0 => "Scale factor of the F_x peak friction.";
+    lex "LEX" One F 1.0 => "Scale factor of the F_x curvature factor.";
+    lkx "LKX" One F 1.0 => "Scale factor of the F_x slip stiffness.";
+    lhx "LHX" One F 1.0 => "Scale factor of the F_x horizontal shift.";
+    lvx "LVX" One F 1.0 => "Scale factor of the F_x vertical shift.";
+    lgax "LGAX" One F 1.0 => "Scale factor of camber for F_x.";
+    lcy "LCY" One F 1.0 => "Scale factor of the F_y shape factor.";
+    lmuy "LMUY" One F 1.0 => "Scale factor of the F_y peak friction.";
+    ley "LEY" One F 1.0 => "Scale factor of the F_y curvature factor.";
+    lky "LKY" One F 1.0 => "Scale factor of the cornering stiffness.";
+    lhy "LHY" One F 1.0 => "Scale factor of the F_y horizontal shift.";
+    lvy "LVY" One F 1.0 => "Scale factor of the F_y vertical shift.";
+    lgay "LGAY" One F 1.0 => "Scale factor of camber for F_y.";
+    lkg "LKG" One X 1.0 => "Scale factor of camber stiffness (MF 5.2 scales camber through LGAY; read, not used).";
+    ltr "LTR" One F 1.0 => "Scale factor of the peak of the pneumatic trail.";
+    lres "LRES" One F 1.0 => "Scale factor of the offset of the residual torque.";
+    lgaz "LGAZ" One F 1.0 => "Scale factor of camber for M_z.";
+    lxal "LXAL" One F 1.0 => "Scale factor of the α influence on F_x.";
+    lyka "LYKA" One F 1.0 => "Scale factor of the κ influence on F_y.";
+    lvyka "LVYKA" One F 1.0 => "Scale factor of the κ-induced F_y.";
+    ls "LS" One F 1.0 => "Scale factor of the moment arm of F_x.";
+    lsgkp "LSGKP" One F 1.0 => "Scale factor of the relaxation length of F_x.";
+    lsgal "LSGAL" One F 1.0 => "Scale factor of the relaxation length of F_y.";
+    lgyr "LGYR" One I 1.0 => "Scale factor of the gyroscopic torque (not used by the steady state).";
+    lmx "LMX" One F 1.0 => "Scale factor of the overturning couple.";
+    lvmx "LVMX" One F 1.0 => "Scale factor of the M_x vertical shift.";
+    lmy "LMY" One F 1.0 => "Scale factor of the rolling resistance torque.";
+    lcz "LCZ" One F 1.0 => "Scale factor of the vertical stiffness (C_z of the rolling radius).";
+    lip "LIP" One X 1.0 => "Scale factor of the inflation pressure (MF 6.x; not used).";
     // [LONGITUDINAL_COEFFICIENTS]
-    pcx1 "PCX1" One U 0.0 => "Shape factor C_x.";
-    pdx1 "PDX1" One U 0.0 => "Longitudinal friction μ_x at F_z0.";
-    pdx2 "PDX2" One U 0.0 => "Variation of μ_x with load.";
-    pdx3 "PDX3" One U 0.0 => "Variation of μ_x with camber squared.";
-    pex1 "PEX1" One U 0.0 => "Longitudinal curvature E_x at F_z0.";
-    pex2 "PEX2" One U 0.0 => "Variation of E_x with load.";
-    pex3 "PEX3" One U 0.0 => "Variation of E_x with load squared.";
-    pex4 "PEX4" One U 0.0 => "Factor of E_x while driving.";
-    pkx1 "PKX1" One U 0.0 => "Longitudinal slip stiffness K_x/F_z at F_z0.";
-    pkx2 "PKX2" One U 0.0 => "Variation of K_x/F_z with load.";
-    pkx3 "PKX3" One U 0.0 => "Exponent of K_x/F_z with load.";
-    phx1 "PHX1" One U 0.0 => "Horizontal shift S_Hx at F_z0.";
-    phx2 "PHX2" One U 0.0 => "Variation of S_Hx with load.";
-    pvx1 "PVX1" One U 0.0 => "Vertical shift S_Vx/F_z at F_z0.";
-    pvx2 "PVX2" One U 0.0 => "Variation of S_Vx/F_z with load.";
-    ppx1 "PPX1" One N 0.0 => "Pressure effect on K_x (MF 6.x; not used).";
-    ppx2 "PPX2" One N 0.0 => "Pressure effect on K_x (MF 6.x; not used).";
-    ppx3 "PPX3" One N 0.0 => "Pressure effect on μ_x (MF 6.x; not used).";
-    ppx4 "PPX4" One N 0.0 => "Pressure effect on μ_x (MF 6.x; not used).";
-    rbx1 "RBX1" One U 0.0 => "Slope factor of the combined-slip F_x reduction.";
-    rbx2 "RBX2" One U 0.0 => "Variation of that slope with κ.";
-    rcx1 "RCX1" One U 0.0 => "Shape factor of the combined-slip F_x reduction.";
-    rex1 "REX1" One U 0.0 => "Curvature factor of combined F_x.";
-    rex2 "REX2" One U 0.0 => "Variation of the curvature of combined F_x with load.";
-    rhx1 "RHX1" One U 0.0 => "Shift factor of the combined-slip F_x reduction.";
-    ptx1 "PTX1" One U 0.0 => "Relaxation length σ_κ0/F_z at F_z0 (×R0/F_z0).";
-    ptx2 "PTX2" One U 0.0 => "Variation of σ_κ0/F_z with load.";
-    ptx3 "PTX3" One U 0.0 => "Exponent of σ_κ0/F_z with load.";
-    ptx4 "PTX4" One N 0.0 => "Low-speed damping (transient layer; not used here).";
+    pcx1 "PCX1" One F 0.0 => "Shape factor C_x.";
+    pdx1 "PDX1" One F 0.0 => "Longitudinal friction μ_x at F_z0.";
+    pdx2 "PDX2" One F 0.0 => "Variation of μ_x with load.";
+    pdx3 "PDX3" One F 0.0 => "Variation of μ_x with camber squared.";
+    pex1 "PEX1" One F 0.0 => "Longitudinal curvature E_x at F_z0.";
+    pex2 "PEX2" One F 0.0 => "Variation of E_x with load.";
+    pex3 "PEX3" One F 0.0 => "Variation of E_x with load squared.";
+    pex4 "PEX4" One F 0.0 => "Factor of E_x while driving.";
+    pkx1 "PKX1" One F 0.0 => "Longitudinal slip stiffness K_x/F_z at F_z0.";
+    pkx2 "PKX2" One F 0.0 => "Variation of K_x/F_z with load.";
+    pkx3 "PKX3" One F 0.0 => "Exponent of K_x/F_z with load.";
+    phx1 "PHX1" One F 0.0 => "Horizontal shift S_Hx at F_z0.";
+    phx2 "PHX2" One F 0.0 => "Variation of S_Hx with load.";
+    pvx1 "PVX1" One F 0.0 => "Vertical shift S_Vx/F_z at F_z0.";
+    pvx2 "PVX2" One F 0.0 => "Variation of S_Vx/F_z with load.";
+    ppx1 "PPX1" One X 0.0 => "Pressure effect on K_x (MF 6.x; not used).";
+    ppx2 "PPX2" One X 0.0 => "Pressure effect on K_x (MF 6.x; not used).";
+    ppx3 "PPX3" One X 0.0 => "Pressure effect on μ_x (MF 6.x; not used).";
+    ppx4 "PPX4" One X 0.0 => "Pressure effect on μ_x (MF 6.x; not used).";
+    rbx1 "RBX1" One F 0.0 => "Slope factor of the combined-slip F_x reduction.";
+    rbx2 "RBX2" One F 0.0 => "Variation of that slope with κ.";
+    rcx1 "RCX1" One F 0.0 => "Shape factor of the combined-slip F_x reduction.";
+    rex1 "REX1" One F 0.0 => "Curvature factor of combined F_x.";
+    rex2 "REX2" One F 0.0 => "Variation of the curvature of combined F_x with load.";
+    rhx1 "RHX1" One F 0.0 => "Shift factor of the combined-slip F_x reduction.";
+    ptx1 "PTX1" One F 0.0 => "Relaxation length σ_κ0/F_z at F_z0 (×R0/F_z0).";
+    ptx2 "PTX2" One F 0.0 => "Variation of σ_κ0/F_z with load.";
+    ptx3 "PTX3" One F 0.0 => "Exponent of σ_κ0/F_z with load.";
+    ptx4 "PTX4" One I 0.0 => "Low-speed damping (transient layer; not used here).";
     // [OVERTURNING_COEFFICIENTS]
-    qsx1 "QSX1" One U 0.0 => "Lateral-force-induced overturning moment.";
-    qsx2 "QSX2" One U 0.0 => "Camber-induced overturning couple.";
-    qsx3 "QSX3" One U 0.0 => "F_y-induced overturning couple.";
-    qsx4 "QSX4" One N 0.0 => "MF 6.x overturning term (not used).";
-    qsx5 "QSX5" One N 0.0 => "MF 6.x overturning term (not used).";
-    qsx6 "QSX6" One N 0.0 => "MF 6.x overturning term (not used).";
-    qsx7 "QSX7" One N 0.0 => "MF 6.x overturning term (not used).";
-    qsx8 "QSX8" One N 0.0 => "MF 6.x overturning term (not used).";
-    qsx9 "QSX9" One N 0.0 => "MF 6.x overturning term (not used).";
-    qsx10 "QSX10" One N 0.0 => "MF 6.x overturning term (not used).";
-    qsx11 "QSX11" One N 0.0 => "MF 6.x overturning term (not used).";
-    qpx1 "QPX1" One N 0.0 => "MF 6.x pressure effect on M_x (not used).";
+    qsx1 "QSX1" One F 0.0 => "Lateral-force-induced overturning moment.";
+    qsx2 "QSX2" One F 0.0 => "Camber-induced overturning couple.";
+    qsx3 "QSX3" One F 0.0 => "F_y-induced overturning couple.";
+    qsx4 "QSX4" One X 0.0 => "MF 6.x overturning term (not used).";
+    qsx5 "QSX5" One X 0.0 => "MF 6.x overturning term (not used).";
+    qsx6 "QSX6" One X 0.0 => "MF 6.x overturning term (not used).";
+    qsx7 "QSX7" One X 0.0 => "MF 6.x overturning term (not used).";
+    qsx8 "QSX8" One X 0.0 => "MF 6.x overturning term (not used).";
+    qsx9 "QSX9" One X 0.0 => "MF 6.x overturning term (not used).";
+    qsx10 "QSX10" One X 0.0 => "MF 6.x overturning term (not used).";
+    qsx11 "QSX11" One X 0.0 => "MF 6.x overturning term (not used).";
+    qpx1 "QPX1" One X 0.0 => "MF 6.x pressure effect on M_x (not used).";
     // [LATERAL_COEFFICIENTS]
-    pcy1 "PCY1" One U 0.0 => "Shape factor C_y.";
-    pdy1 "PDY1" One U 0.0 => "Lateral friction μ_y at F_z0.";
-    pdy2 "PDY2" One U 0.0 => "Variation of μ_y with load.";
-    pdy3 "PDY3" One U 0.0 => "Variation of μ_y with camber squared.";
-    pey1 "PEY1" One U 0.0 => "Lateral curvature E_y at F_z0.";
-    pey2 "PEY2" One U 0.0 => "Variation of E_y with load.";
-    pey3 "PEY3" One U 0.0 => "Zero-order camber dependency of E_y.";
-    pey4 "PEY4" One U 0.0 => "Variation of E_y with camber.";
-    pky1 "PKY1" One U 0.0 => "Maximum of the cornering stiffness K_y/F_z0.";
-    pky2 "PKY2" One U 0.0 => "Load at which K_y is maximum, /F_z0.";
-    pky3 "PKY3" One U 0.0 => "Variation of K_y/F_z0 with camber.";
-    phy1 "PHY1" One U 0.0 => "Horizontal shift S_Hy at F_z0.";
-    phy2 "PHY2" One U 0.0 => "Variation of S_Hy with load.";
-    phy3 "PHY3" One U 0.0 => "Variation of S_Hy with camber.";
-    pvy1 "PVY1" One U 0.0 => "Vertical shift S_Vy/F_z at F_z0.";
-    pvy2 "PVY2" One U 0.0 => "Variation of S_Vy/F_z with load.";
-    pvy3 "PVY3" One U 0.0 => "Variation of S_Vy/F_z with camber.";
-    pvy4 "PVY4" One U 0.0 => "Variation of S_Vy/F_z with camber and load.";
-    ppy1 "PPY1" One N 0.0 => "Pressure effect on K_y (MF 6.x; not used).";
-    ppy2 "PPY2" One N 0.0 => "Pressure effect on K_y (MF 6.x; not used).";
-    ppy3 "PPY3" One N 0.0 => "Pressure effect on μ_y (MF 6.x; not used).";
-    ppy4 "PPY4" One N 0.0 => "Pressure effect on μ_y (MF 6.x; not used).";
-    rby1 "RBY1" One U 0.0 => "Slope factor of the combined-slip F_y reduction.";
-    rby2 "RBY2" One U 0.0 => "Variation of that slope with α.";
-    rby3 "RBY3" One U 0.0 => "Shift of α in that slope.";
-    rcy1 "RCY1" One U 0.0 => "Shape factor of the combined-slip F_y reduction.";
-    rey1 "REY1" One U 0.0 => "Curvature factor of combined F_y.";
-    rey2 "REY2" One U 0.0 => "Variation of the curvature of combined F_y with load.";
-    rhy1 "RHY1" One U 0.0 => "Shift factor of the combined-slip F_y reduction.";
-    rhy2 "RHY2" One U 0.0 => "Variation of that shift with load.";
-    rvy1 "RVY1" One U 0.0 => "κ-induced side force S_Vyκ/(μ_y F_z) at F_z0.";
-    rvy2 "RVY2" One U 0.0 => "Variation of S_Vyκ/(μ_y F_z) with load.";
-    rvy3 "RVY3" One U 0.0 => "Variation of S_Vyκ/(μ_y F_z) with camber.";
-    rvy4 "RVY4" One U 0.0 => "Variation of S_Vyκ/(μ_y F_z) with α.";
-    rvy5 "RVY5" One U 0.0 => "Variation of S_Vyκ/(μ_y F_z) with κ.";
-    rvy6 "RVY6" One U 0.0 => "Variation of S_Vyκ/(μ_y F_z) with atan κ.";
-    pty1 "PTY1" One U 0.0 => "Peak of the relaxation length σ_α0/R0.";
-    pty2 "PTY2" One U 0.0 => "F_z/F_z0 where σ_α0 is extreme.";
-    pty3 "PTY3" One N 0.0 => "Artificial low-speed damping (transient layer; not used here).";
+    pcy1 "PCY1" One F 0.0 => "Shape factor C_y.";
+    pdy1 "PDY1" One F 0.0 => "Lateral friction μ_y at F_z0.";
+    pdy2 "PDY2" One F 0.0 => "Variation of μ_y with load.";
+    pdy3 "PDY3" One F 0.0 => "Variation of μ_y with camber squared.";
+    pey1 "PEY1" One F 0.0 => "Lateral curvature E_y at F_z0.";
+    pey2 "PEY2" One F 0.0 => "Variation of E_y with load.";
+    pey3 "PEY3" One F 0.0 => "Zero-order camber dependency of E_y.";
+    pey4 "PEY4" One F 0.0 => "Variation of E_y with camber.";
+    pky1 "PKY1" One F 0.0 => "Maximum of the cornering stiffness K_y/F_z0.";
+    pky2 "PKY2" One F 0.0 => "Load at which K_y is maximum, /F_z0.";
+    pky3 "PKY3" One F 0.0 => "Variation of K_y/F_z0 with camber.";
+    phy1 "PHY1" One F 0.0 => "Horizontal shift S_Hy at F_z0.";
+    phy2 "PHY2" One F 0.0 => "Variation of S_Hy with load.";
+    phy3 "PHY3" One F 0.0 => "Variation of S_Hy with camber.";
+    pvy1 "PVY1" One F 0.0 => "Vertical shift S_Vy/F_z at F_z0.";
+    pvy2 "PVY2" One F 0.0 => "Variation of S_Vy/F_z with load.";
+    pvy3 "PVY3" One F 0.0 => "Variation of S_Vy/F_z with camber.";
+    pvy4 "PVY4" One F 0.0 => "Variation of S_Vy/F_z with camber and load.";
+    ppy1 "PPY1" One X 0.0 => "Pressure effect on K_y (MF 6.x; not used).";
+    ppy2 "PPY2" One X 0.0 => "Pressure effect on K_y (MF 6.x; not used).";
+    ppy3 "PPY3" One X 0.0 => "Pressure effect on μ_y (MF 6.x; not used).";
+    ppy4 "PPY4" One X 0.0 => "Pressure effect on μ_y (MF 6.x; not used).";
+    rby1 "RBY1" One F 0.0 => "Slope factor of the combined-slip F_y reduction.";
+    rby2 "RBY2" One F 0.0 => "Variation of that slope with α.";
+    rby3 "RBY3" One F 0.0 => "Shift of α in that slope.";
+    rcy1 "RCY1" One F 0.0 => "Shape factor of the combined-slip F_y reduction.";
+    rey1 "REY1" One F 0.0 => "Curvature factor of combined F_y.";
+    rey2 "REY2" One F 0.0 => "Variation of the curvature of combined F_y with load.";
+    rhy1 "RHY1" One F 0.0 => "Shift factor of the combined-slip F_y reduction.";
+    rhy2 "RHY2" One F 0.0 => "Variation of that shift with load.";
+    rvy1 "RVY1" One F 0.0 => "κ-induced side force S_Vyκ/(μ_y F_z) at F_z0.";
+    rvy2 "RVY2" One F 0.0 => "Variation of S_Vyκ/(μ_y F_z) with load.";
+    rvy3 "RVY3" One F 0.0 => "Variation of S_Vyκ/(μ_y F_z) with camber.";
+    rvy4 "RVY4" One F 0.0 => "Variation of S_Vyκ/(μ_y F_z) with α.";
+    rvy5 "RVY5" One F 0.0 => "Variation of S_Vyκ/(μ_y F_z) with κ.";
+    rvy6 "RVY6" One F 0.0 => "Variation of S_Vyκ/(μ_y F_z) with atan κ.";
+    pty1 "PTY1" One F 0.0 => "Peak of the relaxation length σ_α0/R0.";
+    pty2 "PTY2" One F 0.0 => "F_z/F_z0 where σ_α0 is extreme.";
+    pty3 "PTY3" One I 0.0 => "Artificial low-speed damping (transient layer; not used here).";
     // [ROLLING_COEFFICIENTS]
-    qsy1 "QSY1" One U 0.0 => "Rolling resistance torque coefficient.";
-    qsy2 "QSY2" One U 0.0 => "Rolling resistance torque depending on F_x.";
-    qsy3 "QSY3" One U 0.0 => "Rolling resistance torque depending on speed.";
-    qsy4 "QSY4" One U 0.0 => "Rolling resistance torque depending on speed⁴.";
-    qsy5 "QSY5" One N 0.0 => "MF 6.x rolling resistance, camber (not used).";
-    qsy6 "QSY6" One N 0.0 => "MF 6.x rolling resistance, camber and load (not used).";
-    qsy7 "QSY7" One N 0.0 => "MF 6.x rolling resistance, load (not used).";
-    qsy8 "QSY8" One N 0.0 => "MF 6.x rolling resistance, pressure (not used).";
+    qsy1 "QSY1" One F 0.0 => "Rolling resistance torque coefficient.";
+    qsy2 "QSY2" One F 0.0 => "Rolling resistance torque depending on F_x.";
+    qsy3 "QSY3" One F 0.0 => "Rolling resistance torque depending on speed.";
+    qsy4 "QSY4" One F 0.0 => "Rolling resistance torque depending on speed⁴.";
+    qsy5 "QSY5" One X 0.0 => "MF 6.x rolling resistance, camber (not used).";
+    qsy6 "QSY6" One X 0.0 => "MF 6.x rolling resistance, camber and load (not used).";
+    qsy7 "QSY7" One X 0.0 => "MF 6.x rolling resistance, load (not used).";
+    qsy8 "QSY8" One X 0.0 => "MF 6.x rolling resistance, pressure (not used).";
     // [ALIGNING_COEFFICIENTS]
-    qbz1 "QBZ1" One U 0.0 => "Trail slope factor B_t at F_z0.";
-    qbz2 "QBZ2" One U 0.0 => "Variation of B_t with load.";
-    qbz3 "QBZ3" One U 0.0 => "Variation of B_t with load squared.";
-    qbz4 "QBZ4" One U 0.0 => "Variation of B_t with camber.";
-    qbz5 "QBZ5" One U 0.0 => "Variation of B_t with |camber|.";
-    qbz9 "QBZ9" One U 0.0 => "Slope factor B_r of the residual torque.";
-    qbz10 "QBZ10" One U 0.0 => "Slope factor B_r of the residual torque (× B_y C_y).";
-    qcz1 "QCZ1" One U 0.0 => "Shape factor C_t of the pneumatic trail.";
-    qdz1 "QDZ1" One U 0.0 => "Peak trail D_t/(F_z R0/F_z0).";
-    qdz2 "QDZ2" One U 0.0 => "Variation of the peak trail with load.";
-    qdz3 "QDZ3" One U 0.0 => "Variation of the peak trail with camber.";
-    qdz4 "QDZ4" One U 0.0 => "Variation of the peak trail with camber squared.";
-    qdz6 "QDZ6" One U 0.0 => "Peak residual torque D_r/(F_z R0).";
-    qdz7 "QDZ7" One U 0.0 => "Variation of D_r/(F_z R0) with load.";
-    qdz8 "QDZ8" One U 0.0 => "Variation of D_r/(F_z R0) with camber.";
-    qdz9 "QDZ9" One U 0.0 => "Variation of D_r/(F_z R0) with camber and load.";
-    qez1 "QEZ1" One U 0.0 => "Trail curvature E_t at F_z0.";
-    qez2 "QEZ2" One U 0.0 => "Variation of E_t with load.";
-    qez3 "QEZ3" One U 0.0 => "Variation of E_t with load squared.";
-    qez4 "QEZ4" One U 0.0 => "Variation of E_t with the sign of α_t.";
-    qez5 "QEZ5" One U 0.0 => "Variation of E_t with camber and the sign of α_t.";
-    qhz1 "QHZ1" One U 0.0 => "Trail horizontal shift S_Ht at F_z0.";
-    qhz2 "QHZ2" One U 0.0 => "Variation of S_Ht with load.";
-    qhz3 "QHZ3" One U 0.0 => "Variation of S_Ht with camber.";
-    qhz4 "QHZ4" One U 0.0 => "Variation of S_Ht with camber and load.";
-    qpz1 "QPZ1" One N 0.0 => "MF 6.x pressure effect on the trail (not used).";
-    qpz2 "QPZ2" One N 0.0 => "MF 6.x pressure effect on the residual torque (not used).";
-    ssz1 "SSZ1" One U 0.0 => "Nominal s/R0: effect of F_x on M_z.";
-    ssz2 "SSZ2" One U 0.0 => "Variation of s/R0 with F_y/F_z0.";
-    ssz3 "SSZ3" One U 0.0 => "Variation of s/R0 with camber.";
-    ssz4 "SSZ4" One U 0.0 => "Variation of s/R0 with load and camber.";
-    qtz1 "QTZ1" One N 0.0 => "Gyration torque constant (transient layer; not used here).";
-    mbelt "MBELT" Mass N 0.0 => "Belt mass of the wheel [kg] (transient layer; not used here).";
+    qbz1 "QBZ1" One F 0.0 => "Trail slope factor B_t at F_z0.";
+    qbz2 "QBZ2" One F 0.0 => "Variation of B_t with load.";
+    qbz3 "QBZ3" One F 0.0 => "Variation of B_t with load squared.";
+    qbz4 "QBZ4" One F 0.0 => "Variation of B_t with camber.";
+    qbz5 "QBZ5" One F 0.0 => "Variation of B_t with |camber|.";
+    qbz9 "QBZ9" One F 0.0 => "Slope factor B_r of the residual torque.";
+    qbz10 "QBZ10" One F 0.0 => "Slope factor B_r of the residual torque (× B_y C_y).";
+    qcz1 "QCZ1" One F 0.0 => "Shape factor C_t of the pneumatic trail.";
+    qdz1 "QDZ1" One F 0.0 => "Peak trail D_t/(F_z R0/F_z0).";
+    qdz2 "QDZ2" One F 0.0 => "Variation of the peak trail with load.";
+    qdz3 "QDZ3" One F 0.0 => "Variation of the peak trail with camber.";
+    qdz4 "QDZ4" One F 0.0 => "Variation of the peak trail with camber squared.";
+    qdz6 "QDZ6" One F 0.0 => "Peak residual torque D_r/(F_z R0).";
+    qdz7 "QDZ7" One F 0.0 => "Variation of D_r/(F_z R0) with load.";
+    qdz8 "QDZ8" One F 0.0 => "Variation of D_r/(F_z R0) with camber.";
+    qdz9 "QDZ9" One F 0.0 => "Variation of D_r/(F_z R0) with camber and load.";
+    qez1 "QEZ1" One F 0.0 => "Trail curvature E_t at F_z0.";
+    qez2 "QEZ2" One F 0.0 => "Variation of E_t with load.";
+    qez3 "QEZ3" One F 0.0 => "Variation of E_t with load squared.";
+    qez4 "QEZ4" One F 0.0 => "Variation of E_t with the sign of α_t.";
+    qez5 "QEZ5" One F 0.0 => "Variation of E_t with camber and the sign of α_t.";
+    qhz1 "QHZ1" One F 0.0 => "Trail horizontal shift S_Ht at F_z0.";
+    qhz2 "QHZ2" One F 0.0 => "Variation of S_Ht with load.";
+    qhz3 "QHZ3" One F 0.0 => "Variation of S_Ht with camber.";
+    qhz4 "QHZ4" One F 0.0 => "Variation of S_Ht with camber and load.";
+    qpz1 "QPZ1" One X 0.0 => "MF 6.x pressure effect on the trail (not used).";
+    qpz2 "QPZ2" One X 0.0 => "MF 6.x pressure effect on the residual torque (not used).";
+    ssz1 "SSZ1" One F 0.0 => "Nominal s/R0: effect of F_x on M_z.";
+    ssz2 "SSZ2" One F 0.0 => "Variation of s/R0 with F_y/F_z0.";
+    ssz3 "SSZ3" One F 0.0 => "Variation of s/R0 with camber.";
+    ssz4 "SSZ4" One F 0.0 => "Variation of s/R0 with load and camber.";
+    qtz1 "QTZ1" One I 0.0 => "Gyration torque constant (transient layer; not used here).";
+    mbelt "MBELT" Mass I 0.0 => "Belt mass of the wheel [kg] (transient layer; not used here).";
 }
 
 /// The inputs of one evaluation. Slips are those the caller has (steady-state or already relaxed).

@@ -27,7 +27,7 @@
 use std::collections::HashMap;
 use std::fmt;
 
-use super::mf::{Coef, TyreParams, TyreSide, COEFFICIENTS, REQUIRED};
+use super::mf::{Coef, Role, TyreParams, TyreSide, COEFFICIENTS, REQUIRED};
 
 /// The physical dimension of a key's value: what `[UNITS]` converts.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -118,8 +118,8 @@ pub struct TirReport {
     pub defaulted: Vec<&'static str>,
     /// Keys not known to the reader (kept, reported once each).
     pub unknown: Vec<UnknownKey>,
-    /// Known keys the MF 5.2 equations do not use although the file sets them non-zero (MF 6.x terms,
-    /// pressure, belt dynamics): (key, value).
+    /// Known keys outside MF 5.2 (MF 6.x, inflation-pressure terms) that the file sets away from their
+    /// default, so the file describes more than MF 5.2 evaluates: (key, value).
     pub unused_nonzero: Vec<(&'static str, f64)>,
     /// Other warnings (duplicate keys, ...).
     pub warnings: Vec<String>,
@@ -522,9 +522,9 @@ pub fn read(text: &str, file: &str) -> Result<(TyreParams, TirReport), TirError>
     for c in COEFFICIENTS {
         if !seen.contains_key(c.key) {
             report.defaulted.push(c.key);
-        } else if !c.used {
-            let v = p.get(c.key).unwrap_or(0.0);
-            if v != 0.0 {
+        } else if c.role == Role::Ignored {
+            let v = p.get(c.key).unwrap_or(c.default);
+            if v != c.default {
                 report.unused_nonzero.push((c.key, v));
             }
         }
@@ -646,10 +646,14 @@ PCY1 = 1.3\nPDY1 = 0.9\nPKY1 = -15\nPKY2 = 1.8\nMY_OWN_KEY = 7 $ not MF\n";
         assert!(r.defaulted.contains(&"RBX1") && r.defaulted.contains(&"QSY1") && r.defaulted.contains(&"LKG"));
         assert_eq!(r.tables.len(), 1);
         assert_eq!(r.tables[0].rows.len(), 4);
-        // The car file's MF 6 keys: none set non-zero; the truck's PTX4 (low-speed damping) is.
+        // Neither file sets an MF 6.x term away from its default: no warning at all.
         let (_, rt) = read(&shared_text(TRUCK), TRUCK).unwrap_or_else(|e| panic!("{e}"));
         assert!(rt.defaulted.is_empty(), "{:?}", rt.defaulted);
-        assert!(rt.unused_nonzero.iter().any(|(k, _)| *k == "PTX4"), "{:?}", rt.unused_nonzero);
+        assert!(rt.warning_lines().is_empty() && r.warning_lines().is_empty(), "{:?}", rt.warning_lines());
+        let (_, r6) = read(&shared_text(TRUCK).replace("PPX1                       = 0.0", "PPX1 = 0.3"), TRUCK)
+            .unwrap_or_else(|e| panic!("{e}"));
+        assert_eq!(r6.unused_nonzero, vec![("PPX1", 0.3)]);
+        assert!(r6.warning_lines()[0].contains("PPX1 = 0.3 is not part of MF 5.2"), "{:?}", r6.warning_lines());
     }
 
     /// Writes the SI text in mm / kN / degree (and a changed time unit for speed and damping):
