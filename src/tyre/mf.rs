@@ -454,7 +454,7 @@ struct Load {
 
 impl Load {
     fn new(p: &TyreParams, fz_in: f64) -> Option<Load> {
-        if !(fz_in > 0.0) {
+        if fz_in.is_nan() || fz_in <= 0.0 {
             return None;
         }
         let lo = p.fzmin.max(0.0);
@@ -801,11 +801,11 @@ impl TyreParams {
             ("LFZO", self.lfzo),
         ];
         for (k, v) in pos {
-            if !(v > 0.0) {
+            if v.is_nan() || v <= 0.0 {
                 return Err((k, "must be > 0"));
             }
         }
-        if !(self.lcz > 0.0) {
+        if self.lcz.is_nan() || self.lcz <= 0.0 {
             return Err(("LCZ", "must be > 0"));
         }
         let nonzero: [(&'static str, f64); 5] =
@@ -818,7 +818,7 @@ impl TyreParams {
         if self.fzmin < 0.0 {
             return Err(("FZMIN", "must be ≥ 0 N"));
         }
-        if !(self.fzmax > self.fzmin) {
+        if self.fzmax.is_nan() || self.fzmax <= self.fzmin {
             return Err(("FZMAX", "must be > FZMIN"));
         }
         Ok(())

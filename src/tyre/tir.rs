@@ -679,7 +679,7 @@ PCY1 = 1.3\nPDY1 = 0.9\nPKY1 = -15\nPKY2 = 1.8\nMY_OWN_KEY = 7 $ not MF\n";
                                 Dim::Force => 1e-3,
                                 Dim::Angle => 180.0 / std::f64::consts::PI,
                                 Dim::Pressure => 1e-5,
-                                Dim::Speed => 1e3 / 1e3, // mm/ms = m/s
+                                Dim::Speed => 1.0, // mm/ms = m/s
                                 Dim::Stiffness => 1e-3 / 1e3,
                                 Dim::Damping => 1e-3 * 1e3 / 1e3,
                                 Dim::Mass | Dim::Time | Dim::One => 1.0,
