@@ -491,6 +491,18 @@ fn div0(a: f64, b: f64) -> f64 {
     }
 }
 
+/// cos(atan x) = 1/√(1 + x²) (exact; one square root instead of two transcendental calls).
+#[inline]
+fn cos_atan(x: f64) -> f64 {
+    1.0 / (1.0 + x * x).sqrt()
+}
+
+/// sin(2 atan x) = 2x / (1 + x²) (exact).
+#[inline]
+fn sin_2atan(x: f64) -> f64 {
+    2.0 * x / (1.0 + x * x)
+}
+
 /// The argument of the sine/cosine of the Magic Formula: C atan(B x − E (B x − atan(B x))).
 #[inline]
 fn mf_arg(b: f64, c: f64, e: f64, x: f64) -> f64 {
@@ -541,7 +553,7 @@ fn lat_pure(p: &TyreParams, ld: &Load, alpha: f64, gamma: f64, lmuy: f64) -> Lat
     let mu_y = (p.pdy1 + p.pdy2 * dfz) * (1.0 - p.pdy3 * gy * gy) * lmuy;
     let dy = mu_y * fz;
     let ey = ((p.pey1 + p.pey2 * dfz) * (1.0 - (p.pey3 + p.pey4 * gy) * sgn(ay)) * p.ley).min(1.0);
-    let ky = p.pky1 * ld.fz0s * (2.0 * (fz / (p.pky2 * ld.fz0s)).atan()).sin() * (1.0 - p.pky3 * gy.abs()) * p.lky;
+    let ky = p.pky1 * ld.fz0s * sin_2atan(fz / (p.pky2 * ld.fz0s)) * (1.0 - p.pky3 * gy.abs()) * p.lky;
     let by = div0(ky, cy * dy);
     let svy = fz * ((p.pvy1 + p.pvy2 * dfz) * p.lvy + (p.pvy3 + p.pvy4 * dfz) * gy) * lmuy;
     Lat { fy0: dy * mf_arg(by, cy, ey, ay).sin() + svy, ky, mu_y, shy, svy, by, cy }
@@ -584,7 +596,7 @@ impl Align {
     fn trail_residual(&self, at: f64, ar: f64, alpha: f64) -> (f64, f64) {
         let ca = alpha.cos();
         let t = self.dt * mf_arg(self.bt, self.ct, self.et, at).cos() * ca;
-        let mzr = self.dr * (self.br * ar).atan().cos() * ca;
+        let mzr = self.dr * cos_atan(self.br * ar) * ca;
         (t, mzr)
     }
 }
@@ -628,7 +640,7 @@ pub fn g_x_alpha(p: &TyreParams, fz: f64, kappa: f64, alpha: f64) -> f64 {
 
 fn gxa(p: &TyreParams, ld: &Load, kappa: f64, alpha: f64) -> f64 {
     let shxa = p.rhx1;
-    let bxa = p.rbx1 * (p.rbx2 * kappa).atan().cos() * p.lxal;
+    let bxa = p.rbx1 * cos_atan(p.rbx2 * kappa) * p.lxal;
     let cxa = p.rcx1;
     let exa = (p.rex1 + p.rex2 * ld.dfz).min(1.0);
     let g0 = mf_arg(bxa, cxa, exa, shxa).cos();
@@ -643,7 +655,7 @@ pub fn g_y_kappa(p: &TyreParams, fz: f64, kappa: f64, alpha: f64) -> f64 {
 
 fn gyk(p: &TyreParams, ld: &Load, kappa: f64, alpha: f64) -> f64 {
     let shyk = p.rhy1 + p.rhy2 * ld.dfz;
-    let byk = p.rby1 * (p.rby2 * (alpha - p.rby3)).atan().cos() * p.lyka;
+    let byk = p.rby1 * cos_atan(p.rby2 * (alpha - p.rby3)) * p.lyka;
     let cyk = p.rcy1;
     let eyk = (p.rey1 + p.rey2 * ld.dfz).min(1.0);
     let g0 = mf_arg(byk, cyk, eyk, shyk).cos();
@@ -653,7 +665,7 @@ fn gyk(p: &TyreParams, ld: &Load, kappa: f64, alpha: f64) -> f64 {
 /// The κ-induced side force S_Vyκ [N] at the formula's load.
 fn svyk(p: &TyreParams, ld: &Load, s: &SlipInput, mu_y: f64) -> f64 {
     let gy = s.gamma * p.lgay;
-    let dvyk = mu_y * ld.fz * (p.rvy1 + p.rvy2 * ld.dfz + p.rvy3 * gy) * (p.rvy4 * s.alpha).atan().cos();
+    let dvyk = mu_y * ld.fz * (p.rvy1 + p.rvy2 * ld.dfz + p.rvy3 * gy) * cos_atan(p.rvy4 * s.alpha);
     dvyk * (p.rvy5 * (p.rvy6 * s.kappa).atan()).sin() * p.lvyka
 }
 
