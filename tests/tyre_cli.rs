@@ -203,3 +203,21 @@ fn check_prints_the_report_and_key_figures() {
     let (ok, _, err) = wheelroad(&["tyre", "check", "/nonexistent/y.tir"]);
     assert!(!ok && err.contains("/nonexistent/y.tir: cannot read"), "{err}");
 }
+
+#[test]
+fn docs_page_has_the_command_headings_and_the_json_keys() {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("docs/tyre.md");
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    for h in ["## `wheelroad tyre eval`", "## `wheelroad tyre curves`", "## `wheelroad tyre check`"] {
+        assert!(text.lines().any(|l| l == h), "{h} missing in docs/tyre.md");
+    }
+    // The documented JSON example is what the command prints.
+    let (ok, out, err) = wheelroad(&["tyre", "eval", "--fz", "35000", "--kappa", "0.05", "--alpha", "0.02", "--json"]);
+    assert!(ok, "{err}");
+    let shown = text.lines().find(|l| l.starts_with("{\"Fz\": 35000.0")).expect("the JSON example in docs/tyre.md");
+    let (a, b): (serde_json::Value, serde_json::Value) =
+        (serde_json::from_str(shown).expect("docs JSON"), serde_json::from_str(&out).expect("JSON"));
+    for k in KEYS {
+        assert!((num(&a, k) - num(&b, k)).abs() <= 1e-9 * num(&b, k).abs(), "{k}: docs {a} vs now {b}");
+    }
+}
