@@ -8,7 +8,11 @@ use wheelroad::tyre::mf::{steady_state, SlipInput, TyreParams};
 
 fn wheelroad(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (out.status.success(), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 /// The third-party test data: `$CARGO_MANIFEST_DIR/../shared/data` (CI) or `../../shared/data` (a
@@ -21,7 +25,10 @@ fn shared_tyre(name: &str) -> PathBuf {
             return d.join("tyres").join(name);
         }
     }
-    panic!("the shared test data is missing: neither {0}/../shared/data nor {0}/../../shared/data exists", root.display());
+    panic!(
+        "the shared test data is missing: neither {0}/../shared/data nor {0}/../../shared/data exists",
+        root.display()
+    );
 }
 
 const TRUCK: &str = "truck_315_80R22.5_pac2002.tir";
@@ -75,7 +82,8 @@ fn eval_reads_a_file_speed_and_friction_scale() {
     assert!(ok, "{err}");
     assert_eq!(a, b, "the built-in car tyre is the shared file's numbers");
     let p = TyreParams::builtin_car();
-    let s = SlipInput { kappa: -0.1, alpha: -0.05, gamma: 0.01, lambda_mu_x: 0.5, lambda_mu_y: 0.5, vx: 30.0, fz: 4000.0 };
+    let s =
+        SlipInput { kappa: -0.1, alpha: -0.05, gamma: 0.01, lambda_mu_x: 0.5, lambda_mu_y: 0.5, vx: 30.0, fz: 4000.0 };
     let (ok, out, err) = wheelroad(&[&args[..], &["--builtin", "car", "--mu-scale", "0.5", "--speed", "30"]].concat());
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
@@ -89,7 +97,9 @@ fn eval_reads_a_file_speed_and_friction_scale() {
 fn eval_table_has_units_and_warnings_go_to_stderr() {
     let (ok, out, err) = wheelroad(&["tyre", "eval", "--fz", "35000", "--kappa", "0", "--alpha", "0.05"]);
     assert!(ok, "{err}");
-    for (name, unit) in [("Fx", "[N  ]"), ("Fy", "[N  ]"), ("Mz", "[N·m]"), ("My", "[N·m]"), ("Mx", "[N·m]"), ("Re", "[m  ]")] {
+    for (name, unit) in
+        [("Fx", "[N  ]"), ("Fy", "[N  ]"), ("Mz", "[N·m]"), ("My", "[N·m]"), ("Mx", "[N·m]"), ("Re", "[m  ]")]
+    {
         assert!(out.lines().any(|l| l.starts_with(name) && l.contains(unit)), "{name} {unit}:\n{out}");
     }
     assert!(out.contains("MF 5.2 / PAC2002") && out.contains("Fz = 35000 N") && out.contains("rad"), "{out}");
@@ -99,7 +109,8 @@ fn eval_table_has_units_and_warnings_go_to_stderr() {
     let path = dir.path().join("odd.tir");
     std::fs::write(&path, text.replace("QSY1 ", "MY_EXTRA = 4\nQSY1 ")).expect("write");
     let p = path.to_str().expect("utf-8");
-    let (ok, out, err) = wheelroad(&["tyre", "eval", "--tir", p, "--fz", "35000", "--kappa", "0", "--alpha", "0", "--json"]);
+    let (ok, out, err) =
+        wheelroad(&["tyre", "eval", "--tir", p, "--fz", "35000", "--kappa", "0", "--alpha", "0", "--json"]);
     assert!(ok, "{err}");
     serde_json::from_str::<serde_json::Value>(&out).expect("stdout is only JSON");
     assert!(err.contains("unknown key MY_EXTRA"), "{err}");
@@ -145,7 +156,17 @@ fn curves_writes_csv_and_png_per_load() {
     let o = out.to_str().expect("utf-8");
     let (ok, stdout, err) = wheelroad(&["tyre", "curves", "--out", o]);
     assert!(ok, "{err}");
-    for f in ["fx_kappa.csv", "fy_alpha.csv", "ellipse.csv", "re_fz.csv", "fx_kappa.png", "fy_alpha.png", "mz_alpha.png", "ellipse.png", "re_fz.png"] {
+    for f in [
+        "fx_kappa.csv",
+        "fy_alpha.csv",
+        "ellipse.csv",
+        "re_fz.csv",
+        "fx_kappa.png",
+        "fy_alpha.png",
+        "mz_alpha.png",
+        "ellipse.png",
+        "re_fz.png",
+    ] {
         let path = out.join(f);
         assert!(stdout.contains(&path.display().to_string()), "{f}: {stdout}");
         let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{f}: {e}"));
@@ -171,7 +192,8 @@ fn curves_writes_csv_and_png_per_load() {
     let ell = std::fs::read_to_string(out.join("ellipse.csv")).expect("csv");
     assert_eq!(ell.lines().count(), 1 + 4 * 4 * 1000);
     // Own loads; a bad one is refused.
-    let (ok, _, err) = wheelroad(&["tyre", "curves", "--builtin", "car", "--fz", "2000,5000", "--out", o, "--points", "50"]);
+    let (ok, _, err) =
+        wheelroad(&["tyre", "curves", "--builtin", "car", "--fz", "2000,5000", "--out", o, "--points", "50"]);
     assert!(ok, "{err}");
     let fx = std::fs::read_to_string(out.join("fx_kappa.csv")).expect("csv");
     assert!(fx.starts_with("kappa,Fx_N@Fz=2000N,Fx_N@Fz=5000N\n") && fx.lines().count() == 51);
@@ -199,7 +221,10 @@ fn check_prints_the_report_and_key_figures() {
     let car = shared_tyre(CAR);
     let (ok, out, err) = wheelroad(&["tyre", "check", car.to_str().expect("utf-8")]);
     assert!(ok, "{err}");
-    assert!(out.contains("defaulted (") && out.contains(" RBX1 ") && out.contains("table [SHAPE] {radial width}: 4 rows"), "{out}");
+    assert!(
+        out.contains("defaulted (") && out.contains(" RBX1 ") && out.contains("table [SHAPE] {radial width}: 4 rows"),
+        "{out}"
+    );
     let (ok, _, err) = wheelroad(&["tyre", "check", "/nonexistent/y.tir"]);
     assert!(!ok && err.contains("/nonexistent/y.tir: cannot read"), "{err}");
 }

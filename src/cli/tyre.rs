@@ -151,8 +151,7 @@ pub fn eval_json(s: &SlipInput, f: &mf::TyreForces, re: f64) -> String {
         ("Mx", f.mx),
         ("Re", re),
     ];
-    let body: Vec<String> =
-        kv.iter().map(|(k, v)| format!("\"{k}\": {}", serde_json::Value::from(*v))).collect();
+    let body: Vec<String> = kv.iter().map(|(k, v)| format!("\"{k}\": {}", serde_json::Value::from(*v))).collect();
     format!("{{{}}}", body.join(", "))
 }
 
@@ -175,7 +174,8 @@ fn eval(a: &EvalArgs) -> Result<()> {
     let vx = a.speed.unwrap_or(p.longvl);
     finite("--speed", vx, "m/s")?;
     let (lx, ly) = a.grip.lambdas(&p, vx)?;
-    let s = SlipInput { fz: a.fz, kappa: a.kappa, alpha: a.alpha, gamma: a.gamma, vx, lambda_mu_x: lx, lambda_mu_y: ly };
+    let s =
+        SlipInput { fz: a.fz, kappa: a.kappa, alpha: a.alpha, gamma: a.gamma, vx, lambda_mu_x: lx, lambda_mu_y: ly };
     let f = steady_state(&p, &s);
     let re = p.effective_rolling_radius(a.fz);
     if f.fz_limited {
@@ -232,7 +232,10 @@ fn check(a: &CheckArgs) -> Result<()> {
         println!("warning: {w}");
     }
     let fzmax = if p.fzmax.is_finite() { format!("{} N", p.fzmax) } else { "none (no upper limit)".into() };
-    println!("side: {:?}   FNOMIN {} N   R0 {} m   C_z {} N/m   LONGVL {} m/s", p.side, p.fnomin, p.unloaded_radius, p.vertical_stiffness, p.longvl);
+    println!(
+        "side: {:?}   FNOMIN {} N   R0 {} m   C_z {} N/m   LONGVL {} m/s",
+        p.side, p.fnomin, p.unloaded_radius, p.vertical_stiffness, p.longvl
+    );
     println!("load range of the formula: FZMIN {} N, FZMAX {fzmax}", p.fzmin);
     let (kx, ky, mx, my, re, sk, sa) = key_figures(&p);
     let fz = p.fnomin;
@@ -256,7 +259,10 @@ fn loads(a: &CurvesArgs, p: &TyreParams) -> Result<Vec<f64>> {
             bail!("--fz {f} N: every load must be a finite number > 0 N");
         }
         if f < p.fzmin || f > p.fzmax {
-            eprintln!("warning: --fz {f} N is outside the file's [FZMIN, FZMAX] = [{}, {}] N: limited", p.fzmin, p.fzmax);
+            eprintln!(
+                "warning: --fz {f} N is outside the file's [FZMIN, FZMAX] = [{}, {}] N: limited",
+                p.fzmin, p.fzmax
+            );
         }
     }
     Ok(a.fz.clone())
@@ -389,7 +395,12 @@ fn write_pngs(c: &Curves, dir: &Path, name: &str) -> Result<Vec<PathBuf>> {
     let label = |l: f64| format!("F_z = {:.2} kN", l / 1e3);
     let deg: Vec<f64> = c.alpha.iter().map(|a| a.to_degrees()).collect();
     let per_load = |v: &[Vec<f64>], x: &[f64], scale: f64| -> Vec<Series> {
-        c.loads.iter().zip(v).enumerate().map(|(i, (&l, y))| (label(l), i, x.to_vec(), y.iter().map(|v| v * scale).collect())).collect()
+        c.loads
+            .iter()
+            .zip(v)
+            .enumerate()
+            .map(|(i, (&l, y))| (label(l), i, x.to_vec(), y.iter().map(|v| v * scale).collect()))
+            .collect()
     };
     let mut out = Vec::new();
     let p = dir.join("fx_kappa.png");
@@ -409,12 +420,24 @@ fn write_pngs(c: &Curves, dir: &Path, name: &str) -> Result<Vec<PathBuf>> {
     }
     let al: Vec<String> = mf::ELLIPSE_ALPHA_DEG.iter().map(|d| format!("{d}")).collect();
     let p = dir.join("ellipse.png");
-    xy_png(&p, &format!("{name}: combined slip, κ from −1 to 1 at α = {}°", al.join(", ")), "F_x [kN]", "F_y [kN]", &ell)?;
+    xy_png(
+        &p,
+        &format!("{name}: combined slip, κ from −1 to 1 at α = {}°", al.join(", ")),
+        "F_x [kN]",
+        "F_y [kN]",
+        &ell,
+    )?;
     out.push(p);
     let p = dir.join("re_fz.png");
     let fz: Vec<f64> = c.re_fz.iter().map(|f| f / 1e3).collect();
     let re: Vec<f64> = c.re.iter().map(|r| r * 1e3).collect();
-    xy_png(&p, &format!("{name}: effective rolling radius"), "F_z [kN]", "R_e [mm]", &[("R_e".to_string(), 0, fz, re)])?;
+    xy_png(
+        &p,
+        &format!("{name}: effective rolling radius"),
+        "F_z [kN]",
+        "R_e [mm]",
+        &[("R_e".to_string(), 0, fz, re)],
+    )?;
     out.push(p);
     Ok(out)
 }

@@ -694,11 +694,8 @@ pub fn steady_state(p: &TyreParams, s: &SlipInput) -> TyreForces {
 
     // Rolling resistance and overturning moment (F_z0 = FNOMIN).
     let vr = s.vx / p.longvl;
-    let my = -sgn(s.vx)
-        * r0
-        * ld.fz
-        * p.lmy
-        * (p.qsy1 + p.qsy2 * fx / p.fnomin + p.qsy3 * vr.abs() + p.qsy4 * vr.powi(4));
+    let my =
+        -sgn(s.vx) * r0 * ld.fz * p.lmy * (p.qsy1 + p.qsy2 * fx / p.fnomin + p.qsy3 * vr.abs() + p.qsy4 * vr.powi(4));
     let mx = r0 * ld.fz * (p.qsx1 * p.lvmx - p.qsx2 * s.gamma + p.qsx3 * fy / p.fnomin) * p.lmx;
 
     let k = ld.scale;
@@ -1097,7 +1094,9 @@ mod tests {
         p.lkx = 2.0;
         assert!(rel(slope(&p).0, 2.0 * slope(&base).0) < 1e-12);
         let h = 1e-6;
-        let d = |p: &TyreParams| (pure_fx(p, &input(fz, -p.phx1 + h, 0.0)) - pure_fx(p, &input(fz, -p.phx1 - h, 0.0))) / (2.0 * h);
+        let d = |p: &TyreParams| {
+            (pure_fx(p, &input(fz, -p.phx1 + h, 0.0)) - pure_fx(p, &input(fz, -p.phx1 - h, 0.0))) / (2.0 * h)
+        };
         assert!(rel(d(&p), 2.0 * d(&base)) < 1e-6);
         p = base.clone();
         p.lky = 2.0;

@@ -133,7 +133,12 @@ impl TirReport {
         let mut w: Vec<String> = self
             .unknown
             .iter()
-            .map(|u| format!("{}:{}: unknown key {} = {} in [{}] (kept, not used)", self.file, u.line, u.key, u.value, u.section))
+            .map(|u| {
+                format!(
+                    "{}:{}: unknown key {} = {} in [{}] (kept, not used)",
+                    self.file, u.line, u.key, u.value, u.section
+                )
+            })
             .collect();
         w.extend(self.warnings.iter().cloned());
         for (k, v) in &self.unused_nonzero {
@@ -375,8 +380,10 @@ pub fn read(text: &str, file: &str) -> Result<(TyreParams, TirReport), TirError>
 
     // [UNITS] first: the factors apply to every other section wherever it stands.
     let mut units = Units { length: 1.0, force: 1.0, angle: 1.0, mass: 1.0, time: 1.0, pressure: 1.0 };
-    let mut unit_names: Vec<(String, String, f64)> =
-        ["LENGTH", "FORCE", "ANGLE", "MASS", "TIME", "PRESSURE"].iter().map(|k| (k.to_string(), String::new(), 1.0)).collect();
+    let mut unit_names: Vec<(String, String, f64)> = ["LENGTH", "FORCE", "ANGLE", "MASS", "TIME", "PRESSURE"]
+        .iter()
+        .map(|k| (k.to_string(), String::new(), 1.0))
+        .collect();
     let defaults_si = ["meter", "newton", "radian", "kg", "second", "pascal"];
     for (slot, d) in unit_names.iter_mut().zip(defaults_si) {
         slot.1 = format!("{d} (default)");
@@ -547,7 +554,11 @@ impl fmt::Display for TirReport {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         writeln!(f, "file: {}", self.file)?;
         let fit = self.fittyp.map(|n| format!(", FITTYP {n}")).unwrap_or_else(|| ", no FITTYP".to_string());
-        writeln!(f, "format: PROPERTY_FILE_FORMAT '{}'{fit} → evaluated as {}", self.property_file_format, self.version)?;
+        writeln!(
+            f,
+            "format: PROPERTY_FILE_FORMAT '{}'{fit} → evaluated as {}",
+            self.property_file_format, self.version
+        )?;
         let u: Vec<String> = self.units.iter().map(|(k, n, x)| format!("{k} {n} (×{x:e} to SI)")).collect();
         writeln!(f, "units: {}", u.join("; "))?;
         if self.defaulted.is_empty() {
