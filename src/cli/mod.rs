@@ -3,7 +3,8 @@
 //! and print; the work is in the library (`wheelroad::…`).
 //!
 //! - `fmu.rs`, `modal.rs`, `demo.rs`, `cosim.rs`, `simulate.rs`, `road.rs`
-//!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`:
+//!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`,
+//!   `tyre.rs` (`tyre eval | curves | check`):
 //!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
 //! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
 //!   embedded font; `series.rs`: simulate/cosim results, one panel per unit),
@@ -35,6 +36,7 @@ pub mod pavement;
 pub mod plot;
 pub mod road;
 pub mod simulate;
+pub mod tyre;
 
 #[derive(Parser)]
 #[command(
@@ -65,6 +67,8 @@ pub enum Cmd {
     PavementLoad(pavement::PavementArgs),
     /// MIS-2 over an obstacle (Mišún 1990's runs, docs/obstacle.md); --compare runs Mišún's set side by side
     Obstacle(obstacle::ObstacleArgs),
+    /// Tyre forces from a .tir file (Magic Formula MF 5.2 / PAC2002): eval, curves, check
+    Tyre(tyre::TyreArgs),
 }
 
 /// Runs the subcommand.
@@ -78,5 +82,6 @@ pub fn run(args: Args) -> Result<()> {
         Cmd::Road(a) => road::run(&a),
         Cmd::PavementLoad(a) => pavement::run(&a),
         Cmd::Obstacle(a) => obstacle::run(&a),
+        Cmd::Tyre(a) => tyre::run(&a),
     }
 }
