@@ -14,4 +14,5 @@ pub mod registry;
 pub mod road;
 pub mod solver;
 pub mod study;
+pub mod tyre;
 pub mod vehicle;
