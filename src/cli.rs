@@ -6,6 +6,7 @@ use anyhow::{bail, Context as _, Result};
 use wheelroad::fmu::package;
 use wheelroad::registry;
 
+pub mod friction;
 mod plot;
 pub mod simulate;
 

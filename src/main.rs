@@ -92,6 +92,8 @@ enum Cmd {
     PavementLoad(cli_road::PavementArgs),
     /// MIS-2 over an obstacle (MODELS.md §2, Mišún's runs); --compare runs the source's set side by side
     Obstacle(cli_obstacle::ObstacleArgs),
+    /// Tyre–road friction laws μ(V) (Lamm–Herring, Stribeck, texture); --compare: the grip source's Fig. 27; --fit: the inverted Stribeck fit
+    Friction(cli::friction::FrictionArgs),
 }
 
 /// Restores the default SIGPIPE action (the Rust runtime ignores it, so
@@ -147,5 +149,6 @@ fn run(args: Args) -> Result<()> {
         },
         Cmd::PavementLoad(a) => cli_road::pavement_cmd(&a),
         Cmd::Obstacle(a) => cli_obstacle::obstacle_cmd(&a),
+        Cmd::Friction(a) => cli::friction::friction_cmd(&a),
     }
 }

@@ -281,7 +281,7 @@ pub enum FrictionError {
     #[error("{symbol} ({key}) = {value} {unit} is not allowed: {requirement}")]
     BadConstant { key: &'static str, symbol: &'static str, value: f64, unit: &'static str, requirement: String },
     #[error(
-        "the law {law} gives mu = {mu:.6} at V = {v_kmh:.2} km/h: a grip coefficient must stay positive on 0–150 km/h"
+        "the law {law} reaches mu ≤ 0 at V = {v_kmh:.2} km/h: a grip coefficient must stay positive on 0–150 km/h"
     )]
     NonPositive { law: String, v_kmh: f64, mu: f64 },
     #[error(
