@@ -111,8 +111,7 @@ pub enum FrictionLaw {
 /// f_a(V) = 0.214 (V/100)² − 0.64 (V/100) + 0.615,   V in km/h,
 /// ```
 ///
-/// as the grip source uses it (Lamm's road-design friction curve after
-/// Herring's skid measurements). The parabola has its minimum
+/// the Lamm–Herring law as the grip source uses it. The parabola has its minimum
 /// 0.615 − 0.64²/(4·0.214) = 0.136495 at V = 149.5 km/h and rises again
 /// beyond, which is the end of the fitted range, not wet-road physics: it is
 /// held at f_a(150 km/h) = 0.1365 for V > 150 km/h (continuous there). |V|
