@@ -231,6 +231,20 @@ fn fit_recovers_the_law_of_a_csv_and_compares_with_lamm_herring() {
 }
 
 #[test]
+fn fit_reads_crlf_and_a_byte_order_mark_and_extra_columns() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("w.csv"), "\u{feff}f,run,speed_kmh\r\n0.5,a,20\r\n\r\n0.2,b,100\r\n").unwrap();
+    let (ok, out, err) = wheelroad_in(dir.path(), &["friction", "--fit", "w.csv", "--json"]);
+    assert!(ok, "{err}");
+    let v = json(&out);
+    // Two points fix the law: 1/V_s = ln(0.5/0.2)/80 km/h, μ0 = 0.5·exp(20/V_s).
+    let vs = 80.0 / 2.5f64.ln();
+    assert!((v["vs_kmh"].as_f64().unwrap() - vs).abs() < 1e-9, "{v}");
+    assert!((v["mu0"].as_f64().unwrap() - 0.5 * (20.0 / vs).exp()).abs() < 1e-12, "{v}");
+    assert!(v["mu0_se"].is_null() && v["n"] == 2, "{v}");
+}
+
+#[test]
 fn fit_refuses_bad_files() {
     let dir = tempfile::tempdir().unwrap();
     for (name, text, needle) in [

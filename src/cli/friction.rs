@@ -29,7 +29,7 @@ pub struct FrictionLawArgs {
     /// Stribeck μ0, the grip at zero speed [-] (stribeck, stribeck-simplified, texture; default 0.7)
     #[arg(long, allow_negative_numbers = true, value_name = "X")]
     pub mu0: Option<f64>,
-    /// Stribeck speed V_s [km/h] (stribeck, stribeck-simplified; default 80); with --fit: V_s fixed, μ0 alone fitted
+    /// Stribeck speed V_s [km/h] (stribeck, stribeck-simplified; default 80)
     #[arg(long = "vs-kmh", allow_negative_numbers = true, value_name = "X")]
     pub vs_kmh: Option<f64>,
     /// Exponent a [-]: of V/V_s (stribeck) or of MPD (texture); default 1
@@ -131,7 +131,7 @@ pub struct FrictionArgs {
     /// Lamm–Herring against the simplified Stribeck law (μ0 = 0.7, V_s = 80 km/h) over 0–150 km/h, the grip source's Fig. 27; always plots (--plot FILE, or friction_compare.png in --out or the current folder)
     #[arg(long, conflicts_with = "fit")]
     pub compare: bool,
-    /// The inverted Stribeck fit of a CSV file with columns speed_kmh,f (μ0 and V_s; with --vs-kmh μ0 alone)
+    /// The inverted Stribeck fit of a CSV file with columns speed_kmh,f: μ0 and V_s, or μ0 alone with --vs-kmh X (V_s fixed)
     #[arg(long, value_name = "FILE.csv")]
     pub fit: Option<PathBuf>,
     /// Folder for --compare's plot when --plot is not given
@@ -399,6 +399,7 @@ fn constants_text(law: &FrictionLaw) -> String {
 /// (any order, more columns allowed; `#` lines and blank lines skipped).
 fn read_points(path: &Path) -> Result<Vec<(usize, f64, f64)>> {
     let text = std::fs::read_to_string(path).with_context(|| format!("cannot read {}", path.display()))?;
+    let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let mut lines =
         text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let Some((hline, header)) = lines.next() else {

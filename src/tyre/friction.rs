@@ -117,6 +117,9 @@ pub enum FrictionLaw {
 /// held at f_a(150 km/h) = 0.1365 for V > 150 km/h (continuous there). |V|
 /// is used (the grip does not depend on the direction of travel).
 pub fn lamm_herring(v_kmh: f64) -> f64 {
+    if v_kmh.is_nan() {
+        return f64::NAN;
+    }
     let x = v_kmh.abs().min(LAMM_HERRING_V_MAX_KMH) / 100.0;
     0.214 * x * x - 0.64 * x + 0.615
 }
@@ -134,7 +137,9 @@ pub fn lamm_herring(v_kmh: f64) -> f64 {
 /// it at 0. |V| is used.
 pub fn stribeck(mu0: f64, vs_kmh: f64, a: f64, gamma: f64, v_kmh: f64) -> f64 {
     let v = v_kmh.abs();
-    mu0 * (-(v / vs_kmh).powf(a)).exp() + gamma * v
+    // γ = 0 adds nothing, also at V = ∞ (where 0·∞ would be NaN).
+    let linear = if gamma == 0.0 { 0.0 } else { gamma * v };
+    mu0 * (-(v / vs_kmh).powf(a)).exp() + linear
 }
 
 /// The Stribeck speed from the road texture, the grip source's Eq. 16:
@@ -352,11 +357,14 @@ impl FrictionLaw {
     /// - Simplified Stribeck: μ0·exp(−V/V_s).
     /// - Texture: μ0·exp(−V/V_s), V_s = [`texture_vs_kmh`].
     ///
-    /// A non-finite speed gives a non-finite μ (NaN), never a panic.
+    /// A NaN speed gives NaN (never a panic, never a plausible number);
+    /// an infinite speed gives the law's limit (Lamm–Herring its value at
+    /// 150 km/h, the exponentials 0).
     pub fn mu(&self, v_kmh: f64) -> Option<f64> {
         match *self {
             FrictionLaw::Constant => None,
-            _ => self.raw(v_kmh).map(|m| m.max(0.0)),
+            // The floor keeps NaN (f64::max would turn it into 0).
+            _ => self.raw(v_kmh).map(|m| if m < 0.0 { 0.0 } else { m }),
         }
     }
 
@@ -864,6 +872,22 @@ mod tests {
         // Deeper texture, slower decay.
         assert!(texture_vs_kmh(1.5, 0.7, 0.15) > texture_vs_kmh(0.5, 0.7, 0.15));
         t.validate().unwrap();
+    }
+
+    #[test]
+    fn nan_speeds_give_nan_and_infinite_speeds_the_limit() {
+        let laws = [
+            FrictionLaw::LammHerring,
+            simplified(0.7, 80.0),
+            FrictionLaw::Stribeck { mu0: 0.7, vs_kmh: 80.0, a: 1.0, gamma: 0.0 },
+            FrictionLaw::Texture { mu0: 0.7, mpd_mm: 1.0, a: 1.0, slip: 0.3 },
+        ];
+        for law in laws {
+            assert!(law.mu(f64::NAN).unwrap().is_nan(), "{law}");
+        }
+        assert_eq!(FrictionLaw::LammHerring.mu(f64::INFINITY), Some(lamm_herring(150.0)));
+        assert_eq!(laws[1].mu(f64::INFINITY), Some(0.0));
+        assert_eq!(laws[2].mu(f64::NEG_INFINITY), Some(0.0));
     }
 
     #[test]
