@@ -1089,6 +1089,25 @@ mod tests {
     }
 
     #[test]
+    fn fit_with_vs_fixed_recovers_mu0_of_noisy_data() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(27);
+        let pts: Vec<(f64, f64)> = (1..=30)
+            .map(|k| {
+                let v = 5.0 * k as f64;
+                (v, 0.45 * (-v / 80.0).exp() + 0.005 * (2.0 * rng.random::<f64>() - 1.0))
+            })
+            .filter(|p| p.1 > 0.0)
+            .collect();
+        let fit = fit_inverted_stribeck(&pts, Some(80.0)).unwrap();
+        let se = fit.mu0_se.unwrap();
+        assert!((fit.mu0 - 0.45).abs() < 4.0 * se && (fit.mu0 - 0.45).abs() < 0.01, "{fit:?}");
+        assert!(fit.rms > 0.001 && fit.rms < 0.005, "{fit:?}");
+        // The closed form is the minimum: μ0 ± δ both give a larger sum.
+        let s = |m: f64| sse(&pts, m, 1.0 / 80.0);
+        assert!(s(fit.mu0 + 1e-5) > s(fit.mu0) && s(fit.mu0 - 1e-5) > s(fit.mu0));
+    }
+
+    #[test]
     fn fit_with_vs_fixed_has_the_closed_form() {
         let speeds = [30.0, 60.0, 90.0, 120.0];
         let pts = synthetic(0.55, 80.0, &speeds);
