@@ -4,7 +4,7 @@
 //!
 //! - `fmu.rs`, `modal.rs`, `demo.rs`, `cosim.rs`, `simulate.rs`, `road.rs`
 //!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`,
-//!   `tyre.rs` (`tyre eval | curves | check`):
+//!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`:
 //!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
 //! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
 //!   embedded font; `series.rs`: simulate/cosim results, one panel per unit),
@@ -30,6 +30,7 @@ use clap::{Parser, Subcommand};
 pub mod cosim;
 pub mod demo;
 pub mod fmu;
+pub mod friction;
 pub mod modal;
 pub mod obstacle;
 pub mod pavement;
@@ -69,6 +70,8 @@ pub enum Cmd {
     Obstacle(obstacle::ObstacleArgs),
     /// Tyre forces from a .tir file (Magic Formula MF 5.2 / PAC2002): eval, curves, check
     Tyre(tyre::TyreArgs),
+    /// Tyre–road friction laws μ(V) (Lamm–Herring, Stribeck, texture); --compare: the grip source's Fig. 27; --fit: the inverted Stribeck fit
+    Friction(friction::FrictionArgs),
 }
 
 /// Runs the subcommand.
@@ -83,5 +86,6 @@ pub fn run(args: Args) -> Result<()> {
         Cmd::PavementLoad(a) => pavement::run(&a),
         Cmd::Obstacle(a) => obstacle::run(&a),
         Cmd::Tyre(a) => tyre::run(&a),
+        Cmd::Friction(a) => friction::run(&a),
     }
 }
