@@ -136,23 +136,23 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="body.mass" valueReference="0" description="Sprung mass M0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="5000.0" min="0.0"/>
+      <Real unit="kg" start="5000.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="wheel.mass" valueReference="1" description="Wheel (unsprung) mass MK" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="448.0" min="0.0"/>
+      <Real unit="kg" start="448.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="wheel.inertia" valueReference="2" description="Wheel moment of inertia JK" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="44.0" min="0.0"/>
+      <Real unit="kg.m2" start="44.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="wheel.radius" valueReference="3" description="Wheel radius R" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5" min="0.0" max="5.0"/>
+      <Real unit="m" start="0.5" min="0.05" max="5.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="suspension.k" valueReference="4" description="Suspension stiffness k0" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="141500.0" min="0.0"/>
+      <Real unit="N/m" start="141500.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="suspension.c" valueReference="5" description="Suspension damping b0 (not in the source; MODELS.md 2)" causality="parameter" variability="fixed" initial="exact">
@@ -160,7 +160,7 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="tyre.radial.k" valueReference="6" description="Tyre radial stiffness k_R" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1200000.0" min="0.0"/>
+      <Real unit="N/m" start="1200000.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="tyre.radial.c" valueReference="7" description="Tyre radial damping b_R (not in the source; MODELS.md 2)" causality="parameter" variability="fixed" initial="exact">
@@ -168,7 +168,7 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="tyre.tangential.k" valueReference="8" description="Tyre tangential stiffness k_T" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="180000.0" min="0.0"/>
+      <Real unit="N/m" start="180000.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="tyre.tangential.c" valueReference="9" description="Tyre tangential damping b_T (not in the source)" causality="parameter" variability="fixed" initial="exact">
@@ -184,11 +184,11 @@
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="drive.engine.inertia" valueReference="12" description="Engine-side inertia J_M" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="2.87" min="0.0"/>
+      <Real unit="kg.m2" start="2.87" min="0.001"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="drive.halfAxle.k" valueReference="13" description="Half-axle torsional stiffness k_HP (wheel side)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="32165.0" min="0.0"/>
+      <Real unit="N.m/rad" start="32165.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="drive.halfAxle.c" valueReference="14" description="Half-axle torsional damping b_HP (not in the source)" causality="parameter" variability="fixed" initial="exact">
@@ -196,7 +196,7 @@
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="drive.clutch.k" valueReference="15" description="Clutch-shaft torsional stiffness k_S (engine side)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m/rad" start="1000000.0" min="0.0"/>
+      <Real unit="N.m/rad" start="1000000.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="drive.clutch.c" valueReference="16" description="Clutch-shaft torsional damping b_S (not in the source)" causality="parameter" variability="fixed" initial="exact">
@@ -204,11 +204,11 @@
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="drive.ratio" valueReference="17" description="Overall gear ratio i used when drive.gear = ratio" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="20.5" min="0.0"/>
+      <Real unit="1" start="20.5" min="0.1"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="drive.referenceTorque" valueReference="18" description="Engine static torque M_ref, the reference of drive stress" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N.m" start="1000.0" min="0.0"/>
+      <Real unit="N.m" start="1000.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="vehicle.speed0" valueReference="19" description="Initial forward speed v0 (10 km/h)" causality="parameter" variability="fixed" initial="exact">
@@ -220,19 +220,19 @@
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="vehicle.standstillSpeed" valueReference="21" description="Speed v_eps below which rolling resistance and brake torque fade out: factor tanh(R*omega/v_eps)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.05" min="0.0"/>
+      <Real unit="m/s" start="0.05" min="0.001"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="solver.step" valueReference="22" description="Internal fixed integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0001" min="0.0" max="0.1"/>
+    <ScalarVariable name="solver.step" valueReference="22" description="Internal fixed integration step (RK4); at least 1e-6 s: a finer step resolves nothing more and costs 1e6 RK4 steps per simulated second" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0001" min="1e-6" max="0.1"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="road.grid.dx" valueReference="23" description="Spacing of the wheel&apos;s road grid (surface sampling, inputs)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.001" min="0.0" max="0.1"/>
+    <ScalarVariable name="road.grid.dx" valueReference="23" description="Spacing of the wheel&apos;s road grid (surface sampling, inputs); at least 0.1 mm, and the grid has at most 2e7 samples" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.001" min="0.0001" max="0.1"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="road.grid.length" valueReference="24" description="Length of the surface grid ahead of the start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="100.0" min="0.0" max="100000.0"/>
+    <ScalarVariable name="road.grid.length" valueReference="24" description="Length of the surface grid ahead of the start; at least 1 m, and the grid has at most 2e7 samples" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="100.0" min="1.0" max="100000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="drive.gear" valueReference="25" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio" causality="parameter" variability="fixed" initial="exact">
@@ -247,8 +247,8 @@
       <Enumeration declaredType="Integrator" start="1"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="solver.maxSubSteps" valueReference="28" description="Maximum internal steps per communication step (0 = unlimited); exceeding it discards the step" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0" min="0" max="1000000000"/>
+    <ScalarVariable name="solver.maxSubSteps" valueReference="28" description="Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep (about 5 s)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1000000" min="1" max="10000000"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="road.source" valueReference="29" description="Source of the road heights under the tyres" causality="parameter" variability="fixed" initial="exact">
@@ -275,12 +275,12 @@
       <Real unit="1" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="road.iso.length" valueReference="35" description="Profile length N*dx (the period of the periodic profile)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="102.4" min="0.0"/>
+    <ScalarVariable name="road.iso.length" valueReference="35" description="Profile length N*dx (the period of the periodic profile; &gt;= 1 m, N = length/dx &lt;= 1e8 samples)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="102.4" min="1.0"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="road.iso.dx" valueReference="36" description="Sample spacing dx of the generated profile" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.01" min="0.0"/>
+    <ScalarVariable name="road.iso.dx" valueReference="36" description="Sample spacing dx of the generated profile (&gt;= 0.1 mm: finer than any measured road; N = length/dx &lt;= 1e8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.01" min="0.0001"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="road.iso.nMin" valueReference="37" description="Lower band limit in cycle/m (0 = none)" causality="parameter" variability="fixed" initial="exact">
@@ -307,8 +307,8 @@
       <Real unit="m" start="0.02"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="road.surface.length" valueReference="43" description="Length of plank, pot-hole and roof; length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5" min="0.0"/>
+    <ScalarVariable name="road.surface.length" valueReference="43" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="road.surface.start" valueReference="44" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
@@ -319,20 +319,20 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="road.surface.slope" valueReference="46" description="Ramp slope |dz/dx|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0.0"/>
+    <ScalarVariable name="road.surface.slope" valueReference="46" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0001"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="road.surface.bevel" valueReference="47" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="road.surface.wavelength" valueReference="48" description="Sine wave length; start wave length of the sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.0" min="0.0"/>
+    <ScalarVariable name="road.surface.wavelength" valueReference="48" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.0" min="0.001"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="49" description="End wave length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5" min="0.0"/>
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="49" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="road.surface.waves" valueReference="50" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">

@@ -114,75 +114,75 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="body.mass" valueReference="0" description="Sprung mass m1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="22950.0" min="0.0"/>
+      <Real unit="kg" start="22950.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="body.pitchInertia" valueReference="1" description="Sprung mass pitch inertia I_y1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="62298.0" min="0.0"/>
+      <Real unit="kg.m2" start="62298.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="body.rollInertia" valueReference="2" description="Sprung mass roll inertia I_x1" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="22950.0" min="0.0"/>
+      <Real unit="kg.m2" start="22950.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="wheel.frontRight.mass" valueReference="3" description="Front right wheel mass m2" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="455.0" min="0.0"/>
+      <Real unit="kg" start="455.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="wheel.frontLeft.mass" valueReference="4" description="Front left wheel mass m3" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="455.0" min="0.0"/>
+      <Real unit="kg" start="455.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="bogie.right.mass" valueReference="5" description="Right bogie axle mass m4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1070.0" min="0.0"/>
+      <Real unit="kg" start="1070.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="bogie.left.mass" valueReference="6" description="Left bogie axle mass m5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="1070.0" min="0.0"/>
+      <Real unit="kg" start="1070.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="bogie.right.pitchInertia" valueReference="7" description="Right bogie pitch inertia I_y4" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="466.0" min="0.0"/>
+      <Real unit="kg.m2" start="466.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="bogie.left.pitchInertia" valueReference="8" description="Left bogie pitch inertia I_y5" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg.m2" start="466.0" min="0.0"/>
+      <Real unit="kg.m2" start="466.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="geometry.a" valueReference="9" description="Geometry a: centre of gravity to front axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="3.135" min="0.0"/>
+      <Real unit="m" start="3.135" min="0.01"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="geometry.b" valueReference="10" description="Geometry b: centre of gravity to bogie centre" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1.075" min="0.0"/>
+      <Real unit="m" start="1.075" min="0.01"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="geometry.c" valueReference="11" description="Geometry c: bogie centre to each bogie axle" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.66" min="0.0"/>
+      <Real unit="m" start="0.66" min="0.01"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="geometry.d" valueReference="12" description="Geometry d: half track, front" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.993" min="0.0"/>
+      <Real unit="m" start="0.993" min="0.01"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="geometry.e" valueReference="13" description="Geometry e: half track, rear" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.973" min="0.0"/>
+      <Real unit="m" start="0.973" min="0.01"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="suspension.frontRight.k" valueReference="14" description="Stiffness k1 of the front right suspension (spring 1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="143716.5" min="0.0"/>
+      <Real unit="N/m" start="143716.5" min="1.0"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="suspension.frontLeft.k" valueReference="15" description="Stiffness k2 of the front left suspension (spring 2)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="143716.5" min="0.0"/>
+      <Real unit="N/m" start="143716.5" min="1.0"/>
     </ScalarVariable>
     <!-- index 17 -->
     <ScalarVariable name="suspension.rearRight.k" valueReference="16" description="Stiffness k3 of the rear right suspension (spring 3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="761256.0" min="0.0"/>
+      <Real unit="N/m" start="761256.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 18 -->
     <ScalarVariable name="suspension.rearLeft.k" valueReference="17" description="Stiffness k4 of the rear left suspension (spring 4)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="761256.0" min="0.0"/>
+      <Real unit="N/m" start="761256.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="suspension.frontRight.c" valueReference="18" description="Damping c1 of the front right suspension (spring 1) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
@@ -202,27 +202,27 @@
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="tyre.frontRight.k" valueReference="22" description="Radial stiffness k5 of the front right tyre (spring 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1275300.0" min="0.0"/>
+      <Real unit="N/m" start="1275300.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="tyre.frontLeft.k" valueReference="23" description="Radial stiffness k6 of the front left tyre (spring 6)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="1275300.0" min="0.0"/>
+      <Real unit="N/m" start="1275300.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 25 -->
     <ScalarVariable name="tyre.rearRight1.k" valueReference="24" description="Radial stiffness k7 of the rear right tyre, leading bogie axle (spring 7)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2511360.0" min="0.0"/>
+      <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="tyre.rearRight2.k" valueReference="25" description="Radial stiffness k8 of the rear right tyre, trailing bogie axle (spring 8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2511360.0" min="0.0"/>
+      <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="tyre.rearLeft1.k" valueReference="26" description="Radial stiffness k9 of the rear left tyre, leading bogie axle (spring 9)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2511360.0" min="0.0"/>
+      <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 28 -->
     <ScalarVariable name="tyre.rearLeft2.k" valueReference="27" description="Radial stiffness k10 of the rear left tyre, trailing bogie axle (spring 10)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N/m" start="2511360.0" min="0.0"/>
+      <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 29 -->
     <ScalarVariable name="tyre.frontRight.c" valueReference="28" description="Radial damping c5 of the front right tyre (spring 5) (not in the source)" causality="parameter" variability="fixed" initial="exact">
@@ -253,12 +253,12 @@
       <Real unit="m" start="4.87"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="solver.step" valueReference="35" description="Internal fixed integration step h_int (MODELS.md section 5)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" start="0.0005" min="0.0" max="0.1"/>
+    <ScalarVariable name="solver.step" valueReference="35" description="Internal fixed integration step h_int; at least 1e-6 s: a finer step resolves nothing more and costs 1e6 RK4 steps per simulated second" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0005" min="1e-6" max="0.1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="solver.maxSubSteps" valueReference="36" description="Maximum internal steps per communication step (0 = unlimited); exceeding it discards the step" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0" min="0" max="1000000000"/>
+    <ScalarVariable name="solver.maxSubSteps" valueReference="36" description="Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1000000" min="1" max="10000000"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="tyre.contactLaw" valueReference="37" description="Vertical tyre contact law (unilateral: lift-off; bilateral: linear)" causality="parameter" variability="fixed" initial="exact">
@@ -289,12 +289,12 @@
       <Real unit="1" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="road.iso.length" valueReference="44" description="Profile length N*dx (the period of the periodic profile)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="102.4" min="0.0"/>
+    <ScalarVariable name="road.iso.length" valueReference="44" description="Profile length N*dx (the period of the periodic profile; &gt;= 1 m, N = length/dx &lt;= 1e8 samples)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="102.4" min="1.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="road.iso.dx" valueReference="45" description="Sample spacing dx of the generated profile" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.01" min="0.0"/>
+    <ScalarVariable name="road.iso.dx" valueReference="45" description="Sample spacing dx of the generated profile (&gt;= 0.1 mm: finer than any measured road; N = length/dx &lt;= 1e8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.01" min="0.0001"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="road.iso.nMin" valueReference="46" description="Lower band limit in cycle/m (0 = none)" causality="parameter" variability="fixed" initial="exact">
@@ -321,8 +321,8 @@
       <Real unit="m" start="0.02"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="road.surface.length" valueReference="52" description="Length of plank, pot-hole and roof; length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5" min="0.0"/>
+    <ScalarVariable name="road.surface.length" valueReference="52" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="road.surface.start" valueReference="53" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
@@ -333,20 +333,20 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="road.surface.slope" valueReference="55" description="Ramp slope |dz/dx|" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0.0"/>
+    <ScalarVariable name="road.surface.slope" valueReference="55" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0001"/>
     </ScalarVariable>
     <!-- index 57 -->
     <ScalarVariable name="road.surface.bevel" valueReference="56" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="road.surface.wavelength" valueReference="57" description="Sine wave length; start wave length of the sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="2.0" min="0.0"/>
+    <ScalarVariable name="road.surface.wavelength" valueReference="57" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.0" min="0.001"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="58" description="End wave length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.5" min="0.0"/>
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="58" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 60 -->
     <ScalarVariable name="road.surface.waves" valueReference="59" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">

@@ -154,8 +154,6 @@ pub enum Kind<M> {
         start: Option<f64>,
         min: Option<f64>,
         max: Option<f64>,
-        /// Reject 0 as well as values below `min` (e.g. masses): FMI's min is inclusive.
-        positive: bool,
         get: GetReal<M>,
         set: Option<SetReal<M>>,
         /// `get` (and `set`, if any) are [`slot_get`]/[`slot_set`]: the value
@@ -312,7 +310,6 @@ impl<M> Table<M> {
             start: None,
             min: None,
             max: None,
-            positive: false,
             get,
             set: None,
             slot: false,
@@ -382,20 +379,19 @@ impl<M> Table<M> {
     }
 
     /// Sets a Real variable by name in plain Rust (studies, tests), with the
-    /// single-value checks the export layer applies: finite, min, max, and
-    /// strictly positive where the row says so.
+    /// single-value checks the export layer applies: finite, min, max (both
+    /// inclusive, as FMI's: the table's range is the accepted range).
     pub fn set_real(&self, m: &mut M, name: &str, x: f64) -> Result<(), String> {
         let (_, v) = self.by_name(name).ok_or_else(|| format!("there is no variable {name}"))?;
-        let Kind::Real { set: Some(set), min, max, positive, unit, .. } = v.kind else {
+        let Kind::Real { set: Some(set), min, max, unit, .. } = v.kind else {
             return Err(format!("{name} is not a settable Real variable"));
         };
         if !x.is_finite() {
             return Err(format!("{name} = {x} is not a finite number"));
         }
         if let Some(lo) = min {
-            if x < lo || (positive && x <= lo) {
-                let rel = if positive { ">" } else { ">=" };
-                return Err(format!("{name} = {x} {unit} is out of range: it must be {rel} {lo} {unit}"));
+            if x < lo {
+                return Err(format!("{name} = {x} {unit} is out of range: it must be >= {lo} {unit}"));
             }
         }
         if let Some(hi) = max {
@@ -489,14 +485,13 @@ fn set_real_field<M>(
         &mut Option<f64>,
         &mut Option<f64>,
         &mut Option<f64>,
-        &mut bool,
         &mut Option<&'static str>,
         &mut Option<SetReal<M>>,
         &mut bool,
     ),
 ) {
-    if let Kind::Real { start, min, max, positive, display_unit, set, slot, .. } = &mut v.kind {
-        f(start, min, max, positive, display_unit, set, slot);
+    if let Kind::Real { start, min, max, display_unit, set, slot, .. } = &mut v.kind {
+        f(start, min, max, display_unit, set, slot);
     }
 }
 
@@ -510,7 +505,7 @@ impl<'a, M> RealBuilder<'a, M> {
         v.causality = Causality::Parameter;
         v.variability = variability;
         v.initial = Some(Initial::Exact);
-        set_real_field(v, |st, _, _, _, _, s, slot| {
+        set_real_field(v, |st, _, _, _, s, slot| {
             *st = Some(start);
             *s = Some(set);
             *slot = false; // a setter of its own: not a plain slot
@@ -523,7 +518,7 @@ impl<'a, M> RealBuilder<'a, M> {
         v.causality = Causality::Input;
         v.variability = Variability::Continuous;
         v.initial = None;
-        set_real_field(v, |st, _, _, _, _, s, slot| {
+        set_real_field(v, |st, _, _, _, s, slot| {
             *st = Some(start);
             *s = Some(set);
             *slot = false; // a setter of its own: not a plain slot
@@ -539,19 +534,11 @@ impl<'a, M> RealBuilder<'a, M> {
         self
     }
     pub fn min(mut self, m: f64) -> Self {
-        set_real_field(self.var(), |_, mn, _, _, _, _, _| *mn = Some(m));
+        set_real_field(self.var(), |_, mn, _, _, _, _| *mn = Some(m));
         self
     }
     pub fn max(mut self, m: f64) -> Self {
-        set_real_field(self.var(), |_, _, mx, _, _, _, _| *mx = Some(m));
-        self
-    }
-    /// Strictly positive: min 0 in the XML, and 0 itself is rejected.
-    pub fn positive(mut self) -> Self {
-        set_real_field(self.var(), |_, mn, _, p, _, _, _| {
-            *mn = Some(0.0);
-            *p = true;
-        });
+        set_real_field(self.var(), |_, _, mx, _, _, _| *mx = Some(m));
         self
     }
     /// Non-negative: min 0.
@@ -559,7 +546,7 @@ impl<'a, M> RealBuilder<'a, M> {
         self.min(0.0)
     }
     pub fn display_unit(mut self, d: &'static str) -> Self {
-        set_real_field(self.var(), |_, _, _, _, du, _, _| *du = Some(d));
+        set_real_field(self.var(), |_, _, _, du, _, _| *du = Some(d));
         self
     }
     pub fn arg(mut self, a: usize) -> Self {
@@ -595,7 +582,7 @@ impl<M: Model> Table<M> {
         slot: usize,
     ) -> RealBuilder<'_, M> {
         let mut b = self.real(name, description, unit, slot_get::<M>).arg(slot);
-        set_real_field(b.var(), |_, _, _, _, _, _, sl| *sl = true);
+        set_real_field(b.var(), |_, _, _, _, _, sl| *sl = true);
         b
     }
 }
@@ -606,9 +593,9 @@ impl<M: Model> RealBuilder<'_, M> {
     /// and read by the row's own getter).
     pub fn input_slot(mut self, start: f64) -> Self {
         let mut was_slot = false;
-        set_real_field(self.var(), |_, _, _, _, _, _, sl| was_slot = *sl);
+        set_real_field(self.var(), |_, _, _, _, _, sl| was_slot = *sl);
         let mut b = self.input(start, slot_set::<M>);
-        set_real_field(b.var(), |_, _, _, _, _, _, sl| *sl = was_slot);
+        set_real_field(b.var(), |_, _, _, _, _, sl| *sl = was_slot);
         b
     }
 }

@@ -4,6 +4,24 @@
 //! §5: "fixed-step RK4 … RK4 is fine as the default"), over a state of fixed
 //! size `N` held in a stack array: no heap allocation per step.
 
+/// Smallest internal step `solver.step` [s]: 1 µs. For the fixed-step models
+/// (Mis2, Tatra815): their fastest modes (wheel hop and drive-line torsion,
+/// at most a few 100 Hz with physical parameters) are resolved by RK4 with
+/// steps of 1e-4 s; below 1 µs a step only costs time: 1 s of simulated
+/// time takes 1e6 RK4 steps (about half a second for Mis2) at the bound.
+pub const MIN_SOLVER_STEP: f64 = 1e-6;
+
+/// Default of `solver.maxSubSteps`: 1e6 internal steps per communication
+/// step (at most about 0.5 s of work; a communication step of 100 s at
+/// Mis2's default solver.step of 1e-4 s, 500 s at Tatra815's 5e-4 s). A
+/// normal run never reaches it; a longer step is discarded (fmi2Discard at the last internal step reached).
+pub const DEFAULT_MAX_SUB_STEPS: i32 = 1_000_000;
+
+/// Largest `solver.maxSubSteps`: 1e7 internal steps (about 5 s of work in
+/// one fmi2DoStep, which no importer can interrupt; FMI 2.0 fmi2DoStep: a
+/// step the FMU cannot complete is discarded, fmi2Discard).
+pub const MAX_MAX_SUB_STEPS: i32 = 10_000_000;
+
 /// One step of the classical Runge–Kutta method of order 4 for
 /// `y' = f(t, y)`, advancing `y` from `t` to `t + h` in place.
 ///

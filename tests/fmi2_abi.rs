@@ -451,11 +451,11 @@ fn bad_values_are_refused_and_change_nothing() {
 
     // Non-physical parameters, each named with its value in the log.
     for (name, value, words) in [
-        ("body.mass", 0.0, "must be > 0"),
-        ("body.mass", -5.0, "must be > 0"),
-        ("tyre.rearRight1.k", -1.0, "must be > 0"),
+        ("body.mass", 0.0, "must be >= 1 kg"),
+        ("body.mass", -5.0, "must be >= 1 kg"),
+        ("tyre.rearRight1.k", -1.0, "must be >= 1 N/m"),
         ("suspension.frontLeft.c", -10.0, "must be >= 0"),
-        ("solver.step", 0.0, "must be > 0"),
+        ("solver.step", 0.0, "must be >= 0.000001 s"),
         ("geometry.a", f64::NAN, "not a finite number"),
         ("vehicle.speed", -1.0, "must be >= 0"),
     ] {
@@ -778,9 +778,9 @@ fn mis2_set_int(i: &Inst, name: &str, v: i32) -> fmi2Status {
 #[test]
 fn mis2_refuses_non_physical_parameters_by_name() {
     for (name, value, words) in [
-        ("wheel.radius", 0.0, "must be > 0"),
-        ("drive.ratio", 0.0, "must be > 0"),
-        ("tyre.radial.k", -1.0, "must be > 0"),
+        ("wheel.radius", 0.0, "must be >= 0.05 m"),
+        ("drive.ratio", 0.0, "must be >= 0.1"),
+        ("tyre.radial.k", -1.0, "must be >= 1 N/m"),
         ("suspension.c", -10.0, "must be >= 0"),
         ("vehicle.speed0", -1.0, "must be >= 0"),
         ("body.mass", f64::NAN, "not a finite number"),

@@ -236,12 +236,12 @@ fn bad_road_values_are_errors_naming_the_variable() {
     };
     // Checked where set (the old value is kept).
     for (name, value, needle) in [
-        ("road.iso.dx", Value::Real(-0.01), "must be > 0"),
-        ("road.iso.length", Value::Real(0.0), "must be > 0"),
+        ("road.iso.dx", Value::Real(-0.01), "must be >= 0.0001 m"),
+        ("road.iso.length", Value::Real(0.0), "must be >= 1 m"),
         ("road.iso.correlation", Value::Real(1.5), "<= 1"),
         ("road.iso.correlation", Value::Real(-1.01), ">= -1"),
         ("road.iso.seed", Value::Integer(-1), "out of range"),
-        ("road.surface.length", Value::Real(-2.0), "must be > 0"),
+        ("road.surface.length", Value::Real(-2.0), "must be >= 0.001 m"),
         ("road.iso.waviness", Value::Real(f64::NAN), "not a finite number"),
     ] {
         let inst = fresh();
@@ -262,7 +262,10 @@ fn bad_road_values_are_errors_naming_the_variable() {
             ],
             "road.iso.nMax",
         ),
-        (vec![("road.source", s("iso8608")), ("road.iso.length", Value::Real(0.02))], "road.iso.length"),
+        (
+            vec![("road.source", s("iso8608")), ("road.iso.length", Value::Real(1.0)), ("road.iso.dx", Value::Real(0.5))],
+            "road.iso.length",
+        ),
         (
             vec![
                 ("road.source", s("surface")),

@@ -174,8 +174,8 @@ fn plots_png_and_svg() {
 fn bad_start_values() {
     let cases: [(&str, &[&str]); 6] = [
         ("body.mas=1", &["no variable \"body.mas\"; did you mean body.mass?"]),
-        ("body.mass=-1", &["body.mass", "-1 kg", "at least 0 kg"]),
-        ("vehicle.speed=1000", &["vehicle.speed", "1000 m/s", "[0, 100] m/s"]),
+        ("body.mass=-1", &["body.mass", "-1 kg", "at least 1 kg"]),
+        ("vehicle.speed=1000", &["vehicle.speed", "1000 m/s", "in [0, 100] m/s"]),
         ("tyre.contactLaw=sticky", &["tyre.contactLaw", "\"sticky\" is not one of unilateral, bilateral"]),
         ("tyre.frontLeft.Fz=3", &["tyre.frontLeft.Fz is an output and cannot be set"]),
         ("body.mass", &["expected NAME=VALUE"]),

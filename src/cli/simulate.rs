@@ -261,12 +261,13 @@ fn start_value(md: &ModelDescription, arg: &str) -> Result<(String, Value)> {
     if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
         let unit = md.effective_unit(v).map(|u| format!(" {u}")).unwrap_or_default();
         let r = match (min, max) {
-            (Some(a), Some(b)) => format!("[{a}, {b}]{unit}"),
+            (Some(a), Some(b)) => format!("in [{a}, {b}]{unit}"),
             (Some(a), None) => format!("at least {a}{unit}"),
             (None, Some(b)) => format!("at most {b}{unit}"),
             (None, None) => unreachable!("a bound was violated"),
         };
-        bail!("--set {arg}: {text}{unit} is out of range for {name}: it must be {r}");
+        let why = v.description.as_deref().map(|d| format!(" ({name}: {d})")).unwrap_or_default();
+        bail!("--set {arg}: {text}{unit} is out of range for {name}: it must be {r}{why}");
     }
     Ok((name.to_owned(), value))
 }

@@ -226,8 +226,8 @@ struct FastReal<M> {
     /// `slot_get`/`slot_set`): such rows can be planned.
     slot: bool,
     /// `[lo, hi]` of the values accepted [before initialization ends, while
-    /// stepping]: the variable's range narrowed to finite numbers (and
-    /// above `min` for strictly positive ones), NaN when the variable cannot
+    /// stepping]: the variable's range (min and max inclusive, as in the
+    /// XML) narrowed to finite numbers, NaN when the variable cannot
     /// be set in that phase. So one test `lo <= x && x <= hi` checks that the
     /// variable is settable, the value finite and in range (NaN fails it).
     accept: [[f64; 2]; 2],
@@ -241,13 +241,8 @@ impl<M> FastReal<M> {
     fn of(v: &crate::model::VarDef<M>) -> FastReal<M> {
         let stepping = SetPhase { stepping: true, state: State::StepComplete };
         match &v.kind {
-            Kind::Real { get, set, min, max, positive, slot, .. } => {
-                let lo = match min {
-                    Some(lo) if *positive => lo.next_up(),
-                    Some(lo) => *lo,
-                    None => f64::NEG_INFINITY,
-                }
-                .max(f64::MIN);
+            Kind::Real { get, set, min, max, slot, .. } => {
+                let lo = min.unwrap_or(f64::NEG_INFINITY).max(f64::MIN);
                 let hi = max.unwrap_or(f64::INFINITY).min(f64::MAX);
                 let accept = |stepping| match (set, settable_now(v, SetPhase { stepping, state: State::StepComplete }))
                 {
@@ -445,16 +440,15 @@ impl<M: Model> ErasedModel for Erased<M> {
         let Erased { model, table, .. } = self;
         let v = table.vars.get(vr as usize).ok_or_else(|| format!("unknown value reference {vr}"))?;
         match v.kind {
-            Kind::Real { set: Some(set), min, max, positive, unit, .. } => {
+            Kind::Real { set: Some(set), min, max, unit, .. } => {
                 let name = &v.name;
                 if !x.is_finite() {
                     return Err(format!("value {x} for \"{name}\" (vr {vr}) is not a finite number"));
                 }
                 if let Some(lo) = min {
-                    if x < lo || (positive && x <= lo) {
-                        let rel = if positive { ">" } else { ">=" };
+                    if x < lo {
                         return Err(format!(
-                            "value {x} {unit} for \"{name}\" (vr {vr}) is out of range: it must be {rel} {lo} {unit}"
+                            "value {x} {unit} for \"{name}\" (vr {vr}) is out of range: it must be >= {lo} {unit}"
                         ));
                     }
                 }

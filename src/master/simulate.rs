@@ -639,7 +639,12 @@ fn apply_start_values(
     Ok(())
 }
 
-/// The start, stop, output interval and tolerance fmpy's `simulate_fmu` would use.
+/// Most communication steps a run may have (`(stop − start)/step`): 1e7,
+/// i.e. 1e7 fmi2DoStep calls and result rows (80 MB a recorded variable).
+pub const MAX_STEPS: f64 = 1e7;
+
+/// The start, stop, output interval and tolerance fmpy's `simulate_fmu`
+/// would use; more than [`MAX_STEPS`] communication steps are refused.
 pub fn resolve_times(md: &ModelDescription, o: &SimOptions) -> Result<(f64, f64, f64, Option<f64>), MasterError> {
     let de = md.default_experiment.clone().unwrap_or_default();
     let start = o.start.or(de.start_time).unwrap_or(0.0);
@@ -664,6 +669,16 @@ pub fn resolve_times(md: &ModelDescription, o: &SimOptions) -> Result<(f64, f64,
     };
     if !(step > 0.0 && step.is_finite()) {
         return Err(MasterError::Argument(format!("the output interval {step:?} must be positive and finite")));
+    }
+    let steps = ((stop - start) / step).ceil();
+    if steps > MAX_STEPS {
+        return Err(MasterError::Argument(format!(
+            "stop - start = {} s in steps of {step} s are {steps:e} communication steps, more than {MAX_STEPS:e}: \
+             each is one fmi2DoStep and one result row (8 bytes a recorded variable: {:.1} GB for 40 variables \
+             here); give a larger step or a shorter run",
+            stop - start,
+            steps * 320.0 / 1e9
+        )));
     }
     Ok((start, stop, step, tolerance))
 }

@@ -250,6 +250,7 @@ impl RoadSpec {
     }
 
     fn validate(&self) -> Result<()> {
+        use crate::road::source::MAX_SAMPLES;
         let bad = |m: String| Err(RoadError::Invalid(m));
         if !(self.s0 >= 0.0 && self.s0.is_finite()) {
             return bad(format!("S(Ω0) = {} must be ≥ 0", self.s0));
@@ -265,6 +266,16 @@ impl RoadSpec {
         }
         if self.samples() < 4 {
             return bad(format!("length/dx = {} gives fewer than 4 samples", self.length / self.dx));
+        }
+        let n = (self.length / self.dx).round();
+        if n > MAX_SAMPLES {
+            return bad(format!(
+                "length/dx = {} m / {} m gives N = {n:e} samples, more than {MAX_SAMPLES:e}: a profile of N samples \
+                 takes 8·N bytes a track ({:.1} GB here) and its FFT several times that; raise dx or shorten the length",
+                self.length,
+                self.dx,
+                8.0 * n * self.tracks as f64 / 1e9
+            ));
         }
         if self.tracks != 1 && self.tracks != 2 {
             return bad(format!("tracks = {} must be 1 or 2", self.tracks));

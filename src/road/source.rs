@@ -20,20 +20,20 @@
 //! | `road.iso.seed` | Integer ≥ 0 | – | 1 | seed of the ChaCha20 phase stream ([`super::iso8608`]) |
 //! | `road.iso.correlation` | Real [−1, 1] | 1 | 0 | R: z_right = R·z_left + √(1−R²)·z_indep |
 //! | `road.iso.coherenceWaveNumber` | Real ≥ 0 | rad/m | 0 | Ω_c of the wave-number dependent coherence γ(Ω) = exp(−Ω/Ω_c) instead of R; 0 = constant R |
-//! | `road.iso.length` | Real > 0 | m | 102.4 | profile length (period) N·Δx, N = round(length/dx) |
-//! | `road.iso.dx` | Real > 0 | m | 0.01 | sample spacing Δx |
+//! | `road.iso.length` | Real ≥ 1 | m | 102.4 | profile length (period) N·Δx, N = round(length/dx) |
+//! | `road.iso.dx` | Real ≥ 1e-4 | m | 0.01 | sample spacing Δx |
 //! | `road.iso.nMin` | Real ≥ 0 | 1/m | 0 | lower band limit [cycle/m], 0 = none |
 //! | `road.iso.nMax` | Real ≥ 0 | 1/m | 0 | upper band limit [cycle/m], 0 = none (the grid's N/2 − 1) |
 //! | `road.iso.contactLength` | Real ≥ 0 | m | 0 | tyre contact-length filter (moving average), 0 = point contact |
 //! | `road.surface.type` | Enumeration `SurfaceType` | – | `step` | flat, step, rampUp, rampDown, plank, potHole, roof, sine, sineSweep |
 //! | `road.surface.height` | Real | m | 0.02 | step/ramp/plank/roof height, pot-hole depth, sine amplitude |
-//! | `road.surface.length` | Real > 0 | m | 0.5 | plank/pot-hole/roof length, sweep length |
+//! | `road.surface.length` | Real ≥ 1e-3 | m | 0.5 | plank/pot-hole/roof length, sweep length |
 //! | `road.surface.start` | Real | m | 10 | start x0 of the obstacle (edge of a step) |
 //! | `road.surface.offset` | Real | m | 0 | height offset added everywhere |
-//! | `road.surface.slope` | Real > 0 | 1 | 0.1 | ramp slope |dz/dx| (rampUp rises, rampDown falls) |
+//! | `road.surface.slope` | Real ≥ 1e-4 | 1 | 0.1 | ramp slope |dz/dx| (rampUp rises, rampDown falls) |
 //! | `road.surface.bevel` | Real ≥ 0 | m | 0 | plank edge (bevel) length, 0 = vertical edges |
-//! | `road.surface.wavelength` | Real > 0 | m | 2 | sine wave length; sweep start wave length |
-//! | `road.surface.wavelengthEnd` | Real > 0 | m | 0.5 | sweep end wave length |
+//! | `road.surface.wavelength` | Real ≥ 1e-3 | m | 2 | sine wave length; sweep start wave length |
+//! | `road.surface.wavelengthEnd` | Real ≥ 1e-3 | m | 0.5 | sweep end wave length |
 //! | `road.surface.waves` | Real ≥ 0 | 1 | 0 | number of sine waves, 0 = endless |
 //! | `road.surface.frictionScale` | Real ≥ 0 | 1 | 1 | friction scale μ_s of the surface |
 //! | `road.surface.tracks` | Enumeration `SurfaceTracks` | – | `both` | which tracks carry the surface (the other is flat at the offset) |
@@ -133,6 +133,15 @@ pub enum Source {
 
 /// Largest N = round(length/dx) an `iso8608` road may have (≈ 1.6 GB for two tracks).
 pub const MAX_SAMPLES: f64 = 1e8;
+
+/// Smallest sample spacing of a road (`road.iso.dx`, Mis2's `road.grid.dx`):
+/// 0.1 mm, ten times finer than a profilometer's 1 mm; a finer grid only
+/// costs memory and time (N = length/dx samples).
+pub const MIN_DX: f64 = 1e-4;
+
+/// Smallest length of an obstacle or a wave (`road.surface.length`,
+/// `wavelength`, `wavelengthEnd`): 1 mm.
+pub const MIN_LENGTH: f64 = 1e-3;
 
 /// `road.iso.*`.
 #[derive(Clone, Debug, PartialEq)]
@@ -296,8 +305,18 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
             "1",
             Bound::Range(-1.0, 1.0),
         ),
-        ("length", "Profile length N*dx (the period of the periodic profile)", "m", Bound::Positive),
-        ("dx", "Sample spacing dx of the generated profile", "m", Bound::Positive),
+        (
+            "length",
+            "Profile length N*dx (the period of the periodic profile; >= 1 m, N = length/dx <= 1e8 samples)",
+            "m",
+            Bound::AtLeast(1.0),
+        ),
+        (
+            "dx",
+            "Sample spacing dx of the generated profile (>= 0.1 mm: finer than any measured road; N = length/dx <= 1e8)",
+            "m",
+            Bound::AtLeast(MIN_DX),
+        ),
         ("nMin", "Lower band limit in cycle/m (0 = none)", "1/m", Bound::NonNegative),
         ("nMax", "Upper band limit in cycle/m (0 = none: the grid's limit)", "1/m", Bound::NonNegative),
         (
@@ -335,13 +354,13 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
     });
     let rows: [Row; 10] = [
         ("height", "Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude", "m", Bound::Free),
-        ("length", "Length of plank, pot-hole and roof; length of the sine sweep", "m", Bound::Positive),
+        ("length", "Length of plank, pot-hole and roof; length of the sine sweep (>= 1 mm)", "m", Bound::AtLeast(MIN_LENGTH)),
         ("start", "Start x0 of the obstacle (the edge of a step)", "m", Bound::Free),
         ("offset", "Height offset of the surface", "m", Bound::Free),
-        ("slope", "Ramp slope |dz/dx|", "1", Bound::Positive),
+        ("slope", "Ramp slope |dz/dx| (>= 1e-4: a flatter ramp is a flat road)", "1", Bound::AtLeast(1e-4)),
         ("bevel", "Plank edge (bevel) length (0 = vertical edges)", "m", Bound::NonNegative),
-        ("wavelength", "Sine wave length; start wave length of the sweep", "m", Bound::Positive),
-        ("wavelengthEnd", "End wave length of the sine sweep", "m", Bound::Positive),
+        ("wavelength", "Sine wave length; start wave length of the sweep (>= 1 mm)", "m", Bound::AtLeast(MIN_LENGTH)),
+        ("wavelengthEnd", "End wave length of the sine sweep (>= 1 mm)", "m", Bound::AtLeast(MIN_LENGTH)),
         ("waves", "Number of sine waves (0 = endless)", "1", Bound::NonNegative),
         ("frictionScale", "Friction scale factor mu_s of the surface", "1", Bound::NonNegative),
     ];
@@ -417,7 +436,9 @@ fn real_rows<M>(
 enum Bound {
     Free,
     NonNegative,
-    Positive,
+    /// min only (inclusive, as FMI's `min`): for a parameter that must be
+    /// > 0, the smallest value that still makes sense physically.
+    AtLeast(f64),
     Range(f64, f64),
 }
 
@@ -426,7 +447,7 @@ impl Bound {
         match self {
             Bound::Free => row,
             Bound::NonNegative => row.non_negative(),
-            Bound::Positive => row.positive(),
+            Bound::AtLeast(lo) => row.min(lo),
             Bound::Range(lo, hi) => row.min(lo).max(hi),
         };
     }
@@ -569,8 +590,11 @@ impl RoadConfig {
                 let n = (c.length / c.dx).round();
                 if !(4.0..=MAX_SAMPLES).contains(&n) {
                     return Err(format!(
-                        "road.iso.length / road.iso.dx = {} / {} gives N = {n} samples: N must be in [4, {MAX_SAMPLES:e}]",
-                        c.length, c.dx
+                        "road.iso.length / road.iso.dx = {} m / {} m gives N = {n} samples: N must be in [4, {MAX_SAMPLES:e}] \
+                         (two tracks of N samples take 16·N bytes, {:.2} GB here, and their FFT a multiple of that)",
+                        c.length,
+                        c.dx,
+                        16.0 * n / 1e9
                     ));
                 }
                 if !(-1.0..=1.0).contains(&c.correlation) {

@@ -39,11 +39,16 @@
 use crate::model::{Kind, Model};
 use crate::road::iso8608::{generate, RoadClass, RoadSpec};
 use crate::road::source;
+use crate::solver::MIN_SOLVER_STEP;
 use crate::road::{Profile, Track};
 use crate::vehicle::tatra815::{Tatra815, TYRES};
 
 /// The track each tyre runs on (tyre order of [`TYRES`]).
 pub use crate::vehicle::tatra815::TYRE_TRACK;
+
+/// Most RK4 steps a study may take over all its classes: 2e8, about 40 s
+/// for Tatra815 (≈ 0.2 µs a step); more is refused before anything runs.
+pub const MAX_RK4_STEPS: f64 = 2e8;
 
 /// Settings of the study.
 #[derive(Debug, Clone, PartialEq)]
@@ -106,8 +111,36 @@ impl Config {
         if !(self.contact_length.is_finite() && self.contact_length >= 0.0) {
             return Err(format!("contact length {} m must be >= 0", self.contact_length));
         }
-        if !(self.solver_step.is_finite() && self.solver_step > 0.0) {
-            return Err(format!("solver step {} s must be positive", self.solver_step));
+        if !(self.solver_step.is_finite() && self.solver_step >= MIN_SOLVER_STEP && self.solver_step <= 0.1) {
+            return Err(format!(
+                "solver step {} s is out of range: it must be in [{MIN_SOLVER_STEP:e}, 0.1] s (the model's solver.step)",
+                self.solver_step
+            ));
+        }
+        if !(self.dx >= source::MIN_DX) {
+            return Err(format!("dx = {} m is too fine: it must be >= {} m (road.iso.dx)", self.dx, source::MIN_DX));
+        }
+        if self.samples as f64 > source::MAX_SAMPLES {
+            return Err(format!(
+                "{} samples per track are too many: at most {:e} (two tracks of N samples take 16·N bytes)",
+                self.samples,
+                source::MAX_SAMPLES
+            ));
+        }
+        // The work: N communication steps of h = dx/v per class, each of
+        // ⌈h/solver_step⌉ RK4 steps (about 0.2 µs each for Tatra815).
+        let per_step = (self.step() / self.solver_step - 1e-9).ceil().max(1.0);
+        let work = self.classes.len() as f64 * self.samples as f64 * per_step;
+        if work > MAX_RK4_STEPS {
+            return Err(format!(
+                "{} classes × {} samples × {per_step} RK4 steps per sample (h = dx/v = {} s, solver step {} s) = {work:e} \
+                 RK4 steps, more than {MAX_RK4_STEPS:e} (a minute or more of computing): use fewer samples, a coarser \
+                 dx or a longer solver step",
+                self.classes.len(),
+                self.samples,
+                self.step(),
+                self.solver_step
+            ));
         }
         Ok(())
     }

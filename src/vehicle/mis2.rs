@@ -99,7 +99,7 @@ use crate::model::{
 };
 use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
-use crate::solver::rk4_step;
+use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::vehicle::tatra815::{G, INTEGRATOR};
 
 /// Gear (parameter `drive.gear`): Mišún's 3rd and 5th gear, or any ratio.
@@ -130,13 +130,19 @@ pub static TYRE_LAW: EnumType = EnumType {
 // Parameters: one table of Real parameters (index, name, unit, default, rule)
 // ---------------------------------------------------------------------------
 
-/// How a Real parameter is checked where it is set.
+/// How a Real parameter is checked where it is set: the XML's `min`
+/// (inclusive, as FMI's), or no lower bound. A parameter that must be > 0
+/// gets the smallest value that still makes sense physically as its min.
 #[derive(Clone, Copy)]
 enum Rule {
-    Positive,
-    NonNegative,
+    Min(f64),
     Any,
 }
+use Rule::Min;
+
+/// Largest number of samples of the wheel's road grid (road.grid.length /
+/// road.grid.dx): 2e7, about 1.1 GB with its envelope table (7 arrays of f64).
+pub const MAX_GRID_SAMPLES: usize = 20_000_000;
 
 struct PDef {
     name: &'static str,
@@ -184,76 +190,76 @@ const NPF: usize = 25;
 /// empty 4x2 heavy truck, Mišún); damping, friction and rolling resistance
 /// are not in the source (the §2 suggestions or stated choices).
 const PARAMS: [PDef; NPF] = [
-    pd("body.mass", "kg", 5000.0, Rule::Positive, "Sprung mass M0"),
-    pd("wheel.mass", "kg", 448.0, Rule::Positive, "Wheel (unsprung) mass MK"),
-    pd("wheel.inertia", "kg.m2", 44.0, Rule::Positive, "Wheel moment of inertia JK"),
-    PDef { max: Some(5.0), ..pd("wheel.radius", "m", 0.5, Rule::Positive, "Wheel radius R") },
-    pd("suspension.k", "N/m", 141_500.0, Rule::Positive, "Suspension stiffness k0"),
-    pd("suspension.c", "N.s/m", 16_000.0, Rule::NonNegative, "Suspension damping b0 (not in the source; MODELS.md 2)"),
-    pd("tyre.radial.k", "N/m", 1_200_000.0, Rule::Positive, "Tyre radial stiffness k_R"),
+    pd("body.mass", "kg", 5000.0, Min(1.0), "Sprung mass M0"),
+    pd("wheel.mass", "kg", 448.0, Min(1.0), "Wheel (unsprung) mass MK"),
+    pd("wheel.inertia", "kg.m2", 44.0, Min(0.01), "Wheel moment of inertia JK"),
+    PDef { max: Some(5.0), ..pd("wheel.radius", "m", 0.5, Min(0.05), "Wheel radius R") },
+    pd("suspension.k", "N/m", 141_500.0, Min(1.0), "Suspension stiffness k0"),
+    pd("suspension.c", "N.s/m", 16_000.0, Min(0.0), "Suspension damping b0 (not in the source; MODELS.md 2)"),
+    pd("tyre.radial.k", "N/m", 1_200_000.0, Min(1.0), "Tyre radial stiffness k_R"),
     pd(
         "tyre.radial.c",
         "N.s/m",
         2_300.0,
-        Rule::NonNegative,
+        Min(0.0),
         "Tyre radial damping b_R (not in the source; MODELS.md 2)",
     ),
-    pd("tyre.tangential.k", "N/m", 180_000.0, Rule::Positive, "Tyre tangential stiffness k_T"),
-    pd("tyre.tangential.c", "N.s/m", 1_000.0, Rule::NonNegative, "Tyre tangential damping b_T (not in the source)"),
-    pd("tyre.friction", "1", 0.8, Rule::NonNegative, "Friction coefficient mu: |F_T| <= mu*F_R"),
+    pd("tyre.tangential.k", "N/m", 180_000.0, Min(1.0), "Tyre tangential stiffness k_T"),
+    pd("tyre.tangential.c", "N.s/m", 1_000.0, Min(0.0), "Tyre tangential damping b_T (not in the source)"),
+    pd("tyre.friction", "1", 0.8, Min(0.0), "Friction coefficient mu: |F_T| <= mu*F_R"),
     pd(
         "tyre.rollingResistance",
         "1",
         0.007,
-        Rule::NonNegative,
+        Min(0.0),
         "Rolling resistance coefficient f_r: M_roll = f_r*F_R*R",
     ),
-    pd("drive.engine.inertia", "kg.m2", 2.87, Rule::Positive, "Engine-side inertia J_M"),
-    pd("drive.halfAxle.k", "N.m/rad", 32_165.0, Rule::Positive, "Half-axle torsional stiffness k_HP (wheel side)"),
+    pd("drive.engine.inertia", "kg.m2", 2.87, Min(0.001), "Engine-side inertia J_M"),
+    pd("drive.halfAxle.k", "N.m/rad", 32_165.0, Min(1.0), "Half-axle torsional stiffness k_HP (wheel side)"),
     pd(
         "drive.halfAxle.c",
         "N.m.s/rad",
         100.0,
-        Rule::NonNegative,
+        Min(0.0),
         "Half-axle torsional damping b_HP (not in the source)",
     ),
-    pd("drive.clutch.k", "N.m/rad", 1_000_000.0, Rule::Positive, "Clutch-shaft torsional stiffness k_S (engine side)"),
+    pd("drive.clutch.k", "N.m/rad", 1_000_000.0, Min(1.0), "Clutch-shaft torsional stiffness k_S (engine side)"),
     pd(
         "drive.clutch.c",
         "N.m.s/rad",
         10.0,
-        Rule::NonNegative,
+        Min(0.0),
         "Clutch-shaft torsional damping b_S (not in the source)",
     ),
-    pd("drive.ratio", "1", 20.5, Rule::Positive, "Overall gear ratio i used when drive.gear = ratio"),
+    pd("drive.ratio", "1", 20.5, Min(0.1), "Overall gear ratio i used when drive.gear = ratio"),
     pd(
         "drive.referenceTorque",
         "N.m",
         1000.0,
-        Rule::Positive,
+        Min(1.0),
         "Engine static torque M_ref, the reference of drive stress",
     ),
     PDef {
         max: Some(100.0),
         display: Some("km/h"),
-        ..pd("vehicle.speed0", "m/s", 10.0 / 3.6, Rule::NonNegative, "Initial forward speed v0 (10 km/h)")
+        ..pd("vehicle.speed0", "m/s", 10.0 / 3.6, Min(0.0), "Initial forward speed v0 (10 km/h)")
     },
     pd("vehicle.x0", "m", 0.0, Rule::Any, "Initial position of the wheel centre"),
     pd(
         "vehicle.standstillSpeed",
         "m/s",
         0.05,
-        Rule::Positive,
+        Min(1e-3),
         "Speed v_eps below which rolling resistance and brake torque fade out: factor tanh(R*omega/v_eps)",
     ),
-    PDef { max: Some(0.1), ..pd("solver.step", "s", 1e-4, Rule::Positive, "Internal fixed integration step (RK4)") },
+    PDef { max: Some(0.1), ..pd("solver.step", "s", 1e-4, Min(MIN_SOLVER_STEP), "Internal fixed integration step (RK4); at least 1e-6 s: a finer step resolves nothing more and costs 1e6 RK4 steps per simulated second") },
     PDef {
         max: Some(0.1),
-        ..pd("road.grid.dx", "m", 1e-3, Rule::Positive, "Spacing of the wheel's road grid (surface sampling, inputs)")
+        ..pd("road.grid.dx", "m", 1e-3, Min(crate::road::source::MIN_DX), "Spacing of the wheel's road grid (surface sampling, inputs); at least 0.1 mm, and the grid has at most 2e7 samples")
     },
     PDef {
         max: Some(100_000.0),
-        ..pd("road.grid.length", "m", 100.0, Rule::Positive, "Length of the surface grid ahead of the start")
+        ..pd("road.grid.length", "m", 100.0, Min(1.0), "Length of the surface grid ahead of the start; at least 1 m, and the grid has at most 2e7 samples")
     },
 ];
 
@@ -263,7 +269,7 @@ const LAW: usize = 1;
 const INTEGR: usize = 2;
 const MAXSUB: usize = 3;
 const NPI: usize = 4;
-const PI_DEFAULT: [i32; NPI] = [1, 1, 1, 0];
+const PI_DEFAULT: [i32; NPI] = [1, 1, 1, DEFAULT_MAX_SUB_STEPS];
 
 /// Number of states.
 const NS: usize = 11;
@@ -485,12 +491,16 @@ impl RoadTable {
     /// A road known in advance: `z(x)` sampled at x_k = x_start + k·dx over
     /// `length`, with its envelope table for wheel radius `radius`.
     pub fn sampled(z: impl Fn(f64) -> f64, x_start: f64, length: f64, dx: f64, radius: f64) -> Result<Self, String> {
-        let n = (length / dx).round() as usize + 1;
-        if n > 20_000_000 {
+        let n = (length / dx).round() + 1.0;
+        if !(n <= MAX_GRID_SAMPLES as f64) {
             return Err(format!(
-                "the road grid would have {n} samples (more than 2e7): raise road.grid.dx or shorten road.grid.length"
+                "road.grid.length / road.grid.dx = {length} m / {dx} m gives a road grid of {n:e} samples, more than \
+                 {MAX_GRID_SAMPLES:e} (the grid and its envelope table take 56 bytes a sample: {:.1} GB): raise \
+                 road.grid.dx or shorten road.grid.length",
+                56.0 * n / 1e9
             ));
         }
+        let n = n as usize;
         let zs: Vec<f64> = (0..n).map(|k| z(x_start + k as f64 * dx)).collect();
         Self::from_grid(Grid::new(x_start, dx, zs), radius)
     }
@@ -912,8 +922,11 @@ impl Mis2 {
                 return Err(format!("{name} = {} is not an item of {}", self.pi[k], ty.name));
             }
         }
-        if self.pi[MAXSUB] < 0 {
-            return Err(format!("solver.maxSubSteps = {} must be >= 0 (0 = unlimited)", self.pi[MAXSUB]));
+        if !(1..=MAX_MAX_SUB_STEPS).contains(&self.pi[MAXSUB]) {
+            return Err(format!(
+                "solver.maxSubSteps = {} is out of range: it must be in [1, {MAX_MAX_SUB_STEPS}] (it bounds the work of one fmi2DoStep)",
+                self.pi[MAXSUB]
+            ));
         }
         let r = self.p[RW];
         if self.p[GRID_DX] > r / 4.0 {
@@ -1080,10 +1093,10 @@ fn check_value(d: &PDef, v: f64) -> Result<(), String> {
     if !v.is_finite() {
         return bad("it must be finite");
     }
-    match d.rule {
-        Rule::Positive if !(v > 0.0) => return bad("it must be > 0"),
-        Rule::NonNegative if !(v >= 0.0) => return bad("it must be >= 0"),
-        _ => {}
+    if let Min(lo) = d.rule {
+        if !(v >= lo) {
+            return bad(&format!("it must be >= {lo} {}", d.unit));
+        }
     }
     if let Some(m) = d.max {
         if v > m {
@@ -1140,11 +1153,9 @@ impl Model for Mis2 {
                     m.dirty = true;
                 })
                 .arg(k);
-            b = match d.rule {
-                Rule::Positive => b.positive(),
-                Rule::NonNegative => b.non_negative(),
-                Rule::Any => b,
-            };
+            if let Min(lo) = d.rule {
+                b = b.min(lo);
+            }
             if let Some(mx) = d.max {
                 b = b.max(mx);
             }
@@ -1168,15 +1179,15 @@ impl Model for Mis2 {
         }
         t.integer(
             "solver.maxSubSteps",
-            "Maximum internal steps per communication step (0 = unlimited); exceeding it discards the step",
+            "Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep (about 5 s)",
             |m: &Self, _| m.pi[MAXSUB],
         )
         .parameter(Fixed)
-        .start_int(0, |m, _, v| {
+        .start_int(DEFAULT_MAX_SUB_STEPS, |m, _, v| {
             m.pi[MAXSUB] = v;
             m.dirty = true;
         })
-        .int_range(0, 1_000_000_000);
+        .int_range(1, MAX_MAX_SUB_STEPS);
         // Every road.* parameter (road::source; the planar model reads the left track).
         add_parameters::<Self>(&mut t);
         // Inputs.

@@ -77,10 +77,22 @@ use crate::model::{
 };
 use crate::road::source::{self, BuiltRoad, HasRoad, RoadConfig};
 use crate::road::Track;
-use crate::solver::rk4_step;
+use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 
 /// Gravity [m/s²] used for the static equilibrium.
 pub const G: f64 = 9.81;
+
+/// Smallest mass [kg] of a body of the model (the table's `min`, inclusive
+/// as FMI's): a mass must be > 0, and below 1 kg nothing is a lorry part.
+const MIN_MASS: f64 = 1.0;
+/// Smallest moment of inertia [kg·m²] (> 0 is required; 0.01 kg·m² is a
+/// small wheel's).
+const MIN_INERTIA: f64 = 0.01;
+/// Smallest geometry length a…e [m] (> 0 is required; 1 cm).
+const MIN_GEOMETRY: f64 = 0.01;
+/// Smallest spring stiffness [N/m] (> 0 is required for a static
+/// equilibrium: K must be positive definite).
+const MIN_STIFFNESS: f64 = 1.0;
 
 /// Tyre contact law (parameter `tyre.contactLaw`).
 pub static CONTACT_LAW: EnumType = EnumType {
@@ -251,19 +263,27 @@ impl Params {
     /// the variable and its value.
     fn validate(&self) -> Result<(), String> {
         for (i, &m) in self.mass.iter().enumerate() {
-            if !(m.is_finite() && m > 0.0) {
-                return Err(format!("{} = {m} is not physical: masses and inertias must be > 0", MASS_NAMES[i]));
+            // Indices 1, 2, 6, 8 are the moments of inertia (MASS_NAMES).
+            let (lo, unit) = if matches!(i, 1 | 2 | 6 | 8) { (MIN_INERTIA, "kg.m2") } else { (MIN_MASS, "kg") };
+            if !(m.is_finite() && m >= lo) {
+                return Err(format!("{} = {m} {unit} is not physical: it must be >= {lo} {unit}", MASS_NAMES[i]));
             }
         }
         for (i, &g) in self.geom.iter().enumerate() {
-            if !(g.is_finite() && g > 0.0) {
-                return Err(format!("{} = {g} m is not physical: geometry lengths must be > 0", GEOM_NAMES[i]));
+            if !(g.is_finite() && g >= MIN_GEOMETRY) {
+                return Err(format!(
+                    "{} = {g} m is not physical: geometry lengths must be >= {MIN_GEOMETRY} m",
+                    GEOM_NAMES[i]
+                ));
             }
         }
         for j in 0..10 {
             let k = self.k[j];
-            if !(k.is_finite() && k > 0.0) {
-                return Err(format!("{}.k = {k} N/m is not physical: stiffness must be > 0", spring_name(j)));
+            if !(k.is_finite() && k >= MIN_STIFFNESS) {
+                return Err(format!(
+                    "{}.k = {k} N/m is not physical: stiffness must be >= {MIN_STIFFNESS} N/m",
+                    spring_name(j)
+                ));
             }
             let c = self.c[j];
             if !(c.is_finite() && c >= 0.0) {
@@ -772,12 +792,15 @@ impl Tatra815 {
     }
 
     fn check_settings(&self) -> Result<(), String> {
-        if !(self.step.is_finite() && self.step > 0.0 && self.step <= 0.1) {
-            return Err(format!("solver.step = {} s is invalid: it must be > 0 and <= 0.1 s", self.step));
-        }
-        if self.max_sub_steps < 0 {
+        if !(self.step.is_finite() && self.step >= MIN_SOLVER_STEP && self.step <= 0.1) {
             return Err(format!(
-                "solver.maxSubSteps = {} is invalid: it must be >= 0 (0 = unlimited)",
+                "solver.step = {} s is invalid: it must be in [{MIN_SOLVER_STEP:e}, 0.1] s",
+                self.step
+            ));
+        }
+        if !(1..=MAX_MAX_SUB_STEPS).contains(&self.max_sub_steps) {
+            return Err(format!(
+                "solver.maxSubSteps = {} is invalid: it must be in [1, {MAX_MAX_SUB_STEPS}] (it bounds the work of one fmi2DoStep)",
                 self.max_sub_steps
             ));
         }
@@ -819,7 +842,7 @@ impl Model for Tatra815 {
             p,
             x0: 4.87,
             step: 5e-4,
-            max_sub_steps: 0,
+            max_sub_steps: DEFAULT_MAX_SUB_STEPS,
             contact_law: 1,
             road_cfg: RoadConfig::default(),
             integrator: 1,
@@ -861,7 +884,7 @@ impl Model for Tatra815 {
                     m.p.mass[i] = v;
                     m.mark();
                 })
-                .positive()
+                .min(if unit == "kg" { MIN_MASS } else { MIN_INERTIA })
                 .arg(i);
         }
         let geom_text = [
@@ -877,7 +900,7 @@ impl Model for Tatra815 {
                     m.p.geom[i] = v;
                     m.mark();
                 })
-                .positive()
+                .min(MIN_GEOMETRY)
                 .arg(i);
         }
         // Springs 1–10 (suspension, then tyres): stiffness, then damping, per group.
@@ -894,7 +917,7 @@ impl Model for Tatra815 {
                     m.p.k[j] = v;
                     m.mark();
                 })
-                .positive()
+                .min(MIN_STIFFNESS)
                 .arg(j);
             }
             for j in range {
@@ -918,24 +941,29 @@ impl Model for Tatra815 {
                 m.x0 = v;
                 m.mark();
             });
-        t.real("solver.step", "Internal fixed integration step h_int (MODELS.md section 5)", "s", |m: &Self, _| m.step)
-            .parameter(Fixed, 5e-4, |m, _, v| {
-                m.step = v;
-                m.mark();
-            })
-            .positive()
-            .max(0.1);
+        t.real(
+            "solver.step",
+            "Internal fixed integration step h_int; at least 1e-6 s: a finer step resolves nothing more and costs 1e6 RK4 steps per simulated second",
+            "s",
+            |m: &Self, _| m.step,
+        )
+        .parameter(Fixed, 5e-4, |m, _, v| {
+            m.step = v;
+            m.mark();
+        })
+        .min(MIN_SOLVER_STEP)
+        .max(0.1);
         t.integer(
             "solver.maxSubSteps",
-            "Maximum internal steps per communication step (0 = unlimited); exceeding it discards the step",
+            "Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep",
             |m: &Self, _| m.max_sub_steps,
         )
         .parameter(Fixed)
-        .start_int(0, |m, _, v| {
+        .start_int(DEFAULT_MAX_SUB_STEPS, |m, _, v| {
             m.max_sub_steps = v;
             m.mark();
         })
-        .int_range(0, 1_000_000_000);
+        .int_range(1, MAX_MAX_SUB_STEPS);
         t.enumeration(
             "tyre.contactLaw",
             "Vertical tyre contact law (unilateral: lift-off; bilateral: linear)",
