@@ -222,6 +222,8 @@ fn max_sub_steps_discards_with_the_last_successful_time() {
         assert_eq!(i.exit_init(), fmi2OK, "{:?}", i.cb.messages());
         assert_eq!(i.step(0.0, 10.0 * solver_step), fmi2OK, "{id}: exactly the limit is fine");
         let t0 = 10.0 * solver_step;
+        // A discard is logged in its category (logStatusDiscard): logging on.
+        assert_eq!(unsafe { fmi2SetDebugLogging(i.c, 1, 0, null()) }, fmi2OK);
         i.cb.clear();
         assert_eq!(i.step(t0, 20.0 * solver_step), fmi2Discard, "{id}");
         assert!(i.logged("solver.maxSubSteps = 10", "needs 20 internal steps"), "{id}: {:?}", i.cb.messages());
@@ -261,10 +263,10 @@ fn the_cli_refuses_what_would_hang() {
         (&["simulate", mis2, "--set", "body.mass=0"], &["body.mass", "0 kg", "at least 1 kg"]),
         (&["simulate", tatra, "--set", "body.mass=0.5"], &["body.mass", "at least 1 kg"]),
         (&["simulate", mis2, "--set", "solver.maxSubSteps=0"], &["solver.maxSubSteps", "[1, 10000000]"]),
-        (&["simulate", mis2, "--set", "road.grid.dx=1e-6"], &["road.grid.dx", "at least 0.0001"]),
+        (&["simulate", mis2, "--set", "road.grid.dx=1e-6"], &["road.grid.dx", "in [0.0001, 0.1] m", "at most 2e7 samples"]),
         (&["simulate", tatra, "--stop", "1e9", "--step", "1e-3"], &["1e12 communication steps", "more than 1e7"]),
         (
-            &["road", "generate", "--class", "C", "--length", "1e6", "--dx", "1e-4", "--out", "/nonexistent/r.csv"],
+            &["road", "generate", "--class", "C", "--length", "1e6", "--dx", "1e-4", "--seed", "1", "--out", "/nonexistent/r.csv"],
             &["N = 1e10 samples", "GB"],
         ),
         (&["pavement-load", "--samples", "100000000"], &["RK4 steps", "more than 2e8"]),

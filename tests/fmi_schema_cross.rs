@@ -72,11 +72,11 @@ struct Raw {
 }
 
 fn raw_of(e: &BytesStart<'_>) -> Raw {
-    let name = String::from_utf8(e.name().as_ref().to_vec()).unwrap();
+    let name = e.name().as_ref().to_owned();
     let mut attrs = BTreeMap::new();
     for a in e.attributes() {
         let a = a.unwrap();
-        let key = String::from_utf8(a.key.as_ref().to_vec()).unwrap();
+        let key = a.key.as_ref().to_owned();
         let value = a.normalized_value(quick_xml::XmlVersion::Implicit1_0).unwrap().into_owned();
         attrs.insert(key, value);
     }
