@@ -293,4 +293,12 @@ fn the_cli_refuses_what_would_hang() {
         "0.01",
     ]);
     assert!(err.contains("road.grid.length") && err.contains("more than 2e7"), "{err}");
+    // A communication step of 200 s needs 2e6 internal steps of 1e-4 s, more
+    // than the default solver.maxSubSteps: the step is discarded, the run
+    // ends at the last successful time (fmpy's semantics) and says why.
+    let o = wheelroad(&["simulate", mis2, "--stop", "200", "--step", "200"]);
+    let (out, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("solver.maxSubSteps = 1000000 reached") && err.contains("stopped at t = 100 s"), "{err}");
+    assert!(out.contains("t = 0 … 100 s"), "{out}");
 }

@@ -93,7 +93,17 @@ pub fn simulate(a: &SimulateArgs) -> Result<()> {
         record,
         logging_on: a.debug_logging,
         echo_min_status: Some(echo),
-        debug_categories: a.debug_logging.then(|| md.log_categories.iter().map(|c| c.name.clone()).collect()),
+        // Without --debug-logging, still the FMU's reasons for a discarded
+        // step and its warnings (as `cosimulate` does), so a run that stops
+        // early says why (e.g. solver.maxSubSteps reached).
+        debug_categories: Some(
+            md.log_categories
+                .iter()
+                .filter(|c| a.debug_logging || ["logStatusDiscard", "logStatusWarning"].contains(&c.name.as_str()))
+                .map(|c| c.name.clone())
+                .collect(),
+        )
+        .filter(|c: &Vec<String>| !c.is_empty()),
         ..Default::default()
     };
     let (start, stop, step, _) = resolve_times(md, &opts)?;

@@ -117,7 +117,7 @@ impl Config {
                 self.solver_step
             ));
         }
-        if !(self.dx >= source::MIN_DX) {
+        if self.dx < source::MIN_DX {
             return Err(format!("dx = {} m is too fine: it must be >= {} m (road.iso.dx)", self.dx, source::MIN_DX));
         }
         if self.samples as f64 > source::MAX_SAMPLES {
