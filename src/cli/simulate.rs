@@ -93,7 +93,17 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         record,
         logging_on: a.debug_logging,
         echo_min_status: Some(echo),
-        debug_categories: a.debug_logging.then(|| md.log_categories.iter().map(|c| c.name.clone()).collect()),
+        // Without --debug-logging, still the FMU's reasons for a discarded
+        // step and its warnings (as `cosimulate` does), so a run that stops
+        // early says why (e.g. solver.maxSubSteps reached).
+        debug_categories: Some(
+            md.log_categories
+                .iter()
+                .filter(|c| a.debug_logging || ["logStatusDiscard", "logStatusWarning"].contains(&c.name.as_str()))
+                .map(|c| c.name.clone())
+                .collect(),
+        )
+        .filter(|c: &Vec<String>| !c.is_empty()),
         ..Default::default()
     };
     let (start, stop, step, _) = resolve_times(md, &opts)?;
@@ -261,12 +271,13 @@ fn start_value(md: &ModelDescription, arg: &str) -> Result<(String, Value)> {
     if min.is_some_and(|m| x < m) || max.is_some_and(|m| x > m) {
         let unit = md.effective_unit(v).map(|u| format!(" {u}")).unwrap_or_default();
         let r = match (min, max) {
-            (Some(a), Some(b)) => format!("[{a}, {b}]{unit}"),
+            (Some(a), Some(b)) => format!("in [{a}, {b}]{unit}"),
             (Some(a), None) => format!("at least {a}{unit}"),
             (None, Some(b)) => format!("at most {b}{unit}"),
             (None, None) => unreachable!("a bound was violated"),
         };
-        bail!("--set {arg}: {text}{unit} is out of range for {name}: it must be {r}");
+        let why = v.description.as_deref().map(|d| format!(" ({name}: {d})")).unwrap_or_default();
+        bail!("--set {arg}: {text}{unit} is out of range for {name}: it must be {r}{why}");
     }
     Ok((name.to_owned(), value))
 }
