@@ -304,16 +304,8 @@ impl<M> Table<M> {
         get: GetReal<M>,
     ) -> RealBuilder<'_, M> {
         debug_assert!(self::unit(unit).is_some(), "unit {unit} is not in UNITS");
-        let kind = Kind::Real {
-            unit,
-            display_unit: None,
-            start: None,
-            min: None,
-            max: None,
-            get,
-            set: None,
-            slot: false,
-        };
+        let kind =
+            Kind::Real { unit, display_unit: None, start: None, min: None, max: None, get, set: None, slot: false };
         let idx = self.push_output(name.into(), description.into(), kind);
         RealBuilder { table: self, idx }
     }

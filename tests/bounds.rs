@@ -99,7 +99,12 @@ fn the_xml_range_is_exactly_what_the_fmu_accepts() {
                     for (bound, outside) in [(v.min, v.min.map(f64::next_down)), (v.max, v.max.map(f64::next_up))] {
                         let (Some(b), Some(o)) = (bound, outside) else { continue };
                         let i = Inst::new(id);
-                        assert_eq!(i.set_real(name, b), fmi2OK, "{id}: {name} = {b} (its bound): {:?}", i.cb.messages());
+                        assert_eq!(
+                            i.set_real(name, b),
+                            fmi2OK,
+                            "{id}: {name} = {b} (its bound): {:?}",
+                            i.cb.messages()
+                        );
                         assert_eq!(i.set_real(name, o), fmi2Error, "{id}: {name} = {o} (outside)");
                         assert!(i.logged(name, &format!("{b}")), "{id}: {name} = {o}: {:?}", i.cb.messages());
                         checked += 1;
@@ -263,10 +268,26 @@ fn the_cli_refuses_what_would_hang() {
         (&["simulate", mis2, "--set", "body.mass=0"], &["body.mass", "0 kg", "at least 1 kg"]),
         (&["simulate", tatra, "--set", "body.mass=0.5"], &["body.mass", "at least 1 kg"]),
         (&["simulate", mis2, "--set", "solver.maxSubSteps=0"], &["solver.maxSubSteps", "[1, 10000000]"]),
-        (&["simulate", mis2, "--set", "road.grid.dx=1e-6"], &["road.grid.dx", "in [0.0001, 0.1] m", "at most 2e7 samples"]),
+        (
+            &["simulate", mis2, "--set", "road.grid.dx=1e-6"],
+            &["road.grid.dx", "in [0.0001, 0.1] m", "at most 2e7 samples"],
+        ),
         (&["simulate", tatra, "--stop", "1e9", "--step", "1e-3"], &["1e12 communication steps", "more than 1e7"]),
         (
-            &["road", "generate", "--class", "C", "--length", "1e6", "--dx", "1e-4", "--seed", "1", "--out", "/nonexistent/r.csv"],
+            &[
+                "road",
+                "generate",
+                "--class",
+                "C",
+                "--length",
+                "1e6",
+                "--dx",
+                "1e-4",
+                "--seed",
+                "1",
+                "--out",
+                "/nonexistent/r.csv",
+            ],
             &["N = 1e10 samples", "GB"],
         ),
         (&["pavement-load", "--samples", "100000000"], &["RK4 steps", "more than 2e8"]),

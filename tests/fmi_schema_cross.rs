@@ -178,7 +178,11 @@ fn every_model_description_agrees_with_fmi_schema_and_a_raw_read() {
             ),
             ("canGetAndSetFMUstate", f(cs.can_get_and_set_fmu_state), oc.can_get_and_set_fmu_state),
             ("canSerializeFMUstate", f(cs.can_serialize_fmu_state), oc.can_serialize_fmu_state),
-            ("providesDirectionalDerivative", f(cs.provides_directional_derivative), oc.provides_directional_derivative),
+            (
+                "providesDirectionalDerivative",
+                f(cs.provides_directional_derivative),
+                oc.provides_directional_derivative,
+            ),
         ];
         for (name, a, b) in flags {
             assert_eq!(a, b, "{l}: CoSimulation {name}");
@@ -386,8 +390,10 @@ fn the_second_readers_see_a_difference() {
     assert_ne!(changed, xml, "the min attribute of solver.step is written as fmt_real");
     let raw = read_raw(&changed);
     let mins: Vec<Option<f64>> = raw.var_children.iter().map(|r| num(r.attrs.get("min"))).collect();
-    assert!(mins.contains(&Some(0.5)) && !read_raw(&xml).var_children.iter().any(|r| num(r.attrs.get("min")) == Some(0.5)));
-    let theirs = fs::Fmi2ModelDescription::from_str(&xml.replacen("valueReference=\"1\"", "valueReference=\"999\"", 1))
-        .unwrap();
+    assert!(
+        mins.contains(&Some(0.5)) && !read_raw(&xml).var_children.iter().any(|r| num(r.attrs.get("min")) == Some(0.5))
+    );
+    let theirs =
+        fs::Fmi2ModelDescription::from_str(&xml.replacen("valueReference=\"1\"", "valueReference=\"999\"", 1)).unwrap();
     assert_eq!(theirs.model_variables.variables[1].value_reference, 999);
 }

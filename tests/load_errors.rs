@@ -168,8 +168,8 @@ fn a_32_bit_library() {
 #[test]
 fn hints_from_the_loaders_messages() {
     let p = Path::new("/x/binaries/linux64/M.so");
-    let h = load_hint("/lib/x86_64-linux-gnu/libc.so.6: version `GLIBC_2.99' not found (required by /x/M.so)", p)
-        .unwrap();
+    let h =
+        load_hint("/lib/x86_64-linux-gnu/libc.so.6: version `GLIBC_2.99' not found (required by /x/M.so)", p).unwrap();
     assert!(h.contains("glibc 2.99") && h.contains("newer than this machine"), "{h}");
     let h = load_hint("/x/M.so: wrong ELF class: ELFCLASS32", p).unwrap();
     assert!(h.contains("32-bit") && h.contains("linux64"), "{h}");

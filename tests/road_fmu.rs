@@ -263,7 +263,11 @@ fn bad_road_values_are_errors_naming_the_variable() {
             "road.iso.nMax",
         ),
         (
-            vec![("road.source", s("iso8608")), ("road.iso.length", Value::Real(1.0)), ("road.iso.dx", Value::Real(0.5))],
+            vec![
+                ("road.source", s("iso8608")),
+                ("road.iso.length", Value::Real(1.0)),
+                ("road.iso.dx", Value::Real(0.5)),
+            ],
             "road.iso.length",
         ),
         (

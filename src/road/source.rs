@@ -354,7 +354,12 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
     });
     let rows: [Row; 10] = [
         ("height", "Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude", "m", Bound::Free),
-        ("length", "Length of plank, pot-hole and roof; length of the sine sweep (>= 1 mm)", "m", Bound::AtLeast(MIN_LENGTH)),
+        (
+            "length",
+            "Length of plank, pot-hole and roof; length of the sine sweep (>= 1 mm)",
+            "m",
+            Bound::AtLeast(MIN_LENGTH),
+        ),
         ("start", "Start x0 of the obstacle (the edge of a step)", "m", Bound::Free),
         ("offset", "Height offset of the surface", "m", Bound::Free),
         ("slope", "Ramp slope |dz/dx| (>= 1e-4: a flatter ramp is a flat road)", "1", Bound::AtLeast(1e-4)),

@@ -40,8 +40,8 @@
 use crate::model::{Kind, Model};
 use crate::road::iso8608::{generate, RoadClass, RoadSpec};
 use crate::road::source;
-use crate::solver::MIN_SOLVER_STEP;
 use crate::road::{Profile, Track};
+use crate::solver::MIN_SOLVER_STEP;
 use crate::vehicle::tatra815::{Tatra815, TYRES};
 
 /// The track each tyre runs on (tyre order of [`TYRES`]).

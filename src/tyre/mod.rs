@@ -27,5 +27,8 @@ pub(crate) fn shared_data_dir() -> std::path::PathBuf {
             return d;
         }
     }
-    panic!("the shared test data is missing: neither {0}/../shared/data nor {0}/../../shared/data exists", root.display());
+    panic!(
+        "the shared test data is missing: neither {0}/../shared/data nor {0}/../../shared/data exists",
+        root.display()
+    );
 }
