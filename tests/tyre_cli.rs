@@ -246,3 +246,51 @@ fn docs_page_has_the_command_headings_and_the_json_keys() {
         assert!((num(&a, k) - num(&b, k)).abs() <= 1e-9 * num(&b, k).abs(), "{k}: docs {a} vs now {b}");
     }
 }
+
+/// `--friction LAW` sets the formula's peak: λ_μ = μ_s · μ_law(V) / μ_file per direction, V the
+/// wheel speed in km/h (Lamm–Herring at 100 km/h: 0.189); `--gamma` stays the camber and the
+/// Stribeck γ is `--stribeck-gamma`.
+#[test]
+fn eval_with_a_friction_law_scales_the_peak_per_direction() {
+    let p = TyreParams::builtin_truck();
+    let v = 100.0 / 3.6;
+    let args = |extra: &[&str]| {
+        let mut a: Vec<String> =
+            ["tyre", "eval", "--fz", "35000", "--kappa", "0.08", "--alpha", "0.03", "--gamma", "0.01"]
+                .iter()
+                .map(|s| s.to_string())
+                .collect();
+        a.extend(["--speed".to_string(), format!("{v}"), "--json".to_string()]);
+        a.extend(extra.iter().map(|s| s.to_string()));
+        a
+    };
+    let run = |extra: &[&str]| {
+        let a = args(extra);
+        let a: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
+        let (ok, out, err) = wheelroad(&a);
+        assert!(ok, "{a:?}: {err}");
+        serde_json::from_str::<serde_json::Value>(&out).expect("JSON")
+    };
+    let lh = run(&["--friction", "lamm-herring", "--mu-scale", "0.8"]);
+    let mu_law = 0.214 - 0.64 + 0.615;
+    let s = SlipInput {
+        kappa: 0.08,
+        alpha: 0.03,
+        gamma: 0.01,
+        lambda_mu_x: 0.8 * mu_law / p.mu_file_x(),
+        lambda_mu_y: 0.8 * mu_law / p.mu_file_y(),
+        ..SlipInput::new(35000.0, v)
+    };
+    let f = steady_state(&p, &s);
+    assert!(close(num(&lh, "Fx"), f.fx), "{} vs {}", num(&lh, "Fx"), f.fx);
+    assert!(close(num(&lh, "Fy"), f.fy), "{} vs {}", num(&lh, "Fy"), f.fy);
+    assert_eq!(num(&lh, "gamma"), 0.01, "--gamma is the camber");
+    // A wet-road law lowers the force against the file as it is.
+    let file = run(&[]);
+    assert!(num(&lh, "Fx").abs() < 0.5 * num(&file, "Fx").abs());
+    // The Stribeck γ has its own flag; a law that turns ≤ 0 below 150 km/h is refused by name.
+    let a = args(&["--friction", "stribeck", "--stribeck-gamma", "-0.01"]);
+    let a: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
+    let (ok, _, err) = wheelroad(&a);
+    assert!(!ok && err.contains("150 km/h"), "{err}");
+}

@@ -35,8 +35,10 @@ pub struct FrictionLawArgs {
     /// Exponent a [-]: of V/V_s (stribeck) or of MPD (texture); default 1
     #[arg(long = "a", allow_negative_numbers = true, value_name = "X")]
     pub a: Option<f64>,
-    /// Stribeck linear coefficient γ [h/km] in μ0·exp(−(V/V_s)^a) + γ·V (stribeck; default 0)
-    #[arg(long, allow_negative_numbers = true, value_name = "X")]
+    /// Stribeck linear coefficient γ [h/km] in μ0·exp(−(V/V_s)^a) + γ·V (stribeck; default 0;
+    /// `wheelroad friction` also takes it as --gamma, `wheelroad tyre eval` only as --stribeck-gamma,
+    /// where --gamma is the camber)
+    #[arg(long = "stribeck-gamma", id = "stribeck_gamma", allow_negative_numbers = true, value_name = "X")]
     pub gamma: Option<f64>,
     /// Mean profile depth MPD [mm] (texture; required)
     #[arg(long = "mpd", allow_negative_numbers = true, value_name = "MM")]
@@ -52,7 +54,7 @@ fn flag(key: &str) -> &'static str {
         "mu0" => "--mu0",
         "vs_kmh" => "--vs-kmh",
         "a" => "--a",
-        "gamma" => "--gamma",
+        "gamma" => "--stribeck-gamma",
         "mpd_mm" => "--mpd",
         "slip" => "--slip",
         _ => "--friction",
@@ -91,7 +93,7 @@ impl FrictionLawArgs {
             ("--mu0", self.mu0.is_some()),
             ("--vs-kmh", self.vs_kmh.is_some()),
             ("--a", self.a.is_some()),
-            ("--gamma", self.gamma.is_some()),
+            ("--stribeck-gamma", self.gamma.is_some()),
             ("--mpd", self.mpd.is_some()),
             ("--slip", self.slip.is_some()),
         ] {
@@ -119,6 +121,15 @@ impl FrictionLawArgs {
 pub struct FrictionArgs {
     #[command(flatten)]
     pub law: FrictionLawArgs,
+    /// Stribeck linear coefficient γ [h/km] (the same as --stribeck-gamma)
+    #[arg(
+        long = "gamma",
+        id = "gamma_short",
+        conflicts_with = "stribeck_gamma",
+        allow_negative_numbers = true,
+        value_name = "X"
+    )]
+    pub gamma_short: Option<f64>,
     /// Speeds [km/h]: A:STEP:B (B included when it lies on the grid) or a comma-separated list
     #[arg(long, allow_hyphen_values = true, value_name = "A:STEP:B|LIST")]
     pub speeds: Option<String>,
@@ -207,6 +218,10 @@ fn check_plot(path: &Path) -> Result<()> {
 
 /// `wheelroad friction`.
 pub fn run(a: &FrictionArgs) -> Result<()> {
+    let mut law = a.law.clone();
+    if a.gamma_short.is_some() {
+        law.gamma = a.gamma_short;
+    }
     if let Some(p) = &a.plot {
         check_plot(p)?;
     }
@@ -214,14 +229,14 @@ pub fn run(a: &FrictionArgs) -> Result<()> {
         bail!("--out is the folder of --compare's plot; use --plot FILE otherwise");
     }
     if a.compare {
-        let given = a.law.given();
+        let given = law.given();
         if !given.is_empty() {
             bail!("--compare shows the source's fixed pair of laws; remove {}", given.join(", "));
         }
         return compare_cmd(a);
     }
     if let Some(csv) = &a.fit {
-        let mut given = a.law.given();
+        let mut given = law.given();
         given.retain(|g| *g != "--vs-kmh");
         if !given.is_empty() {
             bail!("--fit takes only --vs-kmh (to fix V_s) of the law's flags; remove {}", given.join(", "));
@@ -229,14 +244,14 @@ pub fn run(a: &FrictionArgs) -> Result<()> {
         if a.speeds.is_some() {
             bail!("--fit evaluates at the data's speeds; remove --speeds");
         }
-        return fit_cmd(csv, a.law.vs_kmh, a.json, a.plot.as_deref());
+        return fit_cmd(csv, law.vs_kmh, a.json, a.plot.as_deref());
     }
-    if a.law.friction.is_none() {
+    if law.friction.is_none() {
         bail!(
             "give --law constant|lamm-herring|stribeck|stribeck-simplified|texture with --speeds, or --compare, or --fit FILE.csv"
         );
     }
-    let law = a.law.law()?;
+    let law = law.law()?;
     let Some(speeds) = &a.speeds else {
         bail!("give --speeds A:STEP:B or a list (km/h), e.g. --speeds 0:10:150");
     };

@@ -6,9 +6,11 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{anyhow, bail, Context as _, Result};
 use plotters::prelude::*;
+use wheelroad::tyre::friction::lambda_mu;
 use wheelroad::tyre::mf::{self, peak_mu, slip_stiffness, steady_state, Curves, SlipInput, TyreParams};
 use wheelroad::tyre::tir::TirReport;
 
+use crate::cli::friction::FrictionLawArgs;
 use crate::cli::plot::{init_font, COLORS};
 
 #[derive(Debug, clap::Args)]
@@ -80,23 +82,28 @@ pub struct EvalArgs {
     pub json: bool,
 }
 
-/// The road's grip: what multiplies the file's LMUX / LMUY (λ_μx, λ_μy of the formula). A friction law
-/// (λ_μ = μ_s μ_law(V) / μ_file) adds its options here.
+/// The road's grip: what multiplies the file's LMUX / LMUY (λ_μx, λ_μy of the formula): the road's
+/// friction scale μ_s and a friction law, λ_μ = μ_s · μ_law(V) / μ_file (docs/friction.md).
 #[derive(Debug, clap::Args)]
 pub struct GripArgs {
-    /// Friction scale: multiplies both LMUX and LMUY (1 = the file as measured) [1]
+    /// Road friction scale μ_s: multiplies the grip (1 = the file as measured, or the law as it is) [1]
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub mu_scale: f64,
+    #[command(flatten)]
+    pub friction: FrictionLawArgs,
 }
 
 impl GripArgs {
-    /// (λ_μx, λ_μy) for tyre `_p` at speed `_vx` [m/s].
-    fn lambdas(&self, _p: &TyreParams, _vx: f64) -> Result<(f64, f64)> {
+    /// (λ_μx, λ_μy) for tyre `p` at wheel speed `vx` [m/s]: μ_s with the `constant` law, else
+    /// μ_s · μ_law(V) / (PDX1·LMUX) and μ_s · μ_law(V) / (PDY1·LMUY), V = |vx| in km/h.
+    fn lambdas(&self, p: &TyreParams, vx: f64) -> Result<(f64, f64)> {
         let s = self.mu_scale;
         if !(s.is_finite() && s >= 0.0) {
             bail!("--mu-scale {s}: must be a finite number ≥ 0 (1 = the file's friction)");
         }
-        Ok((s, s))
+        let law = self.friction.law()?;
+        let v_kmh = vx.abs() * 3.6;
+        Ok((lambda_mu(&law, s, v_kmh, p.mu_file_x()), lambda_mu(&law, s, v_kmh, p.mu_file_y())))
     }
 }
 

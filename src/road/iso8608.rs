@@ -65,6 +65,9 @@
 //! (docs/roads.md, "ISO 8608 random profiles"); ISO 8608:2016 for classes and band.
 
 use super::{Profile, Result, RoadError};
+
+/// Largest N = round(length/dx) a generated road may have (≈ 1.6 GB for two tracks).
+pub const MAX_SAMPLES: f64 = 1e8;
 use rand::{RngCore, SeedableRng};
 use rand_chacha::ChaCha20Rng;
 use realfft::num_complex::Complex;
@@ -250,7 +253,6 @@ impl RoadSpec {
     }
 
     fn validate(&self) -> Result<()> {
-        use crate::road::source::MAX_SAMPLES;
         let bad = |m: String| Err(RoadError::Invalid(m));
         if !(self.s0 >= 0.0 && self.s0.is_finite()) {
             return bad(format!("S(Ω0) = {} must be ≥ 0", self.s0));

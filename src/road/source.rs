@@ -131,8 +131,7 @@ pub enum Source {
     File,
 }
 
-/// Largest N = round(length/dx) an `iso8608` road may have (≈ 1.6 GB for two tracks).
-pub const MAX_SAMPLES: f64 = 1e8;
+pub use super::iso8608::MAX_SAMPLES;
 
 /// Smallest sample spacing of a road (`road.iso.dx`, Mis2's `road.grid.dx`):
 /// 0.1 mm, ten times finer than a profilometer's 1 mm; a finer grid only

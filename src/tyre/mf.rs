@@ -94,10 +94,6 @@
 //! LMUX and LMUY wherever those appear (peaks, vertical shifts, B_t, D_r), so the curve shapes and the
 //! load dependence of the file stay.
 
-use std::path::Path;
-
-use super::tir::{self, Dim, TirError, TirReport};
-
 /// The side of the vehicle the tyre was measured for (`TYRESIDE` of the file; recorded, not mirrored here).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum TyreSide {
@@ -115,6 +111,43 @@ pub enum Role {
     Info,
     /// Not part of MF 5.2 (MF 6.x, inflation-pressure terms): read and kept, not used.
     Ignored,
+}
+
+/// The physical dimension of a key's value: what `[UNITS]` converts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Dim {
+    /// Dimensionless (every Magic Formula coefficient, scaling factors, ratios).
+    One,
+    Length,
+    Force,
+    Angle,
+    Mass,
+    Time,
+    Pressure,
+    /// Length / time.
+    Speed,
+    /// Force / length.
+    Stiffness,
+    /// Force · time / length.
+    Damping,
+}
+
+impl Dim {
+    /// The SI unit's symbol.
+    pub fn si(self) -> &'static str {
+        match self {
+            Dim::One => "1",
+            Dim::Length => "m",
+            Dim::Force => "N",
+            Dim::Angle => "rad",
+            Dim::Mass => "kg",
+            Dim::Time => "s",
+            Dim::Pressure => "Pa",
+            Dim::Speed => "m/s",
+            Dim::Stiffness => "N/m",
+            Dim::Damping => "N·s/m",
+        }
+    }
 }
 
 /// One known numeric key of a property file: its dimension (for `[UNITS]`), the standard's default, and
@@ -718,41 +751,6 @@ pub fn peak_mu(p: &TyreParams, fz: f64) -> (f64, f64) {
 }
 
 impl TyreParams {
-    /// The built-in truck tyre 315/80 R22.5 (assets/tyres/truck_315_80R22.5.tir: the numbers of the
-    /// typical truck tyre of Pacejka, Tire and Vehicle Dynamics, Appendix 3).
-    pub fn builtin_truck() -> TyreParams {
-        // The embedded file is the project's and is read by a unit test: it cannot fail at run time.
-        Self::from_tir_str(TRUCK_TIR, "truck_315_80R22.5.tir").map(|r| r.0).expect("built-in truck tyre parses")
-    }
-
-    /// The built-in car tyre 245/40 R18 (assets/tyres/car_245_40R18.tir: Project Chrono's sedan tyre).
-    pub fn builtin_car() -> TyreParams {
-        Self::from_tir_str(CAR_TIR, "car_245_40R18.tir").map(|r| r.0).expect("built-in car tyre parses")
-    }
-
-    /// A built-in tyre by name ("truck", "car"), with its report.
-    pub fn builtin(name: &str) -> Option<(TyreParams, TirReport)> {
-        match name.to_ascii_lowercase().as_str() {
-            "truck" => Self::from_tir_str(TRUCK_TIR, "truck_315_80R22.5.tir").ok(),
-            "car" => Self::from_tir_str(CAR_TIR, "car_245_40R18.tir").ok(),
-            _ => None,
-        }
-    }
-
-    /// Reads a property file from disk.
-    pub fn from_file(path: &Path) -> Result<(TyreParams, TirReport), TirError> {
-        let name = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| TirError::Io { file: name.clone(), msg: e.to_string() })?;
-        // Property files are ASCII; a stray Latin-1 byte in a comment must not make the file unreadable.
-        let text = String::from_utf8_lossy(&bytes);
-        Self::from_tir_str(&text, &name)
-    }
-
-    /// Reads a property file's text; `name` names it in messages.
-    pub fn from_tir_str(text: &str, name: &str) -> Result<(TyreParams, TirReport), TirError> {
-        tir::read(text, name)
-    }
-
     /// PDX1 · LMUX: the file's peak F_x friction at nominal load.
     pub fn mu_file_x(&self) -> f64 {
         self.pdx1 * self.lmux
@@ -834,11 +832,6 @@ impl TyreParams {
     }
 }
 
-/// The built-in truck tyre's property file (the project's file, numbers of Pacejka's Appendix 3 tyre).
-pub const TRUCK_TIR: &str = include_str!("../../assets/tyres/truck_315_80R22.5.tir");
-/// The built-in car tyre's property file (the project's file, numbers of Project Chrono's sedan tyre).
-pub const CAR_TIR: &str = include_str!("../../assets/tyres/car_245_40R18.tir");
-
 /// Characteristic curves of a tyre, one per load: what `wheelroad tyre curves` writes and plots.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curves {
@@ -903,9 +896,9 @@ pub fn curves(p: &TyreParams, loads: &[f64], n: usize) -> Curves {
 mod tests {
     use super::*;
 
-    fn shared(name: &str) -> (TyreParams, TirReport) {
+    fn shared(name: &str) -> TyreParams {
         let path = crate::tyre::shared_data_dir().join("tyres").join(name);
-        TyreParams::from_file(&path).unwrap_or_else(|e| panic!("{e}"))
+        TyreParams::from_file(&path).unwrap_or_else(|e| panic!("{e}")).0
     }
 
     fn input(fz: f64, kappa: f64, alpha: f64) -> SlipInput {
@@ -955,7 +948,7 @@ mod tests {
             (TyreParams::builtin_truck(), "truck_315_80R22.5_pac2002.tir"),
             (TyreParams::builtin_car(), "car_245_40R18_pac2002.tir"),
         ] {
-            let (s, _) = shared(file);
+            let s = shared(file);
             for c in COEFFICIENTS {
                 assert_eq!(builtin.get(c.key), s.get(c.key), "{file}: {}", c.key);
             }

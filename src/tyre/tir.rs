@@ -26,43 +26,51 @@
 
 use std::collections::HashMap;
 use std::fmt;
+use std::path::Path;
 
 use super::mf::{Coef, Role, TyreParams, TyreSide, COEFFICIENTS, REQUIRED};
 
-/// The physical dimension of a key's value: what `[UNITS]` converts.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Dim {
-    /// Dimensionless (every Magic Formula coefficient, scaling factors, ratios).
-    One,
-    Length,
-    Force,
-    Angle,
-    Mass,
-    Time,
-    Pressure,
-    /// Length / time.
-    Speed,
-    /// Force / length.
-    Stiffness,
-    /// Force · time / length.
-    Damping,
-}
+pub use super::mf::Dim;
 
-impl Dim {
-    /// The SI unit's symbol.
-    pub fn si(self) -> &'static str {
-        match self {
-            Dim::One => "1",
-            Dim::Length => "m",
-            Dim::Force => "N",
-            Dim::Angle => "rad",
-            Dim::Mass => "kg",
-            Dim::Time => "s",
-            Dim::Pressure => "Pa",
-            Dim::Speed => "m/s",
-            Dim::Stiffness => "N/m",
-            Dim::Damping => "N·s/m",
+/// The built-in truck tyre's property file (the project's file, numbers of Pacejka's Appendix 3 tyre).
+pub const TRUCK_TIR: &str = include_str!("../../assets/tyres/truck_315_80R22.5.tir");
+/// The built-in car tyre's property file (the project's file, numbers of Project Chrono's sedan tyre).
+pub const CAR_TIR: &str = include_str!("../../assets/tyres/car_245_40R18.tir");
+
+impl TyreParams {
+    /// The built-in truck tyre 315/80 R22.5 (assets/tyres/truck_315_80R22.5.tir: the numbers of the
+    /// typical truck tyre of Pacejka, Tire and Vehicle Dynamics, Appendix 3).
+    pub fn builtin_truck() -> TyreParams {
+        // The embedded file is the project's and is read by a unit test: it cannot fail at run time.
+        Self::from_tir_str(TRUCK_TIR, "truck_315_80R22.5.tir").map(|r| r.0).expect("built-in truck tyre parses")
+    }
+
+    /// The built-in car tyre 245/40 R18 (assets/tyres/car_245_40R18.tir: Project Chrono's sedan tyre).
+    pub fn builtin_car() -> TyreParams {
+        Self::from_tir_str(CAR_TIR, "car_245_40R18.tir").map(|r| r.0).expect("built-in car tyre parses")
+    }
+
+    /// A built-in tyre by name ("truck", "car"), with its report.
+    pub fn builtin(name: &str) -> Option<(TyreParams, TirReport)> {
+        match name.to_ascii_lowercase().as_str() {
+            "truck" => Self::from_tir_str(TRUCK_TIR, "truck_315_80R22.5.tir").ok(),
+            "car" => Self::from_tir_str(CAR_TIR, "car_245_40R18.tir").ok(),
+            _ => None,
         }
+    }
+
+    /// Reads a property file from disk.
+    pub fn from_file(path: &Path) -> Result<(TyreParams, TirReport), TirError> {
+        let name = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| TirError::Io { file: name.clone(), msg: e.to_string() })?;
+        // Property files are ASCII; a stray Latin-1 byte in a comment must not make the file unreadable.
+        let text = String::from_utf8_lossy(&bytes);
+        Self::from_tir_str(&text, &name)
+    }
+
+    /// Reads a property file's text; `name` names it in messages.
+    pub fn from_tir_str(text: &str, name: &str) -> Result<(TyreParams, TirReport), TirError> {
+        read(text, name)
     }
 }
 
