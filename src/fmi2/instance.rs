@@ -691,7 +691,12 @@ impl Instance {
                 self.guid
             )));
         }
-        let state = State::from_u64(r.u64().map_err(bad)?).ok_or_else(|| bad("corrupt lifecycle state".into()))?;
+        // Only a state an FMU state can be taken in (fmi2GetFMUstate's row of
+        // the FMI 2.0 state table, §4.2.4): a forged stepInProgress or fatal
+        // would leave an instance that can be neither used nor freed.
+        let state = State::from_u64(r.u64().map_err(bad)?)
+            .filter(|s| *s as u32 & mask::FMU_STATE != 0)
+            .ok_or_else(|| bad("corrupt lifecycle state".into()))?;
         let time = r.f64().map_err(bad)?;
         let start_time = r.f64().map_err(bad)?;
         let last_successful_time = r.f64().map_err(bad)?;
