@@ -300,3 +300,48 @@ fn a_forged_lifecycle_state_in_a_serialized_fmu_state_is_refused() {
         fmi2FreeInstance(c);
     }
 }
+
+/// Finding 2 (md target: executions slowed to tens per second on 40 KB
+/// inputs; a 1.4 MB document did not finish in two minutes): the position of
+/// every element was found by scanning from the start of the text, so
+/// reading a document took time quadratic in its size. Positions are now
+/// tracked in one pass; this document of 200 000 elements (which used to
+/// take minutes) is read, and positions stay exact.
+#[test]
+fn a_large_model_description_is_read_in_one_pass_with_exact_positions() {
+    let n = 200_000;
+    let doc = format!("<fmiModelDescription fmiVersion=\"2.0\">\n{}\n<x a=1/></fmiModelDescription>", "<a/>".repeat(n));
+    match wheelroad::master::md::parse(&doc) {
+        Err(wheelroad::master::md::ParseError::Xml { pos, .. }) => {
+            // The malformed <x a=1/> on line 3 (quick-xml points into the tag).
+            assert_eq!(pos.line, 3, "{pos}");
+            assert!(pos.byte > 4 * n && pos.byte <= doc.len(), "{pos}");
+        }
+        other => panic!("expected an XML error on line 3, got {other:?}"),
+    }
+    let doc = format!(
+        "<fmiModelDescription fmiVersion=\"2.0\">\n{}\n<CoSimulation/></fmiModelDescription>",
+        "<a/>\n".repeat(n)
+    );
+    match wheelroad::master::md::parse(&doc) {
+        Err(wheelroad::master::md::ParseError::MissingAttribute { pos, element, .. }) => {
+            assert_eq!(element, "fmiModelDescription");
+            assert_eq!((pos.line, pos.column, pos.byte), (1, 1, 0));
+        }
+        other => panic!("expected a missing attribute of the root, got {other:?}"),
+    }
+}
+
+/// Finding 3 (found with finding 2): the element tree is dropped
+/// recursively, so 200 000 nested elements overflowed the stack (a crash, not
+/// an error). Nesting deeper than 256 levels is refused.
+#[test]
+fn deeply_nested_elements_are_refused_not_a_stack_overflow() {
+    let n = 200_000;
+    let doc = format!("<fmiModelDescription fmiVersion=\"2.0\">{}{}</fmiModelDescription>", "<a>".repeat(n), "</a>".repeat(n));
+    let e = wheelroad::master::md::parse(&doc).expect_err("refused");
+    assert!(e.to_string().contains("nested deeper than 256"), "{e}");
+    let ok_depth = format!("<fmiModelDescription fmiVersion=\"2.0\">{}{}</fmiModelDescription>", "<a>".repeat(200), "</a>".repeat(200));
+    let e = wheelroad::master::md::parse(&ok_depth).expect_err("no CoSimulation");
+    assert!(matches!(e, wheelroad::master::md::ParseError::NoCoSimulation), "{e}");
+}

@@ -379,8 +379,43 @@ fn position(src: &str, byte: usize) -> Pos {
     Pos { line, column: byte - line_start + 1, byte }
 }
 
-fn start_element(src: &str, e: &BytesStart<'_>, offset: usize) -> Result<Element, ParseError> {
-    let pos = position(src, offset);
+/// Line and column of increasing byte offsets in one pass: [`position`]
+/// scans from the start of the text, which made reading a document
+/// quadratic in its size (one scan per element).
+struct Locator<'a> {
+    src: &'a [u8],
+    byte: usize,
+    line: usize,
+    line_start: usize,
+}
+
+impl<'a> Locator<'a> {
+    fn new(src: &'a str) -> Self {
+        Locator { src: src.as_bytes(), byte: 0, line: 1, line_start: 0 }
+    }
+    fn at(&mut self, byte: usize) -> Pos {
+        let byte = byte.min(self.src.len());
+        if byte < self.byte {
+            *self = Locator { src: self.src, byte: 0, line: 1, line_start: 0 };
+        }
+        for (i, b) in self.src[self.byte..byte].iter().enumerate() {
+            if *b == b'\n' {
+                self.line += 1;
+                self.line_start = self.byte + i + 1;
+            }
+        }
+        self.byte = byte;
+        Pos { line: self.line, column: byte - self.line_start + 1, byte }
+    }
+}
+
+/// Elements nested deeper than this are refused: a modelDescription.xml
+/// needs five levels (vendor annotations a few more), and the tree is
+/// dropped recursively, so a document of 100 000 nested elements would
+/// overflow the stack.
+const MAX_DEPTH: usize = 256;
+
+fn start_element(e: &BytesStart<'_>, pos: Pos) -> Result<Element, ParseError> {
     let name = e.name().as_ref().to_owned();
     let mut attrs = Vec::new();
     for a in e.attributes() {
@@ -400,6 +435,7 @@ pub(crate) fn parse_tree(src: &str) -> Result<Element, ParseError> {
     reader.config_mut().trim_text(true);
     let mut stack: Vec<Element> = Vec::new();
     let mut root: Option<Element> = None;
+    let mut loc = Locator::new(src);
     loop {
         let offset = reader.buffer_position() as usize;
         let ev = reader.read_event().map_err(|err| ParseError::Xml {
@@ -412,11 +448,17 @@ pub(crate) fn parse_tree(src: &str) -> Result<Element, ParseError> {
         };
         match ev {
             Event::Start(e) => {
-                let el = start_element(src, &e, start_at(offset))?;
+                let el = start_element(&e, loc.at(start_at(offset)))?;
+                if stack.len() >= MAX_DEPTH {
+                    return Err(ParseError::Xml {
+                        pos: el.pos,
+                        message: format!("elements nested deeper than {MAX_DEPTH} levels"),
+                    });
+                }
                 stack.push(el);
             }
             Event::Empty(e) => {
-                let el = start_element(src, &e, start_at(offset))?;
+                let el = start_element(&e, loc.at(start_at(offset)))?;
                 match stack.last_mut() {
                     Some(parent) => parent.children.push(el),
                     None if root.is_none() => root = Some(el),
