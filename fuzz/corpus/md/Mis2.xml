@@ -1,0 +1,609 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{5e7cd8e7-1e5c-c3a4-f33e-2f1fb963db75}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000.0"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="rad/m">
+      <BaseUnit m="-1" rad="1"/>
+    </Unit>
+    <Unit name="m2/(rad/m)">
+      <BaseUnit m="3" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="Gear" description="Overall gear ratio i (gearbox x final drive)">
+      <Enumeration>
+        <Item name="third" value="1" description="3rd gear: i = 20.5 (Misun)"/>
+        <Item name="fifth" value="2" description="5th gear: i = 5.5 (Misun)"/>
+        <Item name="ratio" value="3" description="The ratio given by drive.ratio"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="TyreLaw" description="Longitudinal tyre law">
+      <Enumeration>
+        <Item name="tangentialSpring" value="1" description="Tangential spring-damper k_T, b_T with the friction limit mu*F_R (Misun); the Magic Formula is to come"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Integrator" description="Fixed-step integration method">
+      <Enumeration>
+        <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta with fixed internal step solver.step"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RoadSource" description="Source of the road heights under the tyres">
+      <Enumeration>
+        <Item name="inputs" value="1" description="The model&apos;s road-height inputs give the road under each tyre"/>
+        <Item name="iso8608" value="2" description="ISO 8608 random profile generated inside the FMU (road.iso.*), two tracks, periodic"/>
+        <Item name="surface" value="3" description="Deterministic surface inside the FMU (road.surface.*)"/>
+        <Item name="file" value="4" description="Measured profile read from road.file (CSV or OpenCRG .crg)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RoadClass" description="ISO 8608 road class (S(1 rad/m) = geometric mean 1e-6*4^k m2/(rad/m), A: k = 0)">
+      <Enumeration>
+        <Item name="A" value="1" description="S(Omega0) = 1e-6 m2/(rad/m)"/>
+        <Item name="B" value="2" description="S(Omega0) = 4e-6 m2/(rad/m)"/>
+        <Item name="C" value="3" description="S(Omega0) = 16e-6 m2/(rad/m)"/>
+        <Item name="D" value="4" description="S(Omega0) = 64e-6 m2/(rad/m)"/>
+        <Item name="E" value="5" description="S(Omega0) = 256e-6 m2/(rad/m)"/>
+        <Item name="F" value="6" description="S(Omega0) = 1024e-6 m2/(rad/m)"/>
+        <Item name="G" value="7" description="S(Omega0) = 4096e-6 m2/(rad/m)"/>
+        <Item name="H" value="8" description="S(Omega0) = 16384e-6 m2/(rad/m)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SurfaceType" description="Deterministic road surface (MODELS.md section 1.2)">
+      <Enumeration>
+        <Item name="flat" value="1" description="z = offset"/>
+        <Item name="step" value="2" description="z = height for x &gt;= start (vertical edge)"/>
+        <Item name="rampUp" value="3" description="inclined plane rising with road.surface.slope from start until road.surface.height"/>
+        <Item name="rampDown" value="4" description="inclined plane falling with road.surface.slope from start until -road.surface.height"/>
+        <Item name="plank" value="5" description="rectangular bump of height and length, bevelled edges of road.surface.bevel"/>
+        <Item name="potHole" value="6" description="rectangular hole of depth road.surface.height and length"/>
+        <Item name="roof" value="7" description="triangular obstacle of height and length"/>
+        <Item name="sine" value="8" description="z = height*sin(2*pi*(x - start)/wavelength) for x &gt;= start (road.surface.waves waves, 0 = endless)"/>
+        <Item name="sineSweep" value="9" description="sine of amplitude height, wave length from wavelength to wavelengthEnd over length"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="SurfaceTracks" description="Tracks that carry the deterministic surface (the other one is flat at the offset)">
+      <Enumeration>
+        <Item name="both" value="1" description="Both tracks"/>
+        <Item name="left" value="2" description="Left track only"/>
+        <Item name="right" value="3" description="Right track only"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Errors: always logged"/>
+    <Category name="logStatusFatal" description="Fatal errors: always logged"/>
+    <Category name="logStatusWarning" description="Warnings"/>
+    <Category name="logStatusDiscard" description="Discarded steps and why"/>
+    <Category name="logCalls" description="Every call of an fmi2 function"/>
+    <Category name="logEvents" description="Model events (contact changes, solver information)"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="body.mass" valueReference="0" description="Sprung mass M0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="5000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="wheel.mass" valueReference="1" description="Wheel (unsprung) mass MK" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="448.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="wheel.inertia" valueReference="2" description="Wheel moment of inertia JK" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="44.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="wheel.radius" valueReference="3" description="Wheel radius R" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.0" max="5.0"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="suspension.k" valueReference="4" description="Suspension stiffness k0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="141500.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="suspension.c" valueReference="5" description="Suspension damping b0 (not in the source; MODELS.md 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="16000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="tyre.radial.k" valueReference="6" description="Tyre radial stiffness k_R" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="1200000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="tyre.radial.c" valueReference="7" description="Tyre radial damping b_R (not in the source; MODELS.md 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="2300.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="tyre.tangential.k" valueReference="8" description="Tyre tangential stiffness k_T" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" start="180000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="tyre.tangential.c" valueReference="9" description="Tyre tangential damping b_T (not in the source)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" start="1000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="tyre.friction" valueReference="10" description="Friction coefficient mu: |F_T| &lt;= mu*F_R" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.8" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="tyre.rollingResistance" valueReference="11" description="Rolling resistance coefficient f_r: M_roll = f_r*F_R*R" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.007" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="drive.engine.inertia" valueReference="12" description="Engine-side inertia J_M" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2.87" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="drive.halfAxle.k" valueReference="13" description="Half-axle torsional stiffness k_HP (wheel side)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="32165.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="drive.halfAxle.c" valueReference="14" description="Half-axle torsional damping b_HP (not in the source)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="100.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="drive.clutch.k" valueReference="15" description="Clutch-shaft torsional stiffness k_S (engine side)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m/rad" start="1000000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="drive.clutch.c" valueReference="16" description="Clutch-shaft torsional damping b_S (not in the source)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m.s/rad" start="10.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="drive.ratio" valueReference="17" description="Overall gear ratio i used when drive.gear = ratio" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="20.5" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="drive.referenceTorque" valueReference="18" description="Engine static torque M_ref, the reference of drive stress" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.m" start="1000.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="vehicle.speed0" valueReference="19" description="Initial forward speed v0 (10 km/h)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" start="2.7777777777777777" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="vehicle.x0" valueReference="20" description="Initial position of the wheel centre" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="vehicle.standstillSpeed" valueReference="21" description="Speed v_eps below which rolling resistance and brake torque fade out: factor tanh(R*omega/v_eps)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.05" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="solver.step" valueReference="22" description="Internal fixed integration step (RK4)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0001" min="0.0" max="0.1"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="road.grid.dx" valueReference="23" description="Spacing of the wheel&apos;s road grid (surface sampling, inputs)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.001" min="0.0" max="0.1"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="road.grid.length" valueReference="24" description="Length of the surface grid ahead of the start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="100.0" min="0.0" max="100000.0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="drive.gear" valueReference="25" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Gear" start="1"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="tyre.law" valueReference="26" description="Longitudinal tyre law" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TyreLaw" start="1"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="solver.integrator" valueReference="27" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Integrator" start="1"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="solver.maxSubSteps" valueReference="28" description="Maximum internal steps per communication step (0 = unlimited); exceeding it discards the step" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="1000000000"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="road.source" valueReference="29" description="Source of the road heights under the tyres" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RoadSource" start="1"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="road.iso.class" valueReference="30" description="ISO 8608 road class (source iso8608)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RoadClass" start="3"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="road.iso.seed" valueReference="31" description="Seed of the ChaCha20 random phase stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="road.iso.s0" valueReference="32" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="road.iso.waviness" valueReference="33" description="Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0" min="0.0" max="10.0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="road.iso.correlation" valueReference="34" description="Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="-1.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="road.iso.length" valueReference="35" description="Profile length N*dx (the period of the periodic profile)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="102.4" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="road.iso.dx" valueReference="36" description="Sample spacing dx of the generated profile" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.01" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="road.iso.nMin" valueReference="37" description="Lower band limit in cycle/m (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="road.iso.nMax" valueReference="38" description="Upper band limit in cycle/m (0 = none: the grid&apos;s limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="road.iso.contactLength" valueReference="39" description="Tyre contact-length filter: moving average over this length (0 = point contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="road.iso.coherenceWaveNumber" valueReference="40" description="Wave-number dependent coherence gamma = exp(-Omega/Omegac) of the tracks instead of R (0 = constant R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="road.surface.type" valueReference="41" description="Deterministic surface type (source surface)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SurfaceType" start="2"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="road.surface.height" valueReference="42" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.02"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="road.surface.length" valueReference="43" description="Length of plank, pot-hole and roof; length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="road.surface.start" valueReference="44" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="road.surface.offset" valueReference="45" description="Height offset of the surface" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="road.surface.slope" valueReference="46" description="Ramp slope |dz/dx|" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="road.surface.bevel" valueReference="47" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="road.surface.wavelength" valueReference="48" description="Sine wave length; start wave length of the sweep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="2.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="49" description="End wave length of the sine sweep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.5" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="road.surface.waves" valueReference="50" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="road.surface.frictionScale" valueReference="51" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="road.surface.tracks" valueReference="52" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="SurfaceTracks" start="1"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="road.file" valueReference="53" description="Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="road.file.vLeft" valueReference="54" description="OpenCRG: lateral position v of the left track (v &gt; 0 is left)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.98"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="road.file.vRight" valueReference="55" description="OpenCRG: lateral position v of the right track" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.98"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="drive.engine.torque" valueReference="56" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="brake.torque" valueReference="57" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="road.z" valueReference="58" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="vehicle.x" valueReference="59" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="vehicle.speed" valueReference="60" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="vehicle.ax" valueReference="61" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="body.y" valueReference="62" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="body.ay" valueReference="63" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="wheel.y" valueReference="64" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="wheel.angle" valueReference="65" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="wheel.speed" valueReference="66" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="drive.engine.angle" valueReference="67" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="drive.engine.speed" valueReference="68" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="road.height" valueReference="69" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="road.envelope" valueReference="70" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (MODELS.md 1.3)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="road.contactArm" valueReference="71" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="road.contactAngle" valueReference="72" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="road.previewX" valueReference="73" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="tyre.contactX" valueReference="74" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="tyre.contactY" valueReference="75" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="tyre.Fx" valueReference="76" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="tyre.Fy" valueReference="77" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="tyre.FR" valueReference="78" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="tyre.FT" valueReference="79" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="tyre.contactMoment" valueReference="80" description="Contact moment M_C = R*F_T on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="tyre.deflection" valueReference="81" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="tyre.tangentialDeflection" valueReference="82" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="tyre.slipVelocity" valueReference="83" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="tyre.slip" valueReference="84" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="tyre.frictionInUse" valueReference="85" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="tyre.rollingRadius" valueReference="86" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="drive.halfAxle.torque" valueReference="87" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="drive.clutch.torque" valueReference="88" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="89" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="energy.total" valueReference="90" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="tyre.inContact" valueReference="91" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="tyre.sliding" valueReference="92" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="drive.ratioInUse" valueReference="93" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="drive.stiffness" valueReference="94" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="drive.damping" valueReference="95" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="suspension.freeLength" valueReference="96" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="tyre.staticLoad" valueReference="97" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
