@@ -70,11 +70,14 @@ for t in "${targets[@]}"; do
   echo "== $t: ${secs}s"
   extra=()
   [[ -f fuzz/dict/$t.dict ]] && extra+=(-dict="fuzz/dict/$t.dict")
+  # abi: long enough for a few hundred calls (libFuzzer's default grows from 4 bytes).
+  [[ $t == abi ]] && extra+=(-max_len=1200)
   [[ ${FUZZ_JOBS:-1} -gt 1 ]] && extra+=(-jobs="$FUZZ_JOBS" -workers="$FUZZ_JOBS")
   mkdir -p target/fuzz-logs
   # The log (execs/s, coverage) goes to target/fuzz-logs/TARGET.log.
   if ! cargo +nightly fuzz run "$t" "fuzz/corpus/$t" -- \
-      -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="fuzz/artifacts/$t/" "${extra[@]}" \
+      -max_total_time="$secs" -timeout=20 -rss_limit_mb=1500 -print_final_stats=1 \
+      -artifact_prefix="fuzz/artifacts/$t/" "${extra[@]}" \
       2>&1 | tee "target/fuzz-logs/$t.log"; then
     echo "!! $t found a crash: see fuzz/artifacts/$t/ (reproduce: cargo +nightly fuzz run $t fuzz/artifacts/$t/<file>)" >&2
     status=1

@@ -677,7 +677,7 @@ impl Run {
                     // maxOutputDerivativeOrder="0".
                     self.check(k, "fmi2GetRealOutputDerivatives", st, false, !vrs.is_empty())
                 }
-                24 | 25 | 26 => self.do_step(inp, k),
+                24..=26 => self.do_step(inp, k),
                 27 => {
                     let st = fmi2CancelStep(c);
                     self.check(k, "fmi2CancelStep", st, false, true)
@@ -1079,7 +1079,7 @@ impl Run {
             Some(k0) => !(t - k0).abs().le(&(1e-6 * k0.abs().max(1.0))),
             None => false,
         };
-        let bad = !(h.is_finite() && h > 0.0) || !t.is_finite() || mismatch;
+        let bad = !(h.is_finite() && h > 0.0 && t.is_finite()) || mismatch;
         self.check(k, "fmi2DoStep", st, false, bad)?;
         if Oracle::allowed("fmi2DoStep", s) {
             self.live[k].t = if st == fmi2OK { Some(t + h) } else { None };
