@@ -5,10 +5,14 @@
 //!
 //! - [`tir`]: the reader of ADAMS / MF-Tyre property files (`.tir`), units converted to SI;
 //! - [`mf`]: the steady-state Magic Formula MF 5.2 / PAC2002 (Pacejka, Tire and Vehicle Dynamics, 2006,
-//!   §4.3.2), the effective rolling radius and the relaxation lengths, and the built-in tyres.
+//!   §4.3.2), the effective rolling radius and the relaxation lengths, and the built-in tyres;
+//! - [`friction`]: the grip coefficient μ(V) of the road over the vehicle speed (Lamm–Herring, Stribeck,
+//!   simplified Stribeck, the texture form, the inverted Stribeck fit) and how it sets the Magic Formula's
+//!   peak, λ_μ = μ_s · μ_law(V) / μ_file (see docs/friction.md).
 //!
 //! See docs/tyre.md.
 
+pub mod friction;
 pub mod mf;
 pub mod tir;
 
