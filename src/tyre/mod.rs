@@ -9,12 +9,15 @@
 //! - [`friction`]: the grip coefficient μ(V) of the road over the vehicle speed (Lamm–Herring, Stribeck,
 //!   simplified Stribeck, the texture form, the inverted Stribeck fit) and how it sets the Magic Formula's
 //!   peak, λ_μ = μ_s · μ_law(V) / μ_file (see docs/friction.md).
+//! - [`transient`]: transient slip, the first-order contact deflection with relaxation lengths and
+//!   MF-Tyre's low-speed treatment (see docs/tyre-fmu.md).
 //!
 //! See docs/tyre.md.
 
 pub mod friction;
 pub mod mf;
 pub mod tir;
+pub mod transient;
 
 /// The third-party test data folder: `$CARGO_MANIFEST_DIR/../shared/data` (the CI clone) or
 /// `$CARGO_MANIFEST_DIR/../../shared/data` (a worktree under wt/); fails loudly if neither exists.
