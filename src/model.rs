@@ -126,6 +126,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] },
     Unit { name: "J", kg: 1, m: 2, s: -2, rad: 0, display: &[] },
     Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },
+    Unit { name: "s/m", kg: 0, m: -1, s: 1, rad: 0, display: &[("h/km", 1.0 / 3.6, 0.0)] },
     Unit { name: "1/m", kg: 0, m: -1, s: 0, rad: 0, display: &[] },
     Unit { name: "rad/m", kg: 0, m: -1, s: 0, rad: 1, display: &[] },
     Unit { name: "m2/(rad/m)", kg: 0, m: 3, s: 0, rad: -1, display: &[] },

@@ -33,6 +33,7 @@ pub static MODELS: &[Registered] = &[
     Registered::of::<crate::vehicle::mis2::Mis2>(),
     Registered::of::<crate::vehicle::oscillator::OscillatorPosition>(),
     Registered::of::<crate::vehicle::oscillator::OscillatorVelocity>(),
+    Registered::of::<crate::vehicle::tyre_fmu::TyreFmu>(),
 ];
 
 /// The registered model with this identifier.

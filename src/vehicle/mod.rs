@@ -4,3 +4,4 @@
 pub mod mis2;
 pub mod oscillator;
 pub mod tatra815;
+pub mod tyre_fmu;
