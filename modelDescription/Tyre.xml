@@ -98,7 +98,7 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="tyre.lowSpeedDampingRatio" valueReference="6" description="Damping ratio zeta of the low-speed damping below VXLOW: k = 2 zeta sqrt(C F_z/g), C = K/sigma the contact spring" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.0"/>
+      <Real unit="1" start="2.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="solver.step" valueReference="7" description="Internal fixed integration step (RK4)" causality="parameter" variability="fixed" initial="exact">

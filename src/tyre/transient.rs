@@ -29,37 +29,46 @@
 //!
 //! Three additions, each for a behaviour the plain equations get wrong:
 //!
-//! 1. **Slip-dependent relaxation length beyond the peak** (Pacejka 2006 §7.2, the semi-non-linear
-//!    model: σ falls with the slope of the force characteristic, σ = σ_0 · C_F(κ')/C_F0, so that the
-//!    deflection stays the *elastic* one, F/C, bounded by μF_z/C). The equations above are used with
-//!    σ_eff = r σ in front of du/dt (dv/dt): du/dt = (−V_sx − |V_x| u/σ_κ) / r_x, where
-//!    r_x = clamp(s_x / [`RATIO_KNEE`], [`R_MIN`], 1), s_x = ∂F_x0/∂κ (κ') / ∂F_x0/∂κ (0) the slope of the
-//!    pure-slip curve relative to its slope at zero slip (the same for F_y0 over α'). The steady state is
-//!    unchanged (it does not depend on σ); while the slope is at least half the initial one (the rising
-//!    part of the curve) r = 1 and the equation is exactly the one above; towards and past the peak the
-//!    deflection follows the sliding almost at once.
-//!    Without it a wheel locked down to standstill keeps u = −σ_κ (κ' = −1), a "deflection" of about a
-//!    metre that would push the stopped vehicle back with the sliding force.
+//! 1. **The deflection is elastic: at most the one of the peak force** (the contact point sticks once the
+//!    sliding stops; Pacejka 2006 §7.2 on the physical meaning of u as the contact-point deflection). Beyond
+//!    the peak of the force characteristic the state keeps the *slip* (u/σ_κ = −V_sx/|V_x| while sliding,
+//!    the steady state), not a deflection. When the slip velocity turns so that it unwinds the state
+//!    (−V_sx u < 0), the sliding has stopped and the state is projected onto the deflection of the peak,
+//!    |u| ≤ σ_κ κ_peak (|v| ≤ σ_α tan α_peak), κ_peak, α_peak the slips of the peaks of the pure-slip curves
+//!    at the load ([`Shape`]). Without it a wheel locked down to standstill keeps u = −σ_κ (κ' = −1), a
+//!    "deflection" of most of a metre that would push the stopped vehicle back with the sliding force.
+//!    [`limit_state`] applies it after every step of the caller's integrator (as a friction limit is
+//!    applied to a spring state).
 //! 2. **Bounded slip** |κ'| ≤ [`KAPPA_MAX`], |tan α'| ≤ [`TAN_ALPHA_MAX`]: a wheel spinning or locked at
 //!    standstill (|V_x| = 0, V_sx ≠ 0) would otherwise wind u up without limit. At the bound the driving
-//!    term is dropped while it points outwards (du/dt = −|V_x| u/(r σ_κ)); a locked wheel at speed
+//!    term is dropped while it points outwards (du/dt = −|V_x| u/σ_κ); a locked wheel at speed
 //!    (κ = −1) and a spinning wheel up to κ = 1.5 are inside it.
 //! 3. **Low-speed damping** (Pacejka 2006 §8.6, MF-Tyre's `VXLOW`): below |V_x| = VXLOW the contact
-//!    spring C_x = K_x/σ_κ with the mass it carries would oscillate undamped at standstill. A damping
-//!    force −k_Vlow V_sx is added through the slip, so it saturates with the Magic Formula:
+//!    spring C_x = K_x/σ_κ with the mass it carries would oscillate undamped at standstill. MF-Tyre adds
+//!    a damping force −k_Vlow V_sx (through the slip, κ'_c = κ' − k_Vlow V_sx / K_x); here it is added to
+//!    the force of the *sticking* contact (|κ'| within the peak slips) and the sum is limited to the peak
+//!    force, which is what the slip form does in the linear range, but keeps damping where the curve is
+//!    flat near its peak (there the slip form loses it, and a vehicle braked to rest rebounds off the
+//!    stored deflection); a sliding contact (beyond the peak) gets no damping force, its force is the
+//!    formula's sliding force:
 //!
 //!    ```text
-//!    κ'_c = κ' − w(V_x) k_x V_sx / K_x,      α'_c = α' − w(V_x) k_y V_sy / K_y
+//!    F_x = clamp(F_x,MF(κ', α') − w(V_x) k_x V_sx, F_x0(κ_peak−), F_x0(κ_peak+))   while κ_peak− ≤ κ' ≤ κ_peak+
+//!    F_y = clamp(F_y,MF(κ', α') − w(V_x) k_y V_sy, F_y0(α_peak−), F_y0(α_peak+))   (likewise for tan α')
 //!    w(V_x) = ½ (1 + cos(π |V_x| / VXLOW)) for |V_x| < VXLOW, else 0
 //!    k_x = 2 ζ √(C_x F_z/g),  C_x = |K_x| / σ_κ;   k_y = 2 ζ √(C_y F_z/g),  C_y = |K_y| / σ_α
 //!    ```
 //!
-//!    K_x, K_y the slip stiffnesses at F_z (slopes of the pure-slip curves at zero slip, signed as the
-//!    file has them: with PKY1 < 0 the force change K_y Δα = −k_y V_sy still opposes the sliding). MF-Tyre
-//!    gives k_Vlow0 in N·s/m; here it is a damping ratio ζ of the quarter vehicle F_z/g on the contact
-//!    spring (ζ = 1: critical, no overshoot of the force when a braked vehicle comes to rest), so that one
-//!    value suits a car and a truck tyre. Above VXLOW the term is zero: the steady state is the Magic
-//!    Formula's.
+//!    K_x, K_y the slip stiffnesses at F_z (slopes of the pure-slip curves at zero slip). The damping
+//!    force opposes the slip velocity whatever the sign convention of the file. MF-Tyre gives k_Vlow0 in
+//!    N·s/m; here it is a damping ratio ζ of the quarter vehicle F_z/g on the contact spring (ζ = 1:
+//!    critical for the linear spring; default [`DEFAULT_DAMPING_RATIO`]), so that one value suits a car and a
+//!    truck tyre. Above VXLOW the term is zero: the steady
+//!    state is the Magic Formula's.
+//!
+//! The zero-slip offsets of the formula (F_x, F_y at κ = α = 0: the shifts S_H, S_V of ply-steer and
+//! conicity) are forces of a *rolling* tyre; at standstill they would push a parked vehicle. Below VXLOW
+//! they are taken out with the same weight: F_x − w(V_x) F_x(0, 0), F_y − w(V_x) F_y(0, 0).
 //!
 //! The rolling moments fade out at low speed: M_y (rolling resistance, −sgn(V_x) in the formula, which
 //! would flip at every zero crossing) and M_z (pneumatic trail and residual torque, a rolling phenomenon;
@@ -89,12 +98,11 @@ pub const TAN_ALPHA_MAX: f64 = 5.0;
 pub const SIGMA_MIN: f64 = 0.01;
 /// The relaxation lengths are evaluated at no less than this share of FNOMIN.
 pub const FZ_SIGMA_FLOOR: f64 = 0.05;
-/// Smallest ratio r = σ_eff/σ past the peak of the force characteristic [1].
-pub const R_MIN: f64 = 0.02;
-/// Relative slope of the force characteristic above which the relaxation length is the full σ [1].
-pub const RATIO_KNEE: f64 = 0.5;
 /// The step of the central difference of the pure-slip slopes (κ [1], α [rad]).
 const SLOPE_STEP: f64 = 1e-4;
+/// The default damping ratio ζ of the low-speed damping [1] (2: a braked vehicle coming to rest rocks
+/// back off the tyre's deflection with an overshoot of F_x below 3 % of F_z; 1 leaves about 16 %).
+pub const DEFAULT_DAMPING_RATIO: f64 = 2.0;
 /// MF-Tyre's default VXLOW [m/s], used when the file's is ≤ 0.
 pub const VXLOW_DEFAULT: f64 = 1.0;
 
@@ -138,11 +146,14 @@ pub struct Contact {
     /// Slopes of the pure-slip curves at zero slip, K_x [N], K_y [N/rad] (signed).
     pub kx0: f64,
     pub ky0: f64,
-    /// Low-speed damping coefficients w(V_x) k_x, w(V_x) k_y [N·s/m].
+    /// Low-speed damping coefficients w(V_x) k_x, w(V_x) k_y [N·s/m] (module documentation, item 3).
     pub damp_x: f64,
     pub damp_y: f64,
     /// Weight of the rolling moments 1 − w(V_x) [1].
     pub moment_weight: f64,
+    /// The low-speed weight w(V_x) [1].
+    pub low_weight: f64,
+    pub shape: Shape,
 }
 
 /// The low-speed weight w(V_x) = ½ (1 + cos(π |V_x| / VXLOW)) below VXLOW, else 0.
@@ -186,12 +197,70 @@ fn slope_y(p: &TyreParams, w: &WheelInput, fz: f64, alpha: f64) -> f64 {
     (pure_fy(p, &slip_input(w, fz, 0.0, alpha + d)) - pure_fy(p, &slip_input(w, fz, 0.0, alpha - d))) / (2.0 * d)
 }
 
-/// a / b, 0 when b = 0.
-fn div0(a: f64, b: f64) -> f64 {
-    if b == 0.0 {
-        0.0
-    } else {
-        a / b
+/// What the held load, camber and friction make of the curves: the slips of the peaks of the pure-slip
+/// characteristics (each sign) and the zero-slip offsets. Depends on (F_z, γ, λ_μx, λ_μy) only: a caller
+/// whose load changes rarely keeps it ([`Shape::matches`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shape {
+    pub key: [f64; 4],
+    /// κ of the peak of F_x0 for κ > 0 and for κ < 0 (negative), within ±[`KAPPA_MAX`].
+    pub kappa_peak: (f64, f64),
+    /// tan α of the peak of F_y0 for α > 0 and α < 0 (negative), within ±[`TAN_ALPHA_MAX`].
+    pub tan_alpha_peak: (f64, f64),
+    /// F_x, F_y of the formula at κ = α = 0 [N].
+    pub fx_zero: f64,
+    pub fy_zero: f64,
+    /// The pure-slip forces at the peaks (κ_peak+, κ_peak−), (α_peak+, α_peak−) [N].
+    pub fx_peak: (f64, f64),
+    pub fy_peak: (f64, f64),
+}
+
+/// The slip in (0, `hi`] (times `sign`) where `slope` turns ≤ 0 (the peak), by bisection; `hi` if none.
+fn peak_slip(slope: impl Fn(f64) -> f64, sign: f64, hi: f64) -> f64 {
+    let s0 = slope(0.0);
+    if s0 == 0.0 || slope(sign * hi) * s0 > 0.0 {
+        return sign * hi;
+    }
+    let (mut a, mut b) = (0.0, hi);
+    for _ in 0..40 {
+        let m = 0.5 * (a + b);
+        if slope(sign * m) * s0 > 0.0 {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    sign * 0.5 * (a + b)
+}
+
+impl Shape {
+    pub fn new(p: &TyreParams, w: &WheelInput) -> Shape {
+        let fz = if w.fz > 0.0 { w.fz } else { 0.0 };
+        let amax = TAN_ALPHA_MAX.atan();
+        let sx = |k: f64| slope_x(p, w, fz, k);
+        let sy = |a: f64| slope_y(p, w, fz, a);
+        let f0 = steady_state(p, &slip_input(w, fz, 0.0, 0.0));
+        let kappa_peak = (peak_slip(sx, 1.0, KAPPA_MAX), peak_slip(sx, -1.0, KAPPA_MAX));
+        let alpha_peak = (peak_slip(sy, 1.0, amax), peak_slip(sy, -1.0, amax));
+        let fx = |k: f64| pure_fx(p, &slip_input(w, fz, k, 0.0));
+        let fy = |a: f64| pure_fy(p, &slip_input(w, fz, 0.0, a));
+        Shape {
+            key: Self::key_of(w),
+            kappa_peak,
+            tan_alpha_peak: (alpha_peak.0.tan(), alpha_peak.1.tan()),
+            fx_zero: f0.fx,
+            fy_zero: f0.fy,
+            fx_peak: (fx(kappa_peak.0), fx(kappa_peak.1)),
+            fy_peak: (fy(alpha_peak.0), fy(alpha_peak.1)),
+        }
+    }
+    fn key_of(w: &WheelInput) -> [f64; 4] {
+        [w.fz.max(0.0), w.gamma, w.lambda_mu_x, w.lambda_mu_y]
+    }
+    /// Whether this shape belongs to the load, camber and friction of `w` (bit for bit).
+    pub fn matches(&self, w: &WheelInput) -> bool {
+        let k = Self::key_of(w);
+        (0..4).all(|i| k[i].to_bits() == self.key[i].to_bits())
     }
 }
 
@@ -199,6 +268,12 @@ impl Contact {
     /// The held quantities of one step (module documentation): F_z, R_e, the slip velocities, the
     /// relaxation lengths, the zero-slip stiffnesses and the low-speed damping.
     pub fn new(p: &TyreParams, w: &WheelInput) -> Contact {
+        Self::with_shape(p, w, Shape::new(p, w))
+    }
+
+    /// [`Contact::new`] with a [`Shape`] kept by the caller (computed anew when it does not match `w`).
+    pub fn with_shape(p: &TyreParams, w: &WheelInput, shape: Shape) -> Contact {
+        let shape = if shape.matches(w) { shape } else { Shape::new(p, w) };
         let fz = if w.fz > 0.0 { w.fz } else { 0.0 };
         let re = p.effective_rolling_radius(fz);
         let vx_abs = w.vx.abs();
@@ -227,6 +302,8 @@ impl Contact {
             damp_x,
             damp_y,
             moment_weight: 1.0 - wl,
+            low_weight: wl,
+            shape,
         }
     }
 
@@ -235,31 +312,26 @@ impl Contact {
         (s[0] / self.sigma_kappa, (s[1] / self.sigma_alpha).atan())
     }
 
-    /// The slips the Magic Formula gets: the relaxed ones with the low-speed damping, κ'_c and α'_c.
-    pub fn slips(&self, s: &[f64; 2]) -> (f64, f64) {
-        let (k, a) = self.relaxed(s);
-        (k - div0(self.damp_x * self.vsx, self.kx0), a - div0(self.damp_y * self.vsy, self.ky0))
-    }
-
-    /// The ratios r_x, r_y = σ_eff/σ at the state (item 1 of the module documentation).
-    pub fn ratios(&self, p: &TyreParams, s: &[f64; 2]) -> (f64, f64) {
-        let (k, a) = self.relaxed(s);
-        let r = |slope: f64, k0: f64| if k0 == 0.0 { 1.0 } else { (slope / k0 / RATIO_KNEE).clamp(R_MIN, 1.0) };
-        let rx = r(slope_x(p, &self.input, self.fz, k), self.kx0);
-        let ry = r(slope_y(p, &self.input, self.fz, a), self.ky0);
-        (rx, ry)
+    /// Whether the contact sticks in x and in y: the relaxed slip within the peak slips.
+    pub fn sticking(&self, s: &[f64; 2]) -> (bool, bool) {
+        let (k, ta) = (s[0] / self.sigma_kappa, s[1] / self.sigma_alpha);
+        let sh = &self.shape;
+        (
+            k <= sh.kappa_peak.0 && k >= sh.kappa_peak.1,
+            ta <= sh.tan_alpha_peak.0 && ta >= sh.tan_alpha_peak.1,
+        )
     }
 }
 
 /// The state derivative [du/dt, dv/dt] [m/s] at state s = [u, v] (module documentation):
 ///
 /// ```text
-/// du/dt = (−V_sx − |V_x| u/σ_κ) / r_x,    dv/dt = (V_sy − |V_x| v/σ_α) / r_y,
+/// du/dt = −V_sx − |V_x| u/σ_κ,    dv/dt = V_sy − |V_x| v/σ_α,
 /// ```
 ///
 /// the driving term dropped while it pushes |κ'| beyond [`KAPPA_MAX`] (|tan α'| beyond [`TAN_ALPHA_MAX`]).
 pub fn derivatives(p: &TyreParams, c: &Contact, s: &[f64; 2]) -> [f64; 2] {
-    let (rx, ry) = c.ratios(p, s);
+    let _ = p;
     let mut drive_x = -c.vsx;
     if s[0].abs() >= KAPPA_MAX * c.sigma_kappa && drive_x * s[0] > 0.0 {
         drive_x = 0.0;
@@ -268,17 +340,24 @@ pub fn derivatives(p: &TyreParams, c: &Contact, s: &[f64; 2]) -> [f64; 2] {
     if s[1].abs() >= TAN_ALPHA_MAX * c.sigma_alpha && drive_y * s[1] > 0.0 {
         drive_y = 0.0;
     }
-    [
-        (drive_x - c.vx_abs * s[0] / c.sigma_kappa) / rx,
-        (drive_y - c.vx_abs * s[1] / c.sigma_alpha) / ry,
-    ]
+    [drive_x - c.vx_abs * s[0] / c.sigma_kappa, drive_y - c.vx_abs * s[1] / c.sigma_alpha]
 }
 
-/// The state after a step, limited to the bounds of the slips (an RK4 stage may overshoot them by a hair).
+/// The state after a step of the caller's integrator: within the bounds of the slips (an RK4 stage may
+/// overshoot them by a hair), and projected onto the deflection of the peak when the slip velocity
+/// unwinds a state beyond it (module documentation, item 1).
 pub fn limit_state(c: &Contact, s: &mut [f64; 2]) {
     let (lx, ly) = (KAPPA_MAX * c.sigma_kappa, TAN_ALPHA_MAX * c.sigma_alpha);
     s[0] = s[0].clamp(-lx, lx);
     s[1] = s[1].clamp(-ly, ly);
+    let (kp, kn) = c.shape.kappa_peak;
+    let (ap, an) = c.shape.tan_alpha_peak;
+    if -c.vsx * s[0] < 0.0 {
+        s[0] = s[0].clamp(kn * c.sigma_kappa, kp * c.sigma_kappa);
+    }
+    if c.vsy * s[1] < 0.0 {
+        s[1] = s[1].clamp(an * c.sigma_alpha, ap * c.sigma_alpha);
+    }
 }
 
 /// The steady state u = −σ_κ V_sx/|V_x|, v = σ_α V_sy/|V_x| (for |V_x| > 0; zero deflection otherwise),
@@ -292,11 +371,26 @@ pub fn steady_deflection(c: &Contact) -> [f64; 2] {
     s
 }
 
-/// Forces and moments at state s: the Magic Formula ([`steady_state`]) at F_z with the slips of
-/// [`Contact::slips`] (α'_c entering as an angle), M_y and M_z weighted by 1 − w(V_x).
+/// Forces and moments at state s: the Magic Formula ([`steady_state`]) at F_z with the relaxed slips of
+/// [`Contact::relaxed`] (α' entering as an angle), the low-speed damping of a sticking contact (limited to
+/// the peak force), less w(V_x) times the zero-slip offsets; M_y and M_z weighted by 1 − w(V_x).
+/// Returns the forces and (κ', α').
 pub fn forces(p: &TyreParams, c: &Contact, s: &[f64; 2]) -> (TyreForces, f64, f64) {
-    let (kappa, alpha) = c.slips(s);
+    let (kappa, alpha) = c.relaxed(s);
     let mut f = steady_state(p, &slip_input(&c.input, c.fz, kappa, alpha));
+    if c.low_weight > 0.0 {
+        let (stick_x, stick_y) = c.sticking(s);
+        let sh = &c.shape;
+        let lim = |v: f64, (a, b): (f64, f64)| v.clamp(a.min(b), a.max(b));
+        if stick_x && c.damp_x > 0.0 {
+            f.fx = lim(f.fx - c.damp_x * c.vsx, sh.fx_peak);
+        }
+        if stick_y && c.damp_y > 0.0 {
+            f.fy = lim(f.fy - c.damp_y * c.vsy, sh.fy_peak);
+        }
+        f.fx -= c.low_weight * sh.fx_zero;
+        f.fy -= c.low_weight * sh.fy_zero;
+    }
     f.my *= c.moment_weight;
     f.mz *= c.moment_weight;
     (f, kappa, alpha)
@@ -308,7 +402,7 @@ mod tests {
     use crate::solver::rk4_step;
 
     fn wheel(vx: f64, omega: f64, vy: f64, fz: f64) -> WheelInput {
-        WheelInput { vx, vy, omega, gamma: 0.0, fz, lambda_mu_x: 1.0, lambda_mu_y: 1.0, damping_ratio: 1.0 }
+        WheelInput { vx, vy, omega, gamma: 0.0, fz, lambda_mu_x: 1.0, lambda_mu_y: 1.0, damping_ratio: DEFAULT_DAMPING_RATIO }
     }
 
     /// Drives V_x and Ω so that V_sx is constant (a constant κ = 0.01): F_x rises with the time constant
@@ -332,7 +426,7 @@ mod tests {
         }
         let u_inf = steady_deflection(&c)[0];
         let frac = s[0] / u_inf;
-        assert!((frac - (1.0 - (-1.0f64).exp())).abs() < 1e-6, "after one time constant u/u_inf = {frac}");
+        assert!((frac - (1.0 - (-1.0f64).exp())).abs() < 1e-9, "after one time constant u/u_inf = {frac}");
         // And it settles on the steady-state force.
         for k in 0..(20 * n) {
             rk4_step(&mut s, k as f64 * h, h, &mut |_t, y, dy| *dy = derivatives(&p, &c, y));

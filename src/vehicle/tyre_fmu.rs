@@ -37,7 +37,7 @@ use crate::model::{
 use crate::solver::rk4_step;
 use crate::tyre::friction::{lambda_mu, FrictionLaw, LawConstants, LawKind};
 use crate::tyre::mf::{TyreParams, TyreSide, COEFFICIENTS};
-use crate::tyre::transient::{self, Contact, WheelInput};
+use crate::tyre::transient::{self, Contact, Shape, WheelInput};
 
 /// `tyre.friction.law`: the items of [`LawKind::ALL`] in that order.
 pub static FRICTION_LAW: EnumType = EnumType {
@@ -133,7 +133,7 @@ const PARAMS: [PDef; NPF] = [
     pd(
         "tyre.lowSpeedDampingRatio",
         "1",
-        1.0,
+        transient::DEFAULT_DAMPING_RATIO,
         Rule::NonNegative,
         "Damping ratio zeta of the low-speed damping below VXLOW: k = 2 zeta sqrt(C F_z/g), C = K/sigma the contact spring",
     ),
@@ -198,6 +198,9 @@ pub struct TyreFmu {
     dirty: bool,
     fz_limited: bool,
     d: Derived,
+    /// The curves' peaks and offsets of the last load, camber and friction (a cache: recomputed, bit for
+    /// bit the same, whenever they change; see [`Shape::matches`]).
+    shape: Shape,
 }
 
 impl Default for TyreFmu {
@@ -319,11 +322,12 @@ impl TyreFmu {
             lambda_mu_y: lambda_mu(&self.d.law, self.mu_s, v_kmh, t.mu_file_y()),
             damping_ratio: self.d.p[ZETA],
         };
-        Contact::new(t, &w)
+        Contact::with_shape(t, &w, self.shape)
     }
 
     fn compute_outputs(&mut self) {
         let c = self.contact();
+        self.shape = c.shape;
         let (f, kappa, alpha) = transient::forces(&self.d.tyre, &c, &self.y);
         let s = self.d.mirror;
         let io = &mut self.io;
@@ -408,6 +412,16 @@ impl Model for TyreFmu {
         let pi = PI_DEFAULT;
         let tyre = TyreParams::builtin_truck();
         let mirror = if tyre.side == TyreSide::Left { 1.0 } else { -1.0 };
+        let shape = Shape::new(&tyre, &WheelInput {
+            vx: 0.0,
+            vy: 0.0,
+            omega: 0.0,
+            gamma: 0.0,
+            fz: 0.0,
+            lambda_mu_x: 1.0,
+            lambda_mu_y: 1.0,
+            damping_ratio: p[ZETA],
+        });
         let d = Derived { p, pi, file: String::new(), tyre: Arc::new(tyre), law: FrictionLaw::Constant, mirror };
         let mut m = TyreFmu {
             p,
@@ -421,6 +435,7 @@ impl Model for TyreFmu {
             dirty: false,
             fz_limited: false,
             d,
+            shape,
         };
         m.compute_outputs();
         m
@@ -568,6 +583,7 @@ impl Model for TyreFmu {
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check()?;
         self.d = self.build(self.p, self.pi, &self.file.clone(), None)?;
+        self.shape.key = [f64::NAN; 4]; // another tyre: recompute the curves' shape
         self.time = start_time;
         self.dirty = false;
         // Start from the steady deflection of the initial inputs: a rolling tyre without a transient.
@@ -598,6 +614,7 @@ impl Model for TyreFmu {
         let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
         let dt = h / n as f64;
         let c = self.contact();
+        self.shape = c.shape;
         let tyre = &*self.d.tyre;
         for k in 0..n_do {
             rk4_step(&mut self.y, t + k as f64 * dt, dt, &mut |_t, y, dy| *dy = transient::derivatives(tyre, &c, y));
@@ -668,6 +685,7 @@ impl Model for TyreFmu {
             return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
         }
         m.d = m.build(built_p, built_pi, &built_file, Some(tyre)).map_err(|e| format!("serialized state: {e}"))?;
+        m.shape.key = [f64::NAN; 4];
         *self = m;
         Ok(())
     }
