@@ -215,14 +215,15 @@ pub struct Shape {
     pub fy_peak: (f64, f64),
 }
 
-/// The slip in (0, `hi`] (times `sign`) where `slope` turns ≤ 0 (the peak), by bisection; `hi` if none.
+/// The slip in (0, `hi`] (times `sign`) where `slope` turns ≤ 0 (the peak), by 16 bisections (to
+/// hi/65536: the peak is a bound of the state, not a result); `hi` if none.
 fn peak_slip(slope: impl Fn(f64) -> f64, sign: f64, hi: f64) -> f64 {
     let s0 = slope(0.0);
     if s0 == 0.0 || slope(sign * hi) * s0 > 0.0 {
         return sign * hi;
     }
     let (mut a, mut b) = (0.0, hi);
-    for _ in 0..40 {
+    for _ in 0..16 {
         let m = 0.5 * (a + b);
         if slope(sign * m) * s0 > 0.0 {
             a = m;
