@@ -476,6 +476,30 @@ mod tests {
         assert_eq!((f.fx, f.fy, f.mz), (0.0, 0.0, 0.0));
     }
 
+    /// The peaks are where the pure-slip curves turn; the state is projected onto the peak deflection
+    /// only when the slip velocity unwinds it, never while sliding goes on.
+    #[test]
+    fn peaks_and_the_projection_when_sliding_stops() {
+        let p = TyreParams::builtin_truck();
+        let w = wheel(0.0, 0.0, 0.0, 35_000.0);
+        let sh = Shape::new(&p, &w);
+        let (kp, kn) = sh.kappa_peak;
+        assert!(kp > 0.02 && kp < 0.5 && kn < -0.02 && kn > -0.5, "{kp} {kn}");
+        let f = |k: f64| pure_fx(&p, &slip_input(&w, 35_000.0, k, 0.0));
+        assert!(f(kp) > f(kp - 0.01) && f(kp) > f(kp + 0.01), "F_x peaks at {kp}");
+        assert!(f(kn) < f(kn - 0.01) && f(kn) < f(kn + 0.01), "F_x peaks at {kn}");
+        assert!(sh.matches(&w) && !sh.matches(&wheel(0.0, 0.0, 0.0, 35_001.0)));
+        // Locked wheel still sliding forward (V_sx > 0): the state −σ_κ stays.
+        let c = Contact::new(&p, &wheel(0.5, 0.0, 0.0, 35_000.0));
+        let mut s = [-c.sigma_kappa, 0.0];
+        limit_state(&c, &mut s);
+        assert_eq!(s[0], -c.sigma_kappa);
+        // The vehicle moves back (V_sx < 0): the sliding has stopped, the state drops to the peak's.
+        let c = Contact::new(&p, &wheel(-0.01, 0.0, 0.0, 35_000.0));
+        limit_state(&c, &mut s);
+        assert!((s[0] - kn * c.sigma_kappa).abs() < 1e-15, "{}", s[0]);
+    }
+
     #[test]
     fn low_speed_weight_is_smooth_and_vanishes_at_vxlow() {
         assert_eq!(low_speed_weight(0.0, 1.0), 1.0);
