@@ -59,10 +59,7 @@ fn run_master() -> SimResult {
         stop: Some(1.5),
         step: Some(1e-3),
         inputs: Some(inputs()),
-        start_values: vec![
-            ("tyre.verticalMode".into(), Value::Integer(2)),
-            ("tyre.load".into(), Value::Real(FZ)),
-        ],
+        start_values: vec![("tyre.verticalMode".into(), Value::Integer(2)), ("tyre.load".into(), Value::Real(FZ))],
         record: RECORD.iter().map(|s| s.to_string()).collect(),
         ..Default::default()
     };
@@ -197,11 +194,8 @@ fn a_broken_tir_is_refused_at_initialization_with_its_file_and_line() {
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     // A friction law that vanishes on 0–150 km/h is refused.
-    let inst = instance(
-        &fmu,
-        "law",
-        &[("tyre.friction.law", Value::Integer(3)), ("tyre.friction.gamma", Value::Real(-0.1))],
-    );
+    let inst =
+        instance(&fmu, "law", &[("tyre.friction.law", Value::Integer(3)), ("tyre.friction.gamma", Value::Real(-0.1))]);
     inst.enter_initialization_mode().unwrap();
     let e = error_text(|| inst.exit_initialization_mode());
     assert!(e.contains("tyre.friction.law = stribeck"), "{e}");
@@ -252,7 +246,8 @@ fn load_mode_and_deflection_mode_agree() {
     assert_eq!(ra, rb, "load mode and deflection mode differ");
     // Deflection mode: the damping adds, off the road there is no force.
     let table = TyreFmu::table();
-    let (fz_vr, rate_vr, defl_vr) = (table.vr("tyre.Fz").unwrap(), table.vr("tyre.deflectionRate").unwrap(), table.vr("tyre.deflection").unwrap());
+    let (fz_vr, rate_vr, defl_vr) =
+        (table.vr("tyre.Fz").unwrap(), table.vr("tyre.deflectionRate").unwrap(), table.vr("tyre.deflection").unwrap());
     a.set_real(&[rate_vr], &[0.1]).unwrap();
     let mut f = [0.0];
     a.get_real(&[fz_vr], &mut f).unwrap();
@@ -312,8 +307,10 @@ fn fmu_state_round_trip_is_bit_exact() {
     let other = run_steps(&b, 300, 300, &vrs, 0.5, 0.01);
     assert_eq!(first, other, "replay in another instance");
     // A corrupt state is an error.
-    assert!(b.deserialize_state(&bytes[..bytes.len() - 3]).is_err() || {
-        let s = b.deserialize_state(&bytes[..bytes.len() - 3]).unwrap();
-        b.set_fmu_state(&s).is_err()
-    });
+    assert!(
+        b.deserialize_state(&bytes[..bytes.len() - 3]).is_err() || {
+            let s = b.deserialize_state(&bytes[..bytes.len() - 3]).unwrap();
+            b.set_fmu_state(&s).is_err()
+        }
+    );
 }

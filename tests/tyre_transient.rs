@@ -95,9 +95,8 @@ fn braked_to_standstill_stops_without_chatter_and_stays_stopped() {
     let mu = mu_peak(&p);
     let tb = 1.5 * mu * FZ * re;
     let v0 = 20.0;
-    let hist = run(&p, [0.0, v0, v0 / re, 0.0, 0.0], 10.0, false, 0.0, |t, om| {
-        -tb * (t / 0.2).min(1.0) * (om / 0.2).tanh()
-    });
+    let hist =
+        run(&p, [0.0, v0, v0 / re, 0.0, 0.0], 10.0, false, 0.0, |t, om| -tb * (t / 0.2).min(1.0) * (om / 0.2).tanh());
     let mut max_ratio: f64 = 0.0;
     let mut max_pos_fx: f64 = 0.0;
     let mut x_max: f64 = 0.0;
@@ -189,4 +188,3 @@ fn starting_from_rest_accelerates_smoothly() {
     println!("start: V(5 s) = {:.4} m/s (rigid estimate {v_expect:.4}), F_x = {:.1} N", last[2], last[4]);
     assert!((last[2] - v_expect).abs() < 0.02 * v_expect, "{} vs {v_expect}", last[2]);
 }
-

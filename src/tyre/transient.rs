@@ -176,15 +176,7 @@ pub fn vertical_load(p: &TyreParams, rho: f64, rho_dot: f64) -> f64 {
 }
 
 fn slip_input(c: &WheelInput, fz: f64, kappa: f64, alpha: f64) -> SlipInput {
-    SlipInput {
-        fz,
-        kappa,
-        alpha,
-        gamma: c.gamma,
-        vx: c.vx,
-        lambda_mu_x: c.lambda_mu_x,
-        lambda_mu_y: c.lambda_mu_y,
-    }
+    SlipInput { fz, kappa, alpha, gamma: c.gamma, vx: c.vx, lambda_mu_x: c.lambda_mu_x, lambda_mu_y: c.lambda_mu_y }
 }
 
 fn slope_x(p: &TyreParams, w: &WheelInput, fz: f64, kappa: f64) -> f64 {
@@ -317,10 +309,7 @@ impl Contact {
     pub fn sticking(&self, s: &[f64; 2]) -> (bool, bool) {
         let (k, ta) = (s[0] / self.sigma_kappa, s[1] / self.sigma_alpha);
         let sh = &self.shape;
-        (
-            k <= sh.kappa_peak.0 && k >= sh.kappa_peak.1,
-            ta <= sh.tan_alpha_peak.0 && ta >= sh.tan_alpha_peak.1,
-        )
+        (k <= sh.kappa_peak.0 && k >= sh.kappa_peak.1, ta <= sh.tan_alpha_peak.0 && ta >= sh.tan_alpha_peak.1)
     }
 }
 
@@ -403,7 +392,16 @@ mod tests {
     use crate::solver::rk4_step;
 
     fn wheel(vx: f64, omega: f64, vy: f64, fz: f64) -> WheelInput {
-        WheelInput { vx, vy, omega, gamma: 0.0, fz, lambda_mu_x: 1.0, lambda_mu_y: 1.0, damping_ratio: DEFAULT_DAMPING_RATIO }
+        WheelInput {
+            vx,
+            vy,
+            omega,
+            gamma: 0.0,
+            fz,
+            lambda_mu_x: 1.0,
+            lambda_mu_y: 1.0,
+            damping_ratio: DEFAULT_DAMPING_RATIO,
+        }
     }
 
     /// Drives V_x and Ω so that V_sx is constant (a constant κ = 0.01): F_x rises with the time constant

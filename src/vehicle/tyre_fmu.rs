@@ -348,9 +348,11 @@ impl TyreFmu {
         for (k, d) in PARAMS.iter().enumerate() {
             check_value(d, self.p[k])?;
         }
-        for (k, ty, name) in
-            [(LAW, &FRICTION_LAW, "tyre.friction.law"), (VMODE, &VERTICAL_MODE, "tyre.verticalMode"), (SIDE_I, &SIDE, "tyre.side")]
-        {
+        for (k, ty, name) in [
+            (LAW, &FRICTION_LAW, "tyre.friction.law"),
+            (VMODE, &VERTICAL_MODE, "tyre.verticalMode"),
+            (SIDE_I, &SIDE, "tyre.side"),
+        ] {
             if !ty.contains(self.pi[k]) {
                 return Err(format!("{name} = {} is not an item of {}", self.pi[k], ty.name));
             }
@@ -391,7 +393,11 @@ fn save_tyre(t: &TyreParams, w: &mut StateWriter) {
 fn load_tyre(r: &mut StateReader<'_>) -> Result<TyreParams, String> {
     let v = r.f64s()?;
     if v.len() != COEFFICIENTS.len() {
-        return Err(format!("serialized state has {} tyre coefficients where {} were expected", v.len(), COEFFICIENTS.len()));
+        return Err(format!(
+            "serialized state has {} tyre coefficients where {} were expected",
+            v.len(),
+            COEFFICIENTS.len()
+        ));
     }
     let mut t = TyreParams::defaults();
     for (c, x) in COEFFICIENTS.iter().zip(v) {
@@ -412,16 +418,19 @@ impl Model for TyreFmu {
         let pi = PI_DEFAULT;
         let tyre = TyreParams::builtin_truck();
         let mirror = if tyre.side == TyreSide::Left { 1.0 } else { -1.0 };
-        let shape = Shape::new(&tyre, &WheelInput {
-            vx: 0.0,
-            vy: 0.0,
-            omega: 0.0,
-            gamma: 0.0,
-            fz: 0.0,
-            lambda_mu_x: 1.0,
-            lambda_mu_y: 1.0,
-            damping_ratio: p[ZETA],
-        });
+        let shape = Shape::new(
+            &tyre,
+            &WheelInput {
+                vx: 0.0,
+                vy: 0.0,
+                omega: 0.0,
+                gamma: 0.0,
+                fz: 0.0,
+                lambda_mu_x: 1.0,
+                lambda_mu_y: 1.0,
+                damping_ratio: p[ZETA],
+            },
+        );
         let d = Derived { p, pi, file: String::new(), tyre: Arc::new(tyre), law: FrictionLaw::Constant, mirror };
         let mut m = TyreFmu {
             p,
@@ -469,8 +478,18 @@ impl Model for TyreFmu {
         }
         let choices: [(&str, &str, &'static EnumType, usize); 3] = [
             ("tyre.friction.law", "Grip law mu(V) of the road (V = wheel-centre speed in km/h)", &FRICTION_LAW, LAW),
-            ("tyre.verticalMode", "Vertical load from the deflection (and its rate) or given as tyre.load", &VERTICAL_MODE, VMODE),
-            ("tyre.side", "Side of the vehicle the tyre is mounted on (mirrors against the file's TYRESIDE)", &SIDE, SIDE_I),
+            (
+                "tyre.verticalMode",
+                "Vertical load from the deflection (and its rate) or given as tyre.load",
+                &VERTICAL_MODE,
+                VMODE,
+            ),
+            (
+                "tyre.side",
+                "Side of the vehicle the tyre is mounted on (mirrors against the file's TYRESIDE)",
+                &SIDE,
+                SIDE_I,
+            ),
         ];
         for (name, text, ty, k) in choices {
             t.enumeration(name, text, ty, |m: &Self, k| m.pi[k])
@@ -505,11 +524,26 @@ impl Model for TyreFmu {
         // Inputs.
         let inputs: [(&str, &str, &str, usize); 7] = [
             ("wheel.vx", "m/s", "Wheel-centre velocity in the road plane along the wheel heading V_x", VX),
-            ("wheel.vy", "m/s", "Wheel-centre velocity in the road plane across the wheel heading V_y (to the left)", VY),
+            (
+                "wheel.vy",
+                "m/s",
+                "Wheel-centre velocity in the road plane across the wheel heading V_y (to the left)",
+                VY,
+            ),
             ("wheel.omega", "rad/s", "Wheel spin Omega (positive rolling forward)", OMEGA),
             ("wheel.camber", "rad", "Camber (inclination) angle gamma", CAMBER),
-            ("tyre.deflection", "m", "Vertical tyre deflection rho (verticalMode = deflection; <= 0: off the road)", DEFL),
-            ("tyre.deflectionRate", "m/s", "Rate of the vertical deflection d(rho)/dt (verticalMode = deflection)", DEFL_RATE),
+            (
+                "tyre.deflection",
+                "m",
+                "Vertical tyre deflection rho (verticalMode = deflection; <= 0: off the road)",
+                DEFL,
+            ),
+            (
+                "tyre.deflectionRate",
+                "m/s",
+                "Rate of the vertical deflection d(rho)/dt (verticalMode = deflection)",
+                DEFL_RATE,
+            ),
             ("tyre.load", "N", "Vertical load F_z (verticalMode = load; negative counts as 0)", FZ_IN),
         ];
         for (name, unit, text, slot) in inputs {
@@ -518,9 +552,14 @@ impl Model for TyreFmu {
                 b.display_unit("km/h");
             }
         }
-        t.real("road.frictionScale", "Surface friction factor mu_s of the road (multiplies the grip)", "1", |m: &Self, _| m.mu_s)
-            .input(1.0, |m, _, v| m.mu_s = v)
-            .non_negative();
+        t.real(
+            "road.frictionScale",
+            "Surface friction factor mu_s of the road (multiplies the grip)",
+            "1",
+            |m: &Self, _| m.mu_s,
+        )
+        .input(1.0, |m, _, v| m.mu_s = v)
+        .non_negative();
         // Outputs (they depend directly on every input: the load, the low-speed damping).
         let outs: [(&str, &str, &str, usize); 10] = [
             ("tyre.Fx", "N", "Longitudinal force at the contact point (ISO-W x)", FX),
@@ -530,7 +569,12 @@ impl Model for TyreFmu {
             ("tyre.My", "N.m", "Rolling resistance moment (fades out below VXLOW)", MY),
             ("tyre.Mz", "N.m", "Self-aligning moment (fades out below VXLOW)", MZ),
             ("tyre.Re", "m", "Effective rolling radius R_e at F_z", RE),
-            ("tyre.kappa", "1", "Longitudinal slip entering the Magic Formula (relaxed, with the low-speed damping)", KAPPA),
+            (
+                "tyre.kappa",
+                "1",
+                "Longitudinal slip entering the Magic Formula (relaxed, with the low-speed damping)",
+                KAPPA,
+            ),
             ("tyre.alpha", "rad", "Slip angle entering the Magic Formula (relaxed, with the low-speed damping)", ALPHA),
             ("tyre.gripInUse", "1", "Engaged grip sqrt(Fx^2 + Fy^2)/Fz (0 when Fz = 0)", GRIP),
         ];
@@ -538,12 +582,17 @@ impl Model for TyreFmu {
             t.real_slot(name, text, unit, slot);
         }
         t.real("tyre.contact.u", "Longitudinal contact deflection u (transient slip state)", "m", |m: &Self, _| m.y[0]);
-        t.real("tyre.contact.v", "Lateral contact deflection v (transient slip state, the file's side)", "m", |m: &Self, _| {
-            m.y[1]
-        });
-        t.boolean("tyre.FzLimited", "F_z was outside [FZMIN, FZMAX] and was limited inside the formula", |m: &Self, _| {
-            m.fz_limited
-        });
+        t.real(
+            "tyre.contact.v",
+            "Lateral contact deflection v (transient slip state, the file's side)",
+            "m",
+            |m: &Self, _| m.y[1],
+        );
+        t.boolean(
+            "tyre.FzLimited",
+            "F_z was outside [FZMIN, FZMAX] and was limited inside the formula",
+            |m: &Self, _| m.fz_limited,
+        );
         type Get = fn(&TyreFmu, usize) -> f64;
         let calc: [(&str, &str, &str, Get); 4] = [
             ("tyre.unloadedRadius", "m", "UNLOADED_RADIUS R0 of the tyre file", |m, _| m.d.tyre.unloaded_radius),
@@ -551,13 +600,18 @@ impl Model for TyreFmu {
             ("tyre.verticalStiffness", "N/m", "C_z = VERTICAL_STIFFNESS * LCZ of the tyre file", |m, _| {
                 m.d.tyre.vertical_stiffness * m.d.tyre.lcz
             }),
-            ("tyre.vxLow", "m/s", "VXLOW of the tyre file: below it the low-speed damping acts and M_y, M_z fade", |m, _| {
-                if m.d.tyre.vxlow > 0.0 {
-                    m.d.tyre.vxlow
-                } else {
-                    transient::VXLOW_DEFAULT
-                }
-            }),
+            (
+                "tyre.vxLow",
+                "m/s",
+                "VXLOW of the tyre file: below it the low-speed damping acts and M_y, M_z fade",
+                |m, _| {
+                    if m.d.tyre.vxlow > 0.0 {
+                        m.d.tyre.vxlow
+                    } else {
+                        transient::VXLOW_DEFAULT
+                    }
+                },
+            ),
         ];
         for (name, unit, text, get) in calc {
             t.real(name, text, unit, get).calculated_parameter();
@@ -607,7 +661,9 @@ impl Model for TyreFmu {
         let step = self.d.p[STEP];
         let need = (h / step - 1e-9).ceil().max(1.0);
         if !(need < 1e15) {
-            return Err(format!("communication step h = {h} s needs too many internal steps of solver.step = {step} s"));
+            return Err(format!(
+                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
+            ));
         }
         let n = need as u64;
         let limit = self.d.pi[MAXSUB];
@@ -622,7 +678,9 @@ impl Model for TyreFmu {
         }
         let end = if limited { t + n_do as f64 * dt } else { t + h };
         if !self.y.iter().all(|v| v.is_finite()) {
-            return Err(format!("the contact deflection became non-finite in the step from t = {t} s to {end} s; check the inputs"));
+            return Err(format!(
+                "the contact deflection became non-finite in the step from t = {t} s to {end} s; check the inputs"
+            ));
         }
         self.time = end;
         self.compute_outputs();
