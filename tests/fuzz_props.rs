@@ -248,7 +248,11 @@ fn replay() {
         std::io::stderr().flush().ok();
         let t = std::time::Instant::now();
         let r = abi::run(&std::fs::read(&p).expect("read"));
-        eprintln!("{:?} {:.1} ms", r.as_ref().map(|_| "ok").map_err(|v| v.to_string()), t.elapsed().as_secs_f64() * 1e3);
+        eprintln!(
+            "{:?} {:.1} ms",
+            r.as_ref().map(|_| "ok").map_err(|v| v.to_string()),
+            t.elapsed().as_secs_f64() * 1e3
+        );
     }
 }
 
@@ -281,7 +285,8 @@ fn a_forged_lifecycle_state_in_a_serialized_fmu_state_is_refused() {
         assert_eq!(fmi2SerializeFMUstate(c, s, buf.as_mut_ptr() as *mut fmi2Byte, size), fmi2OK);
         let at = abi::state_field(&buf).expect("the lifecycle field");
         // instantiated, stepComplete, error: accepted; stepInProgress, fatal, no state: refused.
-        for (code, accepted) in [(1u64, true), (1 << 2, true), (1 << 7, true), (1 << 3, false), (1 << 8, false), (1 << 9, false)]
+        for (code, accepted) in
+            [(1u64, true), (1 << 2, true), (1 << 7, true), (1 << 3, false), (1 << 8, false), (1 << 9, false)]
         {
             let mut forged = buf.clone();
             forged[at..at + 8].copy_from_slice(&code.to_le_bytes());
@@ -338,10 +343,18 @@ fn a_large_model_description_is_read_in_one_pass_with_exact_positions() {
 #[test]
 fn deeply_nested_elements_are_refused_not_a_stack_overflow() {
     let n = 200_000;
-    let doc = format!("<fmiModelDescription fmiVersion=\"2.0\">{}{}</fmiModelDescription>", "<a>".repeat(n), "</a>".repeat(n));
+    let doc = format!(
+        "<fmiModelDescription fmiVersion=\"2.0\">{}{}</fmiModelDescription>",
+        "<a>".repeat(n),
+        "</a>".repeat(n)
+    );
     let e = wheelroad::master::md::parse(&doc).expect_err("refused");
     assert!(e.to_string().contains("nested deeper than 256"), "{e}");
-    let ok_depth = format!("<fmiModelDescription fmiVersion=\"2.0\">{}{}</fmiModelDescription>", "<a>".repeat(200), "</a>".repeat(200));
+    let ok_depth = format!(
+        "<fmiModelDescription fmiVersion=\"2.0\">{}{}</fmiModelDescription>",
+        "<a>".repeat(200),
+        "</a>".repeat(200)
+    );
     let e = wheelroad::master::md::parse(&ok_depth).expect_err("no CoSimulation");
     assert!(matches!(e, wheelroad::master::md::ParseError::NoCoSimulation), "{e}");
 }

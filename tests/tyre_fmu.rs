@@ -11,7 +11,8 @@ use wheelroad::master::md::Value;
 use wheelroad::master::simulate::{simulate, InputTable, SimOptions, SimResult};
 use wheelroad::master::{open_fmu, MasterError};
 use wheelroad::model::Model;
-use wheelroad::tyre::mf::{steady_state, SlipInput, TyreParams, TRUCK_TIR};
+use wheelroad::tyre::mf::{steady_state, SlipInput, TyreParams};
+use wheelroad::tyre::tir::TRUCK_TIR;
 use wheelroad::vehicle::tyre_fmu::TyreFmu;
 
 const FZ: f64 = 30_000.0;

@@ -217,8 +217,23 @@ impl Input<'_> {
         (self.u32() as u64) | ((self.u32() as u64) << 32)
     }
     fn real(&mut self) -> f64 {
-        const P: [f64; 15] =
-            [0.0, 1.0, -1.0, 0.5, 1e-3, 1e-9, 10.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e300, -1e-300, 2.0, 100.0, 0.01];
+        const P: [f64; 15] = [
+            0.0,
+            1.0,
+            -1.0,
+            0.5,
+            1e-3,
+            1e-9,
+            10.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e300,
+            -1e-300,
+            2.0,
+            100.0,
+            0.01,
+        ];
         match self.below(16) {
             15 => f64::from_bits(self.u64()),
             k => P[k],
@@ -408,7 +423,8 @@ const MAX_BLOBS: usize = 6;
 /// freed at the end. `Err` names the first violated property and the calls
 /// that led to it.
 pub fn run(data: &[u8]) -> Result<(), Violation> {
-    let mut r = Run { live: Vec::new(), blobs: Vec::new(), trace: Vec::new(), junk: Box::new([0x5a5a_5a5a_5a5a_5a5a; 16]) };
+    let mut r =
+        Run { live: Vec::new(), blobs: Vec::new(), trace: Vec::new(), junk: Box::new([0x5a5a_5a5a_5a5a_5a5a; 16]) };
     let mut inp = Input { d: data, i: 0 };
     let result = (|| {
         while !inp.done() && r.trace.len() < MAX_CALLS {
@@ -431,21 +447,35 @@ impl Run {
     /// `status`; `must_ok`: the standard (or this FMU's declared
     /// capabilities) fix the outcome of this allowed call as fmi2OK;
     /// `must_fail`: as "not fmi2OK". Updates the oracle state.
-    fn check(&mut self, k: usize, func: &str, status: fmi2Status, must_ok: bool, must_fail: bool) -> Result<(), Violation> {
+    fn check(
+        &mut self,
+        k: usize,
+        func: &str,
+        status: fmi2Status,
+        must_ok: bool,
+        must_fail: bool,
+    ) -> Result<(), Violation> {
         let s = self.live[k].s;
         self.trace.push(format!("#{k} {func} in {s:?} -> {}", status_name(status)));
         let allowed = Oracle::allowed(func, s);
         let next = if !allowed {
             if status != fmi2Error {
-                return Err(self.fail(format!("{func} is not allowed in state {s:?}: expected fmi2Error, got {}", status_name(status))));
+                return Err(self.fail(format!(
+                    "{func} is not allowed in state {s:?}: expected fmi2Error, got {}",
+                    status_name(status)
+                )));
             }
             S::Error
         } else {
             if !Oracle::may_return(func, status) {
-                return Err(self.fail(format!("{func} in state {s:?} returned {}, which it may not", status_name(status))));
+                return Err(
+                    self.fail(format!("{func} in state {s:?} returned {}, which it may not", status_name(status)))
+                );
             }
             if must_ok && status != fmi2OK {
-                return Err(self.fail(format!("{func} in state {s:?} must return fmi2OK here, got {}", status_name(status))));
+                return Err(
+                    self.fail(format!("{func} in state {s:?} must return fmi2OK here, got {}", status_name(status)))
+                );
             }
             if must_fail && status == fmi2OK {
                 return Err(self.fail(format!("{func} in state {s:?} returned fmi2OK for a call it must refuse")));
@@ -672,8 +702,7 @@ impl Run {
                     let (vrs, _) = self.pick_vrs(inp, model, 0);
                     let order: Vec<i32> = vrs.iter().map(|_| 1).collect();
                     let mut vals = vec![0.0; vrs.len()];
-                    let st =
-                        fmi2GetRealOutputDerivatives(c, ptr(&vrs), vrs.len(), ptr(&order), mut_ptr(&mut vals));
+                    let st = fmi2GetRealOutputDerivatives(c, ptr(&vrs), vrs.len(), ptr(&order), mut_ptr(&mut vals));
                     // maxOutputDerivativeOrder="0".
                     self.check(k, "fmi2GetRealOutputDerivatives", st, false, !vrs.is_empty())
                 }
@@ -775,13 +804,7 @@ impl Run {
         };
         let name_i = inp.below(4);
         let name = CString::new(["fz", "", "%s %n", "inst\u{e9}"][name_i]).expect("no NUL");
-        let res = [
-            "file:///tmp/wheelroad%20fuzz/resources",
-            "",
-            "http://example.com/x",
-            "file:///bad%zz",
-            "file:/tmp",
-        ];
+        let res = ["file:///tmp/wheelroad%20fuzz/resources", "", "http://example.com/x", "file:///bad%zz", "file:/tmp"];
         let res_c = CString::new(res[inp.below(res.len())]).expect("no NUL");
         let res_p = if inp.below(6) == 0 { null() } else { res_c.as_ptr() };
         let fmu_type = if mode == 1 { fmi2ModelExchange } else { fmi2CoSimulation };

@@ -30,10 +30,18 @@ pub fn check_archive(data: &[u8], scratch: &Path) {
             assert!(fmu.root().starts_with(&parent), "unpacked outside the given parent: {}", fmu.root().display());
             let lib = fmu.library_path();
             assert!(lib.is_file(), "open_in returned Ok without the binary {}", lib.display());
-            assert!(!fs::symlink_metadata(&lib).expect("lib metadata").file_type().is_symlink(), "the binary is a symlink");
+            assert!(
+                !fs::symlink_metadata(&lib).expect("lib metadata").file_type().is_symlink(),
+                "the binary is a symlink"
+            );
             let (real_lib, real_root) = (fs::canonicalize(&lib), fs::canonicalize(fmu.root()));
             if let (Ok(l), Ok(r)) = (real_lib, real_root) {
-                assert!(l.starts_with(&r), "the library {} lies outside the FMU directory {}", l.display(), r.display());
+                assert!(
+                    l.starts_with(&r),
+                    "the library {} lies outside the FMU directory {}",
+                    l.display(),
+                    r.display()
+                );
             }
             assert!(fmu.resource_uri().starts_with("file:///"));
             exercise(fmu.model_description());

@@ -107,7 +107,6 @@ const ZETA: usize = 6;
 const STEP: usize = 7;
 const NPF: usize = 8;
 
-
 const PARAMS: [PDef; NPF] = [
     PDef {
         max: Some(3.0),
@@ -150,7 +149,7 @@ const VMODE: usize = 1;
 const SIDE_I: usize = 2;
 const MAXSUB: usize = 3;
 const NPI: usize = 4;
-const PI_DEFAULT: [i32; NPI] = [1, 1, 1, 0];
+const PI_DEFAULT: [i32; NPI] = [1, 1, 1, DEFAULT_MAX_SUB_STEPS];
 
 // The slot array: inputs then outputs exchanged every step.
 const VX: usize = 0;
