@@ -18,6 +18,14 @@ if [ ! -x .venv/bin/python ] || [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; th
 fi
 # Clippy in the release profile shares the build scripts and proc macros the
 # release tests build; the dependencies are only checked (metadata, no code).
+# A toolchain installed with rustup's minimal profile lacks the two
+# components: say how to add them instead of failing on "no such command".
+for c in fmt clippy; do
+  if ! cargo "$c" --version >/dev/null 2>&1; then
+    echo "scripts/test.sh: 'cargo $c' is missing; add it with: rustup component add rustfmt clippy" >&2
+    exit 1
+  fi
+done
 cargo fmt --check
 cargo clippy --release --locked --all-targets -- -D warnings
 export WHEELROAD_PYTHON="$PWD/.venv/bin/python"
