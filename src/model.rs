@@ -268,6 +268,79 @@ pub struct Table<M> {
     pub vars: Vec<VarDef<M>>,
 }
 
+/// One fixed Real parameter of a model's parameter array: the row that [`Table::real_params`]
+/// turns into a variable (its XML `min`/`max` are these inclusive bounds, as FMI's) and that
+/// [`RealParam::check`] checks a value against, so the XML, the check at set and the check at
+/// initialization say the same thing. A parameter that must be > 0 gets the smallest value that
+/// still makes sense physically as its `min`.
+#[derive(Clone, Copy, Debug)]
+pub struct RealParam {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub text: &'static str,
+    pub default: f64,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    /// Display unit (e.g. km/h for a speed in m/s).
+    pub display: Option<&'static str>,
+}
+
+/// The lower bound of a [`RealParam`] row: inclusive `Min`, or none.
+#[derive(Clone, Copy, Debug)]
+pub enum Lower {
+    Min(f64),
+    Any,
+}
+
+/// A [`RealParam`] row with lower bound `lower` and no upper bound (the models' tables write
+/// `param(name, unit, default, Min(x), text)`).
+pub const fn param(
+    name: &'static str,
+    unit: &'static str,
+    default: f64,
+    lower: Lower,
+    text: &'static str,
+) -> RealParam {
+    let min = match lower {
+        Lower::Min(lo) => Some(lo),
+        Lower::Any => None,
+    };
+    RealParam::new(name, unit, default, min, text)
+}
+
+impl RealParam {
+    /// A row with a lower bound `min` (None: unbounded below) and no upper bound.
+    pub const fn new(
+        name: &'static str,
+        unit: &'static str,
+        default: f64,
+        min: Option<f64>,
+        text: &'static str,
+    ) -> Self {
+        RealParam { name, unit, text, default, min, max: None, display: None }
+    }
+
+    /// `v` is finite and within the row's bounds; the message names the parameter, the value,
+    /// the bound and the unit.
+    pub fn check(&self, v: f64) -> Result<(), String> {
+        let (name, unit) = (self.name, self.unit);
+        if !v.is_finite() {
+            return Err(format!("{name} = {v} {unit} is not physical: it must be finite"));
+        }
+        if let Some(lo) = self.min {
+            if v < lo {
+                return Err(format!("{name} = {v} {unit} is not physical: it must be >= {lo} {unit}"));
+            }
+        }
+        if let Some(hi) = self.max {
+            if v > hi {
+                return Err(format!("{name} = {v} {unit} is out of range: it must be <= {hi} {unit}"));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl<M> Default for Table<M> {
     fn default() -> Self {
         Table { vars: Vec::new() }
@@ -293,6 +366,23 @@ impl<M> Table<M> {
     pub fn push(&mut self, v: VarDef<M>) -> u32 {
         self.vars.push(v);
         (self.vars.len() - 1) as u32
+    }
+
+    /// The fixed Real parameters `rows`, row k read and written by `get(m, k)` / `set(m, k, v)`,
+    /// in order, with the rows' bounds and display units.
+    pub fn real_params(&mut self, rows: &[RealParam], get: GetReal<M>, set: SetReal<M>) {
+        for (k, d) in rows.iter().enumerate() {
+            let mut b = self.real(d.name, d.text, d.unit, get).parameter(Variability::Fixed, d.default, set).arg(k);
+            if let Some(lo) = d.min {
+                b = b.min(lo);
+            }
+            if let Some(hi) = d.max {
+                b = b.max(hi);
+            }
+            if let Some(du) = d.display {
+                b.display_unit(du);
+            }
+        }
     }
 
     /// A Real variable with the given accessors (builder finished by the
@@ -872,6 +962,19 @@ pub fn guid<M: Model>() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_real_param_row_checks_its_inclusive_bounds_by_name() {
+        let r = RealParam { max: Some(5.0), ..RealParam::new("wheel.radius", "m", 0.5, Some(0.05), "Wheel radius") };
+        assert!(r.check(0.05).is_ok() && r.check(5.0).is_ok(), "the bounds are inclusive, as FMI's min/max");
+        let e = r.check(0.04).unwrap_err();
+        assert!(e.contains("wheel.radius = 0.04 m") && e.contains(">= 0.05 m"), "{e}");
+        let e = r.check(5.5).unwrap_err();
+        assert!(e.contains("<= 5 m"), "{e}");
+        assert!(r.check(f64::NAN).unwrap_err().contains("finite"));
+        let free = RealParam::new("x", "1", 0.0, None, "unbounded");
+        assert!(free.check(-1e300).is_ok() && free.check(f64::INFINITY).is_err());
+    }
 
     #[test]
     fn guid_is_stable_and_sensitive() {

@@ -95,7 +95,7 @@
 use std::sync::Arc;
 
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
+    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
 use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
@@ -130,33 +130,16 @@ pub static TYRE_LAW: EnumType = EnumType {
 // Parameters: one table of Real parameters (index, name, unit, default, rule)
 // ---------------------------------------------------------------------------
 
-/// How a Real parameter is checked where it is set: the XML's `min`
-/// (inclusive, as FMI's), or no lower bound. A parameter that must be > 0
-/// gets the smallest value that still makes sense physically as its min.
-#[derive(Clone, Copy)]
-enum Rule {
-    Min(f64),
-    Any,
-}
-use Rule::Min;
+// Each row is a model::RealParam: its inclusive lower bound is the XML's min, so a parameter
+// that must be > 0 has the smallest physically sensible value as its min.
+use crate::model::param as pd;
+use crate::model::Lower::{self, Min};
 
 /// Largest number of samples of the wheel's road grid (road.grid.length /
 /// road.grid.dx): 2e7, about 1.1 GB with its envelope table (7 arrays of f64).
 pub const MAX_GRID_SAMPLES: usize = 20_000_000;
 
-struct PDef {
-    name: &'static str,
-    unit: &'static str,
-    text: &'static str,
-    default: f64,
-    rule: Rule,
-    max: Option<f64>,
-    display: Option<&'static str>,
-}
-
-const fn pd(name: &'static str, unit: &'static str, default: f64, rule: Rule, text: &'static str) -> PDef {
-    PDef { name, unit, text, default, rule, max: None, display: None }
-}
+type PDef = RealParam;
 
 // Indices of the Real parameters.
 const M0: usize = 0;
@@ -244,7 +227,7 @@ const PARAMS: [PDef; NPF] = [
         display: Some("km/h"),
         ..pd("vehicle.speed0", "m/s", 10.0 / 3.6, Min(0.0), "Initial forward speed v0 (10 km/h)")
     },
-    pd("vehicle.x0", "m", 0.0, Rule::Any, "Initial position of the wheel centre"),
+    pd("vehicle.x0", "m", 0.0, Lower::Any, "Initial position of the wheel centre"),
     pd(
         "vehicle.standstillSpeed",
         "m/s",
@@ -912,7 +895,7 @@ impl Mis2 {
     /// Multi-parameter rules (docs/fmu.md, "Behaviour": checked at initialization).
     fn check(&self) -> Result<(), String> {
         for (k, d) in PARAMS.iter().enumerate() {
-            check_value(d, self.p[k])?;
+            d.check(self.p[k])?;
         }
         self.cfg.check()?;
         for (k, ty, name) in
@@ -1088,24 +1071,6 @@ impl HasRoad for Mis2 {
     }
 }
 
-fn check_value(d: &PDef, v: f64) -> Result<(), String> {
-    let bad = |why: &str| Err(format!("{} = {v} {} is not physical: {why}", d.name, d.unit));
-    if !v.is_finite() {
-        return bad("it must be finite");
-    }
-    if let Min(lo) = d.rule {
-        if !(v >= lo) {
-            return bad(&format!("it must be >= {lo} {}", d.unit));
-        }
-    }
-    if let Some(m) = d.max {
-        if v > m {
-            return Err(format!("{} = {v} {} is out of range: it must be <= {m}", d.name, d.unit));
-        }
-    }
-    Ok(())
-}
-
 impl Model for Mis2 {
     const IDENTIFIER: &'static str = "Mis2";
     const DESCRIPTION: &'static str = "MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed";
@@ -1145,24 +1110,14 @@ impl Model for Mis2 {
     fn table() -> Table<Self> {
         let mut t: Table<Self> = Table::new();
         use Variability::Fixed;
-        for (k, d) in PARAMS.iter().enumerate() {
-            let mut b = t
-                .real(d.name, d.text, d.unit, |m: &Self, k| m.p[k])
-                .parameter(Fixed, d.default, |m, k, v| {
-                    m.p[k] = v;
-                    m.dirty = true;
-                })
-                .arg(k);
-            if let Min(lo) = d.rule {
-                b = b.min(lo);
-            }
-            if let Some(mx) = d.max {
-                b = b.max(mx);
-            }
-            if let Some(du) = d.display {
-                b.display_unit(du);
-            }
-        }
+        t.real_params(
+            &PARAMS,
+            |m: &Self, k| m.p[k],
+            |m, k, v| {
+                m.p[k] = v;
+                m.dirty = true;
+            },
+        );
         let choices: [(&str, &str, &'static EnumType, usize); 3] = [
             ("drive.gear", "Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio", &GEAR, GEAR_I),
             ("tyre.law", "Longitudinal tyre law", &TYRE_LAW, LAW),

@@ -32,7 +32,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
+    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::tyre::friction::{lambda_mu, FrictionLaw, LawConstants, LawKind};
@@ -72,30 +72,12 @@ pub static SIDE: EnumType = EnumType {
     ],
 };
 
-/// How a Real parameter is checked where it is set: its XML `min` (inclusive, as FMI's), or no
-/// lower bound. A parameter that must be > 0 gets the smallest value that still makes sense
-/// physically as its min, so the XML says exactly what the FMU accepts.
-#[derive(Clone, Copy)]
-enum Rule {
-    Min(f64),
-    Any,
-}
-use Rule::Min;
+// Each row is a model::RealParam: its inclusive lower bound is the XML's min, so a parameter
+// that must be > 0 has the smallest physically sensible value as its min.
+use crate::model::param as pd;
+use crate::model::Lower::{self, Min};
 
-struct PDef {
-    name: &'static str,
-    unit: &'static str,
-    text: &'static str,
-    default: f64,
-    rule: Rule,
-    min: Option<f64>,
-    max: Option<f64>,
-    display: Option<&'static str>,
-}
-
-const fn pd(name: &'static str, unit: &'static str, default: f64, rule: Rule, text: &'static str) -> PDef {
-    PDef { name, unit, text, default, rule, min: None, max: None, display: None }
-}
+type PDef = RealParam;
 
 const MU0: usize = 0;
 const VS: usize = 1;
@@ -119,7 +101,7 @@ const PARAMS: [PDef; NPF] = [
     pd("tyre.friction.a", "1", 1.0, Min(0.01), "Exponent a (stribeck: of V/V_s; texture: of MPD in mm)"),
     PDef {
         display: Some("h/km"),
-        ..pd("tyre.friction.gamma", "s/m", 0.0, Rule::Any, "Linear coefficient gamma of the Stribeck law (mu rises by gamma V)")
+        ..pd("tyre.friction.gamma", "s/m", 0.0, Lower::Any, "Linear coefficient gamma of the Stribeck law (mu rises by gamma V)")
     },
     PDef {
         max: Some(0.01),
@@ -140,7 +122,7 @@ const PARAMS: [PDef; NPF] = [
     PDef {
         min: Some(MIN_SOLVER_STEP),
         max: Some(0.1),
-        ..pd("solver.step", "s", 1e-4, Rule::Any, "Internal fixed integration step (RK4); at least 1e-6 s: a finer step resolves nothing more")
+        ..pd("solver.step", "s", 1e-4, Lower::Any, "Internal fixed integration step (RK4); at least 1e-6 s: a finer step resolves nothing more")
     },
 ];
 
@@ -207,29 +189,6 @@ impl Default for TyreFmu {
     fn default() -> Self {
         Self::new(&Context::default())
     }
-}
-
-fn check_value(d: &PDef, v: f64) -> Result<(), String> {
-    let bad = |why: String| Err(format!("{} = {v} {} is not physical: {why}", d.name, d.unit));
-    if !v.is_finite() {
-        return bad("it must be finite".into());
-    }
-    if let Min(lo) = d.rule {
-        if v < lo {
-            return bad(format!("it must be >= {lo} {}", d.unit));
-        }
-    }
-    if let Some(m) = d.min {
-        if v < m {
-            return bad(format!("it must be >= {m} {}", d.unit));
-        }
-    }
-    if let Some(m) = d.max {
-        if v > m {
-            return Err(format!("{} = {v} {} is out of range: it must be <= {m} {}", d.name, d.unit, d.unit));
-        }
-    }
-    Ok(())
 }
 
 /// The friction law of the parameters (SI values converted to the law's km/h and mm), validated.
@@ -346,7 +305,7 @@ impl TyreFmu {
 
     fn check(&self) -> Result<(), String> {
         for (k, d) in PARAMS.iter().enumerate() {
-            check_value(d, self.p[k])?;
+            d.check(self.p[k])?;
         }
         for (k, ty, name) in [
             (LAW, &FRICTION_LAW, "tyre.friction.law"),
@@ -456,27 +415,14 @@ impl Model for TyreFmu {
     fn table() -> Table<Self> {
         let mut t: Table<Self> = Table::new();
         use Variability::Fixed;
-        for (k, d) in PARAMS.iter().enumerate() {
-            let mut b = t
-                .real(d.name, d.text, d.unit, |m: &Self, k| m.p[k])
-                .parameter(Fixed, d.default, |m, k, v| {
-                    m.p[k] = v;
-                    m.dirty = true;
-                })
-                .arg(k);
-            if let Min(lo) = d.rule {
-                b = b.min(lo);
-            }
-            if let Some(mn) = d.min {
-                b = b.min(mn);
-            }
-            if let Some(mx) = d.max {
-                b = b.max(mx);
-            }
-            if let Some(du) = d.display {
-                b.display_unit(du);
-            }
-        }
+        t.real_params(
+            &PARAMS,
+            |m: &Self, k| m.p[k],
+            |m, k, v| {
+                m.p[k] = v;
+                m.dirty = true;
+            },
+        );
         let choices: [(&str, &str, &'static EnumType, usize); 3] = [
             ("tyre.friction.law", "Grip law mu(V) of the road (V = wheel-centre speed in km/h)", &FRICTION_LAW, LAW),
             (
