@@ -247,7 +247,7 @@
       <Enumeration declaredType="Integrator" start="1"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="solver.maxSubSteps" valueReference="28" description="Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep (about 5 s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.maxSubSteps" valueReference="28" description="Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1000000" min="1" max="10000000"/>
     </ScalarVariable>
     <!-- index 30 -->

@@ -6,6 +6,8 @@
 
 use std::fmt::Write as _;
 
+use crate::solver::{DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS};
+
 /// FMI 2.0 causality.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Causality {
@@ -438,6 +440,34 @@ impl<M> Table<M> {
         let idx =
             self.push_output(name.into(), description.into(), Kind::Enumeration { ty, start: None, get, set: None });
         VarBuilder { table: self, idx }
+    }
+
+    /// Fixed Enumeration parameters: row `(name, description, type, k)` is read and written by
+    /// `get(m, k)` / `set(m, k, v)` and starts at `start[k]`.
+    pub fn enum_params(
+        &mut self,
+        rows: &[(&'static str, &'static str, &'static EnumType, usize)],
+        start: &[i32],
+        get: GetInt<M>,
+        set: SetInt<M>,
+    ) {
+        for &(name, text, ty, k) in rows {
+            self.enumeration(name, text, ty, get).parameter(Variability::Fixed).start_int(start[k], set).arg(k);
+        }
+    }
+
+    /// The fixed `solver.maxSubSteps` parameter every stepping model has: the most internal steps
+    /// one fmi2DoStep may take (default [`DEFAULT_MAX_SUB_STEPS`], in [1, [`MAX_MAX_SUB_STEPS`]]);
+    /// a step that needs more is discarded at the last internal step reached.
+    pub fn max_sub_steps(&mut self, get: GetInt<M>, set: SetInt<M>) {
+        self.integer(
+            "solver.maxSubSteps",
+            "Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep",
+            get,
+        )
+        .parameter(Variability::Fixed)
+        .start_int(DEFAULT_MAX_SUB_STEPS, set)
+        .int_range(1, MAX_MAX_SUB_STEPS);
     }
 
     pub fn integer(

@@ -95,7 +95,7 @@
 use std::sync::Arc;
 
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
+    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table,
 };
 use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
@@ -1109,7 +1109,6 @@ impl Model for Mis2 {
 
     fn table() -> Table<Self> {
         let mut t: Table<Self> = Table::new();
-        use Variability::Fixed;
         t.real_params(
             &PARAMS,
             |m: &Self, k| m.p[k],
@@ -1123,26 +1122,22 @@ impl Model for Mis2 {
             ("tyre.law", "Longitudinal tyre law", &TYRE_LAW, LAW),
             ("solver.integrator", "Fixed-step integration method", &INTEGRATOR, INTEGR),
         ];
-        for (name, text, ty, k) in choices {
-            t.enumeration(name, text, ty, |m: &Self, k| m.pi[k])
-                .parameter(Fixed)
-                .start_int(PI_DEFAULT[k], |m, k, v| {
-                    m.pi[k] = v;
-                    m.dirty = true;
-                })
-                .arg(k);
-        }
-        t.integer(
-            "solver.maxSubSteps",
-            "Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep (about 5 s)",
+        t.enum_params(
+            &choices,
+            &PI_DEFAULT,
+            |m: &Self, k| m.pi[k],
+            |m, k, v| {
+                m.pi[k] = v;
+                m.dirty = true;
+            },
+        );
+        t.max_sub_steps(
             |m: &Self, _| m.pi[MAXSUB],
-        )
-        .parameter(Fixed)
-        .start_int(DEFAULT_MAX_SUB_STEPS, |m, _, v| {
-            m.pi[MAXSUB] = v;
-            m.dirty = true;
-        })
-        .int_range(1, MAX_MAX_SUB_STEPS);
+            |m, _, v| {
+                m.pi[MAXSUB] = v;
+                m.dirty = true;
+            },
+        );
         // Every road.* parameter (road::source; the planar model reads the left track).
         add_parameters::<Self>(&mut t);
         // Inputs.

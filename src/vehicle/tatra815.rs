@@ -949,17 +949,13 @@ impl Model for Tatra815 {
         })
         .min(MIN_SOLVER_STEP)
         .max(0.1);
-        t.integer(
-            "solver.maxSubSteps",
-            "Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep",
+        t.max_sub_steps(
             |m: &Self, _| m.max_sub_steps,
-        )
-        .parameter(Fixed)
-        .start_int(DEFAULT_MAX_SUB_STEPS, |m, _, v| {
-            m.max_sub_steps = v;
-            m.mark();
-        })
-        .int_range(1, MAX_MAX_SUB_STEPS);
+            |m, _, v| {
+                m.max_sub_steps = v;
+                m.mark();
+            },
+        );
         t.enumeration(
             "tyre.contactLaw",
             "Vertical tyre contact law (unilateral: lift-off; bilateral: linear)",

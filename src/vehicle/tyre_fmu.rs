@@ -438,26 +438,22 @@ impl Model for TyreFmu {
                 SIDE_I,
             ),
         ];
-        for (name, text, ty, k) in choices {
-            t.enumeration(name, text, ty, |m: &Self, k| m.pi[k])
-                .parameter(Fixed)
-                .start_int(PI_DEFAULT[k], |m, k, v| {
-                    m.pi[k] = v;
-                    m.dirty = true;
-                })
-                .arg(k);
-        }
-        t.integer(
-            "solver.maxSubSteps",
-            "Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep",
+        t.enum_params(
+            &choices,
+            &PI_DEFAULT,
+            |m: &Self, k| m.pi[k],
+            |m, k, v| {
+                m.pi[k] = v;
+                m.dirty = true;
+            },
+        );
+        t.max_sub_steps(
             |m: &Self, _| m.pi[MAXSUB],
-        )
-        .parameter(Fixed)
-        .start_int(DEFAULT_MAX_SUB_STEPS, |m, _, v| {
-            m.pi[MAXSUB] = v;
-            m.dirty = true;
-        })
-        .int_range(1, MAX_MAX_SUB_STEPS);
+            |m, _, v| {
+                m.pi[MAXSUB] = v;
+                m.dirty = true;
+            },
+        );
         t.string(
             "tyre.file",
             "MF-Tyre property file (.tir), absolute or relative to the FMU's resources folder; empty: the built-in truck tyre 315/80 R22.5",
