@@ -14,5 +14,6 @@ pub mod registry;
 pub mod road;
 pub mod solver;
 pub mod study;
+pub mod sweep;
 pub mod tyre;
 pub mod vehicle;

@@ -4,7 +4,7 @@
 //!
 //! - `fmu.rs`, `modal.rs`, `demo.rs`, `cosim.rs`, `simulate.rs`, `road.rs`
 //!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`,
-//!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`:
+//!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`, `sweep.rs`:
 //!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
 //! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
 //!   embedded font; `series.rs`: simulate/cosim results, one panel per unit),
@@ -37,6 +37,7 @@ pub mod pavement;
 pub mod plot;
 pub mod road;
 pub mod simulate;
+pub mod sweep;
 pub mod tyre;
 
 #[derive(Parser)]
@@ -72,6 +73,8 @@ pub enum Cmd {
     Tyre(tyre::TyreArgs),
     /// Tyre–road friction laws μ(V) (Lamm–Herring, Stribeck, texture); --compare: the grip source's Fig. 27; --fit: the inverted Stribeck fit
     Friction(friction::FrictionArgs),
+    /// Parameter sweep on all cores: an FMU or a study over a grid, cases and seeds, statistics per run (docs/sweep.md)
+    Sweep(sweep::SweepArgs),
 }
 
 /// Runs the subcommand.
@@ -87,5 +90,6 @@ pub fn run(args: Args) -> Result<()> {
         Cmd::Obstacle(a) => obstacle::run(&a),
         Cmd::Tyre(a) => tyre::run(&a),
         Cmd::Friction(a) => friction::run(&a),
+        Cmd::Sweep(a) => sweep::run(&a),
     }
 }

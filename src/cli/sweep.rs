@@ -1,0 +1,61 @@
+//! `wheelroad sweep SPEC.json`: reads and checks the SPEC, runs it on all
+//! cores with a progress bar, writes the table; the work is in the library
+//! (`wheelroad::sweep`).
+
+use std::io::IsTerminal as _;
+use std::path::PathBuf;
+
+use anyhow::{bail, Context as _, Result};
+use clap::Args;
+use wheelroad::sweep::{self, Spec};
+
+#[derive(Args)]
+pub struct SweepArgs {
+    /// The SPEC (JSON, docs/sweep.md): an FMU or a study, the parameter sets, outputs and statistics
+    pub spec: PathBuf,
+    /// Worker threads (default: one per core)
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Write the table (CSV) here instead of standard output
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `wheelroad sweep`.
+pub fn run(a: &SweepArgs) -> Result<()> {
+    let spec = Spec::read(&a.spec).map_err(anyhow::Error::msg)?;
+    let jobs = match a.jobs {
+        Some(0) => bail!("--jobs 0: give at least 1 worker thread"),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let n = spec.run_count();
+    let bar = if std::io::stderr().is_terminal() {
+        let b = indicatif::ProgressBar::new(n as u64);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        Some(b)
+    } else {
+        None
+    };
+    let table = sweep::run(&spec, jobs, &|done| {
+        if let Some(b) = &bar {
+            b.set_position(done as u64);
+        }
+    })
+    .map_err(|e| anyhow::anyhow!("{}: {e}", a.spec.display()))?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let csv = table.to_csv_string();
+    match &a.out {
+        Some(p) => {
+            std::fs::write(p, csv).with_context(|| format!("cannot write {}", p.display()))?;
+            eprintln!("{n} runs on {jobs} threads, {} failed: {}", table.errors(), p.display());
+        }
+        None => print!("{csv}"),
+    }
+    Ok(())
+}
