@@ -1,0 +1,159 @@
+//! `wheelroad sweep`: the table does not depend on --jobs, a bad parameter
+//! is an error row, SPEC errors name the place; the study SPECs run.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+fn wheelroad(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn write_spec(dir: &Path, name: &str, json: &serde_json::Value) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, serde_json::to_string_pretty(json).unwrap()).unwrap();
+    p.display().to_string()
+}
+
+/// A 3 × 3 grid over Tatra815's body mass and front tyre stiffness on a class C road.
+pub fn grid_spec(fmu: &Path) -> serde_json::Value {
+    serde_json::json!({
+        "fmu": fmu.display().to_string(),
+        "stop": 2.0,
+        "step": 0.002,
+        "from": 0.5,
+        "parameters": {"road.source": "iso8608", "road.iso.class": "C", "vehicle.speed": 10.0},
+        "grid": {"body.mass": [10000.0, 12500.0, 15000.0], "tyre.frontRight.k": [700000, 1.0e6, 1.3e6]},
+        "outputs": ["tyre.frontRight.Fz", "body.z"],
+        "statistics": ["min", "max", "mean", "rms", "std", "dlc", "p95", "p5", "final"]
+    })
+}
+
+#[test]
+fn grid_table_is_the_same_with_one_and_two_jobs() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu_path("Tatra815");
+    let spec = write_spec(dir.path(), "grid.json", &grid_spec(&fmu));
+    let (ok1, t1, e1) = wheelroad(&["sweep", &spec, "--jobs", "1"]);
+    assert!(ok1, "{e1}");
+    let out2 = dir.path().join("t2.csv");
+    let (ok2, _, e2) = wheelroad(&["sweep", &spec, "--jobs", "2", "--out", out2.to_str().unwrap()]);
+    assert!(ok2, "{e2}");
+    let t2 = std::fs::read_to_string(&out2).unwrap();
+    assert_eq!(t1, t2, "the table must not depend on --jobs");
+    let lines: Vec<&str> = t1.lines().collect();
+    assert_eq!(lines.len(), 10, "header + 9 runs:\n{t1}");
+    assert!(lines[0].starts_with("run,body.mass,tyre.frontRight.k,tyre.frontRight.Fz.min,"), "{}", lines[0]);
+    assert!(lines[0].ends_with(",body.z.final,error"));
+    assert!(lines[1].starts_with("0,10000.0,700000,"), "{}", lines[1]);
+    assert!(lines[9].starts_with("8,15000.0,1300000.0,"), "{}", lines[9]);
+    // the mean front load grows with the body mass; the dynamic part is there
+    let col = |name: &str| lines[0].split(',').position(|c| c == name).unwrap();
+    let field = |l: &str, c: usize| l.split(',').nth(c).unwrap().parse::<f64>().unwrap();
+    let (mean, dlc) = (col("tyre.frontRight.Fz.mean"), col("tyre.frontRight.Fz.dlc"));
+    assert!(field(lines[7], mean) > field(lines[1], mean) * 1.1);
+    for l in &lines[1..] {
+        assert!(l.ends_with(','), "no error expected: {l}");
+        assert!(field(l, dlc) > 0.01 && field(l, dlc) < 1.0, "{l}");
+    }
+}
+
+#[test]
+fn a_bad_parameter_is_an_error_row_and_the_sweep_goes_on() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu_path("Tatra815");
+    let mut spec = grid_spec(&fmu);
+    spec["grid"] = serde_json::json!({"body.mass": [12000.0, -5.0, 13000.0]});
+    let spec = write_spec(dir.path(), "bad.json", &spec);
+    let (ok, t, e) = wheelroad(&["sweep", &spec, "--jobs", "2"]);
+    assert!(ok, "{e}");
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(lines.len(), 4);
+    assert!(lines[1].ends_with(',') && lines[3].ends_with(','), "{t}");
+    assert!(lines[2].starts_with("1,-5.0,,,"), "{}", lines[2]);
+    assert!(lines[2].contains("body.mass"), "the error names the parameter: {}", lines[2]);
+}
+
+#[test]
+fn spec_errors_name_the_place() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu_path("Tatra815");
+    let mut unknown = grid_spec(&fmu);
+    unknown["grid"] = serde_json::json!({"body.mas": [1.0]});
+    let mut empty = grid_spec(&fmu);
+    empty["grid"] = serde_json::json!({});
+    let mut output = grid_spec(&fmu);
+    output["outputs"] = serde_json::json!(["body.z", "tyre.frontRight.F"]);
+    let cases = [
+        (
+            write_spec(dir.path(), "u.json", &unknown),
+            "$.grid[\"body.mas\"]: the FMU Tatra815 has no parameter \"body.mas\" (did you mean \"body.mass\"?)",
+        ),
+        (write_spec(dir.path(), "e.json", &empty), "$.grid: an empty grid"),
+        (
+            write_spec(dir.path(), "o.json", &output),
+            "$.outputs[1]: the FMU Tatra815 has no variable \"tyre.frontRight.F\"",
+        ),
+    ];
+    for (spec, want) in cases {
+        let (ok, _, e) = wheelroad(&["sweep", &spec]);
+        assert!(!ok);
+        assert!(e.contains(want), "{want}\n{e}");
+    }
+    let bad = dir.path().join("bad.json");
+    std::fs::write(&bad, "{\"fmu\": \"x.fmu\",\n \"outputs\": [\"a\" \"b\"]}").unwrap();
+    let (ok, _, e) = wheelroad(&["sweep", bad.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(e.contains("bad.json: not valid JSON") && e.contains("line 2"), "{e}");
+    let (ok, _, e) = wheelroad(&["sweep", &write_spec(dir.path(), "g.json", &grid_spec(&fmu)), "--jobs", "0"]);
+    assert!(!ok && e.contains("--jobs 0"), "{e}");
+}
+
+#[test]
+fn study_specs_run_and_match_the_commands() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = serde_json::json!({
+        "study": "pavement-load",
+        "parameters": {"samples": 2048, "speed": 36.0},
+        "grid": {"class": ["B", "C"]},
+        "seeds": {"name": "seed", "first": 1, "count": 2},
+        "outputs": ["frontRight.Fz"],
+        "statistics": ["max", "dlc", "p95"]
+    });
+    let (ok, t, e) = wheelroad(&["sweep", &write_spec(dir.path(), "p.json", &spec), "--jobs", "2"]);
+    assert!(ok, "{e}");
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(lines[0], "run,class,seed,frontRight.Fz.max,frontRight.Fz.dlc,frontRight.Fz.p95,error");
+    assert_eq!(lines.len(), 5);
+    // the same figures as wheelroad pavement-load --json (class C, seed 2)
+    let (ok, j, e) = wheelroad(&["pavement-load", "--classes", "C", "--seed", "2", "--samples", "2048", "--json"]);
+    assert!(ok, "{e}");
+    let j: serde_json::Value = serde_json::from_str(&j).unwrap();
+    let fr = &j["classes"][0]["tyres"][0];
+    assert_eq!(fr["name"], "frontRight");
+    let f: Vec<f64> = lines[4].split(',').skip(3).take(3).map(|s| s.parse().unwrap()).collect();
+    assert!(lines[4].starts_with("3,C,2,"));
+    assert!((f[0] / 1e3 - fr["max_kN"].as_f64().unwrap()).abs() < 1e-9);
+    assert!((f[2] / 1e3 - fr["p95_kN"].as_f64().unwrap()).abs() < 1e-9);
+    // DLC: σ over the mean here, σ over the static load in the study: close on a periodic road
+    assert!((f[1] / fr["dlc"].as_f64().unwrap() - 1.0).abs() < 0.02, "{} vs {}", f[1], fr["dlc"]);
+
+    let spec = serde_json::json!({
+        "study": "obstacle",
+        "cases": [{"obstacle": "plank", "speed": 10.0}, {"obstacle": "step", "gear": "5th", "speed": 20.0}, {"obstacle": "wall"}],
+        "outputs": ["F_R_N", "M_S_Nm"],
+        "statistics": ["max", "min"]
+    });
+    let (ok, t, e) = wheelroad(&["sweep", &write_spec(dir.path(), "o.json", &spec), "--jobs", "2"]);
+    assert!(ok, "{e}");
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(lines[0], "run,obstacle,speed,gear,F_R_N.max,F_R_N.min,M_S_Nm.max,M_S_Nm.min,error");
+    assert!(lines[1].starts_with("0,plank,10.0,,") && lines[1].ends_with(','), "{}", lines[1]);
+    assert!(lines[3].starts_with("2,wall,,,,,,,") && lines[3].contains("unknown surface"), "{}", lines[3]);
+}
