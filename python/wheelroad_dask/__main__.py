@@ -1,0 +1,61 @@
+"""python -m wheelroad_dask SPEC.json --scheduler ADDRESS|local --workers N --out results.csv"""
+
+import argparse
+import sys
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(
+        prog="python -m wheelroad_dask",
+        description="Run a wheelroad sweep SPEC (FMU SPECs) on a Dask cluster; the table of `wheelroad sweep`.",
+    )
+    p.add_argument("spec", help="the SPEC (JSON, docs/sweep.md)")
+    p.add_argument("--scheduler", default="local", help="a scheduler address (tcp://host:8786) or 'local' (a LocalCluster)")
+    p.add_argument("--workers", type=int, default=None, help="LocalCluster: worker processes (default: one per core)")
+    p.add_argument("--out", default=None, help="write the table (CSV) here instead of standard output")
+    a = p.parse_args(argv)
+
+    from . import SpecError, read_spec, sweep, table_csv
+
+    try:
+        spec = read_spec(a.spec)
+    except (SpecError, OSError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    if a.workers is not None and a.workers < 1:
+        print(f"error: --workers {a.workers}: give at least 1 worker process", file=sys.stderr)
+        return 2
+    from dask.distributed import Client, LocalCluster
+
+    if a.scheduler == "local":
+        cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
+        client = Client(cluster)
+    else:
+        cluster = None
+        client = Client(a.scheduler)
+    try:
+        def progress(done, total):
+            if sys.stderr.isatty():
+                print(f"\r{done}/{total} runs", end="", file=sys.stderr, flush=True)
+
+        spec, rows = sweep(spec, client, on_result=progress)
+    except SpecError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    text = table_csv(spec, rows)
+    if a.out:
+        with open(a.out, "w", encoding="utf-8", newline="") as f:
+            f.write(text)
+        failed = sum(1 for r in rows if r[3])
+        print(f"{len(rows)} runs, {failed} failed: {a.out}", file=sys.stderr)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
