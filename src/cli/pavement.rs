@@ -39,6 +39,12 @@ pub struct PavementArgs {
     /// Write per-class CSV time histories and force plots into this folder
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Independent road seeds per class (--seed, --seed + 1, …): each statistic as mean ± 95 % CI (Student t) over the seeds, and the fourth-power damage sum; on all cores
+    #[arg(long, default_value_t = 1)]
+    pub seeds: usize,
+    /// A folder of measured profile sections (CSV x,z or x,z_left,z_right), one run each, instead of the ISO 8608 classes
+    #[arg(long, conflicts_with = "seeds")]
+    pub profiles: Option<PathBuf>,
 }
 
 /// `wheelroad pavement-load`.
@@ -58,6 +64,12 @@ pub fn run(a: &PavementArgs) -> Result<()> {
         samples: a.samples,
         ..Default::default()
     };
+    if a.seeds != 1 || a.profiles.is_some() {
+        if a.out.is_some() {
+            bail!("--out writes the time histories of one run: not with --seeds or --profiles");
+        }
+        return run_seeds(a, &cfg);
+    }
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
@@ -185,4 +197,93 @@ fn print_tables(cfg: &Config, results: &[ClassResult]) {
     };
     println!("first lift-off: rear tyres at {}, front tyres at {}", first(&[2, 3, 4, 5]), first(&[0, 1]));
     println!("rms dyn: RMS of F − F_static [kN]; DLC = σ(F)/F_static; stress4 = mean((F/F_static)^4); lift-off: share of time (0–1)");
+}
+
+/// `--seeds N` / `--profiles DIR`.
+fn run_seeds(a: &PavementArgs, cfg: &Config) -> Result<()> {
+    use wheelroad::study::pavement_seeds::{self as seeds, Estimate};
+    if a.seeds == 0 {
+        bail!("--seeds 0: give at least 1 seed");
+    }
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(0);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    });
+    let progress = |done: usize, total: usize| {
+        if let Some(b) = &bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+        }
+    };
+    let results = match &a.profiles {
+        Some(dir) => vec![seeds::run_profiles(cfg, dir, &progress).map_err(anyhow::Error::msg)?],
+        None => seeds::run_seeds(cfg, a.seeds, &progress).map_err(anyhow::Error::msg)?,
+    };
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&seeds::to_json(&results))?);
+        return Ok(());
+    }
+    println!(
+        "Tatra 815 pavement load over {}: {} km/h, {} tyre law, Δx = {} m, {}; mean ± 95 % confidence half-width \
+         (Student t over the runs)",
+        match &a.profiles {
+            Some(d) => format!("the measured sections of {}", d.display()),
+            None => format!(
+                "{} seeds per class ({} … {}), N = {} samples per track",
+                a.seeds,
+                cfg.seed,
+                cfg.seed + a.seeds as u64 - 1,
+                cfg.samples
+            ),
+        },
+        cfg.speed_kmh,
+        if cfg.bilateral { "bilateral (linear)" } else { "unilateral (lift-off)" },
+        cfg.dx,
+        if cfg.contact_length > 0.0 {
+            format!("contact-length filter {} m", cfg.contact_length)
+        } else {
+            "point contact".into()
+        }
+    );
+    let pm = |e: Estimate, k: f64, d: usize| format!("{:.d$} ± {:.d$}", e.mean / k, e.half_width / k);
+    for r in &results {
+        println!();
+        println!(
+            "{} {}: {} runs, evaluated road length L = {:.1} m per tyre",
+            if a.profiles.is_some() { "sections" } else { "class" },
+            r.label,
+            r.runs.len(),
+            r.length
+        );
+        println!(
+            "{:<11} {:>9} {:>17} {:>17} {:>17} {:>17} {:>17} {:>12}",
+            "tyre", "static kN", "max kN", "rms dyn kN", "p95 kN", "DLC", "stress4", "damage D m"
+        );
+        for t in &r.tyres {
+            println!(
+                "{:<11} {:>9.2} {:>17} {:>17} {:>17} {:>17} {:>17} {:>12.1}",
+                t.name,
+                t.static_load / 1e3,
+                pm(t.max, 1e3, 2),
+                pm(t.rms_dyn, 1e3, 3),
+                pm(t.p95, 1e3, 2),
+                pm(t.dlc, 1.0, 4),
+                pm(t.road_stress_factor, 1.0, 4),
+                t.damage
+            );
+        }
+    }
+    println!();
+    println!(
+        "stress4 = mean((F/F_static)^4); damage D = Σ (F/F_static)^4·Δx over all runs: the road length the static load \
+         would damage as much (D/L = mean stress4)"
+    );
+    Ok(())
 }

@@ -4,3 +4,4 @@
 
 pub mod obstacle;
 pub mod pavement;
+pub mod pavement_seeds;
