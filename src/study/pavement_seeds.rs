@@ -134,10 +134,9 @@ pub fn run_seeds(cfg: &Config, n: usize, progress: &(dyn Fn(usize, usize) + Sync
     if n == 0 {
         return Err("--seeds 0: give at least 1 seed".into());
     }
-    let last = cfg.seed.checked_add(n as u64 - 1).filter(|&s| s <= i32::MAX as u64).ok_or_else(|| {
+    cfg.seed.checked_add(n as u64 - 1).filter(|&s| s <= i32::MAX as u64).ok_or_else(|| {
         format!("seeds {} … {} + {n} − 1: the model's road.iso.seed is at most {}", cfg.seed, cfg.seed, i32::MAX)
     })?;
-    let _ = last;
     let jobs: Vec<(RoadClass, u64)> =
         cfg.classes.iter().flat_map(|&c| (0..n as u64).map(move |k| (c, cfg.seed + k))).collect();
     let total = jobs.len();
@@ -189,7 +188,7 @@ pub fn run_section(cfg: &Config, path: &std::path::Path) -> Result<(Vec<TyreStat
     let span = x_first - probe.tyre_positions().iter().copied().fold(f64::INFINITY, f64::min);
     let x0 = x_first + span;
     let steps = ((x_last - x0) / cfg.dx).floor();
-    if !(steps >= 16.0) {
+    if steps.is_nan() || steps < 16.0 {
         return Err(format!(
             "{}: the section ({x_first} … {x_last} m) is shorter than the vehicle ({span:.2} m) plus 16 steps of {} m",
             path.display(),
