@@ -49,16 +49,14 @@ def main():
     from dask.distributed import Client, LocalCluster
 
     t0 = time.perf_counter()
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-    client = Client(cluster)
-    startup = time.perf_counter() - t0
-    wheelroad_dask.sweep(spec, client)  # warm: the FMU unpacked on both workers
-    t0 = time.perf_counter()
-    _, rows = wheelroad_dask.sweep(spec, client)
-    dask = time.perf_counter() - t0
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        startup = time.perf_counter() - t0
+        wheelroad_dask.sweep(spec, client)  # warm: the FMU unpacked on both workers
+        t0 = time.perf_counter()
+        _, rows = wheelroad_dask.sweep(spec, client)
+        dask = time.perf_counter() - t0
     assert all(not r[3] for r in rows)
-    client.close()
-    cluster.close()
     print(json.dumps({
         "runs": runs, "stop_s": stop, "steps_per_run": round(stop / 0.002),
         "sequential_per_run_ms": 1e3 * seq / runs,

@@ -122,11 +122,21 @@ fn study_specs_are_refused() {
     let dir = tempfile::tempdir().unwrap();
     let p = dir.path().join("study.json");
     std::fs::write(&p, r#"{"study": "pavement-load", "grid": {"class": ["C"]}, "outputs": ["frontLeft.Fz"]}"#).unwrap();
-    let o = Command::new(&py).env("PYTHONPATH", repo().join("python")).args(["-m", "wheelroad_dask"]).arg(&p).output().unwrap();
+    let o = Command::new(&py)
+        .env("PYTHONPATH", repo().join("python"))
+        .args(["-m", "wheelroad_dask"])
+        .arg(&p)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("$.study") && e.contains("`wheelroad sweep`-only"), "{e}");
     std::fs::write(&p, r#"{"fmu": "x.fmu", "grid": {}, "outputs": ["a"]}"#).unwrap();
-    let o = Command::new(&py).env("PYTHONPATH", repo().join("python")).args(["-m", "wheelroad_dask"]).arg(&p).output().unwrap();
+    let o = Command::new(&py)
+        .env("PYTHONPATH", repo().join("python"))
+        .args(["-m", "wheelroad_dask"])
+        .arg(&p)
+        .output()
+        .unwrap();
     assert!(String::from_utf8_lossy(&o.stderr).contains("$.grid: an empty grid"));
 }

@@ -451,7 +451,7 @@ def sweep(spec, client, on_result=None):
     except OSError as e:
         raise SpecError(f"$.fmu: {spec.fmu}: {e}") from None
     try:
-        md = read_model_description(io.BytesIO(fmu_bytes) if False else spec.fmu, validate=False)
+        md = read_model_description(spec.fmu, validate=False)
     except Exception as e:
         raise SpecError(f"$.fmu: {spec.fmu}: {e}") from None
     check_fmu(spec, md)

@@ -27,25 +27,21 @@ def main(argv=None):
         return 2
     from dask.distributed import Client, LocalCluster
 
-    if a.scheduler == "local":
-        cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None)
-        client = Client(cluster)
-    else:
-        cluster = None
-        client = Client(a.scheduler)
-    try:
-        def progress(done, total):
-            if sys.stderr.isatty():
-                print(f"\r{done}/{total} runs", end="", file=sys.stderr, flush=True)
+    def progress(done, total):
+        if sys.stderr.isatty():
+            print(f"\r{done}/{total} runs", end="", file=sys.stderr, flush=True)
 
-        spec, rows = sweep(spec, client, on_result=progress)
+    try:
+        if a.scheduler == "local":
+            with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+                    Client(cluster) as client:
+                spec, rows = sweep(spec, client, on_result=progress)
+        else:
+            with Client(a.scheduler) as client:
+                spec, rows = sweep(spec, client, on_result=progress)
     except SpecError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
     text = table_csv(spec, rows)
     if a.out:
         with open(a.out, "w", encoding="utf-8", newline="") as f:

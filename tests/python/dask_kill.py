@@ -19,8 +19,16 @@ import wheelroad_dask  # noqa: E402
 
 def main():
     spec_path, out = sys.argv[1], sys.argv[2]
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
-    client = Client(cluster)
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
+            Client(cluster) as client:
+        spec, rows, killed, after = run(client, spec_path)
+    with open(out, "w", encoding="utf-8", newline="") as f:
+        f.write(wheelroad_dask.table_csv(spec, rows))
+    print(json.dumps({"killed": killed["pid"], "at": killed["at"], "runs": len(rows),
+                      "workers_after": sorted(after.values())}))
+
+
+def run(client, spec_path):
     pids = client.run(os.getpid)
     victim = sorted(pids.values())[0]
     killed = {"pid": None, "at": None}
@@ -32,12 +40,7 @@ def main():
 
     spec, rows = wheelroad_dask.sweep(spec_path, client, on_result=on_result)
     after = client.run(os.getpid)
-    client.close()
-    cluster.close()
-    with open(out, "w", encoding="utf-8", newline="") as f:
-        f.write(wheelroad_dask.table_csv(spec, rows))
-    print(json.dumps({"killed": killed["pid"], "at": killed["at"], "runs": len(rows),
-                      "workers_after": sorted(after.values())}))
+    return spec, rows, killed, after
 
 
 if __name__ == "__main__":
