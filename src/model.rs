@@ -132,6 +132,10 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "1/m", kg: 0, m: -1, s: 0, rad: 0, display: &[] },
     Unit { name: "rad/m", kg: 0, m: -1, s: 0, rad: 1, display: &[] },
     Unit { name: "m2/(rad/m)", kg: 0, m: 3, s: 0, rad: -1, display: &[] },
+    Unit { name: "Pa", kg: 1, m: -1, s: -2, rad: 0, display: &[("bar", 1e-5, 0.0)] },
+    Unit { name: "N.m/Pa", kg: 0, m: 3, s: 0, rad: 0, display: &[] },
+    Unit { name: "kg/m", kg: 1, m: -1, s: 0, rad: 0, display: &[] },
+    Unit { name: "rad.s2/m", kg: 0, m: -1, s: 2, rad: 1, display: &[] },
 ];
 
 pub fn unit(name: &str) -> Option<&'static Unit> {
@@ -739,6 +743,14 @@ impl<'a, M> VarBuilder<'a, M> {
         v.variability = variability;
         v.initial = Some(Initial::Exact);
         self
+    }
+    /// Make it a discrete input (an Integer or Boolean input, FMI 2.0 §2.2.7) with start `i`.
+    pub fn input_int(mut self, i: i32, set: SetInt<M>) -> Self {
+        let v = self.var();
+        v.causality = Causality::Input;
+        v.variability = Variability::Discrete;
+        v.initial = None;
+        self.start_int(i, set)
     }
     pub fn start_bool(mut self, b: bool, set: SetBool<M>) -> Self {
         if let Kind::Boolean { start, set: s, .. } = &mut self.var().kind {

@@ -8,14 +8,20 @@
 //! slope along x and y, which sets the contact normal), the friction scale
 //! μ_s and, for a road with a plan, the station s along the road and the
 //! lateral offset n from its reference line. Implementations: [`FlatPad`]
-//! (a horizontal plane, for handling tests) here, and the road plan with a
-//! profile under it in `road::track`.
+//! (a horizontal plane, for handling tests) and [`StraightRoad`] (a road
+//! source's two-track profile laid straight along world x) here, and the
+//! road plan with a profile under it in `road::track`.
 //!
 //! World axes: x east, y north, z up (right-handed, ISO 8855 earth-fixed
 //! axes with z up). Heights in m, slopes dimensionless.
 
+use std::sync::Arc;
+
+use super::source::BuiltRoad;
+use super::Track;
+
 /// The ground at one point of the world plane.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct GroundPoint {
     /// Ground height z [m].
     pub z: f64,
@@ -76,6 +82,57 @@ impl Terrain for FlatPad {
     }
 }
 
+/// A straight road along world x whose profile is a road source's
+/// [`BuiltRoad`]: its Left track lies at y = +w/2, its Right track at
+/// y = −w/2 (w = `track_width`, the vehicle's track width, so each wheel of
+/// a car driving along x at y = 0 runs on its own track); s = x, n = y.
+///
+/// Between the tracks the height is interpolated linearly in y and beyond
+/// them it is held (the road is flat across outside the wheel tracks):
+///
+/// ```text
+/// λ = clamp((y + w/2)/w, 0, 1),   z = z_R(x) + λ (z_L(x) − z_R(x))
+/// ∂z/∂x = z_R'(x) + λ (z_L'(x) − z_R'(x)),   ∂z/∂y = (z_L − z_R)/w for |y| < w/2, else 0
+/// ```
+///
+/// μ_s is the road's friction scale at x ([`BuiltRoad::friction_scale`]).
+#[derive(Debug, Clone)]
+pub struct StraightRoad {
+    /// The profile (both tracks).
+    pub road: Arc<BuiltRoad>,
+    /// Distance between the two tracks [m] (> 0).
+    pub track_width: f64,
+}
+
+impl StraightRoad {
+    /// A straight road of `road` whose tracks are `track_width` [m] apart (> 0).
+    pub fn new(road: Arc<BuiltRoad>, track_width: f64) -> Result<StraightRoad, String> {
+        if !(track_width.is_finite() && track_width > 0.0) {
+            return Err(format!("track width = {track_width} m must be finite and > 0"));
+        }
+        Ok(StraightRoad { road, track_width })
+    }
+}
+
+impl Terrain for StraightRoad {
+    fn at(&self, x: f64, y: f64, _s_hint: f64) -> GroundPoint {
+        let w = self.track_width;
+        let (zl, sl) = self.road.z_slope(Track::Left, x);
+        let (zr, sr) = self.road.z_slope(Track::Right, x);
+        let u = (y + 0.5 * w) / w;
+        let lam = u.clamp(0.0, 1.0);
+        let dz_dy = if u > 0.0 && u < 1.0 { (zl - zr) / w } else { 0.0 };
+        GroundPoint {
+            z: zr + lam * (zl - zr),
+            dz_dx: sr + lam * (sl - sr),
+            dz_dy,
+            mu_scale: self.road.friction_scale(x),
+            s: x,
+            n: y,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -98,5 +155,29 @@ mod tests {
         assert!((nrm[0] + nrm[2] * g.dz_dx).abs() < 1e-15);
         assert!((nrm[1] + nrm[2] * g.dz_dy).abs() < 1e-15);
         assert!(((nrm[0].powi(2) + nrm[1].powi(2) + nrm[2].powi(2)) - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn straight_road_puts_each_track_under_its_wheels_and_interpolates_between() {
+        use crate::road::Profile;
+        // Left track rises 1 cm per metre, right track is flat at 0.1 m.
+        let n = 101;
+        let left: Vec<f64> = (0..n).map(|k| 0.01 * k as f64 * 0.1).collect();
+        let right = vec![0.1; n];
+        let p = Profile::from_samples(0.0, 0.1, left, Some(right)).unwrap();
+        let road = StraightRoad::new(Arc::new(BuiltRoad::from_profile(p)), 1.6).unwrap();
+        let x = 5.0;
+        let l = road.at(x, 0.8, 0.0);
+        let r = road.at(x, -0.8, 0.0);
+        assert!((l.z - 0.05).abs() < 1e-12 && (r.z - 0.1).abs() < 1e-12, "{l:?} {r:?}");
+        let mid = road.at(x, 0.0, 0.0);
+        assert!((mid.z - 0.075).abs() < 1e-12);
+        assert!((mid.dz_dy - (0.05 - 0.1) / 1.6).abs() < 1e-12);
+        assert!((mid.dz_dx - 0.005).abs() < 1e-9, "{}", mid.dz_dx);
+        // Held beyond the tracks: the outer height, no cross slope.
+        let out = road.at(x, 3.0, 0.0);
+        assert_eq!((out.z, out.dz_dy), (l.z, 0.0));
+        assert_eq!((out.s, out.n), (x, 3.0));
+        assert!(StraightRoad::new(road.road.clone(), 0.0).unwrap_err().contains("track width = 0 m"));
     }
 }
