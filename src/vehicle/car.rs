@@ -35,7 +35,7 @@ use crate::model::{
 use crate::road::source::{self, HasRoad, RoadConfig};
 use crate::road::terrain::{FlatPad, StraightRoad, Terrain};
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS};
-use crate::tyre::mf::{slip_stiffness, TyreParams, TyreSide, COEFFICIENTS};
+use crate::tyre::mf::{steady_state, SlipInput, TyreParams, TyreSide, COEFFICIENTS};
 use crate::tyre::transient::{self, Shape, WheelInput, G};
 
 use dynamics::{rhs, Aux, Controls, Ground, IDEFL, IOMEGA, IROLL, IU, IX, IZW, NX};
@@ -212,18 +212,26 @@ impl Car {
         })
     }
 
-    /// The linear single-track understeer gradient of the built car [rad/(m/s²)]:
-    /// K = m_f / C_f − m_r / C_r, m_f = m b / L, m_r = m a / L the axle masses, C_f, C_r the axle
-    /// cornering stiffnesses 2 |K_y(F_z0)| at the static wheel loads (camber 0, no roll steer: the
-    /// kinematics chosen here; Pacejka, Tire and Vehicle Dynamics, 2006, §1.3).
+    /// The linear single-track understeer gradient of the built car [rad/(m/s²)], with the tyres'
+    /// aligning moments (Pacejka, Tire and Vehicle Dynamics, 2006, §1.3, the single-track model with
+    /// the pneumatic trails t_f, t_r): the axle forces balance the yaw moment,
+    /// F_yf (a − t_f) = F_yr (b + t_r), F_yf + F_yr = m a_y, and the slip angles α = F_y / C give
+    ///
+    /// ```text
+    /// δ − L/R = K a_y,   K = m [(b + t_r)/C_f − (a − t_f)/C_r] / (L + t_r − t_f)
+    /// ```
+    ///
+    /// (t = 0 gives the textbook m_f/C_f − m_r/C_r). C_f, C_r = 2 |∂F_y/∂α| the axle cornering
+    /// stiffnesses and t = −(∂M_z/∂α)/(∂F_y/∂α) the trails, at zero slip and the static wheel loads,
+    /// camber 0 and no roll steer (the kinematics chosen here), a, b the car's CG distances.
     pub fn linear_understeer_gradient(&self) -> f64 {
         let v = &self.d.vehicle;
         let m = v.mass();
-        let (mf, mr) = (2.0 * v.fz0[0] / G, 2.0 * v.fz0[2] / G);
-        debug_assert!((mf + mr - m).abs() < 1e-9 * m);
-        let cf = 2.0 * slip_stiffness(&v.tyre, v.fz0[0]).1.abs();
-        let cr = 2.0 * slip_stiffness(&v.tyre, v.fz0[2]).1.abs();
-        mf / cf - mr / cr
+        let (cf, tf) = cornering_stiffness_and_trail(&v.tyre, v.fz0[0]);
+        let (cr, tr) = cornering_stiffness_and_trail(&v.tyre, v.fz0[2]);
+        let (a, b) = (self.d.p[params::A], self.d.p[params::B]);
+        let l = a + b;
+        m * ((b + tr) / (2.0 * cf) - (a - tf) / (2.0 * cr)) / (l + tr - tf)
     }
 
     /// The ground of `road.track` (flat pad, straight road of the road source); the lead's join adds
@@ -276,7 +284,12 @@ impl Car {
     }
 
     fn controls(&self) -> Controls {
-        Controls { steering_wheel: self.io[SW], engine_torque: self.io[TE], brake_pressure: self.io[PB], gear: self.gear }
+        Controls {
+            steering_wheel: self.io[SW],
+            engine_torque: self.io[TE],
+            brake_pressure: self.io[PB],
+            gear: self.gear,
+        }
     }
 
     fn ground(&self, t0: f64) -> Ground<'_> {
@@ -298,7 +311,8 @@ impl Car {
     /// One evaluation of the equations at the current state (outputs, contacts).
     fn evaluate(&self, t: f64, t0: f64) -> (Aux, [f64; NX]) {
         let mut dy = [0.0; NX];
-        let aux = rhs(&self.d.vehicle, &self.controls(), self.ground(t0), &self.shapes, &self.hints4(), t, &self.y, &mut dy);
+        let aux =
+            rhs(&self.d.vehicle, &self.controls(), self.ground(t0), &self.shapes, &self.hints4(), t, &self.y, &mut dy);
         (aux, dy)
     }
 
@@ -390,6 +404,18 @@ impl Car {
         }
         self.hints[4] = cs;
     }
+}
+
+/// The cornering stiffness |∂F_y/∂α| [N/rad] of one tyre and its pneumatic trail
+/// t = −(∂M_z/∂α)/(∂F_y/∂α) [m] at load `fz`, zero slip and camber (central differences of the Magic
+/// Formula over α = ±1e-4 rad, free rolling at 20 m/s).
+pub fn cornering_stiffness_and_trail(tyre: &TyreParams, fz: f64) -> (f64, f64) {
+    let d = 1e-4;
+    let at = |alpha: f64| steady_state(tyre, &SlipInput { alpha, ..SlipInput::new(fz, 20.0) });
+    let (p, n) = (at(d), at(-d));
+    let dfy = (p.fy - n.fy) / (2.0 * d);
+    let dmz = (p.mz - n.mz) / (2.0 * d);
+    (dfy.abs(), -dmz / dfy)
 }
 
 fn save_tyre(t: &TyreParams, w: &mut StateWriter) {
@@ -555,13 +581,20 @@ impl Model for Car {
             .input_slot(0.0)
             .display_unit("deg");
         t.real_slot("powertrain.engineTorque", "Engine torque at the gearbox input", "N.m", TE).input_slot(0.0);
-        t.real_slot("brake.pressure", "Brake pressure (negative counts as 0)", "Pa", PB).input_slot(0.0).display_unit("bar");
+        t.real_slot("brake.pressure", "Brake pressure (negative counts as 0)", "Pa", PB)
+            .input_slot(0.0)
+            .display_unit("bar");
         t.integer("powertrain.gear", "Gear: -1 reverse, 0 neutral, 1 to 6", |m: &Self, _| m.gear)
             .input_int(0, |m, _, v| m.gear = v)
             .int_range(-1, 6);
         for (i, w) in WHEELS.iter().enumerate() {
-            t.real_slot(format!("road.{w}.z"), format!("Road height under the {w} wheel (road.track = inputs)"), "m", RZ + i)
-                .input_slot(0.0);
+            t.real_slot(
+                format!("road.{w}.z"),
+                format!("Road height under the {w} wheel (road.track = inputs)"),
+                "m",
+                RZ + i,
+            )
+            .input_slot(0.0);
             t.real_slot(
                 format!("road.{w}.zRate"),
                 format!("Rate of the road height under the {w} wheel (road.track = inputs; the height moves with it over a step)"),
@@ -594,16 +627,19 @@ impl Model for Car {
         }
         // Calculated parameters.
         for (i, w) in WHEELS.iter().enumerate() {
-            t.real(format!("wheel.{w}.staticLoad"), format!("Static tyre load of the {w} wheel"), "N", |m: &Self, i| {
-                m.d.vehicle.fz0[i]
-            })
+            t.real(
+                format!("wheel.{w}.staticLoad"),
+                format!("Static tyre load of the {w} wheel"),
+                "N",
+                |m: &Self, i| m.d.vehicle.fz0[i],
+            )
             .arg(i)
             .calculated_parameter();
         }
         t.real("vehicle.mass", "Total mass m_s + 4 m_u", "kg", |m: &Self, _| m.d.vehicle.mass()).calculated_parameter();
         t.real(
             "vehicle.understeerGradient",
-            "Linear single-track understeer gradient m_f/C_f - m_r/C_r from the static axle loads and the tyres' cornering stiffnesses",
+            "Linear single-track understeer gradient from the static axle loads, the tyres' cornering stiffnesses and pneumatic trails (camber 0, no roll steer): delta - L/R = K a_y",
             "rad.s2/m",
             |m: &Self, _| m.linear_understeer_gradient(),
         )
@@ -650,7 +686,9 @@ impl Model for Car {
         let step = self.d.p[params::STEP];
         let need = (h / step - 1e-9).ceil().max(1.0);
         if !(need < 1e15) {
-            return Err(format!("communication step h = {h} s needs too many internal steps of solver.step = {step} s"));
+            return Err(format!(
+                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
+            ));
         }
         let n = need as u64;
         let limit = self.d.pi[MAXSUB];

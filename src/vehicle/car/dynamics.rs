@@ -57,9 +57,15 @@
 //! ```text
 //! m_u Z̈_w,i = F_t,z − F_s,i + G_i − m_u g              (vertical, world)
 //! J Ω̇_i   = T_drive,i − T_brake,i − F_x R_l + M_y       (spin; R_l = R0 − ρ the loaded radius)
-//! T_brake  = clamp(J Ω / τ_b, −k_b,i p, k_b,i p)         (the brake's friction torque, regularised at rest)
+//! T_brake  = clamp(T_o + J Ω / τ_b, −k_b,i p, k_b,i p)   (T_o = T_drive − F_x R_l + M_y)
 //! T_drive  = T_e i_g i_f η / 2 on each wheel of the driven axle (open differential: equal torques)
 //! ```
+//!
+//! The brake is a friction torque: within its capacity k_b,i p (p the brake pressure, k_b,i the
+//! wheel's share of `brake.gain` by `brake.frontShare`) it holds the wheel, taking up the other
+//! torques T_o and bringing the spin to rest as Ω̇ = −Ω/τ_b (τ_b = `brake.holdTime`: static friction
+//! regularised, so that a braked wheel at rest stays at rest and never turns backwards under the
+//! tyre's torque); beyond it, it slips with the torque k_b,i p against the spin.
 //!
 //! # Chassis
 //!
@@ -404,9 +410,10 @@ pub fn rhs(
         dy[IZWD + i] = (ft[i][2] - fs[i] + geo) / v.mu - G;
         let omega = y[IOMEGA + i];
         let tb_max = v.brake[i] * p_brake;
-        let tb = (jw * omega / v.brake_tau).clamp(-tb_max, tb_max);
         let td = if v.driven[i] { 0.5 * t_axle } else { 0.0 };
-        dy[IOMEGA + i] = (td - tb - aux.fx[i] * torque_arm[i] + my[i]) / jw;
+        let others = td - aux.fx[i] * torque_arm[i] + my[i];
+        let tb = (others + jw * omega / v.brake_tau).clamp(-tb_max, tb_max);
+        dy[IOMEGA + i] = (others - tb) / jw;
     }
     aux
 }
