@@ -36,7 +36,7 @@ use crate::road::source::{self, HasRoad, RoadConfig};
 use crate::road::terrain::{FlatPad, StraightRoad, Terrain};
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS};
 use crate::tyre::mf::{steady_state, SlipInput, TyreParams, TyreSide, COEFFICIENTS};
-use crate::tyre::transient::{self, Shape, WheelInput, G};
+use crate::tyre::transient::{self, Shape, WheelInput};
 
 use dynamics::{rhs, Aux, Controls, Ground, IDEFL, IOMEGA, IROLL, IU, IX, IZW, NX};
 use params::{Vehicle, NP, PARAMS, WHEELS};

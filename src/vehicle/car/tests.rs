@@ -1,4 +1,5 @@
 use super::*;
+use crate::tyre::transient::G;
 
 /// A car on the flat pad, initialized at `speed` [m/s].
 fn car(speed: f64) -> Car {
