@@ -68,10 +68,10 @@ fn c_abi(c: &mut Criterion) {
                 let c = inst.component();
                 let mut out = [0.0f64; 12];
                 let mut acc = 0.0;
-                for k in 0..STEPS {
+                for (k, uk) in u.iter().enumerate() {
                     // SAFETY: valid instance, arrays of matching length.
                     unsafe {
-                        assert_eq!((f.fmi2SetReal)(c, inputs.as_ptr(), 3, u[k].as_ptr()), 0);
+                        assert_eq!((f.fmi2SetReal)(c, inputs.as_ptr(), 3, uk.as_ptr()), 0);
                         assert_eq!((f.fmi2DoStep)(c, k as f64 * H, H, 1), 0);
                         assert_eq!((f.fmi2GetReal)(c, outs.as_ptr(), 12, out.as_mut_ptr()), 0);
                     }

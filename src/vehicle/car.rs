@@ -361,9 +361,7 @@ impl Car {
         let (aux, _) = self.evaluate(self.time, t0);
         let y = self.y;
         let io = &mut self.io;
-        for k in 0..12 {
-            io[OUT + k] = y[k];
-        }
+        io[OUT..OUT + 12].copy_from_slice(&y[..12]);
         let r = dynamics::rotation(y[IROLL], y[IROLL + 1], y[IROLL + 2]);
         let vw = [0, 1].map(|k| r[k][0] * y[IU] + r[k][1] * y[IU + 1] + r[k][2] * y[IU + 2]);
         io[OUT + 12] = aux.accel[0];

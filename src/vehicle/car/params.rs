@@ -240,7 +240,7 @@ pub struct Vehicle {
 
 /// 1 for a left wheel, −1 for a right one.
 pub const fn side(i: usize) -> f64 {
-    if i % 2 == 0 {
+    if i.is_multiple_of(2) {
         1.0
     } else {
         -1.0
@@ -301,7 +301,7 @@ impl Vehicle {
         let bf = p[BRAKE_GAIN] * p[BRAKE_FRONT] / 2.0;
         let br = p[BRAKE_GAIN] * (1.0 - p[BRAKE_FRONT]) / 2.0;
         let on_file_side = |i: usize| {
-            let left = i % 2 == 0;
+            let left = i.is_multiple_of(2);
             (left && tyre.side == TyreSide::Left) || (!left && tyre.side == TyreSide::Right)
         };
         let mirror = std::array::from_fn(|i| if on_file_side(i) { 1.0 } else { -1.0 });
