@@ -10,6 +10,7 @@ pub mod fmi2;
 pub mod fmu;
 pub mod master;
 pub mod model;
+pub mod powertrain;
 pub mod registry;
 pub mod road;
 pub mod solver;

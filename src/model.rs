@@ -126,6 +126,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "m/s2", kg: 0, m: 1, s: -2, rad: 0, display: &[] },
     Unit { name: "rad/s", kg: 0, m: 0, s: -1, rad: 1, display: &[("rpm", 9.549296585513721, 0.0)] },
     Unit { name: "rad/s2", kg: 0, m: 0, s: -2, rad: 1, display: &[] },
+    Unit { name: "W", kg: 1, m: 2, s: -3, rad: 0, display: &[("kW", 1e-3, 0.0)] },
     Unit { name: "J", kg: 1, m: 2, s: -2, rad: 0, display: &[] },
     Unit { name: "1", kg: 0, m: 0, s: 0, rad: 0, display: &[] },
     Unit { name: "s/m", kg: 0, m: -1, s: 1, rad: 0, display: &[("h/km", 1.0 / 3.6, 0.0)] },
@@ -832,6 +833,11 @@ pub trait Model: Clone + Send + 'static {
     fn update_outputs(&mut self) {}
     /// Advance from `t` by `h` (> 0). Inputs are held over the step.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String>;
+    /// A message for the importer's log (fmi2Warning, category logStatusWarning) that the last
+    /// call raised, taken once: e.g. an input clamped to its range. None by default.
+    fn take_warning(&mut self) -> Option<String> {
+        None
+    }
     /// Appends the complete dynamic state (everything get/set or stepping
     /// can change) so that `load_state` restores it bit for bit.
     fn save_state(&self, w: &mut StateWriter);

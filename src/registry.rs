@@ -37,6 +37,9 @@ pub static MODELS: &[Registered] = &[
     Registered::of::<crate::vehicle::oscillator::OscillatorPosition>(),
     Registered::of::<crate::vehicle::oscillator::OscillatorVelocity>(),
     Registered::of::<crate::vehicle::tyre_fmu::TyreFmu>(),
+    Registered::of::<crate::powertrain::engine::Engine>(),
+    Registered::of::<crate::powertrain::driver::Driver>(),
+    Registered::of::<crate::powertrain::road_fmu::RoadFmu>(),
 ];
 
 /// The registered model with this identifier.

@@ -80,6 +80,7 @@ pub trait ErasedModel: Send {
     fn tunable_changed(&mut self) -> Result<(), String>;
     fn update_outputs(&mut self);
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String>;
+    fn take_warning(&mut self) -> Option<String>;
     fn reset(&mut self, ctx: &Context);
     fn clone_box(&self) -> Box<dyn ErasedModel>;
     fn save_state(&self, w: &mut StateWriter);
@@ -547,6 +548,9 @@ impl<M: Model> ErasedModel for Erased<M> {
     }
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
         self.model.do_step(t, h)
+    }
+    fn take_warning(&mut self) -> Option<String> {
+        self.model.take_warning()
     }
     fn reset(&mut self, ctx: &Context) {
         self.model = M::new(ctx);

@@ -548,6 +548,9 @@ impl Instance {
                 self.time = t + h;
                 self.last_successful_time = self.time;
                 self.last_step_status = fmi2OK;
+                if let Some(w) = self.model.take_warning() {
+                    self.log(fmi2Warning, CAT_WARNING, &format!("fmi2DoStep: {w}"));
+                }
                 Ok(())
             }
             Ok(StepOutcome::Discard { last_time, message }) => {

@@ -1,0 +1,460 @@
+//! Road.fmu: the road layer of the vehicle FMUs as an FMU of its own, for other people's vehicle
+//! models (docs/powertrain.md, "Road.fmu").
+//!
+//! Up to [`CONTACTS`] contact points, each with an input longitudinal position x_i [m]
+//! (`contact.<i>.x`) and speed v_i [m/s] (`contact.<i>.v`) and a track parameter
+//! (`contact.<i>.track`: left or right). Outputs at x_i on its track:
+//!
+//!     z_i = z(x_i),   s_i = ∂z/∂x(x_i),   μ_s,i = μ_s(x_i)
+//!     ż_i = s_i·v_i                                 (contact.<i>.useSpeed = true, the default)
+//!     ż_i = (z(x_i(t)) − z(x_i(t − h)))/h           (useSpeed = false: the finite difference of the
+//!                                                     positions of the last two communication points;
+//!                                                     0 before the first step)
+//!
+//! The road is the shared road source [`crate::road::source`]: the same `road.*` parameters, built
+//! the same way and looked up with the same [`BuiltRoad::z_slope`] as inside Tatra815 and Mis2, so
+//! the same settings give bit for bit the same heights and rates as Tatra815's internal road at the
+//! same positions (ż = v·∂z/∂x there too). `road.source` starts at `iso8608` here; `inputs` (a road
+//! given by the importer) has no meaning for a road model and is refused at initialization.
+
+// `!(a > b)` is deliberate: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use crate::model::{
+    Context, DefaultExperiment, EnumType, Kind, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
+};
+use crate::road::source::{self, BuiltRoad, HasRoad, RoadConfig};
+use crate::road::Track;
+
+/// Number of contact points.
+pub const CONTACTS: usize = 8;
+
+/// `contact.<i>.track`.
+pub static TRACK: EnumType = EnumType {
+    name: "Track",
+    description: "Wheel track of a contact point",
+    items: &[("left", "Left track"), ("right", "Right track (a one-track road answers with its only track)")],
+};
+
+// Per contact k the slots 6k … 6k+5: inputs x, v; outputs z, zdot, slope, mu.
+const NX: usize = 0;
+const NV: usize = 1;
+const NZ: usize = 2;
+const NZD: usize = 3;
+const NS: usize = 4;
+const NMU: usize = 5;
+const PER: usize = 6;
+const NSLOT: usize = PER * CONTACTS;
+
+/// The Road model (module documentation).
+#[derive(Clone, Debug)]
+pub struct RoadFmu {
+    road_cfg: RoadConfig,
+    resource_dir: Option<PathBuf>,
+    built: Option<(RoadConfig, Arc<BuiltRoad>)>,
+    /// Track item (1 left, 2 right) and useSpeed of each contact.
+    track: [i32; CONTACTS],
+    use_speed: [bool; CONTACTS],
+    io: [f64; NSLOT],
+    /// The positions held over the last communication step, and its length (0 before the first).
+    x_prev: [f64; CONTACTS],
+    h_prev: f64,
+    time: f64,
+    dirty: bool,
+}
+
+impl Default for RoadFmu {
+    fn default() -> Self {
+        Self::new(&Context::default())
+    }
+}
+
+impl HasRoad for RoadFmu {
+    fn road(&self) -> &RoadConfig {
+        &self.road_cfg
+    }
+    fn road_mut(&mut self) -> &mut RoadConfig {
+        &mut self.road_cfg
+    }
+    fn road_changed(&mut self) {
+        self.dirty = true;
+    }
+}
+
+fn track_of(item: i32) -> Track {
+    if item == 2 {
+        Track::Right
+    } else {
+        Track::Left
+    }
+}
+
+impl RoadFmu {
+    /// Sets a Real parameter or input by name (checked as fmi2SetReal checks it).
+    pub fn set_real(&mut self, name: &str, v: f64) -> Result<(), String> {
+        Self::table().set_real(self, name, v)
+    }
+    /// Sets an Enumeration (item name or number) or Integer parameter by name.
+    pub fn set_choice(&mut self, name: &str, item: &str) -> Result<(), String> {
+        Self::table().set_choice(self, name, item)
+    }
+    /// Sets `contact.<i>.useSpeed` (i from 1).
+    pub fn set_use_speed(&mut self, i: usize, on: bool) {
+        self.use_speed[i - 1] = on;
+    }
+    /// (z, ż, ∂z/∂x, μ_s) of contact i (from 1) at the current inputs.
+    pub fn contact(&self, i: usize) -> [f64; 4] {
+        let b = (i - 1) * PER;
+        [self.io[b + NZ], self.io[b + NZD], self.io[b + NS], self.io[b + NMU]]
+    }
+    /// The road built at initialization.
+    pub fn built_road(&self) -> Option<&Arc<BuiltRoad>> {
+        self.built.as_ref().map(|(_, r)| r)
+    }
+
+    fn compute_outputs(&mut self) {
+        let Some((_, road)) = &self.built else { return };
+        for k in 0..CONTACTS {
+            let b = k * PER;
+            let tr = track_of(self.track[k]);
+            let x = self.io[b + NX];
+            let (z, s) = road.z_slope(tr, x);
+            let zd = if self.use_speed[k] {
+                self.io[b + NV] * s
+            } else if self.h_prev > 0.0 {
+                (z - road.z(tr, self.x_prev[k])) / self.h_prev
+            } else {
+                0.0
+            };
+            self.io[b + NZ] = z;
+            self.io[b + NS] = s;
+            self.io[b + NZD] = zd;
+            self.io[b + NMU] = road.friction_scale(x);
+        }
+    }
+}
+
+impl Model for RoadFmu {
+    const IDENTIFIER: &'static str = "Road";
+    const DESCRIPTION: &'static str = "Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)";
+    const VERSION: &'static str = "1.0";
+
+    fn new(ctx: &Context) -> Self {
+        let road_cfg = RoadConfig { source: 2, ..RoadConfig::default() };
+        RoadFmu {
+            road_cfg,
+            resource_dir: ctx.resource_dir.clone(),
+            built: None,
+            track: std::array::from_fn(|k| if k % 2 == 0 { 1 } else { 2 }),
+            use_speed: [true; CONTACTS],
+            io: [0.0; NSLOT],
+            x_prev: [0.0; CONTACTS],
+            h_prev: 0.0,
+            time: 0.0,
+            dirty: true,
+        }
+    }
+
+    fn table() -> Table<Self> {
+        let mut t: Table<Self> = Table::new();
+        source::add_parameters(&mut t);
+        // The road source starts at iso8608 (inputs has no meaning for a road model).
+        if let Some(v) = t.vars.iter_mut().find(|v| v.name == "road.source") {
+            if let Kind::Enumeration { start, .. } = &mut v.kind {
+                *start = Some(2);
+            }
+            v.description =
+                "Source of the road (iso8608, surface or file; inputs is refused: Road.fmu is the road)".into();
+        }
+        for k in 0..CONTACTS {
+            let i = k + 1;
+            t.enumeration(
+                format!("contact.{i}.track"),
+                format!("Wheel track of contact point {i}"),
+                &TRACK,
+                |m: &Self, k| m.track[k],
+            )
+            .parameter(Variability::Fixed)
+            .start_int(if k % 2 == 0 { 1 } else { 2 }, |m, k, v| {
+                m.track[k] = v;
+                m.dirty = true;
+            })
+            .arg(k);
+            t.boolean(
+                format!("contact.{i}.useSpeed"),
+                format!("Rate of contact point {i} from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step"),
+                |m: &Self, k| m.use_speed[k],
+            )
+            .parameter(Variability::Fixed)
+            .start_bool(true, |m, k, v| {
+                m.use_speed[k] = v;
+                m.dirty = true;
+            })
+            .arg(k);
+        }
+        for k in 0..CONTACTS {
+            let i = k + 1;
+            let b = k * PER;
+            t.real_slot(
+                format!("contact.{i}.x"),
+                format!("Longitudinal position x of contact point {i} along the road"),
+                "m",
+                b + NX,
+            )
+            .input_slot(0.0);
+            t.real_slot(
+                format!("contact.{i}.v"),
+                format!("Speed dx/dt of contact point {i} (used when contact.{i}.useSpeed)"),
+                "m/s",
+                b + NV,
+            )
+            .input_slot(0.0)
+            .display_unit("km/h");
+        }
+        for k in 0..CONTACTS {
+            let i = k + 1;
+            let b = k * PER;
+            let (x, v) = (format!("contact.{i}.x"), format!("contact.{i}.v"));
+            t.real_slot(format!("contact.{i}.z"), format!("Road height z under contact point {i}"), "m", b + NZ)
+                .depends_on(&[&x]);
+            t.real_slot(
+                format!("contact.{i}.zdot"),
+                format!("Rate dz/dt of the road under contact point {i} (slope*v, or the finite difference of x)"),
+                "m/s",
+                b + NZD,
+            )
+            .depends_on(&[&x, &v]);
+            t.real_slot(format!("contact.{i}.slope"), format!("Road slope dz/dx under contact point {i}"), "1", b + NS)
+                .depends_on(&[&x]);
+            t.real_slot(
+                format!("contact.{i}.frictionScale"),
+                format!("Surface friction factor mu_s under contact point {i}"),
+                "1",
+                b + NMU,
+            )
+            .depends_on(&[&x]);
+        }
+        t
+    }
+
+    fn default_experiment() -> DefaultExperiment {
+        DefaultExperiment { start: 0.0, stop: 1.0, step: 1e-3 }
+    }
+
+    fn documentation() -> &'static str {
+        "The road of the vehicle FMUs as an FMU: for up to 8 contact points (longitudinal position and speed in, \
+         track a parameter) it gives the road height, its rate along the road (slope times speed, or the finite \
+         difference of the position), the slope and the surface friction factor. The road.* parameters are those of \
+         Tatra815 and Mis2 (ISO 8608 random profile, deterministic surfaces, measured CSV or OpenCRG files), so the \
+         same settings give the same road. See docs/powertrain.md."
+    }
+
+    fn initialize(&mut self, start_time: f64) -> Result<(), String> {
+        if !self.road_cfg.is_internal() {
+            return Err(
+                "road.source = inputs: Road.fmu is the road and has no road inputs; choose iso8608, surface or file"
+                    .into(),
+            );
+        }
+        if let Some(k) = self.track.iter().position(|v| !TRACK.contains(*v)) {
+            return Err(format!("contact.{}.track = {} is not an item of Track", k + 1, self.track[k]));
+        }
+        let stale = self.built.as_ref().is_none_or(|(c, _)| *c != self.road_cfg);
+        if stale {
+            let road = self.road_cfg.build(self.resource_dir.as_deref())?.ok_or("road.source builds no road")?;
+            self.built = Some((self.road_cfg.clone(), road));
+        }
+        self.time = start_time;
+        self.h_prev = 0.0;
+        self.dirty = false;
+        self.compute_outputs();
+        Ok(())
+    }
+
+    fn update_outputs(&mut self) {
+        self.compute_outputs();
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
+        if self.dirty {
+            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
+        }
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("communication step size h = {h} s must be > 0"));
+        }
+        // The road has no state: the step remembers the positions held over it (for the finite
+        // difference at the next communication point); the outputs follow the next inputs.
+        for k in 0..CONTACTS {
+            self.x_prev[k] = self.io[k * PER + NX];
+        }
+        self.h_prev = h;
+        self.time = t + h;
+        self.compute_outputs();
+        Ok(StepOutcome::Done)
+    }
+
+    fn save_state(&self, w: &mut StateWriter) {
+        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        self.road_cfg.save(w);
+        match &self.built {
+            Some((c, _)) => {
+                w.bool(true);
+                c.save(w);
+            }
+            None => w.bool(false),
+        }
+        for v in self.track {
+            w.i32(v);
+        }
+        w.bools(&self.use_speed);
+        w.f64s(&self.io);
+        w.f64s(&self.x_prev);
+        w.f64(self.h_prev);
+        w.f64(self.time);
+        w.bool(self.dirty);
+    }
+
+    /// The built road is not serialized: it is rebuilt (deterministically, bit for bit) from the
+    /// configuration it was built from, unless this instance already holds it.
+    fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
+        let tag = r.str()?;
+        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
+        if tag != want {
+            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
+        }
+        let mut m = self.clone();
+        m.road_cfg.load(r)?;
+        let built_cfg = if r.bool()? {
+            let mut c = RoadConfig::default();
+            c.load(r)?;
+            Some(c)
+        } else {
+            None
+        };
+        for v in m.track.iter_mut() {
+            *v = r.i32()?;
+        }
+        r.bools_into(&mut m.use_speed)?;
+        r.f64s_into(&mut m.io)?;
+        r.f64s_into(&mut m.x_prev)?;
+        m.h_prev = r.f64()?;
+        m.time = r.f64()?;
+        m.dirty = r.bool()?;
+        if r.remaining() != 0 {
+            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
+        }
+        m.built = match built_cfg {
+            None => None,
+            Some(c) => match &self.built {
+                Some((have, road)) if *have == c => Some((c, Arc::clone(road))),
+                _ => {
+                    let road = c
+                        .build(m.resource_dir.as_deref())
+                        .map_err(|e| format!("serialized state: {e}"))?
+                        .ok_or("serialized state: a built road with road.source = inputs")?;
+                    Some((c, road))
+                }
+            },
+        };
+        *self = m;
+        Ok(())
+    }
+
+    fn slots(&self) -> &[f64] {
+        &self.io
+    }
+    fn slots_mut(&mut self) -> &mut [f64] {
+        &mut self.io
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vehicle::tatra815::{Tatra815, TYRE_TRACK};
+
+    /// Tatra815 on its internal class-C road and Road.fmu with the same road.* settings, at the
+    /// tyres' positions: the same heights and rates, bit for bit.
+    #[test]
+    fn heights_and_rates_at_tatras_tyres_equal_tatras_internal_road_bit_for_bit() {
+        let mut tatra = Tatra815::default();
+        let mut road = RoadFmu::default();
+        for (name, item) in [("road.source", "iso8608"), ("road.iso.class", "C"), ("road.iso.seed", "7")] {
+            Tatra815::table().set_choice(&mut tatra, name, item).unwrap();
+            road.set_choice(name, item).unwrap();
+        }
+        Tatra815::table().set_real(&mut tatra, "road.iso.length", 204.8).unwrap();
+        road.set_real("road.iso.length", 204.8).unwrap();
+        for (j, tr) in TYRE_TRACK.iter().enumerate() {
+            road.set_choice(&format!("contact.{}.track", j + 1), if *tr == Track::Left { "left" } else { "right" })
+                .unwrap();
+        }
+        tatra.set_speed(12.5);
+        tatra.initialize(0.0).unwrap();
+        road.initialize(0.0).unwrap();
+        let mut checked = 0;
+        for k in 0..2000 {
+            if k % 50 == 0 {
+                let x = tatra.tyre_positions();
+                for j in 0..6 {
+                    road.set_real(&format!("contact.{}.x", j + 1), x[j]).unwrap();
+                    road.set_real(&format!("contact.{}.v", j + 1), 12.5).unwrap();
+                }
+                road.update_outputs();
+                let want = tatra.road_under_tyres();
+                let built = tatra.built_road().unwrap();
+                for j in 0..6 {
+                    let [z, zd, s, mu] = road.contact(j + 1);
+                    assert_eq!(z.to_bits(), want[j].to_bits(), "tyre {j} at x = {}", x[j]);
+                    let (_, slope) = built.z_slope(TYRE_TRACK[j], x[j]);
+                    assert_eq!(zd.to_bits(), (12.5 * slope).to_bits());
+                    assert_eq!((s.to_bits(), mu), (slope.to_bits(), 1.0));
+                    checked += 1;
+                }
+            }
+            tatra.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+        }
+        assert_eq!(checked, 240);
+        assert!(tatra.tyre_positions()[0] > 24.0, "the truck moved over the road");
+    }
+
+    #[test]
+    fn the_finite_difference_rate_and_the_refused_inputs_source() {
+        let mut r = RoadFmu::default();
+        r.set_use_speed(1, false);
+        r.initialize(0.0).unwrap();
+        r.set_real("contact.1.x", 3.0).unwrap();
+        r.update_outputs();
+        assert_eq!(r.contact(1)[1], 0.0, "no rate before the first step");
+        r.do_step(0.0, 0.01).unwrap();
+        r.set_real("contact.1.x", 3.1).unwrap();
+        r.update_outputs();
+        let road = r.built_road().unwrap().clone();
+        let want = (road.z(Track::Left, 3.1) - road.z(Track::Left, 3.0)) / 0.01;
+        assert_eq!(r.contact(1)[1], want);
+        assert!(want.abs() > 1e-4, "a rough road moves: {want}");
+        r.set_choice("road.source", "inputs").unwrap();
+        assert!(r.initialize(0.0).unwrap_err().contains("road.source = inputs"));
+    }
+
+    #[test]
+    fn state_round_trip_rebuilds_the_same_road() {
+        let mut a = RoadFmu::default();
+        a.set_use_speed(2, false);
+        a.initialize(0.0).unwrap();
+        a.set_real("contact.2.x", 1.0).unwrap();
+        a.do_step(0.0, 0.01).unwrap();
+        let mut w = StateWriter::default();
+        a.save_state(&mut w);
+        let mut b = RoadFmu::default();
+        b.load_state(&mut StateReader::new(&w.buf)).unwrap();
+        for m in [&mut a, &mut b] {
+            m.set_real("contact.2.x", 1.2).unwrap();
+            m.update_outputs();
+        }
+        assert_eq!(a.contact(2).map(f64::to_bits), b.contact(2).map(f64::to_bits));
+    }
+}
