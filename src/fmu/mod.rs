@@ -3,4 +3,5 @@
 
 pub mod docs;
 pub mod package;
+pub mod ssp;
 pub mod xml;

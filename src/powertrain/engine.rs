@@ -23,13 +23,17 @@
 //! fuel 5 % below idle). The maximum-speed governor is the full-load curve itself: the built-in
 //! curve falls to zero torque at its last row (the high-idle speed), as a governed diesel's does.
 //!
-//! Torque build-up (turbocharger and fuel-path lag) as a first-order lag with time constant τ:
+//! Torque build-up (the turbocharger's boost lag) as a first-order lag with time constant τ, for a
+//! rising demand only; a falling demand is followed at once (the injection can cut fuel at once,
+//! it cannot make boost pressure):
 //!
-//!     τ dT/dt = T_demand − T
+//!     τ dT/dt = T_demand − T      while T < T_demand;      T = T_demand otherwise
 //!
 //! integrated exactly over a communication step with the inputs held:
 //! T(t + h) = T_demand + (T(t) − T_demand)·exp(−h/τ) (τ = 0: T follows T_demand at the end of each
-//! step). At initialization T starts at T_demand of the initial inputs (a steady start).
+//! step). The output is limited by the full-load curve at the current speed,
+//! `engine.torque` = min(T, T_full(ω)), so it never exceeds the curve when the speed moves on
+//! after a step. At initialization T starts at T_demand of the initial inputs (a steady start).
 //!
 //! A throttle outside [0, 1] is clamped and reported once in the log (fmi2Warning,
 //! category logStatusWarning); `engine.throttleClamped` tells whether the last step's throttle was.
@@ -177,9 +181,9 @@ impl Engine {
     pub fn curve(&self) -> &Curve {
         &self.curve
     }
-    /// The torque T [N·m].
+    /// The torque output min(T, T_full(ω)) [N·m] (after `update_outputs` or a step).
     pub fn torque(&self) -> f64 {
-        self.torque
+        self.io[TORQUE]
     }
     /// The throttle in use, whether it was clamped, and whether the governor acts, for the held inputs.
     fn throttle_in_use(&self) -> (f64, bool, bool) {
@@ -207,8 +211,9 @@ impl Engine {
 
     fn compute_outputs(&mut self) {
         self.demand();
-        self.io[TORQUE] = self.torque;
-        self.io[POWER] = self.torque * self.io[SPEED];
+        let t = self.torque.min(self.io[FULL]);
+        self.io[TORQUE] = t;
+        self.io[POWER] = t * self.io[SPEED];
     }
 
     fn build_curve(&self) -> Result<Curve, String> {
@@ -275,8 +280,13 @@ impl Model for Engine {
             .input_slot(PARAMS[IDLE].default)
             .display_unit("rpm");
         let ins = ["engine.throttle", "engine.speed"];
-        t.real_slot("engine.torque", "Torque T on the crankshaft (first-order lag of the demand)", "N.m", TORQUE)
-            .depends_on(&[]);
+        t.real_slot(
+            "engine.torque",
+            "Torque on the crankshaft min(T, T_full(omega)): T the first-order build-up of the demand",
+            "N.m",
+            TORQUE,
+        )
+        .depends_on(&ins[1..]);
         t.real_slot(
             "engine.torqueDemand",
             "Torque demand u_eff*T_full - (1 - u_eff)*T_fric at the current inputs",
@@ -359,7 +369,8 @@ impl Model for Engine {
         self.compute_outputs();
     }
 
-    /// T(t + h) = T_demand + (T(t) − T_demand)·exp(−h/τ), inputs held over the step.
+    /// T(t + h) = T_demand + (T(t) − T_demand)·exp(−h/τ) for a rising demand, else T_demand; inputs
+    /// held over the step.
     fn do_step(&mut self, _t: f64, h: f64) -> Result<StepOutcome, String> {
         if self.dirty {
             return Err("parameters were changed after initialize(): call initialize() before stepping".into());
@@ -379,7 +390,7 @@ impl Model for Engine {
         }
         let tau = self.p[TAU];
         let decay = if tau > 0.0 { (-h / tau).exp() } else { 0.0 };
-        self.torque = target + (self.torque - target) * decay;
+        self.torque = if target > self.torque { target + (self.torque - target) * decay } else { target };
         self.time += h;
         self.compute_outputs();
         Ok(StepOutcome::Done)
@@ -478,7 +489,7 @@ mod tests {
         let want = 2100.0 + (t0 - 2100.0) * (-1.0f64).exp();
         assert!((e.torque() - want).abs() < 1e-9, "{} vs {want}", e.torque());
         let e = stepped(1.0, 1200.0, 5000);
-        assert!((e.torque() - 2100.0).abs() < 1e-6);
+        assert!((e.torque() - 2100.0).abs() < 1e-3, "{}", e.torque());
         // Half throttle at 1800 rpm: halfway between the drag and the full load.
         let e = stepped(0.5, 1800.0, 5000);
         assert!((e.torque() - 0.5 * (1590.0 - 125.0)).abs() < 1e-6, "{}", e.torque());

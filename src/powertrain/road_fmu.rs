@@ -2,11 +2,11 @@
 //! models (docs/powertrain.md, "Road.fmu").
 //!
 //! Up to [`CONTACTS`] contact points, each with an input longitudinal position x_i [m]
-//! (`contact.<i>.x`) and speed v_i [m/s] (`contact.<i>.v`) and a track parameter
-//! (`contact.<i>.track`: left or right). Outputs at x_i on its track:
+//! (`contact[<i>].x`) and speed v_i [m/s] (`contact[<i>].v`) and a track parameter
+//! (`contact[<i>].track`: left or right). Outputs at x_i on its track:
 //!
 //!     z_i = z(x_i),   s_i = ∂z/∂x(x_i),   μ_s,i = μ_s(x_i)
-//!     ż_i = s_i·v_i                                 (contact.<i>.useSpeed = true, the default)
+//!     ż_i = s_i·v_i                                 (contact[<i>].useSpeed = true, the default)
 //!     ż_i = (z(x_i(t)) − z(x_i(t − h)))/h           (useSpeed = false: the finite difference of the
 //!                                                     positions of the last two communication points;
 //!                                                     0 before the first step)
@@ -32,7 +32,7 @@ use crate::road::Track;
 /// Number of contact points.
 pub const CONTACTS: usize = 8;
 
-/// `contact.<i>.track`.
+/// `contact[<i>].track`.
 pub static TRACK: EnumType = EnumType {
     name: "Track",
     description: "Wheel track of a contact point",
@@ -101,7 +101,7 @@ impl RoadFmu {
     pub fn set_choice(&mut self, name: &str, item: &str) -> Result<(), String> {
         Self::table().set_choice(self, name, item)
     }
-    /// Sets `contact.<i>.useSpeed` (i from 1).
+    /// Sets `contact[<i>].useSpeed` (i from 1).
     pub fn set_use_speed(&mut self, i: usize, on: bool) {
         self.use_speed[i - 1] = on;
     }
@@ -172,7 +172,7 @@ impl Model for RoadFmu {
         for k in 0..CONTACTS {
             let i = k + 1;
             t.enumeration(
-                format!("contact.{i}.track"),
+                format!("contact[{i}].track"),
                 format!("Wheel track of contact point {i}"),
                 &TRACK,
                 |m: &Self, k| m.track[k],
@@ -184,7 +184,7 @@ impl Model for RoadFmu {
             })
             .arg(k);
             t.boolean(
-                format!("contact.{i}.useSpeed"),
+                format!("contact[{i}].useSpeed"),
                 format!("Rate of contact point {i} from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step"),
                 |m: &Self, k| m.use_speed[k],
             )
@@ -199,15 +199,15 @@ impl Model for RoadFmu {
             let i = k + 1;
             let b = k * PER;
             t.real_slot(
-                format!("contact.{i}.x"),
+                format!("contact[{i}].x"),
                 format!("Longitudinal position x of contact point {i} along the road"),
                 "m",
                 b + NX,
             )
             .input_slot(0.0);
             t.real_slot(
-                format!("contact.{i}.v"),
-                format!("Speed dx/dt of contact point {i} (used when contact.{i}.useSpeed)"),
+                format!("contact[{i}].v"),
+                format!("Speed dx/dt of contact point {i} (used when contact[{i}].useSpeed)"),
                 "m/s",
                 b + NV,
             )
@@ -217,20 +217,25 @@ impl Model for RoadFmu {
         for k in 0..CONTACTS {
             let i = k + 1;
             let b = k * PER;
-            let (x, v) = (format!("contact.{i}.x"), format!("contact.{i}.v"));
-            t.real_slot(format!("contact.{i}.z"), format!("Road height z under contact point {i}"), "m", b + NZ)
+            let (x, v) = (format!("contact[{i}].x"), format!("contact[{i}].v"));
+            t.real_slot(format!("contact[{i}].z"), format!("Road height z under contact point {i}"), "m", b + NZ)
                 .depends_on(&[&x]);
             t.real_slot(
-                format!("contact.{i}.zdot"),
+                format!("contact[{i}].zdot"),
                 format!("Rate dz/dt of the road under contact point {i} (slope*v, or the finite difference of x)"),
                 "m/s",
                 b + NZD,
             )
             .depends_on(&[&x, &v]);
-            t.real_slot(format!("contact.{i}.slope"), format!("Road slope dz/dx under contact point {i}"), "1", b + NS)
-                .depends_on(&[&x]);
             t.real_slot(
-                format!("contact.{i}.frictionScale"),
+                format!("contact[{i}].slope"),
+                format!("Road slope dz/dx under contact point {i}"),
+                "1",
+                b + NS,
+            )
+            .depends_on(&[&x]);
+            t.real_slot(
+                format!("contact[{i}].frictionScale"),
                 format!("Surface friction factor mu_s under contact point {i}"),
                 "1",
                 b + NMU,
@@ -260,7 +265,7 @@ impl Model for RoadFmu {
             );
         }
         if let Some(k) = self.track.iter().position(|v| !TRACK.contains(*v)) {
-            return Err(format!("contact.{}.track = {} is not an item of Track", k + 1, self.track[k]));
+            return Err(format!("contact[{}].track = {} is not an item of Track", k + 1, self.track[k]));
         }
         let stale = self.built.as_ref().is_none_or(|(c, _)| *c != self.road_cfg);
         if stale {
@@ -389,7 +394,7 @@ mod tests {
         Tatra815::table().set_real(&mut tatra, "road.iso.length", 204.8).unwrap();
         road.set_real("road.iso.length", 204.8).unwrap();
         for (j, tr) in TYRE_TRACK.iter().enumerate() {
-            road.set_choice(&format!("contact.{}.track", j + 1), if *tr == Track::Left { "left" } else { "right" })
+            road.set_choice(&format!("contact[{}].track", j + 1), if *tr == Track::Left { "left" } else { "right" })
                 .unwrap();
         }
         tatra.set_speed(12.5);
@@ -400,8 +405,8 @@ mod tests {
             if k % 50 == 0 {
                 let x = tatra.tyre_positions();
                 for j in 0..6 {
-                    road.set_real(&format!("contact.{}.x", j + 1), x[j]).unwrap();
-                    road.set_real(&format!("contact.{}.v", j + 1), 12.5).unwrap();
+                    road.set_real(&format!("contact[{}].x", j + 1), x[j]).unwrap();
+                    road.set_real(&format!("contact[{}].v", j + 1), 12.5).unwrap();
                 }
                 road.update_outputs();
                 let want = tatra.road_under_tyres();
@@ -426,11 +431,11 @@ mod tests {
         let mut r = RoadFmu::default();
         r.set_use_speed(1, false);
         r.initialize(0.0).unwrap();
-        r.set_real("contact.1.x", 3.0).unwrap();
+        r.set_real("contact[1].x", 3.0).unwrap();
         r.update_outputs();
         assert_eq!(r.contact(1)[1], 0.0, "no rate before the first step");
         r.do_step(0.0, 0.01).unwrap();
-        r.set_real("contact.1.x", 3.1).unwrap();
+        r.set_real("contact[1].x", 3.1).unwrap();
         r.update_outputs();
         let road = r.built_road().unwrap().clone();
         let want = (road.z(Track::Left, 3.1) - road.z(Track::Left, 3.0)) / 0.01;
@@ -445,14 +450,14 @@ mod tests {
         let mut a = RoadFmu::default();
         a.set_use_speed(2, false);
         a.initialize(0.0).unwrap();
-        a.set_real("contact.2.x", 1.0).unwrap();
+        a.set_real("contact[2].x", 1.0).unwrap();
         a.do_step(0.0, 0.01).unwrap();
         let mut w = StateWriter::default();
         a.save_state(&mut w);
         let mut b = RoadFmu::default();
         b.load_state(&mut StateReader::new(&w.buf)).unwrap();
         for m in [&mut a, &mut b] {
-            m.set_real("contact.2.x", 1.2).unwrap();
+            m.set_real("contact[2].x", 1.2).unwrap();
             m.update_outputs();
         }
         assert_eq!(a.contact(2).map(f64::to_bits), b.contact(2).map(f64::to_bits));
