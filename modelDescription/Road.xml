@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{3328d528-2e42-fe39-dc7c-c2eb4f5b4225}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{f71596c7-448d-a7c1-3940-a2367e53ee81}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -190,259 +190,259 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="contact.1.track" valueReference="27" description="Wheel track of contact point 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[1].track" valueReference="27" description="Wheel track of contact point 1" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="contact.1.useSpeed" valueReference="28" description="Rate of contact point 1 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[1].useSpeed" valueReference="28" description="Rate of contact point 1 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="contact.2.track" valueReference="29" description="Wheel track of contact point 2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[2].track" valueReference="29" description="Wheel track of contact point 2" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="contact.2.useSpeed" valueReference="30" description="Rate of contact point 2 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[2].useSpeed" valueReference="30" description="Rate of contact point 2 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="contact.3.track" valueReference="31" description="Wheel track of contact point 3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[3].track" valueReference="31" description="Wheel track of contact point 3" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="contact.3.useSpeed" valueReference="32" description="Rate of contact point 3 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[3].useSpeed" valueReference="32" description="Rate of contact point 3 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="contact.4.track" valueReference="33" description="Wheel track of contact point 4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[4].track" valueReference="33" description="Wheel track of contact point 4" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="contact.4.useSpeed" valueReference="34" description="Rate of contact point 4 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[4].useSpeed" valueReference="34" description="Rate of contact point 4 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="contact.5.track" valueReference="35" description="Wheel track of contact point 5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[5].track" valueReference="35" description="Wheel track of contact point 5" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="contact.5.useSpeed" valueReference="36" description="Rate of contact point 5 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[5].useSpeed" valueReference="36" description="Rate of contact point 5 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="contact.6.track" valueReference="37" description="Wheel track of contact point 6" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[6].track" valueReference="37" description="Wheel track of contact point 6" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="contact.6.useSpeed" valueReference="38" description="Rate of contact point 6 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[6].useSpeed" valueReference="38" description="Rate of contact point 6 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="contact.7.track" valueReference="39" description="Wheel track of contact point 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[7].track" valueReference="39" description="Wheel track of contact point 7" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="contact.7.useSpeed" valueReference="40" description="Rate of contact point 7 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[7].useSpeed" valueReference="40" description="Rate of contact point 7 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="contact.8.track" valueReference="41" description="Wheel track of contact point 8" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[8].track" valueReference="41" description="Wheel track of contact point 8" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="contact.8.useSpeed" valueReference="42" description="Rate of contact point 8 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[8].useSpeed" valueReference="42" description="Rate of contact point 8 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="contact.1.x" valueReference="43" description="Longitudinal position x of contact point 1 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[1].x" valueReference="43" description="Longitudinal position x of contact point 1 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="contact.1.v" valueReference="44" description="Speed dx/dt of contact point 1 (used when contact.1.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[1].v" valueReference="44" description="Speed dx/dt of contact point 1 (used when contact[1].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="contact.2.x" valueReference="45" description="Longitudinal position x of contact point 2 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[2].x" valueReference="45" description="Longitudinal position x of contact point 2 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="contact.2.v" valueReference="46" description="Speed dx/dt of contact point 2 (used when contact.2.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[2].v" valueReference="46" description="Speed dx/dt of contact point 2 (used when contact[2].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="contact.3.x" valueReference="47" description="Longitudinal position x of contact point 3 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[3].x" valueReference="47" description="Longitudinal position x of contact point 3 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="contact.3.v" valueReference="48" description="Speed dx/dt of contact point 3 (used when contact.3.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[3].v" valueReference="48" description="Speed dx/dt of contact point 3 (used when contact[3].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="contact.4.x" valueReference="49" description="Longitudinal position x of contact point 4 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[4].x" valueReference="49" description="Longitudinal position x of contact point 4 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="contact.4.v" valueReference="50" description="Speed dx/dt of contact point 4 (used when contact.4.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[4].v" valueReference="50" description="Speed dx/dt of contact point 4 (used when contact[4].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="contact.5.x" valueReference="51" description="Longitudinal position x of contact point 5 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[5].x" valueReference="51" description="Longitudinal position x of contact point 5 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="contact.5.v" valueReference="52" description="Speed dx/dt of contact point 5 (used when contact.5.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[5].v" valueReference="52" description="Speed dx/dt of contact point 5 (used when contact[5].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="contact.6.x" valueReference="53" description="Longitudinal position x of contact point 6 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[6].x" valueReference="53" description="Longitudinal position x of contact point 6 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="contact.6.v" valueReference="54" description="Speed dx/dt of contact point 6 (used when contact.6.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[6].v" valueReference="54" description="Speed dx/dt of contact point 6 (used when contact[6].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="contact.7.x" valueReference="55" description="Longitudinal position x of contact point 7 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[7].x" valueReference="55" description="Longitudinal position x of contact point 7 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="contact.7.v" valueReference="56" description="Speed dx/dt of contact point 7 (used when contact.7.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[7].v" valueReference="56" description="Speed dx/dt of contact point 7 (used when contact[7].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="contact.8.x" valueReference="57" description="Longitudinal position x of contact point 8 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[8].x" valueReference="57" description="Longitudinal position x of contact point 8 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="contact.8.v" valueReference="58" description="Speed dx/dt of contact point 8 (used when contact.8.useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[8].v" valueReference="58" description="Speed dx/dt of contact point 8 (used when contact[8].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="contact.1.z" valueReference="59" description="Road height z under contact point 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[1].z" valueReference="59" description="Road height z under contact point 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="contact.1.zdot" valueReference="60" description="Rate dz/dt of the road under contact point 1 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[1].zdot" valueReference="60" description="Rate dz/dt of the road under contact point 1 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="contact.1.slope" valueReference="61" description="Road slope dz/dx under contact point 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[1].slope" valueReference="61" description="Road slope dz/dx under contact point 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="contact.1.frictionScale" valueReference="62" description="Surface friction factor mu_s under contact point 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[1].frictionScale" valueReference="62" description="Surface friction factor mu_s under contact point 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="contact.2.z" valueReference="63" description="Road height z under contact point 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[2].z" valueReference="63" description="Road height z under contact point 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="contact.2.zdot" valueReference="64" description="Rate dz/dt of the road under contact point 2 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[2].zdot" valueReference="64" description="Rate dz/dt of the road under contact point 2 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="contact.2.slope" valueReference="65" description="Road slope dz/dx under contact point 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[2].slope" valueReference="65" description="Road slope dz/dx under contact point 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="contact.2.frictionScale" valueReference="66" description="Surface friction factor mu_s under contact point 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[2].frictionScale" valueReference="66" description="Surface friction factor mu_s under contact point 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="contact.3.z" valueReference="67" description="Road height z under contact point 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[3].z" valueReference="67" description="Road height z under contact point 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="contact.3.zdot" valueReference="68" description="Rate dz/dt of the road under contact point 3 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[3].zdot" valueReference="68" description="Rate dz/dt of the road under contact point 3 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="contact.3.slope" valueReference="69" description="Road slope dz/dx under contact point 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[3].slope" valueReference="69" description="Road slope dz/dx under contact point 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="contact.3.frictionScale" valueReference="70" description="Surface friction factor mu_s under contact point 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[3].frictionScale" valueReference="70" description="Surface friction factor mu_s under contact point 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="contact.4.z" valueReference="71" description="Road height z under contact point 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[4].z" valueReference="71" description="Road height z under contact point 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="contact.4.zdot" valueReference="72" description="Rate dz/dt of the road under contact point 4 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[4].zdot" valueReference="72" description="Rate dz/dt of the road under contact point 4 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="contact.4.slope" valueReference="73" description="Road slope dz/dx under contact point 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[4].slope" valueReference="73" description="Road slope dz/dx under contact point 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="contact.4.frictionScale" valueReference="74" description="Surface friction factor mu_s under contact point 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[4].frictionScale" valueReference="74" description="Surface friction factor mu_s under contact point 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="contact.5.z" valueReference="75" description="Road height z under contact point 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[5].z" valueReference="75" description="Road height z under contact point 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="contact.5.zdot" valueReference="76" description="Rate dz/dt of the road under contact point 5 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[5].zdot" valueReference="76" description="Rate dz/dt of the road under contact point 5 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="contact.5.slope" valueReference="77" description="Road slope dz/dx under contact point 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[5].slope" valueReference="77" description="Road slope dz/dx under contact point 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="contact.5.frictionScale" valueReference="78" description="Surface friction factor mu_s under contact point 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[5].frictionScale" valueReference="78" description="Surface friction factor mu_s under contact point 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="contact.6.z" valueReference="79" description="Road height z under contact point 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].z" valueReference="79" description="Road height z under contact point 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="contact.6.zdot" valueReference="80" description="Rate dz/dt of the road under contact point 6 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].zdot" valueReference="80" description="Rate dz/dt of the road under contact point 6 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="contact.6.slope" valueReference="81" description="Road slope dz/dx under contact point 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].slope" valueReference="81" description="Road slope dz/dx under contact point 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="contact.6.frictionScale" valueReference="82" description="Surface friction factor mu_s under contact point 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].frictionScale" valueReference="82" description="Surface friction factor mu_s under contact point 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="contact.7.z" valueReference="83" description="Road height z under contact point 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].z" valueReference="83" description="Road height z under contact point 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="contact.7.zdot" valueReference="84" description="Rate dz/dt of the road under contact point 7 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].zdot" valueReference="84" description="Rate dz/dt of the road under contact point 7 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="contact.7.slope" valueReference="85" description="Road slope dz/dx under contact point 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].slope" valueReference="85" description="Road slope dz/dx under contact point 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="contact.7.frictionScale" valueReference="86" description="Surface friction factor mu_s under contact point 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].frictionScale" valueReference="86" description="Surface friction factor mu_s under contact point 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="contact.8.z" valueReference="87" description="Road height z under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[8].z" valueReference="87" description="Road height z under contact point 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="contact.8.zdot" valueReference="88" description="Rate dz/dt of the road under contact point 8 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[8].zdot" valueReference="88" description="Rate dz/dt of the road under contact point 8 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="contact.8.slope" valueReference="89" description="Road slope dz/dx under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[8].slope" valueReference="89" description="Road slope dz/dx under contact point 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="contact.8.frictionScale" valueReference="90" description="Surface friction factor mu_s under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[8].frictionScale" valueReference="90" description="Surface friction factor mu_s under contact point 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>

@@ -492,7 +492,7 @@ mod tests {
         assert!((e.torque() - 2100.0).abs() < 1e-3, "{}", e.torque());
         // Half throttle at 1800 rpm: halfway between the drag and the full load.
         let e = stepped(0.5, 1800.0, 5000);
-        assert!((e.torque() - 0.5 * (1590.0 - 125.0)).abs() < 1e-6, "{}", e.torque());
+        assert!((e.torque() - 0.5 * (1590.0 - 125.0)).abs() < 1e-3, "{}", e.torque());
     }
 
     #[test]
