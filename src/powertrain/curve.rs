@@ -84,10 +84,13 @@ pub fn resolve(param: &str, name: &str, resource_dir: Option<&Path>) -> Result<P
     }
 }
 
+/// Numbered rows of a table: (line number in the file, values).
+pub type Rows = Vec<(usize, Vec<f64>)>;
+
 /// Reads a CSV table: `#` starts a comment line, the first other line is the header (its column
 /// names are returned, trimmed), every further line holds `columns` numbers separated by commas.
 /// Errors name `file:line` and the text that is wrong.
-pub fn read_csv(path: &Path, columns: usize) -> Result<(Vec<String>, Vec<(usize, Vec<f64>)>), String> {
+pub fn read_csv(path: &Path, columns: usize) -> Result<(Vec<String>, Rows), String> {
     let shown = path.display();
     let text = std::fs::read_to_string(path).map_err(|e| format!("{shown}: cannot read it: {e}"))?;
     let mut header: Option<Vec<String>> = None;

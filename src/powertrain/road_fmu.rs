@@ -384,6 +384,7 @@ mod tests {
     /// Tatra815 on its internal class-C road and Road.fmu with the same road.* settings, at the
     /// tyres' positions: the same heights and rates, bit for bit.
     #[test]
+    #[allow(clippy::needless_range_loop)] // j indexes the positions, the heights and the tracks together
     fn heights_and_rates_at_tatras_tyres_equal_tatras_internal_road_bit_for_bit() {
         let mut tatra = Tatra815::default();
         let mut road = RoadFmu::default();
