@@ -118,7 +118,7 @@ fn driver_fmpy_and_master_agree() {
         &rec,
     );
     let g = r.column("drive.gearCommand").unwrap();
-    assert!(g.iter().any(|&x| x == 4.0), "an upshift above 1500 rpm");
+    assert!(g.contains(&4.0), "an upshift above 1500 rpm");
     assert_eq!(*g.last().unwrap(), 3.0, "and a downshift below 1000 rpm");
     assert!(r.column("brake.torque").unwrap().iter().any(|&b| b > 0.0), "it brakes above the target");
 }
