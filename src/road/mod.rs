@@ -19,6 +19,7 @@ pub mod source;
 pub mod stats;
 pub mod surface;
 pub mod terrain;
+pub mod track;
 
 pub use envelope::{envelope, stiffness_xy, Envelope};
 pub use file::{parse_crg, parse_csv, read_crg, read_csv, Crg, Measured};
