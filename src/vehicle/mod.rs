@@ -1,6 +1,7 @@
 //! The vehicle models: plain Rust, no FFI, no I/O (and the split
 //! oscillator, the co-simulation master's test system).
 
+pub mod driver;
 pub mod mis2;
 pub mod oscillator;
 pub mod tatra815;
