@@ -120,6 +120,7 @@ pub const UNITS: &[Unit] = &[
     Unit { name: "N/m", kg: 1, m: 0, s: -2, rad: 0, display: &[] },
     Unit { name: "N.s/m", kg: 1, m: 0, s: -1, rad: 0, display: &[] },
     Unit { name: "N.m", kg: 1, m: 2, s: -2, rad: 0, display: &[] },
+    Unit { name: "Pa", kg: 1, m: -1, s: -2, rad: 0, display: &[("bar", 1e-5, 0.0)] },
     Unit { name: "N.m/rad", kg: 1, m: 2, s: -2, rad: -1, display: &[] },
     Unit { name: "N.m.s/rad", kg: 1, m: 2, s: -1, rad: -1, display: &[] },
     Unit { name: "m/s", kg: 0, m: 1, s: -1, rad: 0, display: &[("km/h", 3.6, 0.0)] },

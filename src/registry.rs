@@ -37,6 +37,7 @@ pub static MODELS: &[Registered] = &[
     Registered::of::<crate::vehicle::oscillator::OscillatorPosition>(),
     Registered::of::<crate::vehicle::oscillator::OscillatorVelocity>(),
     Registered::of::<crate::vehicle::tyre_fmu::TyreFmu>(),
+    Registered::of::<crate::vehicle::track_driver_fmu::TrackDriverFmu>(),
 ];
 
 /// The registered model with this identifier.

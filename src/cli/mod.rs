@@ -4,10 +4,11 @@
 //!
 //! - `fmu.rs`, `modal.rs`, `demo.rs`, `cosim.rs`, `simulate.rs`, `road.rs`
 //!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`,
-//!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`:
+//!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`, `track.rs` (`track plan`):
 //!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
 //! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
-//!   embedded font; `series.rs`: simulate/cosim results, one panel per unit),
+//!   embedded font; `series.rs`: simulate/cosim results, one panel per unit; `track.rs`: the
+//!   road plan's plan view and charts over s under its curvature diagram),
 //!   drawn from the library's data types or the plot module's own.
 //!
 //! Adding a subcommand `wheelroad foo` takes one file, one enum variant and
@@ -37,6 +38,7 @@ pub mod pavement;
 pub mod plot;
 pub mod road;
 pub mod simulate;
+pub mod track;
 pub mod tyre;
 
 #[derive(Parser)]
@@ -72,6 +74,8 @@ pub enum Cmd {
     Tyre(tyre::TyreArgs),
     /// Tyre–road friction laws μ(V) (Lamm–Herring, Stribeck, texture); --compare: the grip source's Fig. 27; --fit: the inverted Stribeck fit
     Friction(friction::FrictionArgs),
+    /// The road plan (c1 or a plan CSV): `track plan` draws its plan view and curvature diagram
+    Track(track::TrackArgs),
 }
 
 /// Runs the subcommand.
@@ -87,5 +91,6 @@ pub fn run(args: Args) -> Result<()> {
         Cmd::Obstacle(a) => obstacle::run(&a),
         Cmd::Tyre(a) => tyre::run(&a),
         Cmd::Friction(a) => friction::run(&a),
+        Cmd::Track(a) => track::run(&a),
     }
 }

@@ -5,4 +5,5 @@ pub mod driver;
 pub mod mis2;
 pub mod oscillator;
 pub mod tatra815;
+pub mod track_driver_fmu;
 pub mod tyre_fmu;
