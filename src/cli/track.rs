@@ -50,7 +50,7 @@ fn plan_cmd(a: &PlanArgs) -> Result<()> {
         anyhow::bail!("--ds = {} m must be > 0", a.ds);
     }
     let plan = load_plan(&a.track, None).with_context(|| format!("--track {}", a.track))?;
-    if !(a.ds <= plan.length()) {
+    if a.ds > plan.length() {
         anyhow::bail!("--ds = {} m is longer than the plan ({} m)", a.ds, plan.length());
     }
     std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;

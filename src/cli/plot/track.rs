@@ -28,8 +28,8 @@ pub fn over_s_png(path: &Path, title: &str, plan: &Plan, s: &[f64], panels: &[Pa
     let areas = root.split_evenly((n, 1));
     let x0 = 0.0_f64.min(s.first().copied().unwrap_or(0.0));
     let x1 = plan.length().max(s.last().copied().unwrap_or(0.0));
-    let mut all: Vec<(&str, &[f64], Vec<(&str, &[f64])>)> =
-        vec![("curvature [1/km]", &ks, vec![("curvature (+ left)", &kv[..])])];
+    type Drawn<'b> = (&'b str, &'b [f64], Vec<(&'b str, &'b [f64])>);
+    let mut all: Vec<Drawn<'_>> = vec![("curvature [1/km]", &ks, vec![("curvature (+ left)", &kv[..])])];
     for (label, series) in panels {
         all.push((label, s, series.iter().map(|(nm, v)| (*nm, &v[..])).collect()));
     }
