@@ -41,6 +41,7 @@ pub static MODELS: &[Registered] = &[
     Registered::of::<crate::powertrain::engine::Engine>(),
     Registered::of::<crate::powertrain::driver::Driver>(),
     Registered::of::<crate::powertrain::road_fmu::RoadFmu>(),
+    Registered::of::<crate::vehicle::track_driver_fmu::TrackDriverFmu>(),
 ];
 
 /// The registered model with this identifier.

@@ -4,10 +4,11 @@
 //!
 //! - `fmu.rs`, `modal.rs`, `demo.rs`, `cosim.rs`, `simulate.rs`, `road.rs`
 //!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`,
-//!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`, `sweep.rs`:
+//!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`, `sweep.rs`, `track.rs` (`track plan`):
 //!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
 //! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
-//!   embedded font; `series.rs`: simulate/cosim results, one panel per unit),
+//!   embedded font; `series.rs`: simulate/cosim results, one panel per unit; `track.rs`: the
+//!   road plan's plan view and charts over s under its curvature diagram),
 //!   drawn from the library's data types or the plot module's own.
 //!
 //! Adding a subcommand `wheelroad foo` takes one file, one enum variant and
@@ -38,6 +39,7 @@ pub mod plot;
 pub mod road;
 pub mod simulate;
 pub mod sweep;
+pub mod track;
 pub mod tyre;
 
 #[derive(Parser)]
@@ -75,6 +77,8 @@ pub enum Cmd {
     Friction(friction::FrictionArgs),
     /// Parameter sweep on all cores: an FMU or a study over a grid, cases and seeds, statistics per run (docs/sweep.md)
     Sweep(sweep::SweepArgs),
+    /// The road plan (c1 or a plan CSV): `track plan` draws its plan view and curvature diagram
+    Track(track::TrackArgs),
 }
 
 /// Runs the subcommand.
@@ -91,5 +95,6 @@ pub fn run(args: Args) -> Result<()> {
         Cmd::Tyre(a) => tyre::run(&a),
         Cmd::Friction(a) => friction::run(&a),
         Cmd::Sweep(a) => sweep::run(&a),
+        Cmd::Track(a) => track::run(&a),
     }
 }

@@ -2,7 +2,9 @@
 //! oscillator, the co-simulation master's test system).
 
 pub mod car;
+pub mod driver;
 pub mod mis2;
 pub mod oscillator;
 pub mod tatra815;
+pub mod track_driver_fmu;
 pub mod tyre_fmu;
