@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{5e7cd8e7-1e5c-c3a4-f33e-2f1fb963db75}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{9a69e93f-145e-7897-0f38-b6fadf1f704c}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -114,6 +114,7 @@
         <Item name="roof" value="7" description="triangular obstacle of height and length"/>
         <Item name="sine" value="8" description="z = height*sin(2*pi*(x - start)/wavelength) for x &gt;= start (road.surface.waves waves, 0 = endless)"/>
         <Item name="sineSweep" value="9" description="sine of amplitude height, wave length from wavelength to wavelengthEnd over length"/>
+        <Item name="stochasticUneven" value="10" description="pot-holes and bumps covering a share road.surface.unevenness of the road (depth up to road.surface.defectDepth)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SurfaceTracks" description="Tracks that carry the deterministic surface (the other one is flat at the offset)">
@@ -121,6 +122,19 @@
         <Item name="both" value="1" description="Both tracks"/>
         <Item name="left" value="2" description="Left track only"/>
         <Item name="right" value="3" description="Right track only"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="UnevenBase" description="Base profile under the defects of the stochastic-uneven surface">
+      <Enumeration>
+        <Item name="flat" value="1" description="Flat base (z = offset)"/>
+        <Item name="A" value="2" description="ISO 8608 class A"/>
+        <Item name="B" value="3" description="ISO 8608 class B"/>
+        <Item name="C" value="4" description="ISO 8608 class C"/>
+        <Item name="D" value="5" description="ISO 8608 class D"/>
+        <Item name="E" value="6" description="ISO 8608 class E"/>
+        <Item name="F" value="7" description="ISO 8608 class F"/>
+        <Item name="G" value="8" description="ISO 8608 class G"/>
+        <Item name="H" value="9" description="ISO 8608 class H"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -359,182 +373,200 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="drive.engine.torque" valueReference="56" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="road.surface.unevenness" valueReference="56" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="brake.torque" valueReference="57" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0" min="0.0"/>
+    <ScalarVariable name="road.surface.defectDepth" valueReference="57" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="road.z" valueReference="58" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.surface.correlation" valueReference="58" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="vehicle.x" valueReference="59" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="road.surface.unevenLength" valueReference="59" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="vehicle.speed" valueReference="60" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="road.surface.seed" valueReference="60" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="vehicle.ax" valueReference="61" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="road.surface.unevenBase" valueReference="61" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="body.y" valueReference="62" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="drive.engine.torque" valueReference="62" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="body.ay" valueReference="63" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="brake.torque" valueReference="63" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheel.y" valueReference="64" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="road.z" valueReference="64" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheel.angle" valueReference="65" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="wheel.speed" valueReference="66" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="drive.engine.angle" valueReference="67" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="drive.engine.speed" valueReference="68" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="road.height" valueReference="69" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.x" valueReference="65" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="vehicle.speed" valueReference="66" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="vehicle.ax" valueReference="67" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="body.y" valueReference="68" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="body.ay" valueReference="69" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.envelope" valueReference="70" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.y" valueReference="70" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="road.contactArm" valueReference="71" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="road.contactAngle" valueReference="72" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.angle" valueReference="71" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="wheel.speed" valueReference="72" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="road.previewX" valueReference="73" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="drive.engine.angle" valueReference="73" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="tyre.contactX" valueReference="74" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="drive.engine.speed" valueReference="74" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="tyre.contactY" valueReference="75" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height" valueReference="75" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="tyre.Fx" valueReference="76" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.envelope" valueReference="76" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="tyre.Fy" valueReference="77" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.contactArm" valueReference="77" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="tyre.FR" valueReference="78" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.contactAngle" valueReference="78" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="tyre.FT" valueReference="79" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.previewX" valueReference="79" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.contactMoment" valueReference="80" description="Contact moment M_C = R*F_T on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tyre.contactX" valueReference="80" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.deflection" valueReference="81" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.contactY" valueReference="81" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.tangentialDeflection" valueReference="82" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.Fx" valueReference="82" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="tyre.slipVelocity" valueReference="83" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tyre.Fy" valueReference="83" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.slip" valueReference="84" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tyre.FR" valueReference="84" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="tyre.frictionInUse" valueReference="85" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tyre.FT" valueReference="85" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="tyre.rollingRadius" valueReference="86" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.contactMoment" valueReference="86" description="Contact moment M_C = R*F_T on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="drive.halfAxle.torque" valueReference="87" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="drive.clutch.torque" valueReference="88" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="89" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="energy.total" valueReference="90" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="tyre.inContact" valueReference="91" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="tyre.sliding" valueReference="92" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="drive.ratioInUse" valueReference="93" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="drive.stiffness" valueReference="94" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.m/rad"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="drive.damping" valueReference="95" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.m.s/rad"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="suspension.freeLength" valueReference="96" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.deflection" valueReference="87" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="tyre.tangentialDeflection" valueReference="88" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="tyre.slipVelocity" valueReference="89" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="tyre.slip" valueReference="90" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="tyre.frictionInUse" valueReference="91" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="tyre.rollingRadius" valueReference="92" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="drive.halfAxle.torque" valueReference="93" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="drive.clutch.torque" valueReference="94" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="95" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="energy.total" valueReference="96" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="tyre.staticLoad" valueReference="97" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.inContact" valueReference="97" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="tyre.sliding" valueReference="98" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="drive.ratioInUse" valueReference="99" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="drive.stiffness" valueReference="100" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="drive.damping" valueReference="101" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="suspension.freeLength" valueReference="102" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="tyre.staticLoad" valueReference="103" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
@@ -563,14 +595,14 @@
       <Unknown index="91" dependencies=""/>
       <Unknown index="92" dependencies=""/>
       <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
@@ -604,6 +636,12 @@
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{d9f938ca-edf7-064a-0f6c-e8bb824225d1}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{3a5f5ef0-e551-77f9-c973-ab09567091d7}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tatra815" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -87,6 +87,7 @@
         <Item name="roof" value="7" description="triangular obstacle of height and length"/>
         <Item name="sine" value="8" description="z = height*sin(2*pi*(x - start)/wavelength) for x &gt;= start (road.surface.waves waves, 0 = endless)"/>
         <Item name="sineSweep" value="9" description="sine of amplitude height, wave length from wavelength to wavelengthEnd over length"/>
+        <Item name="stochasticUneven" value="10" description="pot-holes and bumps covering a share road.surface.unevenness of the road (depth up to road.surface.defectDepth)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SurfaceTracks" description="Tracks that carry the deterministic surface (the other one is flat at the offset)">
@@ -94,6 +95,19 @@
         <Item name="both" value="1" description="Both tracks"/>
         <Item name="left" value="2" description="Left track only"/>
         <Item name="right" value="3" description="Right track only"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="UnevenBase" description="Base profile under the defects of the stochastic-uneven surface">
+      <Enumeration>
+        <Item name="flat" value="1" description="Flat base (z = offset)"/>
+        <Item name="A" value="2" description="ISO 8608 class A"/>
+        <Item name="B" value="3" description="ISO 8608 class B"/>
+        <Item name="C" value="4" description="ISO 8608 class C"/>
+        <Item name="D" value="5" description="ISO 8608 class D"/>
+        <Item name="E" value="6" description="ISO 8608 class E"/>
+        <Item name="F" value="7" description="ISO 8608 class F"/>
+        <Item name="G" value="8" description="ISO 8608 class G"/>
+        <Item name="H" value="9" description="ISO 8608 class H"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Integrator" description="Fixed-step integration method">
@@ -373,221 +387,239 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="solver.integrator" valueReference="65" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Integrator" start="1"/>
+    <ScalarVariable name="road.surface.unevenness" valueReference="65" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="road.frontRight.z" valueReference="66" description="Road height U5 under the front right tyre (spring 5) (used with road.source = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.surface.defectDepth" valueReference="66" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="road.frontLeft.z" valueReference="67" description="Road height U6 under the front left tyre (spring 6) (used with road.source = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.surface.correlation" valueReference="67" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="road.rearRight1.z" valueReference="68" description="Road height U7 under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.surface.unevenLength" valueReference="68" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="road.rearRight2.z" valueReference="69" description="Road height U8 under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.surface.seed" valueReference="69" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.rearLeft1.z" valueReference="70" description="Road height U9 under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.surface.unevenBase" valueReference="70" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="road.rearLeft2.z" valueReference="71" description="Road height U10 under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="solver.integrator" valueReference="71" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Integrator" start="1"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="vehicle.speed" valueReference="72" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
+    <ScalarVariable name="road.frontRight.z" valueReference="72" description="Road height U5 under the front right tyre (spring 5) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="tyre.frontRight.Fz" valueReference="73" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.frontLeft.z" valueReference="73" description="Road height U6 under the front left tyre (spring 6) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="74" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearRight1.z" valueReference="74" description="Road height U7 under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="75" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearRight2.z" valueReference="75" description="Road height U8 under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="76" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearLeft1.z" valueReference="76" description="Road height U9 under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="77" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearLeft2.z" valueReference="77" description="Road height U10 under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="78" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.speed" valueReference="78" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="tyre.frontRight.x" valueReference="79" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontRight.Fz" valueReference="79" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.frontLeft.x" valueReference="80" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="80" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.rearRight1.x" valueReference="81" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="81" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.rearRight2.x" valueReference="82" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="82" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="tyre.rearLeft1.x" valueReference="83" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="83" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.rearLeft2.x" valueReference="84" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="84" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="85" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.frontRight.x" valueReference="85" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="86" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.frontLeft.x" valueReference="86" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="87" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearRight1.x" valueReference="87" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="88" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearRight2.x" valueReference="88" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="89" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft1.x" valueReference="89" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="90" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft2.x" valueReference="90" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="body.z" valueReference="91" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="91" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="body.pitch" valueReference="92" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="92" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="body.roll" valueReference="93" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="93" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheel.frontRight.z" valueReference="94" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="94" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="wheel.frontLeft.z" valueReference="95" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="95" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="bogie.right.z" valueReference="96" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="96" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="bogie.right.pitch" valueReference="97" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="bogie.left.z" valueReference="98" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="97" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="body.pitch" valueReference="98" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="bogie.left.pitch" valueReference="99" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="99" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="body.az" valueReference="100" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheel.frontRight.z" valueReference="100" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="vehicle.x" valueReference="101" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.z" valueReference="101" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="102" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.right.z" valueReference="102" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="103" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.right.pitch" valueReference="103" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="104" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.left.z" valueReference="104" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="105" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.left.pitch" valueReference="105" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="106" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="body.az" valueReference="106" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="107" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.x" valueReference="107" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="vehicle.weight" valueReference="108" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="108" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="109" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="110" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="111" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="112" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="113" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="vehicle.weight" valueReference="114" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="74" dependencies="67" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="68" dependenciesKind="dependent"/>
-      <Unknown index="76" dependencies="69" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="70" dependenciesKind="dependent"/>
-      <Unknown index="78" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies="67" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="68" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="69" dependenciesKind="dependent"/>
-      <Unknown index="89" dependencies="70" dependenciesKind="dependent"/>
-      <Unknown index="90" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="91" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
+      <Unknown index="80" dependencies="73" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="74" dependenciesKind="dependent"/>
+      <Unknown index="82" dependencies="75" dependenciesKind="dependent"/>
+      <Unknown index="83" dependencies="76" dependenciesKind="dependent"/>
+      <Unknown index="84" dependencies="77" dependenciesKind="dependent"/>
+      <Unknown index="85" dependencies="78" dependenciesKind="dependent"/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies="73" dependenciesKind="dependent"/>
+      <Unknown index="93" dependencies="74" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="75" dependenciesKind="dependent"/>
+      <Unknown index="95" dependencies="76" dependenciesKind="dependent"/>
+      <Unknown index="96" dependencies="77" dependenciesKind="dependent"/>
+      <Unknown index="97" dependencies="78" dependenciesKind="dependent"/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies="67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies="73 74 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
@@ -618,6 +650,12 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

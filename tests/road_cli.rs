@@ -378,3 +378,50 @@ fn generate_with_wave_number_dependent_coherence() {
     let (ok, _, err) = wheelroad(&bad);
     assert!(!ok && err.contains("--coherence-wavenumber"), "{err}");
 }
+
+/// `road generate --uneven`: the stochastic-uneven road on the grid: the
+/// share of samples off the flat base is i, no defect deeper or higher than
+/// path_const, the same seed gives the same file, correlation 1 equal tracks.
+#[test]
+fn generate_stochastic_uneven() {
+    let dir = tempfile::tempdir().unwrap();
+    let read = |p: &Path| -> Vec<Vec<f64>> {
+        let text = std::fs::read_to_string(p).unwrap();
+        text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect()
+    };
+    let gen = |name: &str, extra: &[&str]| {
+        let csv = dir.path().join(name);
+        let mut args = vec!["road", "generate", "--uneven", "0.2", "--length", "2000", "--dx", "0.01", "--seed", "4"];
+        args.extend_from_slice(extra);
+        args.extend_from_slice(&["--out", s(&csv)]);
+        let (ok, out, err) = wheelroad(&args);
+        assert!(ok, "{err}");
+        assert!(out.contains("unevenness i = 0.2") && out.contains("path_const = 0.03 m"), "{out}");
+        read(&csv)
+    };
+    let a = gen("a.csv", &[]);
+    assert_eq!(a.len(), 200_001);
+    for col in [1, 2] {
+        let off = a.iter().filter(|r| r[col] != 0.0).count() as f64 / a.len() as f64;
+        assert!((off - 0.2).abs() < 0.02, "track {col}: share {off}");
+        let deepest = a.iter().map(|r| r[col].abs()).fold(0.0, f64::max);
+        assert!(deepest <= 0.03 && deepest > 0.025, "{deepest}");
+    }
+    assert!(a.iter().any(|r| r[1] != r[2]), "independent tracks differ");
+    assert_eq!(gen("b.csv", &[]), a, "same seed, same road");
+    let c = gen("c.csv", &["--correlation", "1"]);
+    assert!(c.iter().all(|r| r[1] == r[2]), "correlation 1: equal tracks");
+    let d = gen("d.csv", &["--class", "C"]);
+    assert!(d.iter().filter(|r| r[1] != 0.0).count() > 190_000, "an ISO base under the defects");
+    for (bad, what) in [(["--uneven", "1.5"], "must be a share"), (["--path-const", "-1"], "--path-const -1 m")] {
+        let csv = dir.path().join("x.csv");
+        let mut args = vec!["road", "generate", "--length", "100", "--dx", "0.01", "--seed", "1"];
+        if bad[0] != "--uneven" {
+            args.extend_from_slice(&["--uneven", "0.2"]);
+        }
+        args.extend_from_slice(&bad);
+        args.extend_from_slice(&["--out", s(&csv)]);
+        let (ok, _, err) = wheelroad(&args);
+        assert!(!ok && err.contains(what), "{err}");
+    }
+}

@@ -8,7 +8,8 @@ use anyhow::{bail, Context as _, Result};
 use clap::{ArgGroup, Args, Subcommand};
 use wheelroad::road::iso8608::{gd_from_s0, generate, s0_from_gd, RoadClass, RoadSpec};
 use wheelroad::road::stats::{autocorrelation, cross_correlation, fit_iso, periodogram, welch};
-use wheelroad::road::{read_csv, Profile, Stats, Track};
+use wheelroad::road::surface::Uneven;
+use wheelroad::road::{read_csv, Profile, Stats, Surface, SurfaceKind, Track};
 
 use crate::cli::plot::{self, TrackReport};
 
@@ -29,15 +30,23 @@ pub fn run(a: &RoadArgs) -> Result<()> {
 
 #[derive(Subcommand)]
 pub enum RoadCmd {
-    /// Generate an ISO 8608 random profile (CSV x,z or x,z_left,z_right in metres)
+    /// Generate an ISO 8608 random profile, or with --uneven a stochastic-uneven road (CSV x,z or x,z_left,z_right in metres)
     Generate(GenerateArgs),
     /// Statistics, PSD fit and correlations of a profile CSV
     Stats(StatsArgs),
 }
 
 #[derive(Args)]
-#[command(group(ArgGroup::new("level").required(true).args(["class", "s0", "gd0"])))]
+#[command(group(ArgGroup::new("level").args(["class", "s0", "gd0"])))]
 pub struct GenerateArgs {
+    /// Stochastic-uneven road: share i (0–1) of the road covered by pot-holes
+    /// and bumps (docs/roads.md, "Stochastic-uneven surface"); --class then
+    /// gives an optional ISO base profile under the defects
+    #[arg(long, allow_negative_numbers = true)]
+    pub uneven: Option<f64>,
+    /// Stochastic-uneven: path_const, the largest defect depth/height [m]
+    #[arg(long, default_value_t = 0.03, allow_negative_numbers = true)]
+    pub path_const: f64,
     /// ISO 8608 class A–H (its geometric-mean S(Ω0))
     #[arg(long)]
     pub class: Option<String>,
@@ -105,8 +114,84 @@ fn class_name(c: Option<RoadClass>) -> String {
     c.map(|c| format!("{c:?}")).unwrap_or_else(|| "-".into())
 }
 
+/// `wheelroad road generate --uneven I`: the stochastic-uneven road sampled
+/// on the grid.
+fn generate_uneven(a: &GenerateArgs, i: f64) -> Result<()> {
+    if a.s0.is_some() || a.gd0.is_some() {
+        bail!("--uneven takes its base profile from --class only (not --s0 / --gd0)");
+    }
+    if !(i.is_finite() && (0.0..=1.0).contains(&i)) {
+        bail!("--uneven {i} must be a share in [0, 1]");
+    }
+    if !(a.path_const.is_finite() && a.path_const >= 0.0) {
+        bail!("--path-const {} m must be a non-negative depth", a.path_const);
+    }
+    if !(a.length.is_finite() && a.length >= 1.0 && a.length <= 1e6) {
+        bail!("--length {} m must be in [1, 1e6] m", a.length);
+    }
+    if !(a.dx.is_finite() && a.dx > 0.0 && a.dx < a.length) {
+        bail!("--dx {} m must be positive and smaller than --length {} m", a.dx, a.length);
+    }
+    if a.length / a.dx > wheelroad::road::iso8608::MAX_SAMPLES {
+        bail!(
+            "--length {} m / --dx {} m gives more than {:e} samples",
+            a.length,
+            a.dx,
+            wheelroad::road::iso8608::MAX_SAMPLES
+        );
+    }
+    if a.tracks != 1 && a.tracks != 2 {
+        bail!("--tracks {} must be 1 or 2", a.tracks);
+    }
+    if !(a.correlation.is_finite() && (0.0..=1.0).contains(&a.correlation)) {
+        bail!("--correlation {} must be in [0, 1] for a stochastic-uneven road", a.correlation);
+    }
+    let base = a.class.as_deref().map(class_of).transpose()?;
+    let u =
+        Uneven::new(i, a.path_const, a.seed, a.correlation, 0.0, a.length, base).context("cannot generate the road")?;
+    let shares = [u.defect_share(Track::Left), u.defect_share(Track::Right)];
+    let counts = [u.defects(Track::Left).len(), u.defects(Track::Right).len()];
+    let surface = Surface::new(SurfaceKind::StochasticUneven(Box::new(u))).map_err(anyhow::Error::msg)?;
+    let mut p = surface.sample(0.0, a.length, a.dx).map_err(anyhow::Error::msg)?;
+    if a.tracks == 1 {
+        p.right = None;
+    } else if p.right.is_none() {
+        p.right = Some(p.left.clone());
+    }
+    write_csv(&p, &a.out)?;
+    println!(
+        "wrote {}: {} samples × {} track(s), dx = {} m, length {} m (stochastic-uneven, not periodic)",
+        a.out.display(),
+        p.len(),
+        a.tracks,
+        a.dx,
+        a.length
+    );
+    println!(
+        "unevenness i = {i}, path_const = {} m, seed {} (ChaCha20), base {}; defects left {} (share {:.4}){}",
+        a.path_const,
+        a.seed,
+        base.map(|c| format!("ISO class {c:?}")).unwrap_or_else(|| "flat".into()),
+        counts[0],
+        shares[0],
+        if a.tracks == 2 {
+            format!(", right {} (share {:.4}), correlation {}", counts[1], shares[1], a.correlation)
+        } else {
+            String::new()
+        }
+    );
+    if let Some(png) = &a.plot {
+        plot::profile_png(&p, png)?;
+        println!("wrote {}", png.display());
+    }
+    Ok(())
+}
+
 /// `wheelroad road generate`.
 fn generate_cmd(a: &GenerateArgs) -> Result<()> {
+    if let Some(i) = a.uneven {
+        return generate_uneven(a, i);
+    }
     if !(a.waviness.is_finite() && a.waviness > 0.0) {
         bail!("--waviness {} must be a positive number", a.waviness);
     }

@@ -25,7 +25,7 @@
 //! | `road.iso.nMin` | Real ≥ 0 | 1/m | 0 | lower band limit [cycle/m], 0 = none |
 //! | `road.iso.nMax` | Real ≥ 0 | 1/m | 0 | upper band limit [cycle/m], 0 = none (the grid's N/2 − 1) |
 //! | `road.iso.contactLength` | Real ≥ 0 | m | 0 | tyre contact-length filter (moving average), 0 = point contact |
-//! | `road.surface.type` | Enumeration `SurfaceType` | – | `step` | flat, step, rampUp, rampDown, plank, potHole, roof, sine, sineSweep |
+//! | `road.surface.type` | Enumeration `SurfaceType` | – | `step` | flat, step, rampUp, rampDown, plank, potHole, roof, sine, sineSweep, stochasticUneven |
 //! | `road.surface.height` | Real | m | 0.02 | step/ramp/plank/roof height, pot-hole depth, sine amplitude |
 //! | `road.surface.length` | Real ≥ 1e-3 | m | 0.5 | plank/pot-hole/roof length, sweep length |
 //! | `road.surface.start` | Real | m | 10 | start x0 of the obstacle (edge of a step) |
@@ -37,6 +37,12 @@
 //! | `road.surface.waves` | Real ≥ 0 | 1 | 0 | number of sine waves, 0 = endless |
 //! | `road.surface.frictionScale` | Real ≥ 0 | 1 | 1 | friction scale μ_s of the surface |
 //! | `road.surface.tracks` | Enumeration `SurfaceTracks` | – | `both` | which tracks carry the surface (the other is flat at the offset) |
+//! | `road.surface.unevenness` | Real [0, 1] | 1 | 0.1 | stochasticUneven: share i of the road covered by defects |
+//! | `road.surface.defectDepth` | Real ≥ 0 | m | 0.03 | stochasticUneven: path_const, the largest defect depth/height |
+//! | `road.surface.correlation` | Real [0, 1] | 1 | 0 | stochasticUneven: share of 2 m segments where the right track repeats the left's defects |
+//! | `road.surface.unevenLength` | Real [1, 1e6] | m | 1000 | stochasticUneven: length of the uneven section from `road.surface.start` |
+//! | `road.surface.seed` | Integer ≥ 0 | – | 1 | stochasticUneven: seed of the ChaCha20 defect stream |
+//! | `road.surface.unevenBase` | Enumeration `UnevenBase` | – | `flat` | stochasticUneven: base profile, flat or ISO 8608 class A…H |
 //! | `road.file` | String | – | "" | CSV (`x,z` or `x,z_left,z_right`) or OpenCRG `.crg` file; relative to the FMU's `resources` folder unless absolute |
 //! | `road.file.vLeft` | Real | m | 0.98 | OpenCRG: lateral position v of the left track (v > 0 is left) |
 //! | `road.file.vRight` | Real | m | −0.98 | OpenCRG: lateral position v of the right track |
@@ -61,7 +67,7 @@ use std::sync::Arc;
 
 use super::file::{read_crg, read_csv, Measured};
 use super::iso8608::{generate, RoadClass, RoadSpec};
-use super::surface::{Surface, SurfaceKind};
+use super::surface::{Surface, SurfaceKind, Uneven};
 use super::{Profile, Track};
 use crate::model::{EnumType, GetReal, Model, RealBuilder, SetReal, StateReader, StateWriter, Table, Variability};
 
@@ -108,6 +114,28 @@ pub static SURFACE_TYPE: EnumType = EnumType {
         ("roof", "triangular obstacle of height and length"),
         ("sine", "z = height*sin(2*pi*(x - start)/wavelength) for x >= start (road.surface.waves waves, 0 = endless)"),
         ("sineSweep", "sine of amplitude height, wave length from wavelength to wavelengthEnd over length"),
+        (
+            "stochasticUneven",
+            "pot-holes and bumps covering a share road.surface.unevenness of the road (depth up to road.surface.defectDepth)",
+        ),
+    ],
+};
+
+/// Base profile under the defects of the stochastic-uneven surface
+/// (parameter `road.surface.unevenBase`): flat, or an ISO 8608 class.
+pub static UNEVEN_BASE: EnumType = EnumType {
+    name: "UnevenBase",
+    description: "Base profile under the defects of the stochastic-uneven surface",
+    items: &[
+        ("flat", "Flat base (z = offset)"),
+        ("A", "ISO 8608 class A"),
+        ("B", "ISO 8608 class B"),
+        ("C", "ISO 8608 class C"),
+        ("D", "ISO 8608 class D"),
+        ("E", "ISO 8608 class E"),
+        ("F", "ISO 8608 class F"),
+        ("G", "ISO 8608 class G"),
+        ("H", "ISO 8608 class H"),
     ],
 };
 
@@ -198,6 +226,30 @@ pub struct SurfaceConfig {
     pub tracks: i32,
 }
 
+/// `road.surface.*` of the stochastic-uneven surface (`road.surface.type =
+/// stochasticUneven`, [`super::surface::Uneven`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct UnevenConfig {
+    /// `road.surface.unevenness`: share i of the road covered by defects, [0, 1].
+    pub unevenness: f64,
+    /// `road.surface.defectDepth`: path_const, the largest depth/height [m].
+    pub defect_depth: f64,
+    /// `road.surface.correlation`: correlation of the tracks' defects, [0, 1].
+    pub correlation: f64,
+    /// `road.surface.unevenLength`: length of the uneven section from `road.surface.start` [m].
+    pub length: f64,
+    /// `road.surface.seed` (≥ 0).
+    pub seed: i32,
+    /// `road.surface.unevenBase`: item of [`UNEVEN_BASE`] (1 = flat).
+    pub base: i32,
+}
+
+impl Default for UnevenConfig {
+    fn default() -> Self {
+        UnevenConfig { unevenness: 0.1, defect_depth: 0.03, correlation: 0.0, length: 1000.0, seed: 1, base: 1 }
+    }
+}
+
 /// `road.file*`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FileConfig {
@@ -220,6 +272,8 @@ pub struct RoadConfig {
     pub surface: SurfaceConfig,
     /// The measured file.
     pub file: FileConfig,
+    /// The stochastic-uneven surface's parameters.
+    pub uneven: UnevenConfig,
 }
 
 impl Default for RoadConfig {
@@ -254,6 +308,7 @@ impl Default for RoadConfig {
                 tracks: 1,
             },
             file: FileConfig { path: String::new(), v_left: 0.98, v_right: -0.98 },
+            uneven: UnevenConfig::default(),
         }
     }
 }
@@ -413,6 +468,65 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
             m.road_mut().file.v_right = v;
             m.road_changed();
         });
+    add_uneven_parameters(t);
+}
+
+/// The stochastic-uneven surface's rows (`road.surface.type = stochasticUneven`).
+fn add_uneven_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
+    use Variability::Fixed;
+    let d = UnevenConfig::default();
+    let rows: [Row; 4] = [
+        (
+            "unevenness",
+            "Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)",
+            "1",
+            Bound::Range(0.0, 1.0),
+        ),
+        ("defectDepth", "Stochastic-uneven: largest defect depth/height path_const", "m", Bound::NonNegative),
+        (
+            "correlation",
+            "Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)",
+            "1",
+            Bound::Range(0.0, 1.0),
+        ),
+        (
+            "unevenLength",
+            "Stochastic-uneven: length of the uneven section from road.surface.start (<= 1e6 m)",
+            "m",
+            Bound::Range(1.0, 1e6),
+        ),
+    ];
+    real_rows(
+        t,
+        "road.surface",
+        &rows,
+        |i| *uneven_field(&d, i),
+        |m: &M, i| *uneven_field(&m.road().uneven, i),
+        |m: &mut M, i, v| {
+            *uneven_field_mut(&mut m.road_mut().uneven, i) = v;
+            m.road_changed();
+        },
+    );
+    t.integer("road.surface.seed", "Stochastic-uneven: seed of the ChaCha20 defect stream", |m: &M, _| {
+        m.road().uneven.seed
+    })
+    .parameter(Fixed)
+    .start_int(d.seed, |m: &mut M, _, v| {
+        m.road_mut().uneven.seed = v;
+        m.road_changed();
+    })
+    .int_range(0, i32::MAX);
+    t.enumeration(
+        "road.surface.unevenBase",
+        "Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)",
+        &UNEVEN_BASE,
+        |m: &M, _| m.road().uneven.base,
+    )
+    .parameter(Fixed)
+    .start_int(d.base, |m: &mut M, _, v| {
+        m.road_mut().uneven.base = v;
+        m.road_changed();
+    });
 }
 
 /// A Real parameter row: (name after the prefix, description, unit, range).
@@ -488,7 +602,10 @@ indexed_fields!(
     [height, length, start, offset, slope, bevel, wavelength, wavelength_end, waves, friction_scale]
 );
 
+indexed_fields!(uneven_field, uneven_field_mut, UnevenConfig, [unevenness, defect_depth, correlation, length]);
+
 const ISO_FIELDS: usize = 9;
+const UNEVEN_FIELDS: usize = 4;
 const SURFACE_FIELDS: usize = 10;
 
 impl RoadConfig {
@@ -552,11 +669,33 @@ impl RoadConfig {
                 length: s.length,
                 x0,
             },
+            10 => SurfaceKind::StochasticUneven(Box::new(self.uneven_spec()?)),
             k => return Err(format!("road.surface.type = {k} is not an item of SurfaceType")),
         };
         let surface = Surface { kind, offset: s.offset, friction_scale: s.friction_scale };
         surface.validate().map_err(|e| format!("road.surface.*: {e}"))?;
         Ok(surface)
+    }
+
+    /// The stochastic-uneven road of `road.surface.type = stochasticUneven`
+    /// (from `road.surface.start` over `road.surface.unevenLength`).
+    pub fn uneven_spec(&self) -> Result<Uneven, String> {
+        let u = &self.uneven;
+        let base = match u.base {
+            1 => None,
+            k if UNEVEN_BASE.contains(k) => Some(RoadClass::ALL[(k - 2) as usize]),
+            k => return Err(format!("road.surface.unevenBase = {k} is not an item of UnevenBase")),
+        };
+        Uneven::new(
+            u.unevenness,
+            u.defect_depth,
+            u.seed.max(0) as u64,
+            u.correlation,
+            self.surface.start,
+            u.length,
+            base,
+        )
+        .map_err(|e| format!("road.surface.* (stochasticUneven): {e}"))
     }
 
     /// Multi-parameter rules of the active source (single values are checked
@@ -709,6 +848,11 @@ impl RoadConfig {
         w.str(&self.file.path);
         w.f64(self.file.v_left);
         w.f64(self.file.v_right);
+        let u = &self.uneven;
+        w.i32(u.seed);
+        w.i32(u.base);
+        let f: Vec<f64> = (0..UNEVEN_FIELDS).map(|i| *uneven_field(u, i)).collect();
+        w.f64s(&f);
     }
 
     /// Reads what [`RoadConfig::save`] wrote; on error `self` is unchanged.
@@ -731,6 +875,13 @@ impl RoadConfig {
         c.file.path = r.str()?;
         c.file.v_left = r.f64()?;
         c.file.v_right = r.f64()?;
+        c.uneven.seed = r.i32()?;
+        c.uneven.base = r.i32()?;
+        let mut f = [0.0; UNEVEN_FIELDS];
+        r.f64s_into(&mut f)?;
+        for (i, x) in f.iter().enumerate() {
+            *uneven_field_mut(&mut c.uneven, i) = *x;
+        }
         *self = c;
         Ok(())
     }
@@ -872,6 +1023,30 @@ mod tests {
     }
 
     #[test]
+    fn stochastic_uneven_road() {
+        let mut c = RoadConfig { source: 3, ..Default::default() };
+        c.surface.kind = 10;
+        c.surface.start = 5.0;
+        c.uneven.unevenness = 0.2;
+        c.uneven.length = 200.0;
+        let r = c.build(None).unwrap().unwrap();
+        let u = c.uneven_spec().unwrap();
+        assert!(u.defects(Track::Left).iter().all(|d| d.x0 >= 5.0 && d.x0 + d.length <= 205.0));
+        let d = u.defects(Track::Right)[3];
+        let x = d.x0 + 0.5 * d.length;
+        assert_eq!(r.z(Track::Right, x), d.height);
+        assert_eq!(r.z(Track::Left, 4.0), 0.0);
+        c.uneven.base = 4;
+        let r = c.build(None).unwrap().unwrap();
+        assert_ne!(r.z(Track::Left, 4.0), 0.0);
+        c.uneven.base = 12;
+        assert!(c.check().unwrap_err().contains("road.surface.unevenBase"));
+        c.uneven.base = 1;
+        c.uneven.unevenness = 1.5;
+        assert!(c.check().unwrap_err().contains("unevenness"));
+    }
+
+    #[test]
     fn file_road_resolves_relative_paths() {
         let dir = tempfile::tempdir().unwrap();
         let mut f = std::fs::File::create(dir.path().join("r.csv")).unwrap();
@@ -919,6 +1094,9 @@ mod tests {
         c.surface.waves = 3.0;
         c.surface.tracks = 3;
         c.file.path = "dir/ä.crg".into();
+        c.uneven.seed = 17;
+        c.uneven.unevenness = 0.2;
+        c.uneven.base = 4;
         let mut w = StateWriter::default();
         c.save(&mut w);
         let mut d = RoadConfig::default();

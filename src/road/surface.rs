@@ -6,8 +6,11 @@
 //! are [`Profile`]s (see [`super::iso8608`] and [`super::file`]); every
 //! surface can be sampled onto a uniform grid with [`Surface::sample`].
 
+use super::iso8608::{generate, RoadClass, RoadSpec};
 use super::{Profile, Result, RoadError, Track};
-use std::f64::consts::TAU;
+use rand::{RngCore, SeedableRng};
+use rand_chacha::ChaCha20Rng;
+use std::f64::consts::{PI, TAU};
 
 /// The shape of a deterministic surface (heights in m, lengths in m).
 #[derive(Debug, Clone, PartialEq)]
@@ -95,6 +98,212 @@ pub enum SurfaceKind {
         /// The points.
         points: Vec<(f64, f64, f64)>,
     },
+    /// Stochastic-uneven road: rounded pot-holes and bumps covering a share
+    /// i of the road, on a base profile ([`Uneven`]).
+    StochasticUneven(Box<Uneven>),
+}
+
+/// Shortest defect (pot-hole or bump) of a stochastic-uneven road [m].
+pub const DEFECT_MIN_LENGTH: f64 = 0.1;
+/// Longest defect of a stochastic-uneven road [m].
+pub const DEFECT_MAX_LENGTH: f64 = 0.5;
+/// Length of the segments in which the right track repeats the left one's
+/// defects (with probability = the correlation) [m].
+pub const UNEVEN_SEGMENT: f64 = 2.0;
+/// Sample spacing of an ISO 8608 base profile under the defects [m].
+pub const UNEVEN_BASE_DX: f64 = 0.01;
+
+/// One defect of a stochastic-uneven road: it starts at `x0`, is `length`
+/// long, and reaches `height` (> 0 a bump, < 0 a pot-hole) between rounded
+/// edges (see [`Defect::shape`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Defect {
+    /// Start [m].
+    pub x0: f64,
+    /// Length ℓ [m], in [0.1, 0.5].
+    pub length: f64,
+    /// Signed height h [m]: |h| ≤ path_const.
+    pub height: f64,
+}
+
+impl Defect {
+    /// Height and slope at `s = x − x0` ∈ [0, ℓ): a flat top (bottom) of
+    /// height h between two raised-cosine edges of length e = ℓ/4,
+    /// z = h·½(1 − cos(π s/e)) on [0, e), h on [e, ℓ − e], mirrored on
+    /// (ℓ − e, ℓ); continuous in height and slope at its ends (the rounded
+    /// edges of the defects of the stochastic-uneven road, docs/roads.md).
+    pub fn shape(&self, s: f64) -> (f64, f64) {
+        let e = 0.25 * self.length;
+        let h = self.height;
+        let edge = |r: f64| (0.5 * h * (1.0 - (PI * r / e).cos()), 0.5 * h * PI / e * (PI * r / e).sin());
+        if s < e {
+            edge(s)
+        } else if s > self.length - e {
+            let (z, dz) = edge(self.length - s);
+            (z, -dz)
+        } else {
+            (h, 0.0)
+        }
+    }
+}
+
+/// The stochastic-uneven road (the ADAMS 2D road STOCHASTIC_UNEVEN with its
+/// "unevenness i" and "path_const", read as in docs/roads.md,
+/// "Stochastic-uneven surface"): on `[x0, x0 + length]` a share i of each
+/// track is covered by defects, pot-holes and bumps with equal probability,
+/// lengths uniform in [0.1, 0.5] m, depth/height uniform in (0, path_const],
+/// placed as a renewal process: gaps exponential with mean
+/// ḡ = ℓ̄(1 − i)/i (ℓ̄ = 0.3 m) so that the expected covered share is
+/// ℓ̄/(ℓ̄ + ḡ) = i, i.e. uniformly along the road. Under them a base profile:
+/// flat, or an ISO 8608 class (periodic, its tracks correlated like the
+/// defects). The right track repeats the left's defects in each 2 m segment
+/// with probability = `correlation` (1: equal tracks, 0: independent).
+/// Everything comes from ChaCha20 seeded with `seed` (stream 0: left
+/// defects, 1: independent right defects, 2: segment choices).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Uneven {
+    /// Share i of the road covered by defects, in [0, 1].
+    pub unevenness: f64,
+    /// Largest defect depth/height path_const [m].
+    pub path_const: f64,
+    /// Seed.
+    pub seed: u64,
+    /// Correlation of the tracks in [0, 1].
+    pub correlation: f64,
+    /// Start of the uneven section [m].
+    pub x0: f64,
+    /// Length of the uneven section [m].
+    pub length: f64,
+    /// ISO 8608 class of the base profile (`None`: flat).
+    pub base_class: Option<RoadClass>,
+    base: Option<Profile>,
+    left: Vec<Defect>,
+    right: Vec<Defect>,
+}
+
+/// Uniform in [0, 1) from 53 bits of the stream (our own conversion, as the
+/// ISO generator's: no change of `rand`'s float sampling alters a road).
+fn unit(rng: &mut ChaCha20Rng) -> f64 {
+    (rng.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+/// The defects of one track on [x0, x0 + length] (see [`Uneven`]).
+fn defect_sequence(rng: &mut ChaCha20Rng, i: f64, path_const: f64, x0: f64, length: f64) -> Vec<Defect> {
+    let mut out = Vec::new();
+    if i <= 0.0 || path_const <= 0.0 {
+        return out;
+    }
+    let mean_len = 0.5 * (DEFECT_MIN_LENGTH + DEFECT_MAX_LENGTH);
+    let mean_gap = mean_len * (1.0 - i) / i;
+    let end = x0 + length;
+    let mut x = x0;
+    loop {
+        let gap = -mean_gap * (1.0 - unit(rng)).ln();
+        let len = DEFECT_MIN_LENGTH + (DEFECT_MAX_LENGTH - DEFECT_MIN_LENGTH) * unit(rng);
+        let h = path_const * (1.0 - unit(rng));
+        let sign = if unit(rng) < 0.5 { -1.0 } else { 1.0 };
+        let start = x + gap;
+        if start + len > end {
+            break;
+        }
+        out.push(Defect { x0: start, length: len, height: sign * h });
+        x = start + len;
+    }
+    out
+}
+
+impl Uneven {
+    /// Generates the road. Errors name the parameter: i in [0, 1],
+    /// path_const ≥ 0 m, correlation in [0, 1], length > 0 m (≤ 10⁶ m).
+    pub fn new(
+        unevenness: f64,
+        path_const: f64,
+        seed: u64,
+        correlation: f64,
+        x0: f64,
+        length: f64,
+        base_class: Option<RoadClass>,
+    ) -> Result<Uneven> {
+        let bad = |m: String| Err(RoadError::Invalid(m));
+        if !(0.0..=1.0).contains(&unevenness) {
+            return bad(format!("unevenness i = {unevenness} must be in [0, 1]"));
+        }
+        if !(path_const >= 0.0 && path_const.is_finite()) {
+            return bad(format!("path_const = {path_const} m must be >= 0"));
+        }
+        if !(0.0..=1.0).contains(&correlation) {
+            return bad(format!("track correlation = {correlation} must be in [0, 1]"));
+        }
+        if !(length > 0.0 && length <= 1e6) || !x0.is_finite() {
+            return bad(format!("uneven length = {length} m must be in (0, 1e6] m (start {x0} m)"));
+        }
+        let mut rng = ChaCha20Rng::seed_from_u64(seed);
+        let left = defect_sequence(&mut rng, unevenness, path_const, x0, length);
+        rng.set_stream(1);
+        rng.set_word_pos(0);
+        let indep = defect_sequence(&mut rng, unevenness, path_const, x0, length);
+        rng.set_stream(2);
+        rng.set_word_pos(0);
+        let segments = (length / UNEVEN_SEGMENT).ceil() as usize + 1;
+        let copy: Vec<bool> = (0..segments).map(|_| unit(&mut rng) < correlation).collect();
+        let seg = |d: &Defect| (((d.x0 - x0) / UNEVEN_SEGMENT) as usize).min(segments - 1);
+        let mut merged: Vec<Defect> =
+            left.iter().filter(|d| copy[seg(d)]).chain(indep.iter().filter(|d| !copy[seg(d)])).copied().collect();
+        merged.sort_by(|a, b| a.x0.total_cmp(&b.x0));
+        let mut right: Vec<Defect> = Vec::with_capacity(merged.len());
+        for d in merged {
+            if right.last().is_none_or(|p: &Defect| d.x0 >= p.x0 + p.length) {
+                right.push(d);
+            }
+        }
+        let base = match base_class {
+            None => None,
+            Some(c) => {
+                let n = (length / UNEVEN_BASE_DX).round().max(4.0);
+                let spec =
+                    RoadSpec::from_class(c, n * UNEVEN_BASE_DX, UNEVEN_BASE_DX, seed).with_two_tracks(correlation);
+                Some(generate(&spec)?)
+            }
+        };
+        Ok(Uneven { unevenness, path_const, seed, correlation, x0, length, base_class, base, left, right })
+    }
+
+    /// The defects of a track, sorted by start, not overlapping.
+    pub fn defects(&self, track: Track) -> &[Defect] {
+        match track {
+            Track::Left => &self.left,
+            Track::Right => &self.right,
+        }
+    }
+
+    /// The covered share of a track: Σℓ / length.
+    pub fn defect_share(&self, track: Track) -> f64 {
+        self.defects(track).iter().map(|d| d.length).sum::<f64>() / self.length
+    }
+
+    /// The defect under x (if any) and its local coordinate s = x − x0.
+    fn defect_at(&self, track: Track, x: f64) -> Option<(&Defect, f64)> {
+        let d = self.defects(track);
+        let i = d.partition_point(|d| d.x0 <= x);
+        (i > 0).then(|| &d[i - 1]).filter(|d| x < d.x0 + d.length).map(|d| (d, x - d.x0))
+    }
+
+    /// Height and slope at x: base profile + defect.
+    pub fn height_slope(&self, track: Track, x: f64) -> (f64, f64) {
+        let (zb, sb) = self.base.as_ref().map_or((0.0, 0.0), |p| p.height_slope(track, x));
+        match self.defect_at(track, x) {
+            Some((d, s)) => {
+                let (z, dz) = d.shape(s);
+                (zb + z, sb + dz)
+            }
+            None => (zb, sb),
+        }
+    }
+
+    /// Height of the defect alone at x (0 between defects).
+    pub fn defect_height(&self, track: Track, x: f64) -> f64 {
+        self.defect_at(track, x).map_or(0.0, |(d, s)| d.shape(s).0)
+    }
 }
 
 /// A deterministic surface: shape, height offset and friction scale μ_s.
@@ -131,7 +340,7 @@ impl Surface {
             return bad(format!("offset {} / friction scale {} invalid", self.offset, self.friction_scale));
         }
         match &self.kind {
-            SurfaceKind::Flat | SurfaceKind::Step { .. } => Ok(()),
+            SurfaceKind::Flat | SurfaceKind::Step { .. } | SurfaceKind::StochasticUneven(_) => Ok(()),
             SurfaceKind::Ramp { slope, height, .. } => {
                 if *slope == 0.0 || !slope.is_finite() {
                     return bad(format!("ramp slope = {slope} must be non-zero"));
@@ -181,6 +390,7 @@ impl Surface {
     fn shape(&self, track: Track, x: f64) -> f64 {
         match &self.kind {
             SurfaceKind::Flat => 0.0,
+            SurfaceKind::StochasticUneven(u) => u.height_slope(track, x).0,
             SurfaceKind::Step { height, x0 } => {
                 if x >= *x0 {
                     *height
@@ -269,6 +479,7 @@ impl Surface {
     pub fn slope(&self, track: Track, x: f64) -> f64 {
         match &self.kind {
             SurfaceKind::Flat | SurfaceKind::Step { .. } | SurfaceKind::PotHole { .. } => 0.0,
+            SurfaceKind::StochasticUneven(u) => u.height_slope(track, x).1,
             SurfaceKind::Ramp { slope, height, x0 } => {
                 if x >= *x0 && (slope * (x - x0)).abs() < *height {
                     *slope
@@ -332,7 +543,11 @@ impl Surface {
 
     /// True when left and right tracks differ (only a poly-line can).
     pub fn two_tracks(&self) -> bool {
-        matches!(&self.kind, SurfaceKind::PolyLine { points } if points.iter().any(|p| p.1 != p.2))
+        match &self.kind {
+            SurfaceKind::PolyLine { points } => points.iter().any(|p| p.1 != p.2),
+            SurfaceKind::StochasticUneven(u) => u.left != u.right || u.base.as_ref().is_some_and(|b| b.right.is_some()),
+            _ => false,
+        }
     }
 
     /// Sample the surface at `x_k = x_start + k·dx`, k = 0 … round(length/dx)
@@ -467,6 +682,77 @@ mod tests {
             }
             assert_eq!(nonzero == 0, matches!(sf.kind, SurfaceKind::Step { .. }), "{:?}", sf.kind);
         }
+    }
+
+    fn uneven(i: f64, seed: u64, corr: f64, base: Option<RoadClass>) -> Uneven {
+        Uneven::new(i, 0.03, seed, corr, 0.0, 10_000.0, base).unwrap()
+    }
+
+    #[test]
+    fn uneven_share_depth_and_seed() {
+        for i in [0.05, 0.1, 0.2, 0.5] {
+            let u = uneven(i, 3, 0.0, None);
+            for tr in [Track::Left, Track::Right] {
+                let share = u.defect_share(tr);
+                assert!((share - i).abs() < 0.01, "i = {i}: {tr:?} share {share}");
+                // Measured on a 1 cm grid: the share of points off the base.
+                let n = 1_000_000;
+                let off = (0..n).filter(|k| u.defect_height(tr, (*k as f64 + 0.5) * 0.01) != 0.0).count();
+                let measured = off as f64 / n as f64;
+                assert!((measured - i).abs() < 0.01, "i = {i}: measured share {measured}");
+                let deepest = u.defects(tr).iter().map(|d| d.height.abs()).fold(0.0, f64::max);
+                assert!(deepest <= 0.03 && deepest > 0.029, "deepest {deepest}");
+                for d in u.defects(tr) {
+                    assert!((DEFECT_MIN_LENGTH..=DEFECT_MAX_LENGTH).contains(&d.length));
+                }
+                for w in u.defects(tr).windows(2) {
+                    assert!(w[1].x0 >= w[0].x0 + w[0].length);
+                }
+                let bumps = u.defects(tr).iter().filter(|d| d.height > 0.0).count() as f64;
+                let frac = bumps / u.defects(tr).len() as f64;
+                assert!((frac - 0.5).abs() < 0.05, "bump share {frac}");
+            }
+        }
+        assert_eq!(uneven(0.2, 5, 0.3, None), uneven(0.2, 5, 0.3, None));
+        assert_ne!(uneven(0.2, 5, 0.3, None).defects(Track::Left), uneven(0.2, 6, 0.3, None).defects(Track::Left));
+        assert!(uneven(0.0, 5, 0.0, None).defects(Track::Left).is_empty());
+        assert!(Uneven::new(1.2, 0.03, 1, 0.0, 0.0, 100.0, None).is_err());
+        assert!(Uneven::new(0.1, -0.03, 1, 0.0, 0.0, 100.0, None).is_err());
+        assert!(Uneven::new(0.1, 0.03, 1, 1.5, 0.0, 100.0, None).is_err());
+    }
+
+    #[test]
+    fn uneven_tracks_correlation_and_base() {
+        let same = uneven(0.2, 9, 1.0, None);
+        assert_eq!(same.defects(Track::Left), same.defects(Track::Right));
+        let sf = s(SurfaceKind::StochasticUneven(Box::new(same)));
+        assert!(!sf.two_tracks());
+        let indep = uneven(0.2, 9, 0.0, None);
+        let shared = |u: &Uneven| {
+            let l = u.defects(Track::Left);
+            u.defects(Track::Right).iter().filter(|d| l.contains(d)).count() as f64 / l.len() as f64
+        };
+        assert_eq!(shared(&indep), 0.0);
+        let half = uneven(0.2, 9, 0.5, None);
+        let f = shared(&half);
+        assert!((f - 0.5).abs() < 0.05, "shared defects {f}");
+        // The defects ride on the base profile; heights and slopes agree.
+        let b = uneven(0.2, 2, 0.0, Some(RoadClass::C));
+        let base = b.base.as_ref().unwrap();
+        let mut on = 0;
+        for k in 0..20_000 {
+            let x = 0.003 + k as f64 * 0.0497;
+            let (z, sl) = b.height_slope(Track::Left, x);
+            assert!((z - base.height(Track::Left, x) - b.defect_height(Track::Left, x)).abs() < 1e-15);
+            let h = 1e-7;
+            let fd = (b.height_slope(Track::Left, x + h).0 - b.height_slope(Track::Left, x - h).0) / (2.0 * h);
+            let frac = (x / UNEVEN_BASE_DX).fract();
+            if b.defect_at(Track::Left, x).is_some() && frac > 1e-4 && frac < 1.0 - 1e-4 {
+                on += 1;
+                assert!((fd - sl).abs() < 1e-4 * (1.0 + sl.abs()), "x {x}: {fd} vs {sl}");
+            }
+        }
+        assert!(on > 3000);
     }
 
     #[test]
