@@ -27,6 +27,7 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+pub mod braking;
 pub mod cosim;
 pub mod demo;
 pub mod fmu;
@@ -70,6 +71,8 @@ pub enum Cmd {
     Obstacle(obstacle::ObstacleArgs),
     /// Tyre forces from a .tir file (Magic Formula MF 5.2 / PAC2002): eval, curves, check
     Tyre(tyre::TyreArgs),
+    /// Braking on uneven roads: Mis2 with the Magic Formula tyre (docs/braking.md); --compare: the grip source's matrix and the inverted Stribeck study
+    Braking(braking::BrakingArgs),
     /// Tyre–road friction laws μ(V) (Lamm–Herring, Stribeck, texture); --compare: the grip source's Fig. 27; --fit: the inverted Stribeck fit
     Friction(friction::FrictionArgs),
 }
@@ -87,5 +90,6 @@ pub fn run(args: Args) -> Result<()> {
         Cmd::Obstacle(a) => obstacle::run(&a),
         Cmd::Tyre(a) => tyre::run(&a),
         Cmd::Friction(a) => friction::run(&a),
+        Cmd::Braking(a) => braking::run(&a),
     }
 }

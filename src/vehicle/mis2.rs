@@ -101,6 +101,7 @@ use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::vehicle::tatra815::{G, INTEGRATOR};
+use mf_contact::{law_of, mf_defaults, MfForce, MfTyre, MF_PARAMS, NMF};
 
 /// Gear (parameter `drive.gear`): Mišún's 3rd and 5th gear, or any ratio.
 pub static GEAR: EnumType = EnumType {
@@ -120,10 +121,13 @@ pub const GEAR_RATIOS: [f64; 2] = [20.5, 5.5];
 pub static TYRE_LAW: EnumType = EnumType {
     name: "TyreLaw",
     description: "Longitudinal tyre law",
-    items: &[(
-        "tangentialSpring",
-        "Tangential spring-damper k_T, b_T with the friction limit mu*F_R (Misun); the Magic Formula is to come",
-    )],
+    items: &[
+        ("tangentialSpring", "Tangential spring-damper k_T, b_T with the friction limit mu*F_R (Misun)"),
+        (
+            "magicFormula",
+            "Magic Formula longitudinal force with transient slip (tyre.file, tyre.mf.*; F_z = F_R, the road's mu_s and the friction law set the grip)",
+        ),
+    ],
 };
 
 // ---------------------------------------------------------------------------
@@ -619,6 +623,8 @@ struct Phys {
     bd: f64,
     l0: f64,
     veps: f64,
+    /// Engine declutched: M_D = 0 ([`Mis2::set_declutched`]).
+    declutched: bool,
 }
 
 impl Phys {
@@ -645,6 +651,7 @@ impl Phys {
             bd: series(p[BHP], p[BS] * i2),
             l0: p[M0] * G / p[K0],
             veps: p[VEPS],
+            declutched: false,
         }
     }
 }
@@ -673,13 +680,15 @@ pub struct Eval {
     pub fy: f64,
     /// Half-axle torque M_D.
     pub md: f64,
+    /// The Magic Formula contact (`tyre.law = magicFormula`).
+    pub mf: Option<MfForce>,
     /// State derivative.
     pub dy: [f64; NS],
 }
 
 /// The right-hand side of docs/mis2.md, "Equations of motion", at state y with engine torque `te`
 /// and brake torque `tb` (see the module documentation).
-fn eval(ph: &Phys, road: &RoadTable, guess_x: f64, y: &[f64; NS], te: f64, tb: f64) -> Eval {
+fn eval(ph: &Phys, road: &RoadTable, guess_x: f64, y: &[f64; NS], te: f64, tb: f64, mf: Mf<'_>) -> Eval {
     let (sx, sy) = (y[X], y[YK]);
     let c = road.grid.nearest(sx, sy, road.guess(sx, guess_x), ph.r);
     let dist = c.dist.max(1e-300);
@@ -692,7 +701,15 @@ fn eval(ph: &Phys, road: &RoadTable, guess_x: f64, y: &[f64; NS], te: f64, tb: f
     let fr = if in_contact { (ph.kr * rho - ph.br * vn).max(0.0) } else { 0.0 };
     let lim = ph.mu * fr;
     let trial = ph.kt * y[U] + ph.bt * vt;
-    let (ft, du, sliding) = if !in_contact {
+    // Magic Formula law (mis2/mf_contact.rs): F_T = −F_x, lever arm R_e.
+    let mut arm = ph.r;
+    let mut mf_out = None;
+    let (ft, du, sliding) = if let Some((t, shape)) = mf {
+        let f = t.force(shape, fr, y[VX] * tx + y[VYK] * ty, y[WK], y[VX], y[U]);
+        arm = f.re;
+        mf_out = Some(f);
+        (f.ft, f.du, f.sliding)
+    } else if !in_contact {
         (0.0, 0.0, false)
     } else if trial.abs() <= lim {
         (trial, vt, false)
@@ -703,7 +720,7 @@ fn eval(ph: &Phys, road: &RoadTable, guess_x: f64, y: &[f64; NS], te: f64, tb: f
     let fx = fr * nx - ft * tx;
     let fy = fr * ny - ft * ty;
     let fs = ph.k0 * (y[Y0] - y[YK] - ph.l0) + ph.b0 * (y[VY0] - y[VYK]);
-    let md = ph.kd * (y[PM] / ph.i - y[PK]) + ph.bd * (y[WM] / ph.i - y[WK]);
+    let md = if ph.declutched { 0.0 } else { ph.kd * (y[PM] / ph.i - y[PK]) + ph.bd * (y[WM] / ph.i - y[WK]) };
     let s = (ph.r * y[WK] / ph.veps).tanh();
     let m_roll = ph.fr * fr * ph.r * s;
     let m_brake = tb * s;
@@ -715,12 +732,15 @@ fn eval(ph: &Phys, road: &RoadTable, guess_x: f64, y: &[f64; NS], te: f64, tb: f
     dy[YK] = y[VYK];
     dy[VYK] = -G + (fs + fy) / ph.mk;
     dy[PK] = y[WK];
-    dy[WK] = (md + ph.r * ft - m_roll - m_brake) / ph.jk;
+    dy[WK] = (md + arm * ft - m_roll - m_brake) / ph.jk;
     dy[PM] = y[WM];
     dy[WM] = (te - md / ph.i) / ph.jm;
     dy[U] = du;
-    Eval { cx: c.cx, cy: c.cy, nx, ny, rho, fr, ft, vt, in_contact, sliding, fx, fy, md, dy }
+    Eval { cx: c.cx, cy: c.cy, nx, ny, rho, fr, ft, vt, in_contact, sliding, fx, fy, md, mf: mf_out, dy }
 }
+
+/// The Magic Formula tyre and its held curve peaks, or `None` for the tangential spring.
+type Mf<'a> = Option<(&'a MfTyre, &'a crate::tyre::transient::Shape)>;
 
 /// Total mechanical energy at state y (module documentation, "Energy").
 fn energy(ph: &Phys, y: &[f64; NS], rho: f64) -> f64 {
@@ -758,6 +778,11 @@ struct Derived {
     ph: Phys,
     /// Static radial load (M0 + MK) g.
     weight: f64,
+    /// The Magic Formula tyre (`tyre.law = magicFormula`) with the parameters it was built from.
+    mf: Option<Arc<MfTyre>>,
+    pm: [f64; NMF],
+    mf_law: i32,
+    tyre_file: String,
 }
 
 /// The MIS-2 model. See the module documentation for the equations.
@@ -784,6 +809,19 @@ pub struct Mis2 {
     /// A road given in Rust ([`Mis2::set_profile`]): overrides `road.source`.
     custom: Option<Arc<RoadTable>>,
     out: Outputs,
+    // Magic Formula law (mis2/mf_contact.rs).
+    /// `tyre.mf.*` Real parameters.
+    pm: [f64; NMF],
+    /// `tyre.mf.frictionLaw` (item value of the FrictionLaw enumeration).
+    mf_law: i32,
+    /// `tyre.file` (empty: the built-in truck tyre).
+    tyre_file: String,
+    /// The MF curve peaks held over the current communication step.
+    mf_shape: Option<crate::tyre::transient::Shape>,
+    /// Engine declutched ([`Mis2::set_declutched`]).
+    declutched: bool,
+    /// The planned stop time ([`Mis2::set_stop_time`]): the road grid must cover the run.
+    stop_time: Option<f64>,
 }
 
 impl Default for Mis2 {
@@ -862,6 +900,92 @@ impl Mis2 {
         &self.road
     }
 
+    /// Declutches the engine (true: zero half-axle and clutch-shaft torque, the engine's inertia
+    /// uncoupled from the wheel); takes effect at the next [`Model::initialize`].
+    pub fn set_declutched(&mut self, on: bool) {
+        self.declutched = on;
+        self.dirty = true;
+    }
+
+    /// The planned stop time [s] of the run: [`Model::initialize`] then refuses a road grid
+    /// (`road.grid.length`) shorter than the distance the wheel can cover at its start speed
+    /// (a braking or coasting run never goes faster).
+    pub fn set_stop_time(&mut self, stop: Option<f64>) {
+        self.stop_time = stop;
+    }
+
+    /// Sets `tyre.file` (the .tir of the Magic Formula law; empty = the built-in truck tyre).
+    pub fn set_tyre_file(&mut self, path: &str) {
+        self.tyre_file = path.to_string();
+        self.dirty = true;
+    }
+
+    /// The Magic Formula tyre in use (`tyre.law = magicFormula`, after initialization).
+    pub fn mf_tyre(&self) -> Option<&MfTyre> {
+        self.d.mf.as_deref()
+    }
+
+    /// The MF tyre of the parameters (None for the tangential spring).
+    fn build_mf(
+        &self,
+        pi: &[i32; NPI],
+        pm: &[f64; NMF],
+        law: i32,
+        file: &str,
+        mu_s: f64,
+    ) -> Result<Option<Arc<MfTyre>>, String> {
+        if pi[LAW] != 2 {
+            return Ok(None);
+        }
+        for (k, d) in MF_PARAMS.iter().enumerate() {
+            d.check(pm[k])?;
+        }
+        let law = law_of(pm, law)?;
+        MfTyre::new(file, self.resource_dir.as_deref(), law, mu_s, pm[mf_contact::ZETA]).map(|t| Some(Arc::new(t)))
+    }
+
+    /// The road grid must cover the run (internal roads with a planned stop time): the wheel
+    /// covers at most v0·(stop − start) from vehicle.x0, plus its radius ahead.
+    fn check_grid_covers_run(&self, road: &RoadTable, start: f64) -> Result<(), String> {
+        let Some(stop) = self.stop_time else { return Ok(()) };
+        if road.env.is_none() || self.custom.is_some() {
+            return Ok(());
+        }
+        let need = self.p[V0] * (stop - start).max(0.0) + self.p[RW] + 1.0;
+        let have = road.grid.x_end() - self.p[X0];
+        if need > have {
+            return Err(format!(
+                "road.grid.length = {} m does not cover the run: at vehicle.speed0 = {:.2} km/h the wheel can travel {:.1} m                  in {} s; set road.grid.length >= {:.0} m",
+                self.p[GRID_LEN],
+                self.p[V0] * 3.6,
+                need - self.p[RW] - 1.0,
+                stop - start,
+                need.ceil()
+            ));
+        }
+        Ok(())
+    }
+
+    /// |F_T|/F_R (0 off the road): the grip the tyre engages.
+    pub fn grip_in_use(&self) -> f64 {
+        if self.out.e.fr > 0.0 {
+            self.out.e.ft.abs() / self.out.e.fr
+        } else {
+            0.0
+        }
+    }
+
+    /// The rolling radius the lock test uses: the MF's R_e, or R − ρ.
+    pub fn effective_radius(&self) -> f64 {
+        self.out.e.mf.map_or(self.d.ph.r - self.out.e.rho.max(0.0), |f| f.re)
+    }
+
+    /// ΩR_e < 0.05·V_x while V_x > 1 m/s.
+    pub fn wheel_locked(&self) -> bool {
+        let v = self.y[VX];
+        v > 1.0 && self.y[WK] * self.effective_radius() < 0.05 * v
+    }
+
     fn ratio_of(p: &[f64; NPF], pi: &[i32; NPI]) -> f64 {
         match pi[GEAR_I] {
             1 => GEAR_RATIOS[0],
@@ -936,7 +1060,9 @@ impl Mis2 {
 
     /// Recomputes the outputs at the current state and inputs.
     fn compute_outputs(&mut self) -> Result<(), String> {
-        let e = eval(&self.d.ph, &self.road, self.guess_x, &self.y, self.engine_torque, self.brake_torque);
+        let shape = self.current_shape();
+        let mf = self.d.mf.as_deref().zip(shape.as_ref());
+        let e = eval(&self.d.ph, &self.road, self.guess_x, &self.y, self.engine_torque, self.brake_torque, mf);
         let env = self.road.envelope_at(self.y[X]);
         self.guess_x = env.contact_x;
         self.out = Outputs {
@@ -945,7 +1071,18 @@ impl Mis2 {
             road_height: self.road.grid.height(self.y[X]),
             energy: energy(&self.d.ph, &self.y, e.rho),
         };
+        if self.d.mf.is_some() {
+            // Under the Magic Formula u is the transient slip's deflection, not a spring.
+            self.out.energy -= 0.5 * self.d.ph.kt * self.y[U] * self.y[U];
+        }
         Ok(())
+    }
+
+    /// The MF curve peaks at the current load and speed (None for the tangential spring).
+    fn current_shape(&self) -> Option<crate::tyre::transient::Shape> {
+        let t = self.d.mf.as_deref()?;
+        let e = eval(&self.d.ph, &self.road, self.guess_x, &self.y, 0.0, 0.0, None);
+        Some(t.shape(e.fr, self.y[VX]))
     }
 
     /// Static equilibrium at x (module documentation, "Start").
@@ -957,7 +1094,7 @@ impl Mis2 {
         let fy = |yk: f64| {
             let mut s = y;
             s[YK] = yk;
-            eval(ph, road, x, &s, 0.0, 0.0).fy
+            eval(ph, road, x, &s, 0.0, 0.0, None).fy
         };
         // F_y(yK) falls as yK rises; at y_e it is 0 (the undeformed wheel).
         let (mut lo, mut hi) = (ye - 2.0 * weight / ph.kr, ye);
@@ -987,9 +1124,13 @@ impl Mis2 {
         y[Y0] = y[YK];
         let v0 = self.p[V0];
         y[VX] = v0;
-        let e = eval(ph, road, x, &y, 0.0, 0.0);
+        let e = eval(ph, road, x, &y, 0.0, 0.0, None);
         // Rolling without slip: v_t = v_S·t − R φ̇K = 0, t = (n_y, −n_x).
         y[WK] = v0 * e.ny / ph.r;
+        if let Some(t) = &self.d.mf {
+            // Magic Formula: free rolling V_sx = V_x − Ω R_e = 0 at the static load.
+            y[WK] = v0 * e.ny / t.tyre.effective_rolling_radius(e.fr);
+        }
         y[WM] = ph.i * y[WK];
         Ok(y)
     }
@@ -1037,6 +1178,14 @@ impl Mis2 {
         } else {
             None
         };
+        r.f64s_into(&mut self.pm)?;
+        let mut built_pm = [0.0; NMF];
+        r.f64s_into(&mut built_pm)?;
+        self.mf_law = r.i32()?;
+        let built_law = r.i32()?;
+        self.tyre_file = r.str()?;
+        let built_file = r.str()?;
+        self.declutched = r.bool()?;
         if r.remaining() != 0 {
             return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
         }
@@ -1053,7 +1202,21 @@ impl Mis2 {
         };
         let mut ph = Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi));
         ph.mu *= scale;
-        self.d = Derived { p: built_p, pi: built_pi, cfg: built_cfg, ph, weight: (built_p[M0] + built_p[MK]) * G };
+        ph.declutched = self.declutched;
+        let mf = self
+            .build_mf(&built_pi, &built_pm, built_law, &built_file, scale)
+            .map_err(|e| format!("serialized state: cannot rebuild the tyre: {e}"))?;
+        self.d = Derived {
+            p: built_p,
+            pi: built_pi,
+            cfg: built_cfg,
+            ph,
+            weight: (built_p[M0] + built_p[MK]) * G,
+            mf,
+            pm: built_pm,
+            mf_law: built_law,
+            tyre_file: built_file,
+        };
         self.road = road;
         self.compute_outputs()
     }
@@ -1093,10 +1256,26 @@ impl Model for Mis2 {
             y: [0.0; NS],
             dirty: false,
             guess_x: 0.0,
-            d: Derived { p, pi, cfg: RoadConfig::default(), ph, weight: (p[M0] + p[MK]) * G },
+            d: Derived {
+                p,
+                pi,
+                cfg: RoadConfig::default(),
+                ph,
+                weight: (p[M0] + p[MK]) * G,
+                mf: None,
+                pm: mf_defaults(),
+                mf_law: 1,
+                tyre_file: String::new(),
+            },
             road: Arc::new(RoadTable::inputs(p[X0], p[RW], p[GRID_DX], 0.0)),
             custom: None,
             out: Outputs::default(),
+            pm: mf_defaults(),
+            mf_law: 1,
+            tyre_file: String::new(),
+            mf_shape: None,
+            declutched: false,
+            stop_time: None,
         };
         // The defaults are valid (a test checks it): the start is the
         // static equilibrium on a flat road.
@@ -1140,6 +1319,36 @@ impl Model for Mis2 {
         );
         // Every road.* parameter (road::source; the planar model reads the left track).
         add_parameters::<Self>(&mut t);
+        // The Magic Formula law's parameters (tyre.law = magicFormula; mis2/mf_contact.rs).
+        t.real_params(
+            &MF_PARAMS,
+            |m: &Self, k| m.pm[k],
+            |m, k, v| {
+                m.pm[k] = v;
+                m.dirty = true;
+            },
+        );
+        t.enumeration(
+            "tyre.mf.frictionLaw",
+            "Magic Formula law: grip law mu(V) of the road over the vehicle speed (sets the peak)",
+            &crate::vehicle::tyre_fmu::FRICTION_LAW,
+            |m: &Self, _| m.mf_law,
+        )
+        .parameter(crate::model::Variability::Fixed)
+        .start_int(1, |m: &mut Self, _, v| {
+            m.mf_law = v;
+            m.dirty = true;
+        });
+        t.string(
+            "tyre.file",
+            "Magic Formula law: tyre property file (.tir), relative to the FMU's resources folder or absolute; empty = the built-in truck tyre",
+            |m: &Self, _| m.tyre_file.clone(),
+        )
+        .parameter(crate::model::Variability::Fixed)
+        .start_str("", |m: &mut Self, _, v| {
+            m.tyre_file = v.to_string();
+            m.dirty = true;
+        });
         // Inputs.
         t.real("drive.engine.torque", "Engine torque M_engine on the engine inertia", "N.m", |m: &Self, _| {
             m.engine_torque
@@ -1205,21 +1414,34 @@ impl Model for Mis2 {
             ("tyre.FT", "N", "Tangential tyre force F_T (positive: the road pushes the wheel backwards)", |m, _| {
                 m.out.e.ft
             }),
-            ("tyre.contactMoment", "N.m", "Contact moment M_C = R*F_T on the wheel", |m, _| m.d.ph.r * m.out.e.ft),
+            ("tyre.contactMoment", "N.m", "Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)", |m, _| {
+                match m.out.e.mf {
+                    Some(f) => f.re * m.out.e.ft,
+                    None => m.d.ph.r * m.out.e.ft,
+                }
+            }),
             ("tyre.deflection", "m", "Radial deflection rho = R - |S - C|", |m, _| m.out.e.rho),
             ("tyre.tangentialDeflection", "m", "Tangential deflection u", |m, _| m.y[U]),
             ("tyre.slipVelocity", "m/s", "Slip velocity v_t of the rim point at C", |m, _| m.out.e.vt),
-            ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps)", |m, _| {
-                -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps)
+            ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)", |m, _| {
+                match m.out.e.mf {
+                    Some(f) => f.kappa,
+                    None => -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps),
+                }
             }),
             (
                 "tyre.frictionInUse",
                 "1",
-                "Friction coefficient in use: tyre.friction x the surface's friction scale mu_s",
-                |m, _| m.d.ph.mu,
+                "Friction coefficient in use: tyre.friction x the surface's friction scale mu_s (the MF's peak |F_x|/F_z under the Magic Formula)",
+                |m, _| match m.out.e.mf {
+                    Some(f) => f.grip_available,
+                    None => m.d.ph.mu,
+                },
             ),
-            ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill)", |m, _| {
-                if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
+            ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF's R_e under the Magic Formula)", |m, _| {
+                if let Some(f) = m.out.e.mf {
+                    f.re
+                } else if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
                     m.y[VX] / m.y[WK]
                 } else {
                     m.d.ph.r - m.out.e.rho.max(0.0)
@@ -1242,6 +1464,15 @@ impl Model for Mis2 {
             .depends_on(&[]);
         t.boolean("tyre.sliding", "The tangential force is at the friction limit", |m: &Self, _| m.out.e.sliding)
             .depends_on(&[]);
+        // Braking outputs (both laws).
+        t.real("tyre.gripInUse", "Engaged grip |F_T|/F_R (0 off the road)", "1", |m: &Self, _| m.grip_in_use())
+            .depends_on(&[]);
+        t.boolean(
+            "wheel.locked",
+            "Wheel locked: omega*R_e < 0.05*dx/dt while dx/dt > 1 m/s (R_e: the MF's, or R - rho)",
+            |m: &Self, _| m.wheel_locked(),
+        )
+        .depends_on(&[]);
         // Calculated parameters.
         let calc: [(&str, &str, &str, Get); 5] = [
             ("drive.ratioInUse", "1", "Overall gear ratio i in use", |m, _| m.d.ph.i),
@@ -1288,8 +1519,21 @@ impl Model for Mis2 {
         let mut ph = Phys::of(&self.p, ratio);
         let (road, scale) = self.build_road(&self.cfg)?;
         ph.mu *= scale;
+        ph.declutched = self.declutched;
+        let mf = self.build_mf(&self.pi, &self.pm, self.mf_law, &self.tyre_file, scale)?;
+        self.check_grid_covers_run(&road, start_time)?;
+        self.d = Derived {
+            p: self.p,
+            pi: self.pi,
+            cfg: self.cfg.clone(),
+            ph,
+            weight: (self.p[M0] + self.p[MK]) * G,
+            mf,
+            pm: self.pm,
+            mf_law: self.mf_law,
+            tyre_file: self.tyre_file.clone(),
+        };
         let y = self.equilibrium(&ph, &road, self.p[X0])?;
-        self.d = Derived { p: self.p, pi: self.pi, cfg: self.cfg.clone(), ph, weight: (self.p[M0] + self.p[MK]) * G };
         self.road = road;
         self.y = y;
         self.time = start_time;
@@ -1328,24 +1572,39 @@ impl Model for Mis2 {
         let dt = h / n as f64;
         let (te, tb) = (self.engine_torque, self.brake_torque);
         let ph = self.d.ph;
+        let shape = self.current_shape();
+        self.mf_shape = shape;
+        let mf = self.d.mf.as_deref().zip(shape.as_ref());
         let road = &*self.road;
         let guess = self.guess_x;
         for k in 0..n_do {
             let mut clamp = false;
             let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-                let e = eval(&ph, road, guess, y, te, tb);
+                let e = eval(&ph, road, guess, y, te, tb, mf);
                 clamp |= e.sliding || !e.in_contact;
                 *dy = e.dy;
             };
             rk4_step(&mut self.y, t + k as f64 * dt, dt, &mut f);
-            if clamp {
+            if let Some((tyre, sh)) = mf {
+                // Transient slip: u limited as in the tyre layer (mis2/mf_contact.rs).
+                let e = eval(&ph, road, guess, &self.y, te, tb, None);
+                let vx = self.y[VX] * e.ny - self.y[VYK] * e.nx;
+                tyre.limit(sh, e.fr, vx, self.y[WK], self.y[VX], &mut self.y[U]);
+            } else if clamp {
                 // Consistent clamp of u: |k_T u| <= mu F_R (u = 0 off the road).
-                let e = eval(&ph, road, guess, &self.y, te, tb);
+                let e = eval(&ph, road, guess, &self.y, te, tb, None);
                 let lim = if e.in_contact { ph.mu * e.fr / ph.kt } else { 0.0 };
                 self.y[U] = self.y[U].clamp(-lim, lim);
             }
         }
         let end = if limited { t + n_do as f64 * dt } else { t + h };
+        if self.d.mf.is_some() && self.road.env.is_some() && self.y[X] + self.d.ph.r > self.road.grid.x_end() {
+            return Err(format!(
+                "the wheel left the road grid at x = {:.3} m (t = {end} s): the grid ends at {:.3} m; raise road.grid.length",
+                self.y[X],
+                self.road.grid.x_end()
+            ));
+        }
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "the state became non-finite (state {i}) in the step from t = {t} s to {end} s; check the parameters and solver.step"
@@ -1393,6 +1652,13 @@ impl Model for Mis2 {
             }
             None => w.bool(false),
         }
+        w.f64s(&self.pm);
+        w.f64s(&self.d.pm);
+        w.i32(self.mf_law);
+        w.i32(self.d.mf_law);
+        w.str(&self.tyre_file);
+        w.str(&self.d.tyre_file);
+        w.bool(self.declutched);
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
@@ -1403,5 +1669,6 @@ impl Model for Mis2 {
     }
 }
 
+pub mod mf_contact;
 #[cfg(test)]
 mod tests;

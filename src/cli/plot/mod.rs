@@ -350,9 +350,9 @@ pub fn forces_png(r: &ClassResult, path: &Path) -> Result<()> {
 
 /// One panel of stacked charts over a shared x: each chart is (y-axis
 /// label, its series (name, values)).
-type Chart<'a> = (&'a str, Vec<(&'a str, Vec<f64>)>);
+pub type Chart<'a> = (&'a str, Vec<(&'a str, Vec<f64>)>);
 
-fn stacked_png(path: &Path, title: &str, x: &[f64], charts: &[Chart<'_>]) -> Result<()> {
+pub fn stacked_png(path: &Path, title: &str, x: &[f64], charts: &[Chart<'_>]) -> Result<()> {
     init_font();
     let h = 300 * charts.len() as u32 + 40;
     let root = BitMapBackend::new(path, (1200, h)).into_drawing_area();
