@@ -755,7 +755,7 @@ fn energy(ph: &Phys, y: &[f64; NS], rho: f64) -> f64 {
         + 0.5 * ph.k0 * s * s
         + if rho > 0.0 { 0.5 * ph.kr * rho * rho } else { 0.0 }
         + 0.5 * ph.kt * y[U] * y[U]
-        + 0.5 * ph.kd * tw * tw;
+        + if ph.declutched { 0.0 } else { 0.5 * ph.kd * tw * tw };
     ke + pe
 }
 
