@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{9a69e93f-145e-7897-0f38-b6fadf1f704c}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{a23ff8a0-51a5-973e-dcd9-361b73e71010}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -55,6 +55,10 @@
     <Unit name="1">
       <BaseUnit/>
     </Unit>
+    <Unit name="s/m">
+      <BaseUnit m="-1" s="1"/>
+      <DisplayUnit name="h/km" factor="0.2777777777777778"/>
+    </Unit>
     <Unit name="1/m">
       <BaseUnit m="-1"/>
     </Unit>
@@ -75,7 +79,8 @@
     </SimpleType>
     <SimpleType name="TyreLaw" description="Longitudinal tyre law">
       <Enumeration>
-        <Item name="tangentialSpring" value="1" description="Tangential spring-damper k_T, b_T with the friction limit mu*F_R (Misun); the Magic Formula is to come"/>
+        <Item name="tangentialSpring" value="1" description="Tangential spring-damper k_T, b_T with the friction limit mu*F_R (Misun)"/>
+        <Item name="magicFormula" value="2" description="Magic Formula longitudinal force with transient slip (tyre.file, tyre.mf.*; F_z = F_R, the road&apos;s mu_s and the friction law set the grip)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Integrator" description="Fixed-step integration method">
@@ -135,6 +140,15 @@
         <Item name="F" value="7" description="ISO 8608 class F"/>
         <Item name="G" value="8" description="ISO 8608 class G"/>
         <Item name="H" value="9" description="ISO 8608 class H"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="FrictionLaw" description="Grip law mu(V) of the road over the wheel-centre speed V (sets the Magic Formula&apos;s peak)">
+      <Enumeration>
+        <Item name="constant" value="1" description="The tyre file as it is: lambda_mu = mu_s"/>
+        <Item name="lammHerring" value="2" description="Lamm-Herring, wet road, medium tread: 0.214 (V/100)^2 - 0.64 (V/100) + 0.615"/>
+        <Item name="stribeck" value="3" description="Stribeck: mu0 exp(-(V/V_s)^a) + gamma V"/>
+        <Item name="stribeckSimplified" value="4" description="Simplified Stribeck: mu0 exp(-V/V_s)"/>
+        <Item name="texture" value="5" description="Simplified Stribeck with V_s = 117 MPD^a kappa^0.9 from the road texture (MPD in mm)"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -397,185 +411,220 @@
       <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="drive.engine.torque" valueReference="62" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="tyre.mf.mu0" valueReference="62" description="Magic Formula law: grip mu0 at zero speed (stribeck, stribeckSimplified, texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.7" min="0.01" max="3.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="brake.torque" valueReference="63" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0" min="0.0"/>
+    <ScalarVariable name="tyre.mf.vs" valueReference="63" description="Magic Formula law: Stribeck speed V_s (stribeck, stribeckSimplified)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" start="22.22222222222222" min="0.01"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="road.z" valueReference="64" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="tyre.mf.a" valueReference="64" description="Magic Formula law: exponent a (stribeck: of V/V_s; texture: of MPD in mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="vehicle.x" valueReference="65" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.mf.gamma" valueReference="65" description="Magic Formula law: linear coefficient gamma of the Stribeck law" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" displayUnit="h/km" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="vehicle.speed" valueReference="66" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="tyre.mf.mpd" valueReference="66" description="Magic Formula law: mean profile depth MPD of the road texture (texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.001" min="1e-5" max="0.01"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="vehicle.ax" valueReference="67" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="tyre.mf.slip" valueReference="67" description="Magic Formula law: slip kappa of V_s = 117 MPD^a kappa^0.9 (texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3" min="0.001" max="0.999"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="body.y" valueReference="68" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.mf.lowSpeedDampingRatio" valueReference="68" description="Magic Formula law: damping ratio zeta of the low-speed damping below VXLOW" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="body.ay" valueReference="69" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="tyre.mf.frictionLaw" valueReference="69" description="Magic Formula law: grip law mu(V) of the road over the vehicle speed (sets the peak)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionLaw" start="1"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="wheel.y" valueReference="70" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.file" valueReference="70" description="Magic Formula law: tyre property file (.tir), relative to the FMU&apos;s resources folder or absolute; empty = the built-in truck tyre" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="wheel.angle" valueReference="71" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="drive.engine.torque" valueReference="71" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="wheel.speed" valueReference="72" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="brake.torque" valueReference="72" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="drive.engine.angle" valueReference="73" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="road.z" valueReference="73" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="drive.engine.speed" valueReference="74" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="vehicle.x" valueReference="74" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="road.height" valueReference="75" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="vehicle.speed" valueReference="75" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="road.envelope" valueReference="76" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="vehicle.ax" valueReference="76" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="road.contactArm" valueReference="77" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="77" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="road.contactAngle" valueReference="78" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.ay" valueReference="78" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="road.previewX" valueReference="79" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.y" valueReference="79" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.contactX" valueReference="80" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel.angle" valueReference="80" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.contactY" valueReference="81" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="wheel.speed" valueReference="81" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.Fx" valueReference="82" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="drive.engine.angle" valueReference="82" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="tyre.Fy" valueReference="83" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="drive.engine.speed" valueReference="83" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.FR" valueReference="84" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 86 -->
-    <ScalarVariable name="tyre.FT" valueReference="85" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="tyre.contactMoment" valueReference="86" description="Contact moment M_C = R*F_T on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="tyre.deflection" valueReference="87" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height" valueReference="84" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="road.envelope" valueReference="85" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="road.contactArm" valueReference="86" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="road.contactAngle" valueReference="87" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="tyre.tangentialDeflection" valueReference="88" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.previewX" valueReference="88" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="tyre.slipVelocity" valueReference="89" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="tyre.slip" valueReference="90" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="tyre.frictionInUse" valueReference="91" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="tyre.rollingRadius" valueReference="92" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.contactX" valueReference="89" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="tyre.contactY" valueReference="90" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="tyre.Fx" valueReference="91" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="tyre.Fy" valueReference="92" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="drive.halfAxle.torque" valueReference="93" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tyre.FR" valueReference="93" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="drive.clutch.torque" valueReference="94" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tyre.FT" valueReference="94" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="95" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tyre.contactMoment" valueReference="95" description="Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="energy.total" valueReference="96" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="tyre.deflection" valueReference="96" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="tyre.inContact" valueReference="97" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.tangentialDeflection" valueReference="97" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="tyre.sliding" valueReference="98" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.slipVelocity" valueReference="98" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="drive.ratioInUse" valueReference="99" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.slip" valueReference="99" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="drive.stiffness" valueReference="100" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.m/rad"/>
+    <ScalarVariable name="tyre.frictionInUse" valueReference="100" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s (the MF&apos;s peak |F_x|/F_z under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="drive.damping" valueReference="101" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N.m.s/rad"/>
-    </ScalarVariable>
-    <!-- index 103 -->
-    <ScalarVariable name="suspension.freeLength" valueReference="102" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.rollingRadius" valueReference="101" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF&apos;s R_e under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="drive.halfAxle.torque" valueReference="102" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="tyre.staticLoad" valueReference="103" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="drive.clutch.torque" valueReference="103" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="104" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="energy.total" valueReference="105" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="tyre.inContact" valueReference="106" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="tyre.sliding" valueReference="107" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="tyre.gripInUse" valueReference="108" description="Engaged grip |F_T|/F_R (0 off the road)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="wheel.locked" valueReference="109" description="Wheel locked: omega*R_e &lt; 0.05*dx/dt while dx/dt &gt; 1 m/s (R_e: the MF&apos;s, or R - rho)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="drive.ratioInUse" valueReference="110" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="drive.stiffness" valueReference="111" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="drive.damping" valueReference="112" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="suspension.freeLength" valueReference="113" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="tyre.staticLoad" valueReference="114" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
-      <Unknown index="71" dependencies=""/>
-      <Unknown index="72" dependencies=""/>
-      <Unknown index="73" dependencies=""/>
-      <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
@@ -601,17 +650,19 @@
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="71"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
       <Unknown index="75"/>
       <Unknown index="76"/>
       <Unknown index="77"/>
@@ -642,6 +693,17 @@
       <Unknown index="102"/>
       <Unknown index="103"/>
       <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
