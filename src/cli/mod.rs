@@ -28,6 +28,7 @@
 use anyhow::Result;
 use clap::{Parser, Subcommand};
 
+pub mod braking;
 pub mod cosim;
 pub mod demo;
 pub mod fmu;
@@ -73,6 +74,8 @@ pub enum Cmd {
     Obstacle(obstacle::ObstacleArgs),
     /// Tyre forces from a .tir file (Magic Formula MF 5.2 / PAC2002): eval, curves, check
     Tyre(tyre::TyreArgs),
+    /// Braking on uneven roads: Mis2 with the Magic Formula tyre (docs/braking.md); --compare: the grip source's matrix and the inverted Stribeck study
+    Braking(braking::BrakingArgs),
     /// Tyre–road friction laws μ(V) (Lamm–Herring, Stribeck, texture); --compare: the grip source's Fig. 27; --fit: the inverted Stribeck fit
     Friction(friction::FrictionArgs),
     /// Parameter sweep on all cores: an FMU or a study over a grid, cases and seeds, statistics per run (docs/sweep.md)
@@ -96,5 +99,6 @@ pub fn run(args: Args) -> Result<()> {
         Cmd::Friction(a) => friction::run(&a),
         Cmd::Sweep(a) => sweep::run(&a),
         Cmd::Track(a) => track::run(&a),
+        Cmd::Braking(a) => braking::run(&a),
     }
 }
