@@ -285,6 +285,9 @@ pub struct RealParam {
     pub max: Option<f64>,
     /// Display unit (e.g. km/h for a speed in m/s).
     pub display: Option<&'static str>,
+    /// `Fixed` (the default) or `Tunable`: a tunable parameter may be set while stepping and
+    /// takes effect at the next fmi2DoStep (docs/fmu.md, "Tunable parameters").
+    pub variability: Variability,
 }
 
 /// The lower bound of a [`RealParam`] row: inclusive `Min`, or none.
@@ -319,7 +322,7 @@ impl RealParam {
         min: Option<f64>,
         text: &'static str,
     ) -> Self {
-        RealParam { name, unit, text, default, min, max: None, display: None }
+        RealParam { name, unit, text, default, min, max: None, display: None, variability: Variability::Fixed }
     }
 
     /// `v` is finite and within the row's bounds; the message names the parameter, the value,
@@ -370,11 +373,11 @@ impl<M> Table<M> {
         (self.vars.len() - 1) as u32
     }
 
-    /// The fixed Real parameters `rows`, row k read and written by `get(m, k)` / `set(m, k, v)`,
-    /// in order, with the rows' bounds and display units.
+    /// The Real parameters `rows` (each fixed or tunable as its row says), row k read and
+    /// written by `get(m, k)` / `set(m, k, v)`, in order, with the rows' bounds and display units.
     pub fn real_params(&mut self, rows: &[RealParam], get: GetReal<M>, set: SetReal<M>) {
         for (k, d) in rows.iter().enumerate() {
-            let mut b = self.real(d.name, d.text, d.unit, get).parameter(Variability::Fixed, d.default, set).arg(k);
+            let mut b = self.real(d.name, d.text, d.unit, get).parameter(d.variability, d.default, set).arg(k);
             if let Some(lo) = d.min {
                 b = b.min(lo);
             }
@@ -644,6 +647,12 @@ impl<'a, M> RealBuilder<'a, M> {
         v.causality = Causality::CalculatedParameter;
         v.variability = Variability::Fixed;
         v.initial = Some(Initial::Calculated);
+        self
+    }
+    /// Variability tunable: for a calculated parameter that depends on a tunable parameter
+    /// (it changes when that one takes effect, at the next fmi2DoStep).
+    pub fn tunable(mut self) -> Self {
+        self.var().variability = Variability::Tunable;
         self
     }
     pub fn min(mut self, m: f64) -> Self {

@@ -315,6 +315,9 @@ struct Derived {
     offset: [f64; 6],
     /// g·Σ masses [N].
     weight: f64,
+    /// The static equilibrium r_s under gravity (K r_s = f_g), measured from the unloaded
+    /// springs on a level road at height 0: the reference the state r is measured from.
+    rs: [f64; 9],
 }
 
 impl Derived {
@@ -345,7 +348,7 @@ impl Derived {
         let [a, b, c, _, _] = p.geom;
         let offset = [0.0, 0.0, a + b - c, a + b + c, a + b - c, a + b + c];
         let weight = G * (m[0] + m[3] + m[4] + m[5] + m[7]);
-        Ok(Derived { p: *p, minv, fz0, offset, weight })
+        Ok(Derived { p: *p, minv, fz0, offset, weight, rs: std::array::from_fn(|i| rs[i]) })
     }
 }
 
@@ -440,6 +443,18 @@ fn tyre_road(road: &BuiltRoad, offset: &[f64; 6], x_front: f64, v: f64) -> ([f64
     (u, ud)
 }
 
+/// The external road over a communication step from t (`road.source = inputs`): the road
+/// under tyre j is the ramp U_j(τ) = U_j + U̇_j·(τ − t) through the `road.<tyre>.z` input
+/// U_j with the `road.<tyre>.zdot` input U̇_j as its slope, and U̇_j enters the tyre damper
+/// (ė = Aᵀṙ − U̇; docs/tatra815.md, "Road input"). A first-order hold: a road source that
+/// gives the exact height and rate at each communication point is then followed to O(h²)
+/// in U and O(h) in U̇, where holding U would leave an O(h) error in the spring. With
+/// U̇ = 0 (the start value) the road is held, as before the rate inputs existed.
+#[inline(always)]
+fn road_ramp(road: &[f64; 6], rate: &[f64; 6], since: f64) -> [f64; 6] {
+    std::array::from_fn(|j| road[j] + rate[j] * since)
+}
+
 /// Modal analysis result (undamped, docs/tatra815.md, "Modal analysis").
 #[derive(Clone, Debug)]
 pub struct Modal {
@@ -468,9 +483,10 @@ pub struct Tatra815 {
     /// and the configuration it was built from (rebuilt only when that changes).
     built: Option<(RoadConfig, Arc<BuiltRoad>)>,
     // --- inputs and outputs exchanged every step: `io[ROAD + j]` the road
-    // height under tyre j, `io[FORCE + j]` its compressive load (the
-    // model's slot array, see `Model::slots`)
-    io: [f64; 12],
+    // height under tyre j, `io[FORCE + j]` its compressive load, `io[RATE + j]`
+    // the road's vertical velocity under tyre j (the model's slot array, see
+    // `Model::slots`)
+    io: [f64; 18],
     speed: f64,
     // --- state
     time: f64,
@@ -478,6 +494,10 @@ pub struct Tatra815 {
     x_front: f64,
     /// A parameter was set since the derived data were built.
     dirty: bool,
+    /// A tunable parameter (a mass, a stiffness, a damper) was set while
+    /// stepping: [`Tatra815::rebuild_derived`] applies it at the start of the
+    /// next step.
+    retune: bool,
     // --- derived
     d: Derived,
     // --- outputs at the current state (and the forces in `io`)
@@ -491,23 +511,36 @@ impl Default for Tatra815 {
     }
 }
 
-/// Offsets in the slot array `io`: road heights, tyre loads.
+/// Offsets in the slot array `io`: road heights, tyre loads, road rates.
 const ROAD: usize = 0;
 const FORCE: usize = 6;
+const RATE: usize = 12;
 
 impl Tatra815 {
     fn road_inputs(&self) -> &[f64; 6] {
-        self.io.first_chunk().expect("io holds 12 values")
+        self.io.first_chunk().expect("io holds 18 values")
     }
     fn road_inputs_mut(&mut self) -> &mut [f64; 6] {
-        self.io.first_chunk_mut().expect("io holds 12 values")
+        self.io.first_chunk_mut().expect("io holds 18 values")
     }
     fn force_mut(&mut self) -> &mut [f64; 6] {
-        self.io.last_chunk_mut().expect("io holds 12 values")
+        (&mut self.io[FORCE..FORCE + 6]).try_into().expect("io holds 18 values")
+    }
+    fn rate_inputs(&self) -> &[f64; 6] {
+        self.io.last_chunk().expect("io holds 18 values")
+    }
+    fn rate_inputs_mut(&mut self) -> &mut [f64; 6] {
+        self.io.last_chunk_mut().expect("io holds 18 values")
     }
     /// Sets the six road heights under the tyres [m] (tyre order of [`TYRES`]).
     pub fn set_road(&mut self, z: [f64; 6]) {
         *self.road_inputs_mut() = z;
+    }
+    /// Sets the six road rates U̇ under the tyres [m/s] (the `road.<tyre>.zdot` inputs, tyre
+    /// order of [`TYRES`]): over the next step the road under tyre j is the ramp
+    /// U_j(τ) = U_j + U̇_j·(τ − t) (see [`road_ramp`]).
+    pub fn set_road_rate(&mut self, zdot: [f64; 6]) {
+        *self.rate_inputs_mut() = zdot;
     }
     /// Sets the forward speed [m/s].
     pub fn set_speed(&mut self, v: f64) {
@@ -515,7 +548,7 @@ impl Tatra815 {
     }
     /// Compressive tyre loads F_j [N] at the current state.
     pub fn tyre_forces(&self) -> [f64; 6] {
-        *self.io.last_chunk().expect("io holds 12 values")
+        std::array::from_fn(|j| self.io[FORCE + j])
     }
     /// Static tyre loads F_j,static [N].
     pub fn static_loads(&self) -> [f64; 6] {
@@ -561,7 +594,7 @@ impl Tatra815 {
     /// [`Model::initialize`] does this itself on the road under the tyres
     /// at X(0), and `z` must be those heights.
     pub fn settle_on_road(&mut self, z: [f64; 6]) -> Result<(), String> {
-        if self.dirty {
+        if self.dirty || self.retune {
             return Err("parameters were changed after initialize(): call initialize() before settle_on_road()".into());
         }
         if z.iter().all(|v| v.is_finite()) {
@@ -619,13 +652,14 @@ impl Tatra815 {
     }
 
     /// Recomputes forces, lift-off and accelerations at the current state
-    /// and inputs (or the internal road at the current tyre positions).
-    fn compute_outputs(&mut self) {
+    /// and inputs (or the internal road at the current tyre positions); `since` is the time
+    /// [s] since the road inputs were set (the end of their ramp, [`road_ramp`]).
+    fn compute_outputs_at(&mut self, since: f64) {
         let mut dy = [0.0; NS];
         let mut s = [0.0; 10];
         let (u, ud) = match &self.built {
             Some((_, road)) => tyre_road(road, &self.d.offset, self.x_front, self.speed),
-            None => (*self.road_inputs(), [0.0; 6]),
+            None => (road_ramp(self.road_inputs(), self.rate_inputs(), since), *self.rate_inputs()),
         };
         rhs(&self.d, &u, &ud, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
         let fz0 = self.d.fz0;
@@ -633,6 +667,33 @@ impl Tatra815 {
             *f = fz0[t] - s[t + 4];
         }
         self.acc.copy_from_slice(&dy[9..18]);
+    }
+
+    /// [`Tatra815::compute_outputs_at`] right after the inputs were set.
+    fn compute_outputs(&mut self) {
+        self.compute_outputs_at(0.0);
+    }
+
+    /// Applies the tunable parameters set while stepping (masses and inertias, stiffnesses,
+    /// dampers: `body.mass` as a payload change) at the start of the next step, and is the one
+    /// place that rebuilds what is derived from the parameters ([`Derived`]: M⁻¹, the static
+    /// loads, the static equilibrium r_s).
+    ///
+    /// Semantics: the physical positions and velocities are kept. The state r is measured from
+    /// the static equilibrium r_s (K r_s = f_g), so the absolute displacement from the unloaded
+    /// springs, q = r_s + r, is what must not jump: r' = r + r_s − r_s', ṙ' = ṙ. The spring
+    /// forces k'∘(Aᵀq − U) are then continuous where k is unchanged, and the vehicle moves
+    /// from where it was towards its new equilibrium (a payload put on the body sinks it;
+    /// energy enters as the work of the added weight). The new reference is reported by the
+    /// calculated parameters `<dof>.static` (r_s'), `tyre.<tyre>.Fz0` and `vehicle.weight`.
+    fn rebuild_derived(&mut self) -> Result<(), String> {
+        let d = Derived::build(&self.p)?;
+        for i in 0..9 {
+            self.y[i] += self.d.rs[i] - d.rs[i];
+        }
+        self.d = d;
+        self.retune = false;
+        Ok(())
     }
 
     /// Undamped modal analysis of (K, M) (docs/tatra815.md, "Modal analysis").
@@ -757,6 +818,8 @@ impl Tatra815 {
         r.f64s_into(&mut self.y)?;
         self.x_front = r.f64()?;
         self.dirty = r.bool()?;
+        self.retune = r.bool()?;
+        r.f64s_into(self.rate_inputs_mut())?;
         r.f64s_into(self.force_mut())?;
         r.bools_into(&mut self.lift)?;
         r.f64s_into(&mut self.acc)?;
@@ -829,7 +892,7 @@ impl Model for Tatra815 {
     const IDENTIFIER: &'static str = "Tatra815";
     const DESCRIPTION: &'static str =
         "Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre";
-    const VERSION: &'static str = "1.1";
+    const VERSION: &'static str = "1.2";
 
     fn new(ctx: &Context) -> Self {
         let p = Params::default();
@@ -844,12 +907,13 @@ impl Model for Tatra815 {
             integrator: 1,
             resource_dir: ctx.resource_dir.clone(),
             built: None,
-            io: [0.0; 12],
+            io: [0.0; 18],
             speed: 10.0,
             time: 0.0,
             y: [0.0; NS],
             x_front: 4.87,
             dirty: false,
+            retune: false,
             lift: [false; 6],
             acc: [0.0; 9],
             d,
@@ -860,7 +924,7 @@ impl Model for Tatra815 {
 
     fn table() -> Table<Self> {
         let mut t: Table<Self> = Table::new();
-        use Variability::Fixed;
+        use Variability::{Fixed, Tunable};
         let def = Params::default();
         // Masses and inertias (docs/tatra815.md, "Parameters and defaults"), in the order of the public contract.
         let mass_rows: [(usize, &str, &str); 9] = [
@@ -874,11 +938,13 @@ impl Model for Tatra815 {
             (6, "kg.m2", "Right bogie pitch inertia I_y4"),
             (8, "kg.m2", "Left bogie pitch inertia I_y5"),
         ];
+        // Masses, stiffnesses and dampers are tunable ([`Tatra815::rebuild_derived`] says how
+        // a change while stepping takes effect); geometry and the rest stay fixed.
         for (i, unit, text) in mass_rows {
             t.real(MASS_NAMES[i], text, unit, |m: &Self, i| m.p.mass[i])
-                .parameter(Fixed, def.mass[i], |m, i, v| {
+                .parameter(Tunable, def.mass[i], |m, i, v| {
                     m.p.mass[i] = v;
-                    m.mark();
+                    m.retune = true;
                 })
                 .min(if unit == "kg" { MIN_MASS } else { MIN_INERTIA })
                 .arg(i);
@@ -909,9 +975,9 @@ impl Model for Tatra815 {
                     "N/m",
                     |m: &Self, j| m.p.k[j],
                 )
-                .parameter(Fixed, def.k[j], |m, j, v| {
+                .parameter(Tunable, def.k[j], |m, j, v| {
                     m.p.k[j] = v;
-                    m.mark();
+                    m.retune = true;
                 })
                 .min(MIN_STIFFNESS)
                 .arg(j);
@@ -924,9 +990,9 @@ impl Model for Tatra815 {
                     "N.s/m",
                     |m: &Self, j| m.p.c[j],
                 )
-                .parameter(Fixed, def.c[j], |m, j, v| {
+                .parameter(Tunable, def.c[j], |m, j, v| {
                     m.p.c[j] = v;
-                    m.mark();
+                    m.retune = true;
                 })
                 .non_negative()
                 .arg(j);
@@ -984,6 +1050,20 @@ impl Model for Tatra815 {
             )
             .input_slot(0.0);
         }
+        for j in 0..6 {
+            t.real_slot(
+                format!("road.{}.zdot", TYRES[j]),
+                format!(
+                    "Road vertical velocity dU{}/dt under the {} (used with road.source = inputs): over the step the road is the ramp road.{}.z + zdot*(t - t_step) and zdot enters the tyre damper",
+                    j + 5,
+                    TYRE_TEXT[j],
+                    TYRES[j]
+                ),
+                "m/s",
+                RATE + j,
+            )
+            .input_slot(0.0);
+        }
         t.real("vehicle.speed", "Forward speed v (dX/dt of the front axle)", "m/s", |m: &Self, _| m.speed)
             .input(10.0, |m, _, v| m.speed = v)
             .display_unit("km/h")
@@ -997,7 +1077,7 @@ impl Model for Tatra815 {
                 "N",
                 FORCE + j,
             )
-            .depends_on(&[&format!("road.{}.z", TYRES[j])]);
+            .depends_on(&[&format!("road.{}.z", TYRES[j]), &format!("road.{}.zdot", TYRES[j])]);
         }
         for j in 0..6 {
             t.real(
@@ -1015,13 +1095,13 @@ impl Model for Tatra815 {
                 format!("The {} has left the road (F{} = 0)", TYRE_TEXT[j], j + 5),
                 |m: &Self, j| m.lift[j],
             )
-            .depends_on(&[&format!("road.{}.z", TYRES[j])])
+            .depends_on(&[&format!("road.{}.z", TYRES[j]), &format!("road.{}.zdot", TYRES[j])])
             .arg(j);
         }
         for i in 0..9 {
             t.real(DOF_NAMES[i].0, DOF_TEXT[i], DOF_NAMES[i].1, |m: &Self, i| m.y[i]).depends_on(&[]).arg(i);
         }
-        let roads: Vec<String> = TYRES.iter().map(|n| format!("road.{n}.z")).collect();
+        let roads: Vec<String> = TYRES.iter().flat_map(|n| [format!("road.{n}.z"), format!("road.{n}.zdot")]).collect();
         let roads: Vec<&str> = roads.iter().map(|s| s.as_str()).collect();
         t.real("body.az", "Body vertical acceleration (second derivative of r1)", "m/s2", |m: &Self, _| m.acc[0])
             .depends_on(&roads);
@@ -1035,15 +1115,38 @@ impl Model for Tatra815 {
                 |m: &Self, j| m.d.fz0[j],
             )
             .calculated_parameter()
+            .tunable()
             .arg(j);
         }
         t.real("vehicle.weight", "Total weight g*(m1 + m2 + m3 + m4 + m5)", "N", |m: &Self, _| m.d.weight)
-            .calculated_parameter();
+            .calculated_parameter()
+            .tunable();
+        for i in 0..9 {
+            t.real(
+                format!("{}.static", DOF_NAMES[i].0),
+                format!(
+                    "Static equilibrium r_s{} under gravity from the unloaded springs on a level road: the reference {} is measured from (it moves when a mass or stiffness is tuned)",
+                    i + 1,
+                    DOF_NAMES[i].0
+                ),
+                DOF_NAMES[i].1,
+                |m: &Self, i| m.d.rs[i],
+            )
+            .calculated_parameter()
+            .tunable()
+            .arg(i);
+        }
         t
     }
 
     fn default_experiment() -> DefaultExperiment {
         DefaultExperiment { start: 0.0, stop: 10.0, step: 1e-3 }
+    }
+
+    /// A mass, stiffness or damper set while stepping: checked now (the static equilibrium
+    /// must exist and load every tyre), applied at the next step ([`Tatra815::rebuild_derived`]).
+    fn tunable_changed(&mut self) -> Result<(), String> {
+        Derived::build(&self.p).map(|_| ())
     }
 
     /// The tyre forces, lift-off flags and accelerations depend directly on
@@ -1065,6 +1168,7 @@ impl Model for Tatra815 {
         }
         self.d = d;
         self.dirty = false;
+        self.retune = false;
         self.time = start_time;
         self.y = [0.0; NS];
         self.x_front = self.x0;
@@ -1088,6 +1192,9 @@ impl Model for Tatra815 {
         }
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("communication step size h = {h} s must be > 0"));
+        }
+        if self.retune {
+            self.rebuild_derived()?;
         }
         let need = (h / self.step - 1e-9).ceil().max(1.0);
         if need.is_nan() || need >= 1e15 {
@@ -1120,12 +1227,24 @@ impl Model for Tatra815 {
                 rk4_step(&mut self.y, ti, dt, &mut f);
                 self.x_front += dx;
             }
-        } else {
+        } else if *self.rate_inputs() == [0.0; 6] {
             let road = *self.road_inputs();
             let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
                 let mut s = [0.0; 10];
                 let mut lift = [false; 6];
                 rhs(d, &road, &[0.0; 6], bilateral, y, dy, &mut s, &mut lift);
+            };
+            for i in 0..n_do {
+                rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
+                self.x_front += dx;
+            }
+        } else {
+            // The road rates given: the ramp of [`road_ramp`] from t.
+            let (road, rate) = (*self.road_inputs(), *self.rate_inputs());
+            let mut f = |tau: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
+                let mut s = [0.0; 10];
+                let mut lift = [false; 6];
+                rhs(d, &road_ramp(&road, &rate, tau - t), &rate, bilateral, y, dy, &mut s, &mut lift);
             };
             for i in 0..n_do {
                 rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
@@ -1139,7 +1258,7 @@ impl Model for Tatra815 {
             ));
         }
         self.time = end;
-        self.compute_outputs();
+        self.compute_outputs_at(end - t);
         if limited {
             Ok(StepOutcome::Discard {
                 last_time: end,
@@ -1184,7 +1303,9 @@ impl Model for Tatra815 {
         w.f64s(&self.y);
         w.f64(self.x_front);
         w.bool(self.dirty);
-        w.f64s(&self.io[FORCE..]);
+        w.bool(self.retune);
+        w.f64s(self.rate_inputs());
+        w.f64s(&self.io[FORCE..FORCE + 6]);
         w.bools(&self.lift);
         w.f64s(&self.acc);
     }

@@ -444,15 +444,15 @@ fn max_sub_steps_discards_and_substeps_land_on_grid() {
         m.do_step(i as f64 * 0.1, 0.1).unwrap();
     }
     assert!((m.x_front - (4.87 + 12.5 * 0.3)).abs() < 1e-12);
-    // Stepping with changed, un-initialized parameters is refused.
+    // Stepping with changed, un-initialized fixed parameters is refused.
     let table = Tatra815::table();
-    let (_, v) = table.by_name("body.mass").unwrap();
+    let (_, v) = table.by_name("geometry.a").unwrap();
     if let Kind::Real { set: Some(set), .. } = v.kind {
-        set(&mut m, v.arg, 20_000.0);
+        set(&mut m, v.arg, 3.0);
     }
     assert!(m.do_step(0.3, 0.1).is_err());
     init(&mut m);
-    assert_eq!(m.p.mass[0], 20_000.0);
+    assert_eq!(m.p.geom[0], 3.0);
 }
 
 #[test]
@@ -569,4 +569,160 @@ fn table_is_consistent() {
             assert_eq!(get(&m, v.arg), s, "{}", v.name);
         }
     }
+}
+
+/// Tatra815 with `road.source = inputs` fed at every communication step by a test-side road
+/// source — the exact class-C road that `road.source = iso8608` builds inside the model, and
+/// its rate U̇_j = v·∂z/∂x at each tyre — against the internal road: the RMS over 10 s of the
+/// difference of each tyre force, relative to that force's dynamic RMS (F − F_static).
+/// With `rates = false` the zdot inputs stay 0 (the road held, as before they existed).
+fn external_vs_internal(h: f64, rates: Rate, n_max: f64) -> [f64; 6] {
+    let t = Tatra815::table();
+    let mut int = Tatra815::default();
+    t.set_choice(&mut int, "road.source", "iso8608").unwrap();
+    t.set_real(&mut int, "road.iso.nMax", n_max).unwrap();
+    init(&mut int);
+    let road = int.built_road().unwrap().clone();
+    let mut ext = Tatra815::default();
+    init(&mut ext);
+    ext.settle_on_road(int.road_under_tyres()).unwrap();
+    let v = ext.speed;
+    let n = (10.0 / h).round() as usize;
+    let (mut d2, mut f2) = ([0.0; 6], [0.0; 6]);
+    for k in 0..n {
+        let tk = k as f64 * h;
+        let x = ext.tyre_positions();
+        let zs: [(f64, f64); 6] = std::array::from_fn(|j| road.z_slope(TYRE_TRACK[j], x[j]));
+        ext.set_road(zs.map(|(z, _)| z));
+        ext.set_road_rate(std::array::from_fn(|j| match rates {
+            Rate::None => 0.0,
+            Rate::Start => v * zs[j].1,
+        }));
+        assert_eq!(ext.do_step(tk, h).unwrap(), StepOutcome::Done);
+        assert_eq!(int.do_step(tk, h).unwrap(), StepOutcome::Done);
+        let (fe, fi, f0) = (ext.tyre_forces(), int.tyre_forces(), int.static_loads());
+        for j in 0..6 {
+            d2[j] += (fe[j] - fi[j]).powi(2);
+            f2[j] += (fi[j] - f0[j]).powi(2);
+        }
+    }
+    std::array::from_fn(|j| (d2[j] / f2[j]).sqrt())
+}
+
+/// What the test-side road source gives as `road.<tyre>.zdot`.
+#[derive(Clone, Copy, Debug)]
+enum Rate {
+    /// Nothing (0): the road held over the step.
+    None,
+    /// The road's rate v·∂z/∂x at the tyre at the communication point.
+    Start,
+}
+
+/// The class-C road of ISO 8608 within the standard's band (n ≤ 2.83 cycle/m, `road.iso.nMax`)
+/// fed with its rate: within 5 % of each tyre force's dynamic RMS at 1 ms and better at
+/// 0.5 ms, where the held road is off by 16 % (front). Measured (this test prints it): held
+/// 16/9.5 % (front/rear) at 1 ms; with the rate 3.2/1.2 % at 2 ms, 1.3/0.47 % at 1 ms,
+/// 0.78/0.22 % at 0.5 ms. (The full-band road of the default grid, slopes white up to 50 cycle/m,
+/// i.e. 500 Hz at 10 m/s, cannot be followed by any input sampled at 1 ms: 50/14 % at 1 ms.)
+#[test]
+fn road_rate_inputs_reproduce_the_internal_road() {
+    const ISO_BAND: f64 = 2.83;
+    let held = external_vs_internal(1e-3, Rate::None, ISO_BAND);
+    let e: Vec<[f64; 6]> = [2e-3, 1e-3, 5e-4].iter().map(|&h| external_vs_internal(h, Rate::Start, ISO_BAND)).collect();
+    println!("zdot = 0, h = 1 ms: difference / dynamic RMS per tyre {held:.4?}");
+    for (h, e) in [2.0, 1.0, 0.5].iter().zip(&e) {
+        println!("zdot given, h = {h} ms: difference / dynamic RMS per tyre {e:.5?}");
+    }
+    let full = external_vs_internal(1e-3, Rate::Start, 0.0);
+    println!("full band (road.iso.nMax = 0), zdot given, h = 1 ms: {full:.4?}");
+    // Without the rate the tyre damper misses c·U̇.
+    assert!(held[0] > 0.1, "the held road should be far off at the front: {held:?}");
+    for j in 0..6 {
+        assert!(e[1][j] < 0.05, "tyre.{}: {:.4} of the dynamic RMS at 1 ms", TYRES[j], e[1][j]);
+        assert!(
+            e[2][j] < e[1][j],
+            "tyre.{}: {:.5} at 0.5 ms is not better than {:.5} at 1 ms",
+            TYRES[j],
+            e[2][j],
+            e[1][j]
+        );
+        assert!(e[1][j] < e[0][j] && e[1][j] < 0.5 * held[j], "tyre.{}: {:?} vs held {}", TYRES[j], e, held[j]);
+    }
+}
+
+/// `road.<tyre>.zdot` = 0 leaves the held road bit for bit; a given rate is a ramp of the
+/// height over the step (a constant rate on a flat start equals a road rising linearly).
+#[test]
+fn a_zero_road_rate_is_the_held_road_and_a_rate_is_a_ramp() {
+    let road = |t: f64, _x: [f64; 6]| -> [f64; 6] { std::array::from_fn(|j| 0.01 * (5.0 * t + j as f64).sin()) };
+    let mut a = Tatra815::default();
+    let mut b = Tatra815::default();
+    init(&mut a);
+    init(&mut b);
+    b.set_road_rate([0.0; 6]);
+    let fa = run(&mut a, 0.0, 0.5, 1e-3, road);
+    let fb = run(&mut b, 0.0, 0.5, 1e-3, road);
+    assert!(fa.iter().zip(&fb).all(|(x, y)| x.0.map(f64::to_bits) == y.0.map(f64::to_bits)));
+    // One step of h with U = 0, U̇ = w against h/2-steps fed the ramp's exact mid value and rate:
+    // the same road, so nearly the same forces; the held road (U̇ = 0) is far off.
+    let w = 0.05;
+    let (mut ramp, mut fine, mut held) = (Tatra815::default(), Tatra815::default(), Tatra815::default());
+    for m in [&mut ramp, &mut fine, &mut held] {
+        init(m);
+    }
+    let h = 4e-3;
+    ramp.set_road_rate([w; 6]);
+    ramp.do_step(0.0, h).unwrap();
+    fine.set_road_rate([w; 6]);
+    fine.do_step(0.0, h / 2.0).unwrap();
+    fine.set_road([w * h / 2.0; 6]);
+    fine.do_step(h / 2.0, h / 2.0).unwrap();
+    held.set_road([w * h; 6]);
+    held.do_step(0.0, h).unwrap();
+    let f0 = ramp.static_loads();
+    for j in 0..6 {
+        let (r, f, hd) = (ramp.tyre_forces()[j] - f0[j], fine.tyre_forces()[j] - f0[j], held.tyre_forces()[j] - f0[j]);
+        assert!((r - f).abs() < 1e-9 * r.abs().max(1.0), "tyre {j}: ramp {r} N vs split ramp {f} N");
+        assert!((r - hd).abs() > 0.1 * r.abs(), "tyre {j}: ramp {r} N vs held {hd} N");
+    }
+}
+
+/// A payload put on the body while stepping (`body.mass` tunable): applied at the next step,
+/// the absolute positions q = r_s + r and the velocities are kept (no jump in any tyre force
+/// at the change), the new static equilibrium is reported (`body.z.static`, `Fz0`, weight),
+/// and the lorry settles on it: the tyre loads end at the new static loads.
+#[test]
+fn a_payload_change_keeps_positions_and_settles_on_the_new_equilibrium() {
+    let t = Tatra815::table();
+    let mut m = Tatra815::default();
+    init(&mut m);
+    run(&mut m, 0.0, 0.5, 1e-3, |_, _| [0.0; 6]);
+    let (w0, rs0, f_before) = (m.d.weight, m.d.rs, m.tyre_forces());
+    let q_before: [f64; 9] = std::array::from_fn(|i| m.d.rs[i] + m.y[i]);
+    let v_before: [f64; 9] = std::array::from_fn(|i| m.y[9 + i]);
+    t.set_real(&mut m, "body.mass", 22_950.0 + 5_000.0).unwrap();
+    m.tunable_changed().unwrap();
+    // Not before the next step: the derived data, the outputs and the reference are the old ones.
+    m.update_outputs();
+    assert_eq!(m.d.weight, w0);
+    assert_eq!(m.tyre_forces(), f_before);
+    let tiny = 1e-6;
+    m.do_step(0.5, tiny).unwrap();
+    assert!((m.d.weight - w0 - 5_000.0 * G).abs() < 1e-6, "weight {}", m.d.weight);
+    assert!(m.d.rs[0] < rs0[0] - 1e-3, "the body's equilibrium must sink: {} -> {}", rs0[0], m.d.rs[0]);
+    for i in 0..9 {
+        let q = m.d.rs[i] + m.y[i];
+        assert!((q - q_before[i]).abs() < 1e-7, "r{}: absolute position {} -> {q}", i + 1, q_before[i]);
+        assert!((m.y[9 + i] - v_before[i]).abs() < 1e-2, "r{}: velocity jumps", i + 1);
+    }
+    for j in 0..6 {
+        // The tyre springs' force is continuous: only the body's added weight starts to act.
+        assert!((m.tyre_forces()[j] - f_before[j]).abs() < 1.0, "tyre {j}: {} -> {}", f_before[j], m.tyre_forces()[j]);
+    }
+    run(&mut m, 0.5 + tiny, 20.0, 1e-3, |_, _| [0.0; 6]);
+    let (f, f0) = (m.tyre_forces(), m.static_loads());
+    for j in 0..6 {
+        assert!((f[j] - f0[j]).abs() < 1e-3 * f0[j], "tyre {j}: {} N vs new static {} N", f[j], f0[j]);
+    }
+    assert!((f.iter().sum::<f64>() - m.d.weight).abs() < 1e-3 * m.d.weight);
 }
