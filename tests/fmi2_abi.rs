@@ -477,9 +477,9 @@ fn bad_values_are_refused_and_change_nothing() {
         assert_eq!(i.get_real(name).to_bits(), before.to_bits(), "{name} kept its value");
     }
 
-    // A fixed parameter cannot be changed after initialization.
+    // A fixed parameter cannot be changed after initialization (body.mass is tunable).
     let i = in_state(S::StepComplete);
-    assert_eq!(i.set_real("body.mass", 20_000.0), fmi2Error);
+    assert_eq!(i.set_real("geometry.b", 1.0), fmi2Error);
     assert!(i.cb.any("cannot be set in state stepComplete"));
     // Outputs are never settable.
     let i = in_state(S::Instantiated);
@@ -852,5 +852,74 @@ fn mis2_state_round_trips_bit_for_bit_with_its_input_road() {
         assert_eq!(fmi2FreeFMUstate(t.c, &mut ts), fmi2OK);
         assert_eq!(fmi2FreeFMUstate(i.c, &mut s), fmi2OK);
         assert_eq!(fmi2FreeFMUstate(j.c, &mut s2), fmi2OK);
+    }
+}
+
+/// A tunable parameter (`body.mass`, a payload change) in every state: settable as any
+/// parameter before stepping, settable in Step mode where a fixed one (`geometry.a`) is
+/// refused with the usual message, readable at once, taking effect at the next fmi2DoStep
+/// (the calculated `vehicle.weight` and the tyre forces do not move before), part of the FMU
+/// state (a state taken before restores the old value; a state taken with the change still
+/// pending, serialized into a fresh instance, replays bit for bit), and refused where no
+/// fmi2SetReal is allowed (step failed, terminated, error).
+#[test]
+fn a_tunable_parameter_in_every_state() {
+    let w0 = 255_060.0;
+    let payload = 5_000.0;
+    for s in STATES {
+        let i = in_state(s);
+        let st = i.set_real("body.mass", 22_950.0 + payload);
+        let fixed = i.set_real("geometry.a", 3.0);
+        match s {
+            S::Instantiated | S::Init => {
+                assert_eq!((st, fixed), (fmi2OK, fmi2OK), "{s:?}: {:?}", i.cb.messages());
+            }
+            S::StepComplete => {
+                assert_eq!(st, fmi2OK, "{:?}", i.cb.messages());
+                assert_eq!(fixed, fmi2Error);
+                assert!(i.cb.any("cannot be set in state"), "{:?}", i.cb.messages());
+            }
+            S::StepFailed | S::Terminated | S::Error => {
+                assert_eq!((st, fixed), (fmi2Error, fmi2Error), "{s:?}");
+                assert!(i.cb.any("illegal call sequence"), "{s:?}: {:?}", i.cb.messages());
+            }
+        }
+    }
+    let fz: Vec<u32> = TYRES.iter().map(|t| vr(&format!("tyre.{t}.Fz"))).collect();
+    let i = in_state(S::StepComplete);
+    drive(&i, 0.0, 0.5, 1e-3);
+    let mut before: fmi2FMUstate = null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut before), fmi2OK) };
+    let f_before = i.get_reals(&fz);
+    assert_eq!(i.set_real("body.mass", 22_950.0 + payload), fmi2OK, "{:?}", i.cb.messages());
+    assert_eq!(i.get_real("body.mass"), 22_950.0 + payload, "the parameter reads back at once");
+    assert!((i.get_real("vehicle.weight") - w0).abs() < 1e-6, "not before the next step");
+    assert_eq!(bits(&i.get_reals(&fz)), bits(&f_before), "the forces do not move before the next step");
+    let mut pending: fmi2FMUstate = null_mut();
+    unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut pending), fmi2OK) };
+    let after = drive(&i, 0.5, 1.0, 1e-3);
+    assert!((i.get_real("vehicle.weight") - w0 - 9.81 * payload).abs() < 1e-6, "{}", i.get_real("vehicle.weight"));
+    // The old value comes back with a state taken before the change.
+    unsafe { assert_eq!(fmi2SetFMUstate(i.c, before), fmi2OK) };
+    assert_eq!(i.get_real("body.mass"), 22_950.0);
+    let old = drive(&i, 0.5, 1.0, 1e-3);
+    assert!((i.get_real("vehicle.weight") - w0).abs() < 1e-6);
+    assert!(old.iter().zip(&after).any(|(a, b)| (a - b).abs() > 100.0), "the payload must show in the forces");
+    // The pending change is part of the state, also serialized into a fresh instance.
+    let mut size = 0usize;
+    unsafe { assert_eq!(fmi2SerializedFMUstateSize(i.c, pending, &mut size), fmi2OK) };
+    let mut buf = vec![0 as fmi2Byte; size];
+    unsafe { assert_eq!(fmi2SerializeFMUstate(i.c, pending, buf.as_mut_ptr(), size), fmi2OK) };
+    let j = in_state(S::Instantiated);
+    let mut s2: fmi2FMUstate = null_mut();
+    unsafe {
+        assert_eq!(fmi2DeSerializeFMUstate(j.c, buf.as_ptr(), size, &mut s2), fmi2OK, "{:?}", j.cb.messages());
+        assert_eq!(fmi2SetFMUstate(j.c, s2), fmi2OK);
+    }
+    assert_eq!(bits(&drive(&j, 0.5, 1.0, 1e-3)), bits(&after), "replay of the pending change");
+    unsafe {
+        fmi2FreeFMUstate(i.c, &mut before);
+        fmi2FreeFMUstate(i.c, &mut pending);
+        fmi2FreeFMUstate(j.c, &mut s2);
     }
 }
