@@ -10,6 +10,8 @@ pub struct Registered {
     pub fmi: ModelEntry,
     /// modelDescription.xml of the model.
     pub model_description: fn() -> String,
+    /// modelDescription.xml with every Enumeration as an Integer (`--enumerations-as-integers`).
+    pub model_description_integer_switches: fn() -> String,
     /// documentation/index.html of the model.
     pub documentation: fn() -> String,
     /// The variable table as Markdown (docs/variables/<modelIdentifier>.md).
@@ -23,6 +25,7 @@ impl Registered {
         Registered {
             fmi: ModelEntry::of::<M>(),
             model_description: crate::fmu::xml::model_description::<M>,
+            model_description_integer_switches: crate::fmu::xml::model_description_integer_switches::<M>,
             documentation: crate::fmu::docs::documentation::<M>,
             variables_markdown: crate::fmu::docs::variables_markdown::<M>,
             description: M::DESCRIPTION,

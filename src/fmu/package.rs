@@ -153,6 +153,17 @@ pub fn check_library(lib: &Path) -> Result<(), PackageError> {
 /// The archive is written to a temporary file and renamed into place, so a
 /// failure never leaves a truncated .fmu behind.
 pub fn write_fmu(model: &Registered, lib: &Path, out_dir: &Path) -> Result<PathBuf, PackageError> {
+    write_fmu_as(model, lib, out_dir, false)
+}
+
+/// [`write_fmu`], with every Enumeration of the modelDescription.xml written as an Integer
+/// when `integer_switches` ([`crate::fmu::xml::model_description_integer_switches`]).
+pub fn write_fmu_as(
+    model: &Registered,
+    lib: &Path,
+    out_dir: &Path,
+    integer_switches: bool,
+) -> Result<PathBuf, PackageError> {
     check_library(lib)?;
     std::fs::create_dir_all(out_dir).map_err(|e| PackageError::OutputDir { path: out_dir.into(), source: e })?;
     let id = model.fmi.identifier;
@@ -172,7 +183,8 @@ pub fn write_fmu(model: &Registered, lib: &Path, out_dir: &Path) -> Result<PathB
             .last_modified_time(zip::DateTime::default())
             .unix_permissions(0o644);
         z.start_file("modelDescription.xml", opt).map_err(zerr)?;
-        z.write_all((model.model_description)().as_bytes()).map_err(werr)?;
+        let xml = if integer_switches { model.model_description_integer_switches } else { model.model_description };
+        z.write_all(xml().as_bytes()).map_err(werr)?;
         z.add_directory("binaries/", opt).map_err(zerr)?;
         z.add_directory(format!("binaries/{PLATFORM}/"), opt).map_err(zerr)?;
         z.start_file(format!("binaries/{PLATFORM}/{id}.so"), opt.unix_permissions(0o755)).map_err(zerr)?;

@@ -118,6 +118,26 @@ pub fn check_table<M: Model>(table: &Table<M>) -> Result<(), String> {
 
 /// The complete modelDescription.xml of model `M`.
 pub fn model_description<M: Model>() -> String {
+    model_description_as::<M>(false)
+}
+
+/// modelDescription.xml of model `M` with every Enumeration written as an Integer ("integer
+/// switches", `wheelroad fmu --enumerations-as-integers`, for importers that ignore
+/// Enumeration variables, such as libcosim): the same value reference, start, causality and
+/// variability, `min`/`max` = the first and last item (1 … n), and the item list appended to
+/// the description (`1 = inputs, 2 = iso8608, …`). The binary is the same (FMI 2.0 sets and
+/// gets an Enumeration with fmi2SetInteger/fmi2GetInteger), so is the GUID: both descriptions
+/// describe the same interface of the same binary.
+pub fn model_description_integer_switches<M: Model>() -> String {
+    model_description_as::<M>(true)
+}
+
+fn switch_description(description: &str, ty: &crate::model::EnumType) -> String {
+    let items: Vec<String> = ty.items.iter().enumerate().map(|(k, (n, _))| format!("{} = {n}", k + 1)).collect();
+    format!("{description} [Integer switch of {}: {}]", ty.name, items.join(", "))
+}
+
+fn model_description_as<M: Model>(integer_switches: bool) -> String {
     let table = M::table();
     if let Err(e) = check_table(&table) {
         panic!("the variable table of {} is invalid: {e}", M::IDENTIFIER);
@@ -163,7 +183,7 @@ pub fn model_description<M: Model>() -> String {
     }
     x.close("UnitDefinitions");
 
-    let enums = table.enum_types();
+    let enums = if integer_switches { Vec::new() } else { table.enum_types() };
     if !enums.is_empty() {
         x.open("TypeDefinitions", &[]);
         for t in enums {
@@ -196,10 +216,14 @@ pub fn model_description<M: Model>() -> String {
     x.open("ModelVariables", &[]);
     for (vr, v) in table.vars.iter().enumerate() {
         x.comment(&format!(" index {} ", vr + 1));
+        let description = match &v.kind {
+            Kind::Enumeration { ty, .. } if integer_switches => switch_description(&v.description, ty),
+            _ => v.description.clone(),
+        };
         let mut a = vec![
             ("name", v.name.clone()),
             ("valueReference", vr.to_string()),
-            ("description", v.description.clone()),
+            ("description", description),
             ("causality", v.causality.as_str().into()),
             ("variability", v.variability.as_str().into()),
         ];
@@ -241,6 +265,15 @@ pub fn model_description<M: Model>() -> String {
             Kind::Boolean { .. } => {
                 let t: Vec<(&str, String)> = start.map(|s| ("start", s)).into_iter().collect();
                 x.empty("Boolean", &t);
+            }
+            Kind::Enumeration { ty, .. } if integer_switches => {
+                let mut t = Vec::new();
+                if let Some(s) = start {
+                    t.push(("start", s));
+                }
+                t.push(("min", "1".to_string()));
+                t.push(("max", ty.items.len().to_string()));
+                x.empty("Integer", &t);
             }
             Kind::Enumeration { ty, .. } => {
                 let mut t = vec![("declaredType", ty.name.to_string())];

@@ -95,7 +95,7 @@
 use std::sync::Arc;
 
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table,
+    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
 use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
@@ -189,14 +189,14 @@ const PARAMS: [PDef; NPF] = [
     ),
     pd("tyre.tangential.k", "N/m", 180_000.0, Min(1.0), "Tyre tangential stiffness k_T"),
     pd("tyre.tangential.c", "N.s/m", 1_000.0, Min(0.0), "Tyre tangential damping b_T (not in the source)"),
-    pd("tyre.friction", "1", 0.8, Min(0.0), "Friction coefficient mu: |F_T| <= mu*F_R"),
-    pd(
-        "tyre.rollingResistance",
-        "1",
-        0.007,
-        Min(0.0),
-        "Rolling resistance coefficient f_r: M_roll = f_r*F_R*R",
-    ),
+    PDef {
+        variability: Variability::Tunable,
+        ..pd("tyre.friction", "1", 0.8, Min(0.0), "Friction coefficient mu: |F_T| <= mu*F_R")
+    },
+    PDef {
+        variability: Variability::Tunable,
+        ..pd("tyre.rollingResistance", "1", 0.007, Min(0.0), "Rolling resistance coefficient f_r: M_roll = f_r*F_R*R")
+    },
     pd("drive.engine.inertia", "kg.m2", 2.87, Min(0.001), "Engine-side inertia J_M"),
     pd("drive.halfAxle.k", "N.m/rad", 32_165.0, Min(1.0), "Half-axle torsional stiffness k_HP (wheel side)"),
     pd(
@@ -214,7 +214,10 @@ const PARAMS: [PDef; NPF] = [
         Min(0.0),
         "Clutch-shaft torsional damping b_S (not in the source)",
     ),
-    pd("drive.ratio", "1", 20.5, Min(0.1), "Overall gear ratio i used when drive.gear = ratio"),
+    PDef {
+        variability: Variability::Tunable,
+        ..pd("drive.ratio", "1", 20.5, Min(0.1), "Overall gear ratio i used when drive.gear = ratio")
+    },
     pd(
         "drive.referenceTorque",
         "N.m",
@@ -758,6 +761,8 @@ struct Derived {
     ph: Phys,
     /// Static radial load (M0 + MK) g.
     weight: f64,
+    /// The road's friction scale μ_s at the start (`ph.mu` = μ·μ_s).
+    mu_scale: f64,
 }
 
 /// The MIS-2 model. See the module documentation for the equations.
@@ -777,6 +782,9 @@ pub struct Mis2 {
     time: f64,
     y: [f64; NS],
     dirty: bool,
+    /// A tunable parameter (gear, ratio, friction, rolling resistance) was set while stepping:
+    /// [`Mis2::apply_tunables`] applies it at the start of the next step.
+    retune: bool,
     /// Where the contact search starts when the road has no envelope table.
     guess_x: f64,
     d: Derived,
@@ -948,6 +956,36 @@ impl Mis2 {
         Ok(())
     }
 
+    /// Applies the tunable parameters set while stepping (`drive.gear`, `drive.ratio`,
+    /// `tyre.friction`, `tyre.rollingResistance`) at the start of the next step: the one place
+    /// the derived drive-line and friction data are rebuilt after initialization.
+    ///
+    /// A gear shift from overall ratio i to i' is an ideal synchronized shift: the drive line's
+    /// twist, expressed at the wheel axle, θ = φM/i − φK, and its rate θ̇ = φ̇M/i − φ̇K are kept,
+    /// so the engine side is re-mapped, φM' = (i'/i)·φM and φ̇M' = (i'/i)·φ̇M (the engine speed
+    /// jumps by the ratio; the wheel, the vehicle and the tyre do not move). The half-axle torque
+    /// M_D = k_D θ + b_D θ̇ then changes only as far as the series stiffness and damping
+    /// k_D = 1/(1/k_HP + 1/(k_S i²)), b_D = 1/(1/b_HP + 1/(b_S i²)) depend on i; the clutch-shaft
+    /// torque M_S = M_D/i jumps by the ratio (the gearbox's torque conversion). The energy
+    /// changes by ΔE = ½J_M(φ̇M'² − φ̇M²) + ½(k_D' − k_D)θ²: the work of the synchronizer,
+    /// which the `energy.total` output shows as a step (the test checks the bookkeeping).
+    /// A new friction coefficient keeps u; the next internal step's clamp |k_T u| ≤ μ F_R
+    /// applies the new limit.
+    fn apply_tunables(&mut self) -> Result<(), String> {
+        self.check()?;
+        let ratio = Self::ratio_of(&self.p, &self.pi);
+        let mut ph = Phys::of(&self.p, ratio);
+        ph.mu *= self.d.mu_scale;
+        let q = ratio / self.d.ph.i;
+        self.y[PM] *= q;
+        self.y[WM] *= q;
+        self.d.p = self.p;
+        self.d.pi = self.pi;
+        self.d.ph = ph;
+        self.retune = false;
+        Ok(())
+    }
+
     /// Static equilibrium at x (module documentation, "Start").
     fn equilibrium(&self, ph: &Phys, road: &RoadTable, x: f64) -> Result<[f64; NS], String> {
         let weight = (ph.m0 + ph.mk) * G;
@@ -1021,6 +1059,7 @@ impl Mis2 {
         self.time = r.f64()?;
         r.f64s_into(&mut self.y)?;
         self.dirty = r.bool()?;
+        self.retune = r.bool()?;
         self.guess_x = r.f64()?;
         let has_custom_road = r.bool()?;
         let inputs_road = r.bool()?;
@@ -1053,7 +1092,14 @@ impl Mis2 {
         };
         let mut ph = Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi));
         ph.mu *= scale;
-        self.d = Derived { p: built_p, pi: built_pi, cfg: built_cfg, ph, weight: (built_p[M0] + built_p[MK]) * G };
+        self.d = Derived {
+            p: built_p,
+            pi: built_pi,
+            cfg: built_cfg,
+            ph,
+            weight: (built_p[M0] + built_p[MK]) * G,
+            mu_scale: scale,
+        };
         self.road = road;
         self.compute_outputs()
     }
@@ -1074,7 +1120,7 @@ impl HasRoad for Mis2 {
 impl Model for Mis2 {
     const IDENTIFIER: &'static str = "Mis2";
     const DESCRIPTION: &'static str = "MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed";
-    const VERSION: &'static str = "1.0";
+    const VERSION: &'static str = "1.1";
 
     fn new(ctx: &Context) -> Self {
         let p = defaults();
@@ -1092,8 +1138,9 @@ impl Model for Mis2 {
             time: 0.0,
             y: [0.0; NS],
             dirty: false,
+            retune: false,
             guess_x: 0.0,
-            d: Derived { p, pi, cfg: RoadConfig::default(), ph, weight: (p[M0] + p[MK]) * G },
+            d: Derived { p, pi, cfg: RoadConfig::default(), ph, weight: (p[M0] + p[MK]) * G, mu_scale: 1.0 },
             road: Arc::new(RoadTable::inputs(p[X0], p[RW], p[GRID_DX], 0.0)),
             custom: None,
             out: Outputs::default(),
@@ -1114,7 +1161,11 @@ impl Model for Mis2 {
             |m: &Self, k| m.p[k],
             |m, k, v| {
                 m.p[k] = v;
-                m.dirty = true;
+                if PARAMS[k].variability == Variability::Tunable {
+                    m.retune = true;
+                } else {
+                    m.dirty = true;
+                }
             },
         );
         let choices: [(&str, &str, &'static EnumType, usize); 3] = [
@@ -1128,9 +1179,17 @@ impl Model for Mis2 {
             |m: &Self, k| m.pi[k],
             |m, k, v| {
                 m.pi[k] = v;
-                m.dirty = true;
+                if k == GEAR_I {
+                    m.retune = true;
+                } else {
+                    m.dirty = true;
+                }
             },
         );
+        // The gear is tunable (a shift while driving, [`Mis2::apply_tunables`]).
+        if let Some(vr) = t.vr("drive.gear") {
+            t.vars[vr as usize].variability = Variability::Tunable;
+        }
         t.max_sub_steps(
             |m: &Self, _| m.pi[MAXSUB],
             |m, _, v| {
@@ -1263,7 +1322,11 @@ impl Model for Mis2 {
             ("tyre.staticLoad", "N", "Static wheel load (M0 + MK) g", |m, _| m.d.weight),
         ];
         for (name, unit, text, get) in calc {
-            t.real(name, text, unit, get).calculated_parameter();
+            let b = t.real(name, text, unit, get).calculated_parameter();
+            if name.starts_with("drive.") {
+                // They follow the tunable gear.
+                b.tunable();
+            }
         }
         t
     }
@@ -1282,6 +1345,12 @@ impl Model for Mis2 {
          at road.previewX = x + R, the wheel's leading edge. Fixed-step RK4 with internal step solver.step."
     }
 
+    /// A gear, ratio, friction or rolling-resistance change while stepping: checked now,
+    /// applied at the next step ([`Mis2::apply_tunables`]).
+    fn tunable_changed(&mut self) -> Result<(), String> {
+        self.check()
+    }
+
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check()?;
         let ratio = Self::ratio_of(&self.p, &self.pi);
@@ -1289,7 +1358,15 @@ impl Model for Mis2 {
         let (road, scale) = self.build_road(&self.cfg)?;
         ph.mu *= scale;
         let y = self.equilibrium(&ph, &road, self.p[X0])?;
-        self.d = Derived { p: self.p, pi: self.pi, cfg: self.cfg.clone(), ph, weight: (self.p[M0] + self.p[MK]) * G };
+        self.d = Derived {
+            p: self.p,
+            pi: self.pi,
+            cfg: self.cfg.clone(),
+            ph,
+            weight: (self.p[M0] + self.p[MK]) * G,
+            mu_scale: scale,
+        };
+        self.retune = false;
         self.road = road;
         self.y = y;
         self.time = start_time;
@@ -1307,6 +1384,9 @@ impl Model for Mis2 {
         }
         if !(h.is_finite() && h > 0.0) {
             return Err(format!("communication step size h = {h} s must be > 0"));
+        }
+        if self.retune {
+            self.apply_tunables()?;
         }
         if !self.road_z.is_finite() {
             return Err(format!("road.z = {} m is not finite", self.road_z));
@@ -1380,6 +1460,7 @@ impl Model for Mis2 {
         w.f64(self.time);
         w.f64s(&self.y);
         w.bool(self.dirty);
+        w.bool(self.retune);
         w.f64(self.guess_x);
         w.bool(self.custom.is_some());
         match self.road.received {

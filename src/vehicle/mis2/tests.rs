@@ -416,3 +416,49 @@ fn envelope_entries_equal_the_road_layers_table() {
         assert_eq!((p.contact_x, p.arm, p.angle), (e.contact_x[k], e.ry[k], e.alpha[k]), "k {k}");
     }
 }
+
+/// A shift from 3rd (i = 20.5) to 5th (i = 5.5) while driving on a flat road (`drive.gear`
+/// tunable): nothing moves before the next step; at it the engine speed jumps by the ratio,
+/// the wheel speed and the vehicle do not, the half-axle torque changes only as far as the
+/// series stiffness k_D(i) does, and the energy changes by exactly the synchronizer's work
+/// ΔE = ½J_M(φ̇M'² − φ̇M²) + ½(k_D' − k_D)θ² (the bookkeeping of `Mis2::apply_tunables`).
+#[test]
+fn a_gear_shift_maps_the_engine_side_and_keeps_the_wheel_and_the_energy_bookkeeping() {
+    let mut m = Mis2::default();
+    m.set_parameter("vehicle.speed0", 30.0 / 3.6).unwrap();
+    m.initialize(0.0).unwrap();
+    m.set_torques(300.0, 0.0);
+    run(&mut m, 1.0, 1e-3, |_| {});
+    let (y0, e0, md0, kd0) = (m.state(), m.outputs().energy, m.outputs().e.md, m.d.ph.kd);
+    m.set_choice("drive.gear", "fifth").unwrap();
+    m.tunable_changed().unwrap();
+    assert_eq!(m.ratio(), 20.5, "not before the next step");
+    assert_eq!(m.state(), y0);
+    // A step so short that the dynamics cannot move: the jump is the shift's alone.
+    let tiny = 1e-9;
+    m.do_step(1.0, tiny).unwrap();
+    let y1 = m.state();
+    assert_eq!(m.ratio(), 5.5);
+    let q = 5.5 / 20.5;
+    assert!((y1[WM] - q * y0[WM]).abs() < 1e-6 * y0[WM].abs(), "engine speed {} -> {}", y0[WM], y1[WM]);
+    assert!((y1[WK] - y0[WK]).abs() < 1e-6 * y0[WK].abs(), "wheel speed {} -> {}", y0[WK], y1[WK]);
+    assert!((y1[VX] - y0[VX]).abs() < 1e-9 && (y1[X] - y0[X]).abs() < 1e-6);
+    // The twist at the wheel axle is kept: M_D scales with k_D only (and b_D θ̇).
+    let theta = y0[PM] / 20.5 - y0[PK];
+    assert!((y1[PM] / 5.5 - y1[PK] - theta).abs() < 1e-9, "twist {theta}");
+    let (md1, kd1) = (m.outputs().e.md, m.d.ph.kd);
+    let bound = (kd1 / kd0 - 1.0).abs() * md0.abs() + 0.05 * md0.abs() + 1.0;
+    assert!((md1 - md0).abs() <= bound, "half-axle torque {md0} -> {md1} N.m (k_D {kd0} -> {kd1})");
+    let jm = m.d.ph.jm;
+    let de = 0.5 * jm * (y1[WM] * y1[WM] - y0[WM] * y0[WM]) + 0.5 * (kd1 - kd0) * theta * theta;
+    let e1 = m.outputs().energy;
+    assert!(
+        ((e1 - e0) - de).abs() < 1e-3 * de.abs().max(1.0),
+        "energy {e0} -> {e1} J: jump {} J, synchronizer work {de} J",
+        e1 - e0
+    );
+    // A fixed parameter is still refused while stepping only by the FMI layer; in Rust it
+    // needs initialize(): stepping with it changed is an error.
+    m.set_parameter("wheel.radius", 0.45).unwrap();
+    assert!(m.do_step(1.0 + tiny, 1e-3).is_err());
+}
