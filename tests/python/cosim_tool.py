@@ -1,0 +1,117 @@
+"""libcosim side of the cross-checks (libcosimpy, the Python binding of the Open Simulation
+Platform's master; pinned in requirements.txt). The Rust integration tests run this script with
+the .venv Python and compare what it writes with fmpy and the bundled master.
+
+Commands (print one line of JSON as the last line on stdout, or exit non-zero with a message;
+libcosim's own log lines, level warning and above, come before it on stdout):
+  variables FMU
+      loads FMU as a local slave; lists the variables libcosim kept (name, value reference,
+      type, causality, variability). What libcosim printed while loading (e.g. "FMI 2.0
+      Enumeration variable type not supported, variable with name road.source will be
+      ignored") comes before the JSON line, which the caller inspects.
+  simulate FMU OUT.csv --stop S --step H [--start NAME=VALUE ...] [--change T:NAME=VALUE ...]
+                       [--record NAME,NAME]
+      sets every --start value as an initial value (Real, Integer or Boolean by the variable's
+      type, Integer for an integer switch), steps with the fixed step H to S and at the first
+      communication point >= T sets NAME=VALUE with an override manipulator; writes the
+      recorded Real variables after every step (time is the step's end), full precision.
+"""
+
+import json
+import sys
+
+
+def load(fmu, step):
+    from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+    log_output_level(CosimLogLevel.WARNING)
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimSlave import CosimLocalSlave
+    execution = CosimExecution.from_step_size(step_size=int(round(step * 1e9)))
+    slave = CosimLocalSlave(fmu_path=fmu, instance_name='m')
+    index = execution.add_local_slave(local_slave=slave)
+    if index < 0:
+        sys.exit('libcosim could not load %s' % fmu)
+    variables = {v.name.decode(): v for v in execution.slave_variables(index)}
+    return execution, slave, index, variables
+
+
+def parse(text):
+    name, value = text.split('=', 1)
+    return name, value
+
+
+def main(argv):
+    cmd = argv[1]
+    if cmd == 'variables':
+        _, _, index, variables = load(argv[2], 1e-3)
+        print(json.dumps([{'name': n, 'vr': v.reference, 'type': v.type, 'causality': v.causality,
+                           'variability': v.variability} for n, v in variables.items()]))
+        return
+    if cmd != 'simulate':
+        sys.exit('unknown command %s' % cmd)
+    fmu, out = argv[2], argv[3]
+    stop, step, starts, changes, record = None, None, [], [], []
+    i = 4
+    while i < len(argv):
+        a = argv[i]
+        if a == '--stop':
+            stop = float(argv[i + 1]); i += 2
+        elif a == '--step':
+            step = float(argv[i + 1]); i += 2
+        elif a == '--start':
+            starts.append(parse(argv[i + 1])); i += 2
+        elif a == '--change':
+            t, nv = argv[i + 1].split(':', 1)
+            changes.append((float(t), parse(nv))); i += 2
+        elif a == '--record':
+            record = argv[i + 1].split(','); i += 2
+        else:
+            sys.exit('unknown option %s' % a)
+    from libcosimpy.CosimManipulator import CosimManipulator
+    from libcosimpy.CosimObserver import CosimObserver
+    execution, slave, index, variables = load(fmu, step)
+
+    def var(name):
+        if name not in variables:
+            sys.exit('libcosim does not know the variable %s (ignored on load?)' % name)
+        return variables[name]
+
+    for name, value in starts:
+        v = var(name)
+        ok = {0: lambda: execution.real_initial_value(index, v.reference, float(value)),
+              1: lambda: execution.integer_initial_value(index, v.reference, int(value)),
+              3: lambda: execution.boolean_initial_value(index, v.reference, value in ('1', 'true'))}[v.type]()
+        if not ok:
+            sys.exit('libcosim refused the initial value %s=%s' % (name, value))
+    manipulator = CosimManipulator.create_override()
+    execution.add_manipulator(manipulator=manipulator)
+    observer = CosimObserver.create_last_value()
+    execution.add_observer(observer=observer)
+    vrs = [var(n).reference for n in record]
+    n = int(round(stop / step))
+    rows = []
+    pending = sorted(changes)
+    for k in range(n):
+        t = k * step
+        while pending and pending[0][0] <= t + 1e-12:
+            _, (name, value) = pending.pop(0)
+            v = var(name)
+            if v.type == 0:
+                ok = manipulator.slave_real_values(index, [v.reference], [float(value)])
+            elif v.type == 1:
+                ok = manipulator.slave_integer_values(index, [v.reference], [int(value)])
+            else:
+                sys.exit('%s: only Real and Integer changes are supported here' % name)
+            if not ok:
+                sys.exit('libcosim refused %s=%s at t = %s s' % (name, value, t))
+        if not execution.step():
+            sys.exit('libcosim: the step at t = %s s failed' % t)
+        rows.append([(k + 1) * step] + list(observer.last_real_values(index, vrs)))
+    with open(out, 'w') as f:
+        f.write(','.join(['time'] + record) + '\n')
+        f.write('\n'.join(','.join(repr(float(x)) for x in r) for r in rows))
+    print(json.dumps({'steps': n, 'ignored': []}))
+
+
+if __name__ == '__main__':
+    main(sys.argv)
