@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{5e7cd8e7-1e5c-c3a4-f33e-2f1fb963db75}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{7a5fb325-1120-40ba-d1ef-23f55ac12bf9}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -175,11 +175,11 @@
       <Real unit="N.s/m" start="1000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="tyre.friction" valueReference="10" description="Friction coefficient mu: |F_T| &lt;= mu*F_R" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.friction" valueReference="10" description="Friction coefficient mu: |F_T| &lt;= mu*F_R" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.8" min="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="tyre.rollingResistance" valueReference="11" description="Rolling resistance coefficient f_r: M_roll = f_r*F_R*R" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rollingResistance" valueReference="11" description="Rolling resistance coefficient f_r: M_roll = f_r*F_R*R" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.007" min="0.0"/>
     </ScalarVariable>
     <!-- index 13 -->
@@ -203,7 +203,7 @@
       <Real unit="N.m.s/rad" start="10.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="drive.ratio" valueReference="17" description="Overall gear ratio i used when drive.gear = ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="drive.ratio" valueReference="17" description="Overall gear ratio i used when drive.gear = ratio" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="20.5" min="0.1"/>
     </ScalarVariable>
     <!-- index 19 -->
@@ -235,7 +235,7 @@
       <Real unit="m" start="100.0" min="1.0" max="100000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="drive.gear" valueReference="25" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="drive.gear" valueReference="25" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="Gear" start="1"/>
     </ScalarVariable>
     <!-- index 27 -->
@@ -507,15 +507,15 @@
       <Boolean/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="drive.ratioInUse" valueReference="93" description="Overall gear ratio i in use" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="drive.ratioInUse" valueReference="93" description="Overall gear ratio i in use" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="drive.stiffness" valueReference="94" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="drive.stiffness" valueReference="94" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="drive.damping" valueReference="95" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="drive.damping" valueReference="95" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 97 -->

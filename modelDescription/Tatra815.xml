@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{d9f938ca-edf7-064a-0f6c-e8bb824225d1}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{1e254139-1cbc-4633-b386-f7e41f2a2e20}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.2" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tatra815" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -113,39 +113,39 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="body.mass" valueReference="0" description="Sprung mass m1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="body.mass" valueReference="0" description="Sprung mass m1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="22950.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="body.pitchInertia" valueReference="1" description="Sprung mass pitch inertia I_y1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="body.pitchInertia" valueReference="1" description="Sprung mass pitch inertia I_y1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="62298.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="body.rollInertia" valueReference="2" description="Sprung mass roll inertia I_x1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="body.rollInertia" valueReference="2" description="Sprung mass roll inertia I_x1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="22950.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="wheel.frontRight.mass" valueReference="3" description="Front right wheel mass m2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.frontRight.mass" valueReference="3" description="Front right wheel mass m2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="455.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="wheel.frontLeft.mass" valueReference="4" description="Front left wheel mass m3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.frontLeft.mass" valueReference="4" description="Front left wheel mass m3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="455.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="bogie.right.mass" valueReference="5" description="Right bogie axle mass m4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.right.mass" valueReference="5" description="Right bogie axle mass m4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="1070.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="bogie.left.mass" valueReference="6" description="Left bogie axle mass m5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.left.mass" valueReference="6" description="Left bogie axle mass m5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="1070.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="bogie.right.pitchInertia" valueReference="7" description="Right bogie pitch inertia I_y4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.right.pitchInertia" valueReference="7" description="Right bogie pitch inertia I_y4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="466.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="bogie.left.pitchInertia" valueReference="8" description="Left bogie pitch inertia I_y5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.left.pitchInertia" valueReference="8" description="Left bogie pitch inertia I_y5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="466.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 10 -->
@@ -169,83 +169,83 @@
       <Real unit="m" start="0.973" min="0.01"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="suspension.frontRight.k" valueReference="14" description="Stiffness k1 of the front right suspension (spring 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontRight.k" valueReference="14" description="Stiffness k1 of the front right suspension (spring 1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="143716.5" min="1.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="suspension.frontLeft.k" valueReference="15" description="Stiffness k2 of the front left suspension (spring 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontLeft.k" valueReference="15" description="Stiffness k2 of the front left suspension (spring 2)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="143716.5" min="1.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="suspension.rearRight.k" valueReference="16" description="Stiffness k3 of the rear right suspension (spring 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearRight.k" valueReference="16" description="Stiffness k3 of the rear right suspension (spring 3)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="761256.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="suspension.rearLeft.k" valueReference="17" description="Stiffness k4 of the rear left suspension (spring 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearLeft.k" valueReference="17" description="Stiffness k4 of the rear left suspension (spring 4)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="761256.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="suspension.frontRight.c" valueReference="18" description="Damping c1 of the front right suspension (spring 1) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontRight.c" valueReference="18" description="Damping c1 of the front right suspension (spring 1) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="13000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="suspension.frontLeft.c" valueReference="19" description="Damping c2 of the front left suspension (spring 2) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontLeft.c" valueReference="19" description="Damping c2 of the front left suspension (spring 2) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="13000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="suspension.rearRight.c" valueReference="20" description="Damping c3 of the rear right suspension (spring 3) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearRight.c" valueReference="20" description="Damping c3 of the rear right suspension (spring 3) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="51000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="suspension.rearLeft.c" valueReference="21" description="Damping c4 of the rear left suspension (spring 4) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearLeft.c" valueReference="21" description="Damping c4 of the rear left suspension (spring 4) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="51000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="tyre.frontRight.k" valueReference="22" description="Radial stiffness k5 of the front right tyre (spring 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontRight.k" valueReference="22" description="Radial stiffness k5 of the front right tyre (spring 5)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="1275300.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="tyre.frontLeft.k" valueReference="23" description="Radial stiffness k6 of the front left tyre (spring 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontLeft.k" valueReference="23" description="Radial stiffness k6 of the front left tyre (spring 6)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="1275300.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="tyre.rearRight1.k" valueReference="24" description="Radial stiffness k7 of the rear right tyre, leading bogie axle (spring 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight1.k" valueReference="24" description="Radial stiffness k7 of the rear right tyre, leading bogie axle (spring 7)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="tyre.rearRight2.k" valueReference="25" description="Radial stiffness k8 of the rear right tyre, trailing bogie axle (spring 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight2.k" valueReference="25" description="Radial stiffness k8 of the rear right tyre, trailing bogie axle (spring 8)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="tyre.rearLeft1.k" valueReference="26" description="Radial stiffness k9 of the rear left tyre, leading bogie axle (spring 9)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft1.k" valueReference="26" description="Radial stiffness k9 of the rear left tyre, leading bogie axle (spring 9)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="tyre.rearLeft2.k" valueReference="27" description="Radial stiffness k10 of the rear left tyre, trailing bogie axle (spring 10)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft2.k" valueReference="27" description="Radial stiffness k10 of the rear left tyre, trailing bogie axle (spring 10)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="tyre.frontRight.c" valueReference="28" description="Radial damping c5 of the front right tyre (spring 5) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontRight.c" valueReference="28" description="Radial damping c5 of the front right tyre (spring 5) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="tyre.frontLeft.c" valueReference="29" description="Radial damping c6 of the front left tyre (spring 6) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontLeft.c" valueReference="29" description="Radial damping c6 of the front left tyre (spring 6) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="tyre.rearRight1.c" valueReference="30" description="Radial damping c7 of the rear right tyre, leading bogie axle (spring 7) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight1.c" valueReference="30" description="Radial damping c7 of the rear right tyre, leading bogie axle (spring 7) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="tyre.rearRight2.c" valueReference="31" description="Radial damping c8 of the rear right tyre, trailing bogie axle (spring 8) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight2.c" valueReference="31" description="Radial damping c8 of the rear right tyre, trailing bogie axle (spring 8) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="tyre.rearLeft1.c" valueReference="32" description="Radial damping c9 of the rear left tyre, leading bogie axle (spring 9) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft1.c" valueReference="32" description="Radial damping c9 of the rear left tyre, leading bogie axle (spring 9) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="tyre.rearLeft2.c" valueReference="33" description="Radial damping c10 of the rear left tyre, trailing bogie axle (spring 10) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft2.c" valueReference="33" description="Radial damping c10 of the rear left tyre, trailing bogie axle (spring 10) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
@@ -401,193 +401,247 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="vehicle.speed" valueReference="72" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
+    <ScalarVariable name="road.frontRight.zdot" valueReference="72" description="Road vertical velocity dU5/dt under the front right tyre (spring 5) (used with road.source = inputs): over the step the road is the ramp road.frontRight.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="tyre.frontRight.Fz" valueReference="73" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.frontLeft.zdot" valueReference="73" description="Road vertical velocity dU6/dt under the front left tyre (spring 6) (used with road.source = inputs): over the step the road is the ramp road.frontLeft.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="74" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearRight1.zdot" valueReference="74" description="Road vertical velocity dU7/dt under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs): over the step the road is the ramp road.rearRight1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="75" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearRight2.zdot" valueReference="75" description="Road vertical velocity dU8/dt under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs): over the step the road is the ramp road.rearRight2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="76" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearLeft1.zdot" valueReference="76" description="Road vertical velocity dU9/dt under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs): over the step the road is the ramp road.rearLeft1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="77" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearLeft2.zdot" valueReference="77" description="Road vertical velocity dU10/dt under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs): over the step the road is the ramp road.rearLeft2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="78" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.speed" valueReference="78" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="tyre.frontRight.x" valueReference="79" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontRight.Fz" valueReference="79" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.frontLeft.x" valueReference="80" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="80" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.rearRight1.x" valueReference="81" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="81" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.rearRight2.x" valueReference="82" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="82" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="tyre.rearLeft1.x" valueReference="83" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="83" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.rearLeft2.x" valueReference="84" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="84" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="85" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.frontRight.x" valueReference="85" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="86" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.frontLeft.x" valueReference="86" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="87" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearRight1.x" valueReference="87" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="88" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearRight2.x" valueReference="88" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="89" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft1.x" valueReference="89" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="90" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft2.x" valueReference="90" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="body.z" valueReference="91" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="91" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="body.pitch" valueReference="92" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="92" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="body.roll" valueReference="93" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="93" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheel.frontRight.z" valueReference="94" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="94" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="wheel.frontLeft.z" valueReference="95" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="95" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="bogie.right.z" valueReference="96" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="96" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="bogie.right.pitch" valueReference="97" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="bogie.left.z" valueReference="98" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="97" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="body.pitch" valueReference="98" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="bogie.left.pitch" valueReference="99" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="99" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="body.az" valueReference="100" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheel.frontRight.z" valueReference="100" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="vehicle.x" valueReference="101" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.z" valueReference="101" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="102" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.right.z" valueReference="102" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="103" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.right.pitch" valueReference="103" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="104" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.left.z" valueReference="104" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="105" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.left.pitch" valueReference="105" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="106" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="body.az" valueReference="106" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="107" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.x" valueReference="107" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="vehicle.weight" valueReference="108" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="108" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="109" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="110" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="111" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="112" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="113" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="vehicle.weight" valueReference="114" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="body.z.static" valueReference="115" description="Static equilibrium r_s1 under gravity from the unloaded springs on a level road: the reference body.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="body.pitch.static" valueReference="116" description="Static equilibrium r_s2 under gravity from the unloaded springs on a level road: the reference body.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="body.roll.static" valueReference="117" description="Static equilibrium r_s3 under gravity from the unloaded springs on a level road: the reference body.roll is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="wheel.frontRight.z.static" valueReference="118" description="Static equilibrium r_s4 under gravity from the unloaded springs on a level road: the reference wheel.frontRight.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="wheel.frontLeft.z.static" valueReference="119" description="Static equilibrium r_s5 under gravity from the unloaded springs on a level road: the reference wheel.frontLeft.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="bogie.right.z.static" valueReference="120" description="Static equilibrium r_s6 under gravity from the unloaded springs on a level road: the reference bogie.right.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="bogie.right.pitch.static" valueReference="121" description="Static equilibrium r_s7 under gravity from the unloaded springs on a level road: the reference bogie.right.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="bogie.left.z.static" valueReference="122" description="Static equilibrium r_s8 under gravity from the unloaded springs on a level road: the reference bogie.left.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="bogie.left.pitch.static" valueReference="123" description="Static equilibrium r_s9 under gravity from the unloaded springs on a level road: the reference bogie.left.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="74" dependencies="67" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="68" dependenciesKind="dependent"/>
-      <Unknown index="76" dependencies="69" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="70" dependenciesKind="dependent"/>
-      <Unknown index="78" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies="67" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="68" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="69" dependenciesKind="dependent"/>
-      <Unknown index="89" dependencies="70" dependenciesKind="dependent"/>
-      <Unknown index="90" dependencies="71" dependenciesKind="dependent"/>
-      <Unknown index="91" dependencies="72" dependenciesKind="dependent"/>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
+      <Unknown index="80" dependencies="67 73" dependenciesKind="dependent dependent"/>
+      <Unknown index="81" dependencies="68 74" dependenciesKind="dependent dependent"/>
+      <Unknown index="82" dependencies="69 75" dependenciesKind="dependent dependent"/>
+      <Unknown index="83" dependencies="70 76" dependenciesKind="dependent dependent"/>
+      <Unknown index="84" dependencies="71 77" dependenciesKind="dependent dependent"/>
+      <Unknown index="85" dependencies="72 78" dependenciesKind="dependent dependent"/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies="67 73" dependenciesKind="dependent dependent"/>
+      <Unknown index="93" dependencies="68 74" dependenciesKind="dependent dependent"/>
+      <Unknown index="94" dependencies="69 75" dependenciesKind="dependent dependent"/>
+      <Unknown index="95" dependencies="70 76" dependenciesKind="dependent dependent"/>
+      <Unknown index="96" dependencies="71 77" dependenciesKind="dependent dependent"/>
+      <Unknown index="97" dependencies="72 78" dependenciesKind="dependent dependent"/>
       <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies=""/>
       <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies="67 68 69 70 71 72" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies=""/>
       <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies="67 73 68 74 69 75 70 76 71 77 72 78" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="108" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
       <Unknown index="82"/>
@@ -618,6 +672,21 @@
       <Unknown index="107"/>
       <Unknown index="108"/>
       <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
