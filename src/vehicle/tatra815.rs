@@ -1121,15 +1121,14 @@ impl Model for Tatra815 {
         t.real("vehicle.weight", "Total weight g*(m1 + m2 + m3 + m4 + m5)", "N", |m: &Self, _| m.d.weight)
             .calculated_parameter()
             .tunable();
-        for i in 0..9 {
+        for (i, (dof, unit)) in DOF_NAMES.iter().enumerate() {
             t.real(
-                format!("{}.static", DOF_NAMES[i].0),
+                format!("{dof}.static"),
                 format!(
-                    "Static equilibrium r_s{} under gravity from the unloaded springs on a level road: the reference {} is measured from (it moves when a mass or stiffness is tuned)",
+                    "Static equilibrium r_s{} under gravity from the unloaded springs on a level road: the reference {dof} is measured from (it moves when a mass or stiffness is tuned)",
                     i + 1,
-                    DOF_NAMES[i].0
                 ),
-                DOF_NAMES[i].1,
+                unit,
                 |m: &Self, i| m.d.rs[i],
             )
             .calculated_parameter()

@@ -653,6 +653,7 @@ fn road_rate_inputs_reproduce_the_internal_road() {
 /// `road.<tyre>.zdot` = 0 leaves the held road bit for bit; a given rate is a ramp of the
 /// height over the step (a constant rate on a flat start equals a road rising linearly).
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn a_zero_road_rate_is_the_held_road_and_a_rate_is_a_ramp() {
     let road = |t: f64, _x: [f64; 6]| -> [f64; 6] { std::array::from_fn(|j| 0.01 * (5.0 * t + j as f64).sin()) };
     let mut a = Tatra815::default();
@@ -692,6 +693,7 @@ fn a_zero_road_rate_is_the_held_road_and_a_rate_is_a_ramp() {
 /// at the change), the new static equilibrium is reported (`body.z.static`, `Fz0`, weight),
 /// and the lorry settles on it: the tyre loads end at the new static loads.
 #[test]
+#[allow(clippy::needless_range_loop)]
 fn a_payload_change_keeps_positions_and_settles_on_the_new_equilibrium() {
     let t = Tatra815::table();
     let mut m = Tatra815::default();
