@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{f71596c7-448d-a7c1-3940-a2367e53ee81}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{6ad1b0b9-8867-a525-f991-a437daf38f0e}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -55,6 +55,7 @@
         <Item name="roof" value="7" description="triangular obstacle of height and length"/>
         <Item name="sine" value="8" description="z = height*sin(2*pi*(x - start)/wavelength) for x &gt;= start (road.surface.waves waves, 0 = endless)"/>
         <Item name="sineSweep" value="9" description="sine of amplitude height, wave length from wavelength to wavelengthEnd over length"/>
+        <Item name="stochasticUneven" value="10" description="pot-holes and bumps covering a share road.surface.unevenness of the road (depth up to road.surface.defectDepth)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="SurfaceTracks" description="Tracks that carry the deterministic surface (the other one is flat at the offset)">
@@ -62,6 +63,19 @@
         <Item name="both" value="1" description="Both tracks"/>
         <Item name="left" value="2" description="Left track only"/>
         <Item name="right" value="3" description="Right track only"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="UnevenBase" description="Base profile under the defects of the stochastic-uneven surface">
+      <Enumeration>
+        <Item name="flat" value="1" description="Flat base (z = offset)"/>
+        <Item name="A" value="2" description="ISO 8608 class A"/>
+        <Item name="B" value="3" description="ISO 8608 class B"/>
+        <Item name="C" value="4" description="ISO 8608 class C"/>
+        <Item name="D" value="5" description="ISO 8608 class D"/>
+        <Item name="E" value="6" description="ISO 8608 class E"/>
+        <Item name="F" value="7" description="ISO 8608 class F"/>
+        <Item name="G" value="8" description="ISO 8608 class G"/>
+        <Item name="H" value="9" description="ISO 8608 class H"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="Track" description="Wheel track of a contact point">
@@ -190,304 +204,322 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="contact[1].track" valueReference="27" description="Wheel track of contact point 1" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="1"/>
+    <ScalarVariable name="road.surface.unevenness" valueReference="27" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="contact[1].useSpeed" valueReference="28" description="Rate of contact point 1 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="road.surface.defectDepth" valueReference="28" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="contact[2].track" valueReference="29" description="Wheel track of contact point 2" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="2"/>
+    <ScalarVariable name="road.surface.correlation" valueReference="29" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="contact[2].useSpeed" valueReference="30" description="Rate of contact point 2 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="road.surface.unevenLength" valueReference="30" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="contact[3].track" valueReference="31" description="Wheel track of contact point 3" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="1"/>
+    <ScalarVariable name="road.surface.seed" valueReference="31" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="contact[3].useSpeed" valueReference="32" description="Rate of contact point 3 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="road.surface.unevenBase" valueReference="32" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="contact[4].track" valueReference="33" description="Wheel track of contact point 4" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="2"/>
+    <ScalarVariable name="contact[1].track" valueReference="33" description="Wheel track of contact point 1" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="contact[4].useSpeed" valueReference="34" description="Rate of contact point 4 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[1].useSpeed" valueReference="34" description="Rate of contact point 1 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="contact[5].track" valueReference="35" description="Wheel track of contact point 5" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="1"/>
+    <ScalarVariable name="contact[2].track" valueReference="35" description="Wheel track of contact point 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="contact[5].useSpeed" valueReference="36" description="Rate of contact point 5 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[2].useSpeed" valueReference="36" description="Rate of contact point 2 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="contact[6].track" valueReference="37" description="Wheel track of contact point 6" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="2"/>
+    <ScalarVariable name="contact[3].track" valueReference="37" description="Wheel track of contact point 3" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="contact[6].useSpeed" valueReference="38" description="Rate of contact point 6 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[3].useSpeed" valueReference="38" description="Rate of contact point 3 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="contact[7].track" valueReference="39" description="Wheel track of contact point 7" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="1"/>
+    <ScalarVariable name="contact[4].track" valueReference="39" description="Wheel track of contact point 4" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="contact[7].useSpeed" valueReference="40" description="Rate of contact point 7 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[4].useSpeed" valueReference="40" description="Rate of contact point 4 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="contact[8].track" valueReference="41" description="Wheel track of contact point 8" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="2"/>
+    <ScalarVariable name="contact[5].track" valueReference="41" description="Wheel track of contact point 5" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="contact[8].useSpeed" valueReference="42" description="Rate of contact point 8 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[5].useSpeed" valueReference="42" description="Rate of contact point 5 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="contact[1].x" valueReference="43" description="Longitudinal position x of contact point 1 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[6].track" valueReference="43" description="Wheel track of contact point 6" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="contact[1].v" valueReference="44" description="Speed dx/dt of contact point 1 (used when contact[1].useSpeed)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[6].useSpeed" valueReference="44" description="Rate of contact point 6 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="contact[2].x" valueReference="45" description="Longitudinal position x of contact point 2 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[7].track" valueReference="45" description="Wheel track of contact point 7" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="contact[2].v" valueReference="46" description="Speed dx/dt of contact point 2 (used when contact[2].useSpeed)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[7].useSpeed" valueReference="46" description="Rate of contact point 7 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="contact[3].x" valueReference="47" description="Longitudinal position x of contact point 3 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[8].track" valueReference="47" description="Wheel track of contact point 8" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="contact[3].v" valueReference="48" description="Speed dx/dt of contact point 3 (used when contact[3].useSpeed)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[8].useSpeed" valueReference="48" description="Rate of contact point 8 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="contact[4].x" valueReference="49" description="Longitudinal position x of contact point 4 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[1].x" valueReference="49" description="Longitudinal position x of contact point 1 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="contact[4].v" valueReference="50" description="Speed dx/dt of contact point 4 (used when contact[4].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[1].v" valueReference="50" description="Speed dx/dt of contact point 1 (used when contact[1].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="contact[5].x" valueReference="51" description="Longitudinal position x of contact point 5 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[2].x" valueReference="51" description="Longitudinal position x of contact point 2 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="contact[5].v" valueReference="52" description="Speed dx/dt of contact point 5 (used when contact[5].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[2].v" valueReference="52" description="Speed dx/dt of contact point 2 (used when contact[2].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="contact[6].x" valueReference="53" description="Longitudinal position x of contact point 6 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[3].x" valueReference="53" description="Longitudinal position x of contact point 3 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="contact[6].v" valueReference="54" description="Speed dx/dt of contact point 6 (used when contact[6].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[3].v" valueReference="54" description="Speed dx/dt of contact point 3 (used when contact[3].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="contact[7].x" valueReference="55" description="Longitudinal position x of contact point 7 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[4].x" valueReference="55" description="Longitudinal position x of contact point 4 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="contact[7].v" valueReference="56" description="Speed dx/dt of contact point 7 (used when contact[7].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[4].v" valueReference="56" description="Speed dx/dt of contact point 4 (used when contact[4].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="contact[8].x" valueReference="57" description="Longitudinal position x of contact point 8 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[5].x" valueReference="57" description="Longitudinal position x of contact point 5 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="contact[8].v" valueReference="58" description="Speed dx/dt of contact point 8 (used when contact[8].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[5].v" valueReference="58" description="Speed dx/dt of contact point 5 (used when contact[5].useSpeed)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="contact[1].z" valueReference="59" description="Road height z under contact point 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[6].x" valueReference="59" description="Longitudinal position x of contact point 6 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="contact[1].zdot" valueReference="60" description="Rate dz/dt of the road under contact point 1 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[6].v" valueReference="60" description="Speed dx/dt of contact point 6 (used when contact[6].useSpeed)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="contact[1].slope" valueReference="61" description="Road slope dz/dx under contact point 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[7].x" valueReference="61" description="Longitudinal position x of contact point 7 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="contact[1].frictionScale" valueReference="62" description="Surface friction factor mu_s under contact point 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[7].v" valueReference="62" description="Speed dx/dt of contact point 7 (used when contact[7].useSpeed)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="contact[2].z" valueReference="63" description="Road height z under contact point 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[8].x" valueReference="63" description="Longitudinal position x of contact point 8 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="contact[2].zdot" valueReference="64" description="Rate dz/dt of the road under contact point 2 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[8].v" valueReference="64" description="Speed dx/dt of contact point 8 (used when contact[8].useSpeed)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="contact[2].slope" valueReference="65" description="Road slope dz/dx under contact point 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[1].z" valueReference="65" description="Road height z under contact point 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="contact[2].frictionScale" valueReference="66" description="Surface friction factor mu_s under contact point 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[1].zdot" valueReference="66" description="Rate dz/dt of the road under contact point 1 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="contact[3].z" valueReference="67" description="Road height z under contact point 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[1].slope" valueReference="67" description="Road slope dz/dx under contact point 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="contact[3].zdot" valueReference="68" description="Rate dz/dt of the road under contact point 3 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[1].frictionScale" valueReference="68" description="Surface friction factor mu_s under contact point 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="contact[3].slope" valueReference="69" description="Road slope dz/dx under contact point 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[2].z" valueReference="69" description="Road height z under contact point 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="contact[3].frictionScale" valueReference="70" description="Surface friction factor mu_s under contact point 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[2].zdot" valueReference="70" description="Rate dz/dt of the road under contact point 2 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="contact[4].z" valueReference="71" description="Road height z under contact point 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[2].slope" valueReference="71" description="Road slope dz/dx under contact point 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="contact[4].zdot" valueReference="72" description="Rate dz/dt of the road under contact point 4 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[2].frictionScale" valueReference="72" description="Surface friction factor mu_s under contact point 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="contact[4].slope" valueReference="73" description="Road slope dz/dx under contact point 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[3].z" valueReference="73" description="Road height z under contact point 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="contact[4].frictionScale" valueReference="74" description="Surface friction factor mu_s under contact point 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[3].zdot" valueReference="74" description="Rate dz/dt of the road under contact point 3 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="contact[5].z" valueReference="75" description="Road height z under contact point 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[3].slope" valueReference="75" description="Road slope dz/dx under contact point 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="contact[5].zdot" valueReference="76" description="Rate dz/dt of the road under contact point 5 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[3].frictionScale" valueReference="76" description="Surface friction factor mu_s under contact point 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="contact[5].slope" valueReference="77" description="Road slope dz/dx under contact point 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[4].z" valueReference="77" description="Road height z under contact point 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="contact[5].frictionScale" valueReference="78" description="Surface friction factor mu_s under contact point 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[4].zdot" valueReference="78" description="Rate dz/dt of the road under contact point 4 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="contact[6].z" valueReference="79" description="Road height z under contact point 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[4].slope" valueReference="79" description="Road slope dz/dx under contact point 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="contact[6].zdot" valueReference="80" description="Rate dz/dt of the road under contact point 6 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[4].frictionScale" valueReference="80" description="Surface friction factor mu_s under contact point 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="contact[6].slope" valueReference="81" description="Road slope dz/dx under contact point 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[5].z" valueReference="81" description="Road height z under contact point 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="contact[6].frictionScale" valueReference="82" description="Surface friction factor mu_s under contact point 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[5].zdot" valueReference="82" description="Rate dz/dt of the road under contact point 5 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="contact[7].z" valueReference="83" description="Road height z under contact point 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[5].slope" valueReference="83" description="Road slope dz/dx under contact point 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="contact[7].zdot" valueReference="84" description="Rate dz/dt of the road under contact point 7 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[5].frictionScale" valueReference="84" description="Surface friction factor mu_s under contact point 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="contact[7].slope" valueReference="85" description="Road slope dz/dx under contact point 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="contact[7].frictionScale" valueReference="86" description="Surface friction factor mu_s under contact point 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="contact[8].z" valueReference="87" description="Road height z under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].z" valueReference="85" description="Road height z under contact point 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="contact[8].zdot" valueReference="88" description="Rate dz/dt of the road under contact point 8 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 87 -->
+    <ScalarVariable name="contact[6].zdot" valueReference="86" description="Rate dz/dt of the road under contact point 6 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="contact[8].slope" valueReference="89" description="Road slope dz/dx under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <!-- index 88 -->
+    <ScalarVariable name="contact[6].slope" valueReference="87" description="Road slope dz/dx under contact point 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="contact[6].frictionScale" valueReference="88" description="Surface friction factor mu_s under contact point 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="contact[7].z" valueReference="89" description="Road height z under contact point 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="contact[8].frictionScale" valueReference="90" description="Surface friction factor mu_s under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].zdot" valueReference="90" description="Rate dz/dt of the road under contact point 7 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="contact[7].slope" valueReference="91" description="Road slope dz/dx under contact point 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="contact[7].frictionScale" valueReference="92" description="Surface friction factor mu_s under contact point 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="contact[8].z" valueReference="93" description="Road height z under contact point 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="contact[8].zdot" valueReference="94" description="Rate dz/dt of the road under contact point 8 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="contact[8].slope" valueReference="95" description="Road slope dz/dx under contact point 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="contact[8].frictionScale" valueReference="96" description="Surface friction factor mu_s under contact point 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies="44" dependenciesKind="dependent"/>
-      <Unknown index="61" dependencies="44 45" dependenciesKind="dependent dependent"/>
-      <Unknown index="62" dependencies="44" dependenciesKind="dependent"/>
-      <Unknown index="63" dependencies="44" dependenciesKind="dependent"/>
-      <Unknown index="64" dependencies="46" dependenciesKind="dependent"/>
-      <Unknown index="65" dependencies="46 47" dependenciesKind="dependent dependent"/>
-      <Unknown index="66" dependencies="46" dependenciesKind="dependent"/>
-      <Unknown index="67" dependencies="46" dependenciesKind="dependent"/>
-      <Unknown index="68" dependencies="48" dependenciesKind="dependent"/>
-      <Unknown index="69" dependencies="48 49" dependenciesKind="dependent dependent"/>
-      <Unknown index="70" dependencies="48" dependenciesKind="dependent"/>
-      <Unknown index="71" dependencies="48" dependenciesKind="dependent"/>
-      <Unknown index="72" dependencies="50" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="50 51" dependenciesKind="dependent dependent"/>
-      <Unknown index="74" dependencies="50" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="50" dependenciesKind="dependent"/>
-      <Unknown index="76" dependencies="52" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="52 53" dependenciesKind="dependent dependent"/>
-      <Unknown index="78" dependencies="52" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="52" dependenciesKind="dependent"/>
-      <Unknown index="80" dependencies="54" dependenciesKind="dependent"/>
-      <Unknown index="81" dependencies="54 55" dependenciesKind="dependent dependent"/>
-      <Unknown index="82" dependencies="54" dependenciesKind="dependent"/>
-      <Unknown index="83" dependencies="54" dependenciesKind="dependent"/>
-      <Unknown index="84" dependencies="56" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="56 57" dependenciesKind="dependent dependent"/>
-      <Unknown index="86" dependencies="56" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="56" dependenciesKind="dependent"/>
-      <Unknown index="88" dependencies="58" dependenciesKind="dependent"/>
-      <Unknown index="89" dependencies="58 59" dependenciesKind="dependent dependent"/>
-      <Unknown index="90" dependencies="58" dependenciesKind="dependent"/>
-      <Unknown index="91" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="66" dependencies="50" dependenciesKind="dependent"/>
+      <Unknown index="67" dependencies="50 51" dependenciesKind="dependent dependent"/>
+      <Unknown index="68" dependencies="50" dependenciesKind="dependent"/>
+      <Unknown index="69" dependencies="50" dependenciesKind="dependent"/>
+      <Unknown index="70" dependencies="52" dependenciesKind="dependent"/>
+      <Unknown index="71" dependencies="52 53" dependenciesKind="dependent dependent"/>
+      <Unknown index="72" dependencies="52" dependenciesKind="dependent"/>
+      <Unknown index="73" dependencies="52" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="54" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="54 55" dependenciesKind="dependent dependent"/>
+      <Unknown index="76" dependencies="54" dependenciesKind="dependent"/>
+      <Unknown index="77" dependencies="54" dependenciesKind="dependent"/>
+      <Unknown index="78" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="79" dependencies="56 57" dependenciesKind="dependent dependent"/>
+      <Unknown index="80" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="81" dependencies="56" dependenciesKind="dependent"/>
+      <Unknown index="82" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="83" dependencies="58 59" dependenciesKind="dependent dependent"/>
+      <Unknown index="84" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="85" dependencies="58" dependenciesKind="dependent"/>
+      <Unknown index="86" dependencies="60" dependenciesKind="dependent"/>
+      <Unknown index="87" dependencies="60 61" dependenciesKind="dependent dependent"/>
+      <Unknown index="88" dependencies="60" dependenciesKind="dependent"/>
+      <Unknown index="89" dependencies="60" dependenciesKind="dependent"/>
+      <Unknown index="90" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="91" dependencies="62 63" dependenciesKind="dependent dependent"/>
+      <Unknown index="92" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="93" dependencies="62" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="64" dependenciesKind="dependent"/>
+      <Unknown index="95" dependencies="64 65" dependenciesKind="dependent dependent"/>
+      <Unknown index="96" dependencies="64" dependenciesKind="dependent"/>
+      <Unknown index="97" dependencies="64" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
       <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
@@ -514,6 +546,12 @@
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

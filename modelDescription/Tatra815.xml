@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{3a5f5ef0-e551-77f9-c973-ab09567091d7}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{fbd03c4f-192e-f0ab-934c-5f9dad8e70a5}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.2" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tatra815" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -127,39 +127,39 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.001"/>
   <ModelVariables>
     <!-- index 1 -->
-    <ScalarVariable name="body.mass" valueReference="0" description="Sprung mass m1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="body.mass" valueReference="0" description="Sprung mass m1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="22950.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="body.pitchInertia" valueReference="1" description="Sprung mass pitch inertia I_y1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="body.pitchInertia" valueReference="1" description="Sprung mass pitch inertia I_y1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="62298.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="body.rollInertia" valueReference="2" description="Sprung mass roll inertia I_x1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="body.rollInertia" valueReference="2" description="Sprung mass roll inertia I_x1" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="22950.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="wheel.frontRight.mass" valueReference="3" description="Front right wheel mass m2" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.frontRight.mass" valueReference="3" description="Front right wheel mass m2" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="455.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="wheel.frontLeft.mass" valueReference="4" description="Front left wheel mass m3" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="wheel.frontLeft.mass" valueReference="4" description="Front left wheel mass m3" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="455.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="bogie.right.mass" valueReference="5" description="Right bogie axle mass m4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.right.mass" valueReference="5" description="Right bogie axle mass m4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="1070.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="bogie.left.mass" valueReference="6" description="Left bogie axle mass m5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.left.mass" valueReference="6" description="Left bogie axle mass m5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg" start="1070.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="bogie.right.pitchInertia" valueReference="7" description="Right bogie pitch inertia I_y4" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.right.pitchInertia" valueReference="7" description="Right bogie pitch inertia I_y4" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="466.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="bogie.left.pitchInertia" valueReference="8" description="Left bogie pitch inertia I_y5" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="bogie.left.pitchInertia" valueReference="8" description="Left bogie pitch inertia I_y5" causality="parameter" variability="tunable" initial="exact">
       <Real unit="kg.m2" start="466.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 10 -->
@@ -183,83 +183,83 @@
       <Real unit="m" start="0.973" min="0.01"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="suspension.frontRight.k" valueReference="14" description="Stiffness k1 of the front right suspension (spring 1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontRight.k" valueReference="14" description="Stiffness k1 of the front right suspension (spring 1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="143716.5" min="1.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="suspension.frontLeft.k" valueReference="15" description="Stiffness k2 of the front left suspension (spring 2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontLeft.k" valueReference="15" description="Stiffness k2 of the front left suspension (spring 2)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="143716.5" min="1.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="suspension.rearRight.k" valueReference="16" description="Stiffness k3 of the rear right suspension (spring 3)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearRight.k" valueReference="16" description="Stiffness k3 of the rear right suspension (spring 3)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="761256.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="suspension.rearLeft.k" valueReference="17" description="Stiffness k4 of the rear left suspension (spring 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearLeft.k" valueReference="17" description="Stiffness k4 of the rear left suspension (spring 4)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="761256.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="suspension.frontRight.c" valueReference="18" description="Damping c1 of the front right suspension (spring 1) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontRight.c" valueReference="18" description="Damping c1 of the front right suspension (spring 1) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="13000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="suspension.frontLeft.c" valueReference="19" description="Damping c2 of the front left suspension (spring 2) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.frontLeft.c" valueReference="19" description="Damping c2 of the front left suspension (spring 2) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="13000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="suspension.rearRight.c" valueReference="20" description="Damping c3 of the rear right suspension (spring 3) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearRight.c" valueReference="20" description="Damping c3 of the rear right suspension (spring 3) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="51000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="suspension.rearLeft.c" valueReference="21" description="Damping c4 of the rear left suspension (spring 4) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="suspension.rearLeft.c" valueReference="21" description="Damping c4 of the rear left suspension (spring 4) (not in the source; damping ratio ~0.3 per corner)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="51000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="tyre.frontRight.k" valueReference="22" description="Radial stiffness k5 of the front right tyre (spring 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontRight.k" valueReference="22" description="Radial stiffness k5 of the front right tyre (spring 5)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="1275300.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="tyre.frontLeft.k" valueReference="23" description="Radial stiffness k6 of the front left tyre (spring 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontLeft.k" valueReference="23" description="Radial stiffness k6 of the front left tyre (spring 6)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="1275300.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="tyre.rearRight1.k" valueReference="24" description="Radial stiffness k7 of the rear right tyre, leading bogie axle (spring 7)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight1.k" valueReference="24" description="Radial stiffness k7 of the rear right tyre, leading bogie axle (spring 7)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="tyre.rearRight2.k" valueReference="25" description="Radial stiffness k8 of the rear right tyre, trailing bogie axle (spring 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight2.k" valueReference="25" description="Radial stiffness k8 of the rear right tyre, trailing bogie axle (spring 8)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="tyre.rearLeft1.k" valueReference="26" description="Radial stiffness k9 of the rear left tyre, leading bogie axle (spring 9)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft1.k" valueReference="26" description="Radial stiffness k9 of the rear left tyre, leading bogie axle (spring 9)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="tyre.rearLeft2.k" valueReference="27" description="Radial stiffness k10 of the rear left tyre, trailing bogie axle (spring 10)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft2.k" valueReference="27" description="Radial stiffness k10 of the rear left tyre, trailing bogie axle (spring 10)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" start="2511360.0" min="1.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="tyre.frontRight.c" valueReference="28" description="Radial damping c5 of the front right tyre (spring 5) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontRight.c" valueReference="28" description="Radial damping c5 of the front right tyre (spring 5) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="tyre.frontLeft.c" valueReference="29" description="Radial damping c6 of the front left tyre (spring 6) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.frontLeft.c" valueReference="29" description="Radial damping c6 of the front left tyre (spring 6) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="tyre.rearRight1.c" valueReference="30" description="Radial damping c7 of the rear right tyre, leading bogie axle (spring 7) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight1.c" valueReference="30" description="Radial damping c7 of the rear right tyre, leading bogie axle (spring 7) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="tyre.rearRight2.c" valueReference="31" description="Radial damping c8 of the rear right tyre, trailing bogie axle (spring 8) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearRight2.c" valueReference="31" description="Radial damping c8 of the rear right tyre, trailing bogie axle (spring 8) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="tyre.rearLeft1.c" valueReference="32" description="Radial damping c9 of the rear left tyre, leading bogie axle (spring 9) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft1.c" valueReference="32" description="Radial damping c9 of the rear left tyre, leading bogie axle (spring 9) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="tyre.rearLeft2.c" valueReference="33" description="Radial damping c10 of the rear left tyre, trailing bogie axle (spring 10) (not in the source)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tyre.rearLeft2.c" valueReference="33" description="Radial damping c10 of the rear left tyre, trailing bogie axle (spring 10) (not in the source)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N.s/m" start="2000.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 35 -->
@@ -439,193 +439,247 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="vehicle.speed" valueReference="78" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
+    <ScalarVariable name="road.frontRight.zdot" valueReference="78" description="Road vertical velocity dU5/dt under the front right tyre (spring 5) (used with road.source = inputs): over the step the road is the ramp road.frontRight.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="tyre.frontRight.Fz" valueReference="79" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.frontLeft.zdot" valueReference="79" description="Road vertical velocity dU6/dt under the front left tyre (spring 6) (used with road.source = inputs): over the step the road is the ramp road.frontLeft.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="80" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearRight1.zdot" valueReference="80" description="Road vertical velocity dU7/dt under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs): over the step the road is the ramp road.rearRight1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="81" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearRight2.zdot" valueReference="81" description="Road vertical velocity dU8/dt under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs): over the step the road is the ramp road.rearRight2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="82" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearLeft1.zdot" valueReference="82" description="Road vertical velocity dU9/dt under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs): over the step the road is the ramp road.rearLeft1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="83" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="road.rearLeft2.zdot" valueReference="83" description="Road vertical velocity dU10/dt under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs): over the step the road is the ramp road.rearLeft2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="84" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.speed" valueReference="84" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="tyre.frontRight.x" valueReference="85" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontRight.Fz" valueReference="85" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="tyre.frontLeft.x" valueReference="86" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="86" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="tyre.rearRight1.x" valueReference="87" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="87" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="tyre.rearRight2.x" valueReference="88" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="88" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="tyre.rearLeft1.x" valueReference="89" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="89" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="tyre.rearLeft2.x" valueReference="90" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="90" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="91" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.frontRight.x" valueReference="91" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="92" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.frontLeft.x" valueReference="92" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="93" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearRight1.x" valueReference="93" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="94" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearRight2.x" valueReference="94" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="95" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft1.x" valueReference="95" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="96" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft2.x" valueReference="96" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="body.z" valueReference="97" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="97" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="body.pitch" valueReference="98" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="98" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="body.roll" valueReference="99" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="99" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="wheel.frontRight.z" valueReference="100" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="100" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="wheel.frontLeft.z" valueReference="101" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="101" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="bogie.right.z" valueReference="102" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="102" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="bogie.right.pitch" valueReference="103" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 105 -->
-    <ScalarVariable name="bogie.left.z" valueReference="104" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.z" valueReference="103" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="body.pitch" valueReference="104" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="bogie.left.pitch" valueReference="105" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.roll" valueReference="105" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="body.az" valueReference="106" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="wheel.frontRight.z" valueReference="106" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="vehicle.x" valueReference="107" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.z" valueReference="107" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="108" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.right.z" valueReference="108" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="109" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.right.pitch" valueReference="109" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="110" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.left.z" valueReference="110" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="111" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="bogie.left.pitch" valueReference="111" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="112" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="body.az" valueReference="112" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="113" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.x" valueReference="113" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="vehicle.weight" valueReference="114" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="114" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="115" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="116" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="117" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="118" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="119" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="vehicle.weight" valueReference="120" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="body.z.static" valueReference="121" description="Static equilibrium r_s1 under gravity from the unloaded springs on a level road: the reference body.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="body.pitch.static" valueReference="122" description="Static equilibrium r_s2 under gravity from the unloaded springs on a level road: the reference body.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="body.roll.static" valueReference="123" description="Static equilibrium r_s3 under gravity from the unloaded springs on a level road: the reference body.roll is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="wheel.frontRight.z.static" valueReference="124" description="Static equilibrium r_s4 under gravity from the unloaded springs on a level road: the reference wheel.frontRight.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="wheel.frontLeft.z.static" valueReference="125" description="Static equilibrium r_s5 under gravity from the unloaded springs on a level road: the reference wheel.frontLeft.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="bogie.right.z.static" valueReference="126" description="Static equilibrium r_s6 under gravity from the unloaded springs on a level road: the reference bogie.right.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="bogie.right.pitch.static" valueReference="127" description="Static equilibrium r_s7 under gravity from the unloaded springs on a level road: the reference bogie.right.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="bogie.left.z.static" valueReference="128" description="Static equilibrium r_s8 under gravity from the unloaded springs on a level road: the reference bogie.left.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="bogie.left.pitch.static" valueReference="129" description="Static equilibrium r_s9 under gravity from the unloaded springs on a level road: the reference bogie.left.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="80" dependencies="73" dependenciesKind="dependent"/>
-      <Unknown index="81" dependencies="74" dependenciesKind="dependent"/>
-      <Unknown index="82" dependencies="75" dependenciesKind="dependent"/>
-      <Unknown index="83" dependencies="76" dependenciesKind="dependent"/>
-      <Unknown index="84" dependencies="77" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="78" dependenciesKind="dependent"/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
-      <Unknown index="88" dependencies=""/>
-      <Unknown index="89" dependencies=""/>
-      <Unknown index="90" dependencies=""/>
-      <Unknown index="91" dependencies=""/>
-      <Unknown index="92" dependencies="73" dependenciesKind="dependent"/>
-      <Unknown index="93" dependencies="74" dependenciesKind="dependent"/>
-      <Unknown index="94" dependencies="75" dependenciesKind="dependent"/>
-      <Unknown index="95" dependencies="76" dependenciesKind="dependent"/>
-      <Unknown index="96" dependencies="77" dependenciesKind="dependent"/>
-      <Unknown index="97" dependencies="78" dependenciesKind="dependent"/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
+      <Unknown index="86" dependencies="73 79" dependenciesKind="dependent dependent"/>
+      <Unknown index="87" dependencies="74 80" dependenciesKind="dependent dependent"/>
+      <Unknown index="88" dependencies="75 81" dependenciesKind="dependent dependent"/>
+      <Unknown index="89" dependencies="76 82" dependenciesKind="dependent dependent"/>
+      <Unknown index="90" dependencies="77 83" dependenciesKind="dependent dependent"/>
+      <Unknown index="91" dependencies="78 84" dependenciesKind="dependent dependent"/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies="73 79" dependenciesKind="dependent dependent"/>
+      <Unknown index="99" dependencies="74 80" dependenciesKind="dependent dependent"/>
+      <Unknown index="100" dependencies="75 81" dependenciesKind="dependent dependent"/>
+      <Unknown index="101" dependencies="76 82" dependenciesKind="dependent dependent"/>
+      <Unknown index="102" dependencies="77 83" dependenciesKind="dependent dependent"/>
+      <Unknown index="103" dependencies="78 84" dependenciesKind="dependent dependent"/>
       <Unknown index="104" dependencies=""/>
       <Unknown index="105" dependencies=""/>
       <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies="73 74 75 76 77 78" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="107" dependencies=""/>
       <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies="73 79 74 80 75 81 76 82 77 83 78 84" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="114" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
@@ -656,6 +710,21 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
