@@ -22,6 +22,40 @@ pub const DEFAULT_MAX_SUB_STEPS: i32 = 1_000_000;
 /// step the FMU cannot complete is discarded, fmi2Discard).
 pub const MAX_MAX_SUB_STEPS: i32 = 10_000_000;
 
+/// A right-hand side `y' = f(t, y)` of a system of `N` first-order
+/// equations, for [`rk4_step_with`].
+///
+/// A model's hot loop implements it on a small struct with
+/// `#[inline(always)]` on [`Rhs::eval`], so that the four evaluations of a
+/// step are compiled into the step itself (a closure passed to
+/// [`rk4_step`] is a separate function that the compiler may decline to
+/// inline, four calls per step with the state through memory).
+pub trait Rhs<const N: usize> {
+    /// Writes the derivative at (t, y) into `dydt` (every component).
+    fn eval(&mut self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
+}
+
+/// A closure as an [`Rhs`] (what [`rk4_step`] integrates).
+struct Closure<'f, F>(&'f mut F);
+
+impl<const N: usize, F: FnMut(f64, &[f64; N], &mut [f64; N])> Rhs<N> for Closure<'_, F> {
+    #[inline(always)]
+    fn eval(&mut self, t: f64, y: &[f64; N], dydt: &mut [f64; N]) {
+        (self.0)(t, y, dydt)
+    }
+}
+
+/// One step of the classical Runge–Kutta method of order 4 for
+/// `y' = f(t, y)`, advancing `y` from `t` to `t + h` in place
+/// ([`rk4_step_with`] with `f` a closure; the same operations).
+///
+/// `f(t, y, dydt)` writes the derivative into `dydt` (every component must
+/// be written).
+#[inline]
+pub fn rk4_step<const N: usize>(y: &mut [f64; N], t: f64, h: f64, f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N])) {
+    rk4_step_with(y, t, h, &mut Closure(f));
+}
+
 /// One step of the classical Runge–Kutta method of order 4 for
 /// `y' = f(t, y)`, advancing `y` from `t` to `t + h` in place.
 ///
@@ -37,12 +71,12 @@ pub const MAX_MAX_SUB_STEPS: i32 = 10_000_000;
 /// ```
 ///
 /// i.e. k1 = f(t, y), k2 = f(t + h/2, y + h/2·k1), k3 = f(t + h/2, y + h/2·k2),
-/// k4 = f(t + h, y + h·k3), y ← y + h/6·(k1 + 2k2 + 2k3 + k4).
-///
-/// `f(t, y, dydt)` writes the derivative into `dydt` (every component must
-/// be written). Five `[f64; N]` temporaries live on the stack.
-#[inline]
-pub fn rk4_step<const N: usize>(y: &mut [f64; N], t: f64, h: f64, f: &mut impl FnMut(f64, &[f64; N], &mut [f64; N])) {
+/// k4 = f(t + h, y + h·k3), y ← y + h/6·(k1 + 2k2 + 2k3 + k4), evaluated in
+/// exactly this order (h/2·k and h/6·(…) as written: the results are
+/// reproducible to the bit). Five `[f64; N]` temporaries live on the stack;
+/// no allocation, and every index is a loop bound `N` known at compile time.
+#[inline(always)]
+pub fn rk4_step_with<const N: usize>(y: &mut [f64; N], t: f64, h: f64, f: &mut impl Rhs<N>) {
     let mut k1 = [0.0; N];
     let mut k2 = [0.0; N];
     let mut k3 = [0.0; N];
@@ -50,19 +84,19 @@ pub fn rk4_step<const N: usize>(y: &mut [f64; N], t: f64, h: f64, f: &mut impl F
     let mut tmp = [0.0; N];
     let h2 = 0.5 * h;
 
-    f(t, y, &mut k1);
+    f.eval(t, y, &mut k1);
     for i in 0..N {
         tmp[i] = y[i] + h2 * k1[i];
     }
-    f(t + h2, &tmp, &mut k2);
+    f.eval(t + h2, &tmp, &mut k2);
     for i in 0..N {
         tmp[i] = y[i] + h2 * k2[i];
     }
-    f(t + h2, &tmp, &mut k3);
+    f.eval(t + h2, &tmp, &mut k3);
     for i in 0..N {
         tmp[i] = y[i] + h * k3[i];
     }
-    f(t + h, &tmp, &mut k4);
+    f.eval(t + h, &tmp, &mut k4);
     let h6 = h / 6.0;
     for i in 0..N {
         y[i] += h6 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);

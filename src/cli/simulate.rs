@@ -12,7 +12,8 @@ use wheelroad::master::md::{
     Causality, Initial, ModelDescription, ScalarVariable, TypeKind, Value, VarType, Variability,
 };
 use wheelroad::master::simulate::{
-    resolve_times, simulate as run_fmu, ColumnKind, InputTable, Progress, SimOptions, SimResult,
+    resolve_times, simulate as run_fmu, simulate_with as run_with, ColumnKind, CsvFile, InputTable, Progress,
+    SimOptions, SimResult,
 };
 use wheelroad::master::{open_fmu, MasterError};
 
@@ -113,10 +114,46 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         opts.progress = Some(Progress(Arc::new(move |t| bar.set_position(((t - start) / span * 1000.0) as u64))));
     }
     let t0 = std::time::Instant::now();
-    let result = run_fmu(&fmu, &opts);
-    if let Some(bar) = &bar {
-        bar.finish_and_clear();
+    let finish_bar = || {
+        if let Some(bar) = &bar {
+            bar.finish_and_clear();
+        }
+    };
+    if let (Some(out), None) = (&a.output, &a.plot) {
+        // Only a CSV file: the rows go straight to it as they are recorded
+        // (no table in memory); a failed run leaves no file.
+        let (mut shape, mut failed) = ((0, 0), None);
+        let written = write_atomically(out, |tmp| {
+            let mut csv = CsvFile::create(tmp)?;
+            let run = run_with(&fmu, &opts, &mut csv);
+            finish_bar();
+            match run {
+                Ok(()) => {
+                    shape = csv.finish()?;
+                    Ok(())
+                }
+                Err(e) => {
+                    failed = Some(e);
+                    bail!("the run failed")
+                }
+            }
+        });
+        if let Some(e) = failed {
+            return Err(fmu_error(e, echo));
+        }
+        written?;
+        println!(
+            "wrote {} ({} rows, {} columns, {:.3} s simulated in {:.3} s)",
+            out.display(),
+            shape.0,
+            shape.1,
+            stop - start,
+            t0.elapsed().as_secs_f64()
+        );
+        return Ok(());
     }
+    let result = run_fmu(&fmu, &opts);
+    finish_bar();
     let r = result.map_err(|e| fmu_error(e, echo))?;
     let elapsed = t0.elapsed().as_secs_f64();
 

@@ -29,10 +29,10 @@
 //! column that names no input or tunable variable, a recorded name that is
 //! no variable, a String variable to record or drive.
 
-use std::fmt::Write as _;
 use std::path::Path;
 
 use super::archive::Fmu;
+use super::csv::CsvWriter;
 use super::error::MasterError;
 use super::instance::{Instance, StepStatus};
 use super::md::{Causality, Initial, ModelDescription, ScalarVariable, Value, VarType, Variability};
@@ -481,35 +481,183 @@ impl SimResult {
         Some(self.rows.iter().map(|r| r[i]).collect())
     }
 
-    /// CSV text: `time,<names>`, then one line per row; Reals in Rust's
-    /// shortest round-trip form, Integers and Booleans as integers; every
-    /// line ends with '\n' and there is no trailing blank line.
+    /// CSV text: `time,<names>`, then one line per row; Reals in their
+    /// shortest round-trip form ([`super::csv`]), Integers and Booleans as
+    /// integers; every line ends with '\n' and there is no trailing blank line.
     pub fn to_csv_string(&self) -> String {
-        let mut s = String::new();
-        s.push_str(&self.columns.join(","));
-        s.push('\n');
+        let mut out = Vec::with_capacity(self.rows.len() * 16 * self.columns.len().max(1));
+        self.write_csv(&mut out).expect("writing into a Vec<u8> cannot fail");
+        // Only ASCII digits, signs, '.', 'e', ',' and the (UTF-8) column names.
+        String::from_utf8(out).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned())
+    }
+
+    /// The CSV text of [`SimResult::to_csv_string`] into `out`.
+    pub fn write_csv<W: std::io::Write>(&self, out: W) -> std::io::Result<W> {
+        let mut w = CsvWriter::new(out, &self.columns, &self.kinds)?;
         for row in &self.rows {
-            for (i, v) in row.iter().enumerate() {
-                if i > 0 {
-                    s.push(',');
-                }
-                match self.kinds[i] {
-                    ColumnKind::Real => {
-                        let _ = write!(s, "{v:?}");
-                    }
-                    _ => {
-                        let _ = write!(s, "{}", *v as i64);
-                    }
-                }
-            }
-            s.push('\n');
+            w.row(row)?;
         }
-        s
+        w.finish()
     }
 
     pub fn to_csv(&self, path: impl AsRef<Path>) -> Result<(), MasterError> {
         let path = path.as_ref();
-        std::fs::write(path, self.to_csv_string()).map_err(|source| MasterError::Io { path: path.to_owned(), source })
+        let io = |source| MasterError::Io { path: path.to_owned(), source };
+        let file = std::fs::File::create(path).map_err(io)?;
+        self.write_csv(file).map(drop).map_err(io)
+    }
+}
+
+/// Where [`simulate_with`] puts what it records: the column names and kinds
+/// once, before the first row, then each row (time first, then one value
+/// per column; Booleans 0/1). A row is lent for the call only: the run
+/// reuses its buffer.
+pub trait RowSink {
+    fn columns(&mut self, columns: &[String], kinds: &[ColumnKind]) -> Result<(), MasterError>;
+    fn row(&mut self, row: &[f64]) -> Result<(), MasterError>;
+}
+
+/// Collects the rows ([`simulate`]).
+impl RowSink for SimResult {
+    fn columns(&mut self, columns: &[String], kinds: &[ColumnKind]) -> Result<(), MasterError> {
+        self.columns = columns.to_vec();
+        self.kinds = kinds.to_vec();
+        Ok(())
+    }
+    #[inline]
+    fn row(&mut self, row: &[f64]) -> Result<(), MasterError> {
+        self.rows.push(row.to_vec());
+        Ok(())
+    }
+}
+
+/// Rows per chunk that [`CsvFile`] hands to its writer thread.
+const CSV_CHUNK_ROWS: usize = 4096;
+
+/// Streams the rows into a CSV file as they are recorded, with the text of
+/// [`SimResult::to_csv`] and nothing kept in memory: the run copies each row
+/// into a chunk of [`CSV_CHUNK_ROWS`] rows, and a writer thread formats the
+/// chunks ([`CsvWriter`]) and writes them while the run goes on (at most
+/// four chunks exist at a time: the one being filled, two queued, one being
+/// written; they are reused, so no allocation per row or per chunk).
+pub struct CsvFile {
+    path: std::path::PathBuf,
+    file: Option<std::fs::File>,
+    width: usize,
+    chunk: Vec<f64>,
+    to_writer: Option<std::sync::mpsc::SyncSender<Vec<f64>>>,
+    recycled: Option<std::sync::mpsc::Receiver<Vec<f64>>>,
+    writer: Option<std::thread::JoinHandle<std::io::Result<(u64, usize)>>>,
+}
+
+impl CsvFile {
+    /// Creates (truncates) `path`.
+    pub fn create(path: impl AsRef<Path>) -> Result<CsvFile, MasterError> {
+        let path = path.as_ref().to_owned();
+        let file = std::fs::File::create(&path).map_err(|source| MasterError::Io { path: path.clone(), source })?;
+        Ok(CsvFile {
+            path,
+            file: Some(file),
+            width: 0,
+            chunk: Vec::new(),
+            to_writer: None,
+            recycled: None,
+            writer: None,
+        })
+    }
+
+    fn io(&self, source: std::io::Error) -> MasterError {
+        MasterError::Io { path: self.path.clone(), source }
+    }
+
+    /// Ends the writer thread (after the chunks it has) and returns its result.
+    fn join(&mut self) -> Result<(u64, usize), MasterError> {
+        self.to_writer = None;
+        let writer = self.writer.take().ok_or_else(|| MasterError::Simulation("no columns were recorded".into()))?;
+        match writer.join() {
+            Ok(r) => r.map_err(|e| self.io(e)),
+            Err(_) => Err(MasterError::Simulation(format!("the thread writing {} stopped", self.path.display()))),
+        }
+    }
+
+    /// Hands the chunk gathered so far to the writer thread.
+    fn send_chunk(&mut self) -> Result<(), MasterError> {
+        let fresh = self.recycled.as_ref().and_then(|r| r.try_recv().ok());
+        let fresh = fresh.unwrap_or_else(|| Vec::with_capacity(CSV_CHUNK_ROWS * self.width));
+        let full = std::mem::replace(&mut self.chunk, fresh);
+        let sent = self.to_writer.as_ref().is_some_and(|tx| tx.send(full).is_ok());
+        if !sent {
+            // The writer stopped on an error: report it.
+            self.join()?;
+            return Err(MasterError::Simulation(format!("the thread writing {} stopped", self.path.display())));
+        }
+        Ok(())
+    }
+
+    /// Writes what is left and closes the file; returns the number of rows
+    /// and of columns written.
+    pub fn finish(mut self) -> Result<(u64, usize), MasterError> {
+        if !self.chunk.is_empty() {
+            self.send_chunk()?;
+        }
+        self.join()
+    }
+}
+
+impl Drop for CsvFile {
+    /// A run that failed: let the writer thread end before the file goes.
+    fn drop(&mut self) {
+        self.to_writer = None;
+        if let Some(w) = self.writer.take() {
+            let _ = w.join();
+        }
+    }
+}
+
+impl RowSink for CsvFile {
+    fn columns(&mut self, columns: &[String], kinds: &[ColumnKind]) -> Result<(), MasterError> {
+        let file =
+            self.file.take().ok_or_else(|| MasterError::Simulation("the CSV header was written twice".into()))?;
+        let mut w = CsvWriter::new(file, columns, kinds).map_err(|e| self.io(e))?;
+        let width = kinds.len();
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(2);
+        let (back, recycled) = std::sync::mpsc::channel::<Vec<f64>>();
+        let writer = std::thread::Builder::new()
+            .name("wheelroad-csv".into())
+            .spawn(move || {
+                for mut chunk in rx {
+                    for row in chunk.chunks_exact(width) {
+                        w.row(row)?;
+                    }
+                    chunk.clear();
+                    let _ = back.send(chunk);
+                }
+                let shape = (w.rows(), w.columns());
+                w.finish()?;
+                Ok(shape)
+            })
+            .map_err(|e| self.io(e))?;
+        self.width = width;
+        self.chunk = Vec::with_capacity(CSV_CHUNK_ROWS * width);
+        self.to_writer = Some(tx);
+        self.recycled = Some(recycled);
+        self.writer = Some(writer);
+        Ok(())
+    }
+
+    #[inline]
+    fn row(&mut self, row: &[f64]) -> Result<(), MasterError> {
+        if self.writer.is_none() {
+            return Err(MasterError::Simulation("a CSV row before the header".into()));
+        }
+        if row.len() != self.width {
+            return Err(MasterError::Simulation(format!("a row of {} values for {} columns", row.len(), self.width)));
+        }
+        self.chunk.extend_from_slice(row);
+        if self.chunk.len() >= CSV_CHUNK_ROWS * self.width {
+            self.send_chunk()?;
+        }
+        Ok(())
     }
 }
 
@@ -538,6 +686,10 @@ struct Recorder {
     real: Vec<u32>,
     integer: Vec<u32>,
     boolean: Vec<u32>,
+    /// The row being recorded: time, Reals, Integers, Booleans.
+    row: Vec<f64>,
+    ints: Vec<i32>,
+    bools: Vec<bool>,
 }
 
 impl Recorder {
@@ -553,7 +705,8 @@ impl Recorder {
             }
             record.to_vec()
         };
-        let mut r = Recorder { real: vec![], integer: vec![], boolean: vec![] };
+        let mut r =
+            Recorder { real: vec![], integer: vec![], boolean: vec![], row: vec![], ints: vec![], bools: vec![] };
         let (mut rn, mut inn, mut bn) = (vec![], vec![], vec![]);
         for v in &md.model_variables {
             if v.name == "time" || !names.contains(&v.name) {
@@ -583,29 +736,33 @@ impl Recorder {
         cols.extend(rn);
         cols.extend(inn);
         cols.extend(bn);
+        r.row = vec![0.0; cols.len()];
+        r.ints = vec![0; r.integer.len()];
+        r.bools = vec![false; r.boolean.len()];
         Ok((r, cols, kinds))
     }
 
-    fn sample(&self, inst: &Instance, time: f64, rows: &mut Vec<Vec<f64>>) -> Result<(), MasterError> {
-        let mut row = Vec::with_capacity(1 + self.real.len() + self.integer.len() + self.boolean.len());
-        row.push(time);
-        let mut rv = vec![0.0; self.real.len()];
-        if !rv.is_empty() {
-            inst.get_real(&self.real, &mut rv)?;
+    /// Reads the recorded variables at `time` into the reused buffers and
+    /// hands the row to `sink` (no allocation per row here).
+    fn sample(&mut self, inst: &Instance, time: f64, sink: &mut dyn RowSink) -> Result<(), MasterError> {
+        let (nr, ni) = (self.real.len(), self.integer.len());
+        self.row[0] = time;
+        if nr > 0 {
+            inst.get_real(&self.real, &mut self.row[1..1 + nr])?;
         }
-        row.extend(rv);
-        let mut iv = vec![0; self.integer.len()];
-        if !iv.is_empty() {
-            inst.get_integer(&self.integer, &mut iv)?;
+        if ni > 0 {
+            inst.get_integer(&self.integer, &mut self.ints)?;
+            for (x, &i) in self.row[1 + nr..1 + nr + ni].iter_mut().zip(&self.ints) {
+                *x = f64::from(i);
+            }
         }
-        row.extend(iv.into_iter().map(f64::from));
-        let mut bv = vec![false; self.boolean.len()];
-        if !bv.is_empty() {
-            inst.get_boolean(&self.boolean, &mut bv)?;
+        if !self.boolean.is_empty() {
+            inst.get_boolean(&self.boolean, &mut self.bools)?;
+            for (x, &b) in self.row[1 + nr + ni..].iter_mut().zip(&self.bools) {
+                *x = if b { 1.0 } else { 0.0 };
+            }
         }
-        row.extend(bv.into_iter().map(|b| if b { 1.0 } else { 0.0 }));
-        rows.push(row);
-        Ok(())
+        sink.row(&self.row)
     }
 }
 
@@ -686,11 +843,20 @@ pub fn resolve_times(md: &ModelDescription, o: &SimOptions) -> Result<(f64, f64,
 /// Runs `fmu` once from start to stop, as fmpy 0.3.32's `simulate_fmu`
 /// (fmi_type CoSimulation) does; see the module documentation.
 pub fn simulate(fmu: &Fmu, o: &SimOptions) -> Result<SimResult, MasterError> {
+    let mut r = SimResult { columns: Vec::new(), kinds: Vec::new(), rows: Vec::new() };
+    simulate_with(fmu, o, &mut r)?;
+    Ok(r)
+}
+
+/// [`simulate`], handing each recorded row to `sink` as it is recorded
+/// (e.g. a [`CsvFile`], which keeps nothing in memory).
+pub fn simulate_with(fmu: &Fmu, o: &SimOptions, sink: &mut dyn RowSink) -> Result<(), MasterError> {
     let md = fmu.model_description();
     let (start, stop, step, tolerance) = resolve_times(md, o)?;
     let can_vary = md.co_simulation.can_handle_variable_communication_step_size;
     let inputs = o.inputs.as_ref().map(|t| Inputs::new(md, t)).transpose()?;
-    let (recorder, columns, kinds) = Recorder::new(md, &o.record)?;
+    let (mut recorder, columns, kinds) = Recorder::new(md, &o.record)?;
+    sink.columns(&columns, &kinds)?;
 
     let name = o.instance_name.clone().unwrap_or_else(|| md.co_simulation.model_identifier.clone());
     let opts = super::instance::InstanceOptions {
@@ -725,8 +891,7 @@ pub fn simulate(fmu: &Fmu, o: &SimOptions) -> Result<SimResult, MasterError> {
         )));
     }
 
-    let mut rows = Vec::new();
-    recorder.sample(&inst, time, &mut rows)?;
+    recorder.sample(&inst, time, sink)?;
     let mut n_steps: u64 = 0;
     let mut discards = 0usize;
     loop {
@@ -758,7 +923,7 @@ pub fn simulate(fmu: &Fmu, o: &SimOptions) -> Result<SimResult, MasterError> {
             StepStatus::Discard => {
                 if inst.terminated()? {
                     time = inst.last_successful_time()?;
-                    recorder.sample(&inst, time, &mut rows)?;
+                    recorder.sample(&inst, time, sink)?;
                     break;
                 }
                 discards += 1;
@@ -769,7 +934,7 @@ pub fn simulate(fmu: &Fmu, o: &SimOptions) -> Result<SimResult, MasterError> {
                 }
             }
         }
-        recorder.sample(&inst, time, &mut rows)?;
+        recorder.sample(&inst, time, sink)?;
         if let Some(p) = &o.progress {
             (p.0)(time);
         }
@@ -779,7 +944,7 @@ pub fn simulate(fmu: &Fmu, o: &SimOptions) -> Result<SimResult, MasterError> {
     }
     inst.terminate()?;
     drop(inst);
-    Ok(SimResult { columns, kinds, rows })
+    Ok(())
 }
 
 #[cfg(test)]

@@ -78,7 +78,7 @@ use crate::model::{
 };
 use crate::road::source::{self, BuiltRoad, HasRoad, RoadConfig};
 use crate::road::Track;
-use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
+use crate::solver::{rk4_step_with, Rhs, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 
 /// Gravity [m/s²] used for the static equilibrium.
 pub const G: f64 = 9.81;
@@ -302,7 +302,12 @@ impl Params {
     }
 }
 
-/// Everything derived from [`Params`] at initialization.
+/// Every quantity precomputed from [`Params`] for the right-hand side and
+/// the outputs, built by [`Derived::new`] and nowhere else: at
+/// initialization (and when a saved state is loaded), so a change of any
+/// mass, geometry length, stiffness or damper re-runs the whole
+/// precomputation (`do_step` refuses to step while a parameter changed
+/// since, see `dirty`).
 #[derive(Clone, Debug)]
 struct Derived {
     /// The parameters these were built from (what save/load restores).
@@ -318,7 +323,9 @@ struct Derived {
 }
 
 impl Derived {
-    fn build(p: &Params) -> Result<Derived, String> {
+    /// Checks `p` and computes diag(M)⁻¹, the static equilibrium and its
+    /// tyre loads F_j,static, the tyre offsets and the weight.
+    fn new(p: &Params) -> Result<Derived, String> {
         p.validate()?;
         let at = p.a_transposed();
         let minv = p.mass.map(|m| 1.0 / m);
@@ -349,14 +356,38 @@ impl Derived {
     }
 }
 
+/// Aᵀ x for x = r (`o` = 0) or x = ṙ (`o` = 9), the elongations of the
+/// ten springs before the road (docs/tatra815.md, "Springs"): each row of
+/// Aᵀ has at most four non-zeros, written out (20 flops instead of 90 for
+/// the dense 10×9 product). Called with a constant `o`, so every index is
+/// known at compile time (no bounds check).
+#[inline(always)]
+fn a_t(g: &[f64; 5], y: &[f64; NS], o: usize) -> [f64; 10] {
+    let [a, b, c, hd, he] = *g;
+    let x = |i: usize| y[o + i];
+    [
+        x(0) - a * x(1) - hd * x(2) - x(3),
+        x(0) - a * x(1) + hd * x(2) - x(4),
+        x(0) + b * x(1) - he * x(2) - x(5),
+        x(0) + b * x(1) + he * x(2) - x(7),
+        x(3),
+        x(4),
+        x(5) - c * x(6),
+        x(5) + c * x(6),
+        x(7) - c * x(8),
+        x(7) + c * x(8),
+    ]
+}
+
 /// Right-hand side of M r̈ = −A s (docs/tatra815.md, "Equations") for y = [r, ṙ].
 ///
 /// `road` is U under the six tyres, `road_rate` U̇ (zero for the held road
 /// inputs; v·∂z/∂x for a road inside the model).
 /// Writes ẏ = [ṙ, r̈] into `dy`, the spring forces used in the dynamics into
 /// `s` (rows 1..10 of the springs table at indices 0..9) and the lift-off flags
-/// into `lift`. The sparse structure of Aᵀ (docs/tatra815.md, "Springs") is written out: each
-/// row has at most four non-zeros, so an evaluation costs ~100 flops.
+/// into `lift`. The sparse structure of Aᵀ (docs/tatra815.md, "Springs") is
+/// written out ([`a_t`], and A s below: ≈ 90 flops an evaluation); the static loads
+/// F_j,static and diag(M)⁻¹ come precomputed in [`Derived`].
 /// [`Params::a_transposed`] is the same table as a dense matrix (used for K,
 /// C and the static equilibrium); a test checks both agree.
 #[inline(always)]
@@ -374,23 +405,8 @@ fn rhs(
     let [a, b, c, hd, he] = d.p.geom;
     let k = &d.p.k;
     let cd = &d.p.c;
-    // Aᵀ x for x = r (elongations before the road) and x = ṙ (ė, U̇ = 0).
-    let at = |x: &[f64]| -> [f64; 10] {
-        [
-            x[0] - a * x[1] - hd * x[2] - x[3],
-            x[0] - a * x[1] + hd * x[2] - x[4],
-            x[0] + b * x[1] - he * x[2] - x[5],
-            x[0] + b * x[1] + he * x[2] - x[7],
-            x[3],
-            x[4],
-            x[5] - c * x[6],
-            x[5] + c * x[6],
-            x[7] - c * x[8],
-            x[7] + c * x[8],
-        ]
-    };
-    let e = at(&y[..9]);
-    let ed = at(&y[9..]);
+    let e = a_t(&d.p.geom, y, 0);
+    let ed = a_t(&d.p.geom, y, 9);
     for j in 0..4 {
         s[j] = k[j] * e[j] + cd[j] * ed[j];
     }
@@ -424,6 +440,47 @@ fn rhs(
     }
 }
 
+/// The right-hand side of a sub-step with the road inputs held
+/// (`road.source = inputs`): U the six `road.<tyre>.z` inputs and U̇ =
+/// `road_rate`, zero today (FMI co-simulation inputs are piecewise constant;
+/// a road-rate input would be stored here). [`Rhs::eval`] is inlined into
+/// the RK4 step ([`rk4_step_with`]).
+struct HeldRoad<'a> {
+    d: &'a Derived,
+    road: [f64; 6],
+    road_rate: [f64; 6],
+    bilateral: bool,
+}
+
+impl Rhs<NS> for HeldRoad<'_> {
+    #[inline(always)]
+    fn eval(&mut self, _t: f64, y: &[f64; NS], dy: &mut [f64; NS]) {
+        let (mut s, mut lift) = ([0.0; 10], [false; 6]);
+        rhs(self.d, &self.road, &self.road_rate, self.bilateral, y, dy, &mut s, &mut lift);
+    }
+}
+
+/// The right-hand side of the sub-step from `t_i` with the road inside the
+/// model: at stage time τ the tyres stand at x_j(τ) = X(t_i) + v·(τ − t_i) −
+/// offset_j and see U_j and U̇_j = v·∂z/∂x there ([`tyre_road`]).
+struct OnRoad<'a> {
+    d: &'a Derived,
+    road: &'a BuiltRoad,
+    x_i: f64,
+    t_i: f64,
+    v: f64,
+    bilateral: bool,
+}
+
+impl Rhs<NS> for OnRoad<'_> {
+    #[inline(always)]
+    fn eval(&mut self, tau: f64, y: &[f64; NS], dy: &mut [f64; NS]) {
+        let (u, ud) = tyre_road(self.road, &self.d.offset, self.x_i + self.v * (tau - self.t_i), self.v);
+        let (mut s, mut lift) = ([0.0; 10], [false; 6]);
+        rhs(self.d, &u, &ud, self.bilateral, y, dy, &mut s, &mut lift);
+    }
+}
+
 /// The road heights U_j and rates U̇_j = v·∂z/∂x under the six tyres for
 /// the front axle at `x_front`: tyre j at x_j = x_front − offset_j on its
 /// track ([`TYRE_TRACK`]; docs/tatra815.md, "Road input": the rear tyres see the
@@ -438,6 +495,24 @@ fn tyre_road(road: &BuiltRoad, offset: &[f64; 6], x_front: f64, v: f64) -> ([f64
         ud[j] = v * slope;
     }
     (u, ud)
+}
+
+/// The constants of the right-hand side as built at initialization (a
+/// plain copy, for the C reference loop of `benches/` and its test).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RhsConstants {
+    /// Geometry a, b, c, d, e [m].
+    pub geom: [f64; 5],
+    /// Spring stiffnesses k_1..k_10 [N/m].
+    pub k: [f64; 10],
+    /// Damper coefficients c_1..c_10 [N·s/m].
+    pub c: [f64; 10],
+    /// diag(M)⁻¹ [1/kg, 1/(kg·m²)].
+    pub minv: [f64; 9],
+    /// Static compressive tyre loads F_j,static [N].
+    pub fz0: [f64; 6],
+    /// The bilateral (linear) tyre law instead of the unilateral one.
+    pub bilateral: bool,
 }
 
 /// Modal analysis result (undamped, docs/tatra815.md, "Modal analysis").
@@ -520,6 +595,17 @@ impl Tatra815 {
     /// Static tyre loads F_j,static [N].
     pub fn static_loads(&self) -> [f64; 6] {
         self.d.fz0
+    }
+    /// The constants of the right-hand side built at the last initialization.
+    pub fn rhs_constants(&self) -> RhsConstants {
+        RhsConstants {
+            geom: self.d.p.geom,
+            k: self.d.p.k,
+            c: self.d.p.c,
+            minv: self.d.minv,
+            fz0: self.d.fz0,
+            bilateral: self.contact_law == 2,
+        }
     }
     /// Lift-off flags at the current state.
     pub fn lift_off(&self) -> [bool; 6] {
@@ -765,7 +851,7 @@ impl Tatra815 {
         }
         // Derived data are a deterministic function of the parameters they
         // were built from: rebuilding gives bit-identical matrices.
-        self.d = Derived::build(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
+        self.d = Derived::new(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
         // The road is a deterministic function of its configuration: keep
         // the one built already when it matches, else build it again.
         if self.built.as_ref().map(|(c, _)| c) != built_cfg.as_ref() {
@@ -833,7 +919,7 @@ impl Model for Tatra815 {
 
     fn new(ctx: &Context) -> Self {
         let p = Params::default();
-        let d = Derived::build(&p).expect("default Tatra 815 parameters are valid");
+        let d = Derived::new(&p).expect("default Tatra 815 parameters are valid");
         let mut m = Tatra815 {
             p,
             x0: 4.87,
@@ -1059,7 +1145,7 @@ impl Model for Tatra815 {
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check_settings()?;
         self.road_cfg.check()?;
-        let d = Derived::build(&self.p)?;
+        let d = Derived::new(&self.p)?;
         if self.built.as_ref().map(|(c, _)| c) != Some(&self.road_cfg) {
             self.built = self.road_cfg.build(self.resource_dir.as_deref())?.map(|r| (self.road_cfg.clone(), r));
         }
@@ -1106,29 +1192,17 @@ impl Model for Tatra815 {
         let dx = v * dt;
         if let Some((_, built)) = &self.built {
             // The road inside the model: every RK4 stage sees the road under
-            // each tyre at the tyre's position at the stage time,
-            // x_j(τ) = X(t_i) + v·(τ − t_i) − offset_j, and U̇_j = v·∂z/∂x.
+            // each tyre at the tyre's position at the stage time.
             for i in 0..n_do {
-                let ti = t + i as f64 * dt;
-                let xi = self.x_front;
-                let mut f = |tau: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-                    let (u, ud) = tyre_road(built, &d.offset, xi + v * (tau - ti), v);
-                    let mut s = [0.0; 10];
-                    let mut lift = [false; 6];
-                    rhs(d, &u, &ud, bilateral, y, dy, &mut s, &mut lift);
-                };
-                rk4_step(&mut self.y, ti, dt, &mut f);
+                let t_i = t + i as f64 * dt;
+                let mut f = OnRoad { d, road: built, x_i: self.x_front, t_i, v, bilateral };
+                rk4_step_with(&mut self.y, t_i, dt, &mut f);
                 self.x_front += dx;
             }
         } else {
-            let road = *self.road_inputs();
-            let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-                let mut s = [0.0; 10];
-                let mut lift = [false; 6];
-                rhs(d, &road, &[0.0; 6], bilateral, y, dy, &mut s, &mut lift);
-            };
+            let mut f = HeldRoad { d, road: *self.road_inputs(), road_rate: [0.0; 6], bilateral };
             for i in 0..n_do {
-                rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
+                rk4_step_with(&mut self.y, t + i as f64 * dt, dt, &mut f);
                 self.x_front += dx;
             }
         }

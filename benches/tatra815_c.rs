@@ -1,0 +1,192 @@
+//! Tatra815 against a hand-written C loop of the same equations
+//! (`benches/c/tatra815_ref.c`, compiled here by the `cc` crate with
+//! `-O3 -march=native`), side by side in one criterion run:
+//!
+//! - `tatra815_vs_c_10s`: 10 s of driving, 1 ms communication steps, 0.5 ms
+//!   RK4 steps (20 000), the road heights under the six tyres changing every
+//!   communication step, the six tyre loads stored after each: (a) the C
+//!   loop, (b) the Rust model alone (`set_road`, `do_step`, `tyre_forces`),
+//!   (c) the packaged .fmu through the C ABI via the master's loader (one
+//!   fmi2SetReal, fmi2DoStep, fmi2GetReal per step);
+//! - `tatra815_end_to_end`: (a) the C loop over 1000 s (2·10⁶ RK4 steps, the
+//!   road inputs at 0), (b) the whole process
+//!   `wheelroad simulate Tatra815.fmu --stop 1000 --step 0.001 --set solver.step=0.0005
+//!   --record tyre.frontRight.Fz --output FILE` (start, unzip, 10⁶ steps, 10⁶ CSV rows).
+//!
+//! Before timing, the C loop and the Rust model must give the same tyre loads
+//! to rounding (the bench stops otherwise), so the comparison is of the same
+//! work. At the end the ratios C time / Rust time (1 = as fast as C) are
+//! printed from criterion's medians.
+
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use wheelroad::master::{open_fmu, Instance};
+use wheelroad::model::{Context, Model};
+use wheelroad::vehicle::tatra815::{Tatra815, TYRES};
+
+mod common;
+#[path = "c/mod.rs"]
+mod cref;
+
+use common::H;
+use cref::{CLoop, CParams};
+
+/// Communication steps of the 10 s runs.
+const STEPS: usize = 10_000;
+/// RK4 steps per communication step (0.5 ms in 1 ms).
+const SUB: u32 = 2;
+const DT: f64 = H / SUB as f64;
+
+/// The largest difference between the C loop's and the model's tyre loads
+/// over `roads`, relative to the largest dynamic load |F − F_static|.
+fn max_difference(c: &CLoop, roads: &[[f64; 6]]) -> f64 {
+    let mut m = Tatra815::new(&Context::default());
+    m.initialize(0.0).expect("default Tatra815 initializes");
+    let p = CParams::of(&m);
+    let mut y = [0.0; 18];
+    let mut fc = Vec::new();
+    c.run(&p, &mut y, roads, roads.len(), SUB, DT, &mut fc);
+    let (mut diff, mut scale) = (0.0f64, 0.0f64);
+    for (k, z) in roads.iter().enumerate() {
+        m.set_road(*z);
+        m.do_step(k as f64 * H, H).expect("a step on the bench road");
+        for (j, f) in m.tyre_forces().iter().enumerate() {
+            diff = diff.max((f - fc[k][j]).abs());
+            scale = scale.max((f - p.fz0[j]).abs());
+        }
+    }
+    diff / scale
+}
+
+/// criterion's median [ns] of `group/id` from this run, if it ran.
+fn median_ns(group: &str, id: &str) -> Option<f64> {
+    let target = std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).or_else(|| {
+        let exe = std::env::current_exe().ok()?;
+        Some(exe.parent()?.parent()?.parent()?.to_path_buf())
+    })?;
+    let text =
+        std::fs::read_to_string(target.join("criterion").join(group).join(id).join("new/estimates.json")).ok()?;
+    let v: serde_json::Value = serde_json::from_str(&text).ok()?;
+    v["median"]["point_estimate"].as_f64()
+}
+
+fn side_by_side(c: &mut Criterion) {
+    let tmp = tempfile::tempdir().expect("a temporary folder");
+    let native = CLoop::build(tmp.path(), "t815_native", &["-march=native"]).unwrap_or_else(|e| panic!("{e}"));
+    let roads = common::road_table(STEPS);
+    let rel = max_difference(&native, &roads);
+    println!(
+        "C loop ({}) vs the Rust model: largest load difference {rel:.1e} of the largest dynamic load",
+        native.flags
+    );
+    assert!(rel < 1e-9, "the C loop and the Rust model differ by {rel:e} (relative): not the same computation");
+
+    let mut m0 = Tatra815::new(&Context::default());
+    m0.initialize(0.0).expect("default Tatra815 initializes");
+    let p = CParams::of(&m0);
+
+    let mut g = c.benchmark_group("tatra815_vs_c_10s");
+    g.measurement_time(Duration::from_secs(8)).sample_size(20);
+    let mut fz: Vec<[f64; 6]> = Vec::with_capacity(STEPS);
+    g.bench_function("a_c_loop", |b| {
+        b.iter(|| {
+            let mut y = [0.0; 18];
+            native.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz);
+            black_box(fz[STEPS - 1][0])
+        })
+    });
+    g.bench_function("b_rust_model", |b| {
+        b.iter(|| {
+            let mut m = Tatra815::new(&Context::default());
+            m.initialize(0.0).expect("default Tatra815 initializes");
+            fz.clear();
+            for (k, z) in roads.iter().enumerate() {
+                m.set_road(*z);
+                m.do_step(k as f64 * H, H).expect("a step on the bench road");
+                fz.push(m.tyre_forces());
+            }
+            black_box(fz[STEPS - 1][0])
+        })
+    });
+    let (_dir, fmu_path) = common::packaged_fmu("Tatra815");
+    let fmu = open_fmu(&fmu_path).expect("the packaged Tatra815.fmu opens");
+    let table = Tatra815::table();
+    let vrs = |pattern: &str| -> Vec<u32> {
+        TYRES.iter().map(|t| table.vr(&pattern.replace("TYRE", t)).expect("a Tatra815 variable")).collect()
+    };
+    let (road_vr, fz_vr) = (vrs("road.TYRE.z"), vrs("tyre.TYRE.Fz"));
+    let inst = Instance::new(&fmu, "bench", false).expect("an instance of Tatra815.fmu");
+    g.bench_function("c_rust_fmu_through_c_abi", |b| {
+        b.iter(|| {
+            inst.reset().unwrap();
+            inst.setup_experiment(0.0, None).unwrap();
+            inst.enter_initialization_mode().unwrap();
+            inst.exit_initialization_mode().unwrap();
+            let (f, comp) = (inst.functions(), inst.component());
+            fz.clear();
+            for (k, z) in roads.iter().enumerate() {
+                let mut out = [0.0f64; 6];
+                // SAFETY: a valid instance, arrays of 6 value references and values.
+                unsafe {
+                    assert_eq!((f.fmi2SetReal)(comp, road_vr.as_ptr(), 6, z.as_ptr()), 0);
+                    assert_eq!((f.fmi2DoStep)(comp, k as f64 * H, H, 1), 0);
+                    assert_eq!((f.fmi2GetReal)(comp, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
+                }
+                fz.push(out);
+            }
+            black_box(fz[STEPS - 1][0])
+        })
+    });
+    g.finish();
+
+    // End to end: the whole `wheelroad simulate` process against the C loop's 2·10⁶ RK4 steps.
+    let mut g = c.benchmark_group("tatra815_end_to_end");
+    g.measurement_time(Duration::from_secs(10)).sample_size(10);
+    let n_comm = 1_000_000;
+    let flat = [[0.0; 6]];
+    let mut fz_long: Vec<[f64; 6]> = Vec::with_capacity(n_comm);
+    g.bench_function("a_c_loop_1000s", |b| {
+        b.iter(|| {
+            let mut y = [0.0; 18];
+            native.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long);
+            black_box(fz_long[n_comm - 1][0])
+        })
+    });
+    let out = tmp.path().join("fz.csv");
+    let exe = env!("CARGO_BIN_EXE_wheelroad");
+    g.bench_function("b_wheelroad_simulate_process", |b| {
+        b.iter(|| {
+            let o = std::process::Command::new(exe)
+                .arg("simulate")
+                .arg(&fmu_path)
+                .args(["--stop", "1000", "--step", "0.001", "--set", "solver.step=0.0005"])
+                .args(["--record", "tyre.frontRight.Fz", "--output"])
+                .arg(&out)
+                .output()
+                .expect("wheelroad runs");
+            assert!(o.status.success(), "wheelroad simulate failed: {}", String::from_utf8_lossy(&o.stderr));
+        })
+    });
+    g.finish();
+
+    // Only a real `cargo bench` run writes fresh estimates (not `cargo test --benches`).
+    if !std::env::args().any(|a| a == "--bench") {
+        return;
+    }
+    let ratio = |g: &str, c_id: &str, r_id: &str| -> Option<f64> { Some(median_ns(g, c_id)? / median_ns(g, r_id)?) };
+    for (what, g, c_id, r_id) in [
+        ("the Rust model alone", "tatra815_vs_c_10s", "a_c_loop", "b_rust_model"),
+        ("the Rust model through the C ABI", "tatra815_vs_c_10s", "a_c_loop", "c_rust_fmu_through_c_abi"),
+        ("end to end (wheelroad simulate)", "tatra815_end_to_end", "a_c_loop_1000s", "b_wheelroad_simulate_process"),
+    ] {
+        if let Some(r) = ratio(g, c_id, r_id) {
+            println!("speed of {what} relative to the C loop (C time / Rust time, medians): {r:.3}");
+        }
+    }
+}
+
+criterion_group!(benches, side_by_side);
+criterion_main!(benches);
