@@ -70,7 +70,10 @@ impl CLoop {
 
     /// `n_comm` communication steps of `n_sub` RK4 steps of `dt` each, the
     /// road of step k `road[k % road.len()]`; returns the six tyre loads
-    /// after each communication step (appended to `fz`, cleared first).
+    /// after each communication step into `fz` (resized to `n_comm` rows;
+    /// kept as it is when it has that length already, so that a repeated
+    /// run times the loop, not the allocation).
+    #[allow(clippy::too_many_arguments)]
     pub fn run(
         &self,
         p: &CParams,
@@ -82,8 +85,10 @@ impl CLoop {
         fz: &mut Vec<[f64; 6]>,
     ) {
         assert!(!road.is_empty());
-        fz.clear();
-        fz.resize(n_comm, [0.0; 6]);
+        if fz.len() != n_comm {
+            fz.clear();
+            fz.resize(n_comm, [0.0; 6]);
+        }
         // SAFETY: y has 18 values, road `road.len()` rows of 6, fz `n_comm` rows of 6.
         unsafe {
             (self.run)(p, y.as_mut_ptr(), road.as_ptr().cast(), road.len(), n_comm, n_sub, dt, fz.as_mut_ptr().cast())

@@ -99,7 +99,7 @@ use crate::model::{
 };
 use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
-use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
+use crate::solver::{rk4_step_with, Rhs, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::vehicle::tatra815::{G, INTEGRATOR};
 
 /// Gear (parameter `drive.gear`): Mišún's 3rd and 5th gear, or any ratio.
@@ -675,6 +675,28 @@ pub struct Eval {
     pub md: f64,
     /// State derivative.
     pub dy: [f64; NS],
+}
+
+/// The right-hand side of one RK4 sub-step with the inputs held (engine
+/// and brake torque, the road table): [`eval`] at each stage, inlined into
+/// the step ([`rk4_step_with`]); `clamp` records whether any stage slid or
+/// left the road (the tyre deflection u is then clamped after the step).
+struct Stages<'a> {
+    ph: &'a Phys,
+    road: &'a RoadTable,
+    guess: f64,
+    te: f64,
+    tb: f64,
+    clamp: bool,
+}
+
+impl Rhs<NS> for Stages<'_> {
+    #[inline(always)]
+    fn eval(&mut self, _t: f64, y: &[f64; NS], dy: &mut [f64; NS]) {
+        let e = eval(self.ph, self.road, self.guess, y, self.te, self.tb);
+        self.clamp |= e.sliding || !e.in_contact;
+        *dy = e.dy;
+    }
 }
 
 /// The right-hand side of docs/mis2.md, "Equations of motion", at state y with engine torque `te`
@@ -1331,14 +1353,9 @@ impl Model for Mis2 {
         let road = &*self.road;
         let guess = self.guess_x;
         for k in 0..n_do {
-            let mut clamp = false;
-            let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-                let e = eval(&ph, road, guess, y, te, tb);
-                clamp |= e.sliding || !e.in_contact;
-                *dy = e.dy;
-            };
-            rk4_step(&mut self.y, t + k as f64 * dt, dt, &mut f);
-            if clamp {
+            let mut f = Stages { ph: &ph, road, guess, te, tb, clamp: false };
+            rk4_step_with(&mut self.y, t + k as f64 * dt, dt, &mut f);
+            if f.clamp {
                 // Consistent clamp of u: |k_T u| <= mu F_R (u = 0 off the road).
                 let e = eval(&ph, road, guess, &self.y, te, tb);
                 let lim = if e.in_contact { ph.mu * e.fr / ph.kt } else { 0.0 };
