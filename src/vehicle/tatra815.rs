@@ -62,11 +62,13 @@
 //! docs/architecture.md, "Numerics") with internal step `solver.step`, landing exactly on the
 //! communication point.
 //!
-//! Performance (measured once by hand, not a test: release build on the
-//! shared 2-core development machine, default parameters, 0.5 ms internal
-//! step, 100 s simulated in 1 ms communication steps through `set_road` /
-//! `do_step` / `tyre_forces`): 0.032 s wall clock, ≈3 100× real time,
-//! ≈160 ns per RK4 step.
+//! Speed: the right-hand side is written for it (docs/tatra815.md, "How the
+//! right-hand side is computed": A's sparsity, `Derived::new` precomputes
+//! everything that depends on the parameters, the RK4 stages inlined through
+//! [`rk4_step_with`]); `benches/tatra815_c.rs` times it side by side with a
+//! hand-written C loop of the same operations (`benches/c/tatra815_ref.c`,
+//! bit for bit the same results: `tests/c_reference.rs`); figures in
+//! docs/benchmarks.md.
 
 use nalgebra::{SMatrix, SVector, SymmetricEigen};
 
@@ -1167,7 +1169,7 @@ impl Model for Tatra815 {
     /// exactly h/n; the front axle position integrates the held speed,
     /// X += v·h/n per sub-step.
     /// Outputs (forces, lift-off, accelerations) are re-evaluated at the new
-    /// state. Speed: ≈3 100× real time (see the module documentation).
+    /// state. Speed: see the module documentation.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
         if self.dirty {
             return Err("parameters were changed after initialize(): call initialize() before stepping".into());
