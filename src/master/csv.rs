@@ -12,7 +12,13 @@
 
 use std::io::{self, Write};
 
-use super::simulate::ColumnKind;
+/// The kind of a result column (for printing).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ColumnKind {
+    Real,
+    Integer,
+    Boolean,
+}
 
 /// Bytes gathered before they are handed to the underlying writer.
 const CHUNK: usize = 1 << 16;

@@ -458,13 +458,8 @@ impl Default for SimOptions {
     }
 }
 
-/// The kind of a result column (for printing).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ColumnKind {
-    Real,
-    Integer,
-    Boolean,
-}
+/// The kind of a result column (defined beside the CSV writer that prints it).
+pub use super::csv::ColumnKind;
 
 /// Recorded rows: `columns[0]` is "time"; Booleans are 0/1.
 #[derive(Debug, Clone, PartialEq)]
