@@ -62,11 +62,13 @@
 //! docs/architecture.md, "Numerics") with internal step `solver.step`, landing exactly on the
 //! communication point.
 //!
-//! Performance (measured once by hand, not a test: release build on the
-//! shared 2-core development machine, default parameters, 0.5 ms internal
-//! step, 100 s simulated in 1 ms communication steps through `set_road` /
-//! `do_step` / `tyre_forces`): 0.032 s wall clock, ≈3 100× real time,
-//! ≈160 ns per RK4 step.
+//! Speed: the right-hand side is written for it (docs/tatra815.md, "How the
+//! right-hand side is computed": A's sparsity, `Derived::new` precomputes
+//! everything that depends on the parameters, the RK4 stages inlined through
+//! [`rk4_step_with`]); `benches/tatra815_c.rs` times it side by side with a
+//! hand-written C loop of the same operations (`benches/c/tatra815_ref.c`,
+//! bit for bit the same results: `tests/c_reference.rs`); figures in
+//! docs/benchmarks.md.
 
 use nalgebra::{SMatrix, SVector, SymmetricEigen};
 
@@ -78,7 +80,7 @@ use crate::model::{
 };
 use crate::road::source::{self, BuiltRoad, HasRoad, RoadConfig};
 use crate::road::Track;
-use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
+use crate::solver::{rk4_step_with, Rhs, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 
 /// Gravity [m/s²] used for the static equilibrium.
 pub const G: f64 = 9.81;
@@ -302,7 +304,12 @@ impl Params {
     }
 }
 
-/// Everything derived from [`Params`] at initialization.
+/// Every quantity precomputed from [`Params`] for the right-hand side and
+/// the outputs, built by [`Derived::new`] and nowhere else: at
+/// initialization (and when a saved state is loaded), so a change of any
+/// mass, geometry length, stiffness or damper re-runs the whole
+/// precomputation (`do_step` refuses to step while a parameter changed
+/// since, see `dirty`).
 #[derive(Clone, Debug)]
 struct Derived {
     /// The parameters these were built from (what save/load restores).
@@ -321,7 +328,9 @@ struct Derived {
 }
 
 impl Derived {
-    fn build(p: &Params) -> Result<Derived, String> {
+    /// Checks `p` and computes diag(M)⁻¹, the static equilibrium and its
+    /// tyre loads F_j,static, the tyre offsets and the weight.
+    fn new(p: &Params) -> Result<Derived, String> {
         p.validate()?;
         let at = p.a_transposed();
         let minv = p.mass.map(|m| 1.0 / m);
@@ -352,14 +361,38 @@ impl Derived {
     }
 }
 
+/// Aᵀ x for x = r (`o` = 0) or x = ṙ (`o` = 9), the elongations of the
+/// ten springs before the road (docs/tatra815.md, "Springs"): each row of
+/// Aᵀ has at most four non-zeros, written out (20 flops instead of 90 for
+/// the dense 10×9 product). Called with a constant `o`, so every index is
+/// known at compile time (no bounds check).
+#[inline(always)]
+fn a_t(g: &[f64; 5], y: &[f64; NS], o: usize) -> [f64; 10] {
+    let [a, b, c, hd, he] = *g;
+    let x = |i: usize| y[o + i];
+    [
+        x(0) - a * x(1) - hd * x(2) - x(3),
+        x(0) - a * x(1) + hd * x(2) - x(4),
+        x(0) + b * x(1) - he * x(2) - x(5),
+        x(0) + b * x(1) + he * x(2) - x(7),
+        x(3),
+        x(4),
+        x(5) - c * x(6),
+        x(5) + c * x(6),
+        x(7) - c * x(8),
+        x(7) + c * x(8),
+    ]
+}
+
 /// Right-hand side of M r̈ = −A s (docs/tatra815.md, "Equations") for y = [r, ṙ].
 ///
 /// `road` is U under the six tyres, `road_rate` U̇ (zero for the held road
 /// inputs; v·∂z/∂x for a road inside the model).
 /// Writes ẏ = [ṙ, r̈] into `dy`, the spring forces used in the dynamics into
 /// `s` (rows 1..10 of the springs table at indices 0..9) and the lift-off flags
-/// into `lift`. The sparse structure of Aᵀ (docs/tatra815.md, "Springs") is written out: each
-/// row has at most four non-zeros, so an evaluation costs ~100 flops.
+/// into `lift`. The sparse structure of Aᵀ (docs/tatra815.md, "Springs") is
+/// written out ([`a_t`], and A s below: ≈ 90 flops an evaluation); the static loads
+/// F_j,static and diag(M)⁻¹ come precomputed in [`Derived`].
 /// [`Params::a_transposed`] is the same table as a dense matrix (used for K,
 /// C and the static equilibrium); a test checks both agree.
 #[inline(always)]
@@ -377,23 +410,8 @@ fn rhs(
     let [a, b, c, hd, he] = d.p.geom;
     let k = &d.p.k;
     let cd = &d.p.c;
-    // Aᵀ x for x = r (elongations before the road) and x = ṙ (ė, U̇ = 0).
-    let at = |x: &[f64]| -> [f64; 10] {
-        [
-            x[0] - a * x[1] - hd * x[2] - x[3],
-            x[0] - a * x[1] + hd * x[2] - x[4],
-            x[0] + b * x[1] - he * x[2] - x[5],
-            x[0] + b * x[1] + he * x[2] - x[7],
-            x[3],
-            x[4],
-            x[5] - c * x[6],
-            x[5] + c * x[6],
-            x[7] - c * x[8],
-            x[7] + c * x[8],
-        ]
-    };
-    let e = at(&y[..9]);
-    let ed = at(&y[9..]);
+    let e = a_t(&d.p.geom, y, 0);
+    let ed = a_t(&d.p.geom, y, 9);
     for j in 0..4 {
         s[j] = k[j] * e[j] + cd[j] * ed[j];
     }
@@ -427,6 +445,66 @@ fn rhs(
     }
 }
 
+/// The right-hand side of a sub-step with the road inputs held
+/// (`road.source = inputs`): U the six `road.<tyre>.z` inputs and U̇ =
+/// `road_rate`, zero today (FMI co-simulation inputs are piecewise constant;
+/// a road-rate input would be stored here). [`Rhs::eval`] is inlined into
+/// the RK4 step ([`rk4_step_with`]).
+struct HeldRoad<'a> {
+    d: &'a Derived,
+    road: [f64; 6],
+    road_rate: [f64; 6],
+    bilateral: bool,
+}
+
+impl Rhs<NS> for HeldRoad<'_> {
+    #[inline(always)]
+    fn eval(&mut self, _t: f64, y: &[f64; NS], dy: &mut [f64; NS]) {
+        let (mut s, mut lift) = ([0.0; 10], [false; 6]);
+        rhs(self.d, &self.road, &self.road_rate, self.bilateral, y, dy, &mut s, &mut lift);
+    }
+}
+
+/// The right-hand side with the road-rate inputs given: the road under the tyres is the ramp
+/// [`road_ramp`] from the communication point t0 and U̇ the rate inputs.
+struct RampRoad<'a> {
+    d: &'a Derived,
+    road: [f64; 6],
+    road_rate: [f64; 6],
+    t0: f64,
+    bilateral: bool,
+}
+
+impl Rhs<NS> for RampRoad<'_> {
+    #[inline(always)]
+    fn eval(&mut self, tau: f64, y: &[f64; NS], dy: &mut [f64; NS]) {
+        let (mut s, mut lift) = ([0.0; 10], [false; 6]);
+        let u = road_ramp(&self.road, &self.road_rate, tau - self.t0);
+        rhs(self.d, &u, &self.road_rate, self.bilateral, y, dy, &mut s, &mut lift);
+    }
+}
+
+/// The right-hand side of the sub-step from `t_i` with the road inside the
+/// model: at stage time τ the tyres stand at x_j(τ) = X(t_i) + v·(τ − t_i) −
+/// offset_j and see U_j and U̇_j = v·∂z/∂x there ([`tyre_road`]).
+struct OnRoad<'a> {
+    d: &'a Derived,
+    road: &'a BuiltRoad,
+    x_i: f64,
+    t_i: f64,
+    v: f64,
+    bilateral: bool,
+}
+
+impl Rhs<NS> for OnRoad<'_> {
+    #[inline(always)]
+    fn eval(&mut self, tau: f64, y: &[f64; NS], dy: &mut [f64; NS]) {
+        let (u, ud) = tyre_road(self.road, &self.d.offset, self.x_i + self.v * (tau - self.t_i), self.v);
+        let (mut s, mut lift) = ([0.0; 10], [false; 6]);
+        rhs(self.d, &u, &ud, self.bilateral, y, dy, &mut s, &mut lift);
+    }
+}
+
 /// The road heights U_j and rates U̇_j = v·∂z/∂x under the six tyres for
 /// the front axle at `x_front`: tyre j at x_j = x_front − offset_j on its
 /// track ([`TYRE_TRACK`]; docs/tatra815.md, "Road input": the rear tyres see the
@@ -453,6 +531,24 @@ fn tyre_road(road: &BuiltRoad, offset: &[f64; 6], x_front: f64, v: f64) -> ([f64
 #[inline(always)]
 fn road_ramp(road: &[f64; 6], rate: &[f64; 6], since: f64) -> [f64; 6] {
     std::array::from_fn(|j| road[j] + rate[j] * since)
+}
+
+/// The constants of the right-hand side as built at initialization (a
+/// plain copy, for the C reference loop of `benches/` and its test).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RhsConstants {
+    /// Geometry a, b, c, d, e [m].
+    pub geom: [f64; 5],
+    /// Spring stiffnesses k_1..k_10 [N/m].
+    pub k: [f64; 10],
+    /// Damper coefficients c_1..c_10 [N·s/m].
+    pub c: [f64; 10],
+    /// diag(M)⁻¹ [1/kg, 1/(kg·m²)].
+    pub minv: [f64; 9],
+    /// Static compressive tyre loads F_j,static [N].
+    pub fz0: [f64; 6],
+    /// The bilateral (linear) tyre law instead of the unilateral one.
+    pub bilateral: bool,
 }
 
 /// Modal analysis result (undamped, docs/tatra815.md, "Modal analysis").
@@ -553,6 +649,17 @@ impl Tatra815 {
     /// Static tyre loads F_j,static [N].
     pub fn static_loads(&self) -> [f64; 6] {
         self.d.fz0
+    }
+    /// The constants of the right-hand side built at the last initialization.
+    pub fn rhs_constants(&self) -> RhsConstants {
+        RhsConstants {
+            geom: self.d.p.geom,
+            k: self.d.p.k,
+            c: self.d.p.c,
+            minv: self.d.minv,
+            fz0: self.d.fz0,
+            bilateral: self.contact_law == 2,
+        }
     }
     /// Lift-off flags at the current state.
     pub fn lift_off(&self) -> [bool; 6] {
@@ -687,7 +794,7 @@ impl Tatra815 {
     /// energy enters as the work of the added weight). The new reference is reported by the
     /// calculated parameters `<dof>.static` (r_s'), `tyre.<tyre>.Fz0` and `vehicle.weight`.
     fn rebuild_derived(&mut self) -> Result<(), String> {
-        let d = Derived::build(&self.p)?;
+        let d = Derived::new(&self.p)?;
         for i in 0..9 {
             self.y[i] += self.d.rs[i] - d.rs[i];
         }
@@ -828,7 +935,7 @@ impl Tatra815 {
         }
         // Derived data are a deterministic function of the parameters they
         // were built from: rebuilding gives bit-identical matrices.
-        self.d = Derived::build(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
+        self.d = Derived::new(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
         // The road is a deterministic function of its configuration: keep
         // the one built already when it matches, else build it again.
         if self.built.as_ref().map(|(c, _)| c) != built_cfg.as_ref() {
@@ -896,7 +1003,7 @@ impl Model for Tatra815 {
 
     fn new(ctx: &Context) -> Self {
         let p = Params::default();
-        let d = Derived::build(&p).expect("default Tatra 815 parameters are valid");
+        let d = Derived::new(&p).expect("default Tatra 815 parameters are valid");
         let mut m = Tatra815 {
             p,
             x0: 4.87,
@@ -1145,7 +1252,7 @@ impl Model for Tatra815 {
     /// A mass, stiffness or damper set while stepping: checked now (the static equilibrium
     /// must exist and load every tyre), applied at the next step ([`Tatra815::rebuild_derived`]).
     fn tunable_changed(&mut self) -> Result<(), String> {
-        Derived::build(&self.p).map(|_| ())
+        Derived::new(&self.p).map(|_| ())
     }
 
     /// The tyre forces, lift-off flags and accelerations depend directly on
@@ -1161,7 +1268,7 @@ impl Model for Tatra815 {
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check_settings()?;
         self.road_cfg.check()?;
-        let d = Derived::build(&self.p)?;
+        let d = Derived::new(&self.p)?;
         if self.built.as_ref().map(|(c, _)| c) != Some(&self.road_cfg) {
             self.built = self.road_cfg.build(self.resource_dir.as_deref())?.map(|r| (self.road_cfg.clone(), r));
         }
@@ -1184,7 +1291,7 @@ impl Model for Tatra815 {
     /// exactly h/n; the front axle position integrates the held speed,
     /// X += v·h/n per sub-step.
     /// Outputs (forces, lift-off, accelerations) are re-evaluated at the new
-    /// state. Speed: ≈3 100× real time (see the module documentation).
+    /// state. Speed: see the module documentation.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
         if self.dirty {
             return Err("parameters were changed after initialize(): call initialize() before stepping".into());
@@ -1212,41 +1319,25 @@ impl Model for Tatra815 {
         let dx = v * dt;
         if let Some((_, built)) = &self.built {
             // The road inside the model: every RK4 stage sees the road under
-            // each tyre at the tyre's position at the stage time,
-            // x_j(τ) = X(t_i) + v·(τ − t_i) − offset_j, and U̇_j = v·∂z/∂x.
+            // each tyre at the tyre's position at the stage time.
             for i in 0..n_do {
-                let ti = t + i as f64 * dt;
-                let xi = self.x_front;
-                let mut f = |tau: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-                    let (u, ud) = tyre_road(built, &d.offset, xi + v * (tau - ti), v);
-                    let mut s = [0.0; 10];
-                    let mut lift = [false; 6];
-                    rhs(d, &u, &ud, bilateral, y, dy, &mut s, &mut lift);
-                };
-                rk4_step(&mut self.y, ti, dt, &mut f);
+                let t_i = t + i as f64 * dt;
+                let mut f = OnRoad { d, road: built, x_i: self.x_front, t_i, v, bilateral };
+                rk4_step_with(&mut self.y, t_i, dt, &mut f);
                 self.x_front += dx;
             }
         } else if *self.rate_inputs() == [0.0; 6] {
-            let road = *self.road_inputs();
-            let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-                let mut s = [0.0; 10];
-                let mut lift = [false; 6];
-                rhs(d, &road, &[0.0; 6], bilateral, y, dy, &mut s, &mut lift);
-            };
+            let mut f = HeldRoad { d, road: *self.road_inputs(), road_rate: [0.0; 6], bilateral };
             for i in 0..n_do {
-                rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
+                rk4_step_with(&mut self.y, t + i as f64 * dt, dt, &mut f);
                 self.x_front += dx;
             }
         } else {
             // The road rates given: the ramp of [`road_ramp`] from t.
             let (road, rate) = (*self.road_inputs(), *self.rate_inputs());
-            let mut f = |tau: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
-                let mut s = [0.0; 10];
-                let mut lift = [false; 6];
-                rhs(d, &road_ramp(&road, &rate, tau - t), &rate, bilateral, y, dy, &mut s, &mut lift);
-            };
+            let mut f = RampRoad { d, road, road_rate: rate, t0: t, bilateral };
             for i in 0..n_do {
-                rk4_step(&mut self.y, t + i as f64 * dt, dt, &mut f);
+                rk4_step_with(&mut self.y, t + i as f64 * dt, dt, &mut f);
                 self.x_front += dx;
             }
         }
