@@ -343,9 +343,11 @@ mod tests {
 
     #[test]
     fn a_slot_outside_the_models_slot_array_is_refused() {
+        use crate::model::Model;
+        let n = Tatra815::new(&crate::model::Context::default()).slots().len();
         let mut t = Tatra815::table();
-        t.real_slot("test.beyond", "a slot the model does not have", "m", 12).input_slot(0.0);
+        t.real_slot("test.beyond", "a slot the model does not have", "m", n).input_slot(0.0);
         let e = check_table(&t).unwrap_err();
-        assert!(e.contains("test.beyond") && e.contains("slot 12"), "{e}");
+        assert!(e.contains("test.beyond") && e.contains(&format!("slot {n} ")), "{e}");
     }
 }
