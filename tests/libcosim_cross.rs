@@ -51,7 +51,12 @@ fn integer_switch_fmus() -> (tempfile::TempDir, PathBuf, PathBuf) {
 #[test]
 fn libcosim_ignores_enumerations_but_keeps_every_integer_switch() {
     let Some(py) = cosim_python() else { return };
-    for (fmu, n) in [(fmu_path("Tatra815"), 6), (fmu_path("Mis2"), 7)] {
+    for id in ["Tatra815", "Mis2"] {
+        // Every Enumeration variable of the model is one "not supported" line.
+        let m = wheelroad::registry::by_identifier(id).unwrap();
+        let n = (m.model_description)().matches("<Enumeration declaredType").count();
+        assert!(n >= 6, "{id}: {n} Enumeration variables");
+        let fmu = fmu_path(id);
         let log = cosim(&py, &["variables", fmu.to_str().unwrap()]);
         let ignored: Vec<&String> =
             log.iter().filter(|l| l.contains("Enumeration variable type not supported")).collect();

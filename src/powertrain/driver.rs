@@ -8,9 +8,11 @@
 //! throttle and brake (one pedal signal, as a driver model in a longitudinal vehicle simulation;
 //! Åström & Hägglund, Advanced PID Control, 2006, §3.5 for the anti-windup):
 //!
-//!     e = v_t − v,   c = clamp(K_p·e + K_i·I, −1, 1)
-//!     throttle u = max(c, 0),   brake torque M_b = max(−c, 0)·M_b,max
-//!     dI/dt = e, except while c is saturated and e drives it further (conditional integration)
+//! ```text
+//! e = v_t − v,   c = clamp(K_p·e + K_i·I, −1, 1)
+//! throttle u = max(c, 0),   brake torque M_b = max(−c, 0)·M_b,max
+//! dI/dt = e, except while c is saturated and e drives it further (conditional integration)
+//! ```
 //!
 //! I is integrated over each communication step with e held (I ← I + e·h); the outputs follow the
 //! inputs directly (K_p·e). At the start I = c_0/K_i (c_0 = `driver.throttle0`), so a vehicle

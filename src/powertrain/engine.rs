@@ -8,7 +8,9 @@
 //! Guzzella & Onder, Introduction to Modeling and Control of Internal Combustion Engine Systems,
 //! 2nd ed., 2010, §2.1 and §3.4):
 //!
-//!     T_demand(u, ω) = u·T_full(ω) − (1 − u)·T_fric(ω)
+//! ```text
+//! T_demand(u, ω) = u·T_full(ω) − (1 − u)·T_fric(ω)
+//! ```
 //!
 //! T_full the full-load (net brake) torque, T_fric the motoring (friction and pumping) torque, both
 //! tables over ω, linear between rows and held beyond the ends ([`super::curve::Curve`]). At u = 1
@@ -17,7 +19,9 @@
 //! Idle governor (a proportional speed governor with droop): below the idle speed ω_idle the
 //! governor opens the fuel rack by
 //!
-//!     u_gov = clamp(K_gov·(ω_idle − ω)/ω_idle, 0, 1),      u_eff = max(clamp(u, 0, 1), u_gov)
+//! ```text
+//! u_gov = clamp(K_gov·(ω_idle − ω)/ω_idle, 0, 1),      u_eff = max(clamp(u, 0, 1), u_gov)
+//! ```
 //!
 //! so an engine dragged below idle pushes back with up to its full-load torque (K_gov = 20: full
 //! fuel 5 % below idle). The maximum-speed governor is the full-load curve itself: the built-in
@@ -27,7 +31,9 @@
 //! rising demand only; a falling demand is followed at once (the injection can cut fuel at once,
 //! it cannot make boost pressure):
 //!
-//!     τ dT/dt = T_demand − T      while T < T_demand;      T = T_demand otherwise
+//! ```text
+//! τ dT/dt = T_demand − T      while T < T_demand;      T = T_demand otherwise
+//! ```
 //!
 //! integrated exactly over a communication step with the inputs held:
 //! T(t + h) = T_demand + (T(t) − T_demand)·exp(−h/τ) (τ = 0: T follows T_demand at the end of each

@@ -5,11 +5,13 @@
 //! (`contact[<i>].x`) and speed v_i [m/s] (`contact[<i>].v`) and a track parameter
 //! (`contact[<i>].track`: left or right). Outputs at x_i on its track:
 //!
-//!     z_i = z(x_i),   s_i = ∂z/∂x(x_i),   μ_s,i = μ_s(x_i)
-//!     ż_i = s_i·v_i                                 (contact[<i>].useSpeed = true, the default)
-//!     ż_i = (z(x_i(t)) − z(x_i(t − h)))/h           (useSpeed = false: the finite difference of the
-//!                                                     positions of the last two communication points;
-//!                                                     0 before the first step)
+//! ```text
+//! z_i = z(x_i),   s_i = ∂z/∂x(x_i),   μ_s,i = μ_s(x_i)
+//! ż_i = s_i·v_i                                 (contact[<i>].useSpeed = true, the default)
+//! ż_i = (z(x_i(t)) − z(x_i(t − h)))/h           (useSpeed = false: the finite difference of the
+//!                                                 positions of the last two communication points;
+//!                                                 0 before the first step)
+//! ```
 //!
 //! The road is the shared road source [`crate::road::source`]: the same `road.*` parameters, built
 //! the same way and looked up with the same [`BuiltRoad::z_slope`] as inside Tatra815 and Mis2, so
