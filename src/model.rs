@@ -844,6 +844,11 @@ pub trait Model: Clone + Send + 'static {
     /// parameters, initial outputs). Called on entering and leaving
     /// initialization mode (and whenever initial unknowns are read there).
     fn initialize(&mut self, start_time: f64) -> Result<(), String>;
+    /// fmi2SetupExperiment's times (FMI 2.0 standard, section 2.1.6): `stop` is the stopTime
+    /// when the importer defined it (stopTimeDefined), else None. Called before
+    /// [`Model::initialize`]; a model that must check the planned run against its parameters
+    /// keeps it for then. Ignored by default.
+    fn setup_experiment(&mut self, _start: f64, _stop: Option<f64>) {}
     /// A tunable parameter changed while stepping: re-derive what depends on it.
     fn tunable_changed(&mut self) -> Result<(), String> {
         Ok(())

@@ -170,3 +170,39 @@ fn mis2_inputs_source_fed_at_preview_x_matches_the_surface_step() {
     let (h, rows) = run_fmpy(&py, &road, &[], 1.0);
     assert_tables_agree("fmpy vs master (inputs)", (&h, &rows), (&inputs.columns, &inputs.rows), 1e-9);
 }
+
+/// fmi2SetupExperiment's stopTime reaches the model: a Magic-Formula Mis2 at 100 km/h on a
+/// 100 m flat grid with stopTime 10 s is refused at fmi2ExitInitializationMode, the log naming
+/// `road.grid.length` and the length the run needs (v0·T + R + 1 m = 277.8 + 0.5 + 1 → 280 m);
+/// with stopTime not passed (stopTimeDefined = false) it initializes and runs until the step
+/// that leaves the grid; a grid of 300 m runs the whole 10 s.
+#[test]
+fn mis2_stop_time_from_setup_experiment_checks_the_road_grid() {
+    let fmu = open_fmu(fmu_path("Mis2")).unwrap();
+    let starts = |len: f64| -> Vec<(String, Value)> {
+        vec![
+            ("tyre.law".into(), Value::Integer(2)),
+            ("road.source".into(), Value::Integer(3)),
+            ("road.surface.type".into(), Value::Integer(1)),
+            ("vehicle.speed0".into(), Value::Real(100.0 / 3.6)),
+            ("road.grid.length".into(), Value::Real(len)),
+        ]
+    };
+    let opts = |len: f64, set_stop_time: bool| SimOptions {
+        stop: Some(10.0),
+        step: Some(1e-2),
+        set_stop_time,
+        start_values: starts(len),
+        record: vec!["vehicle.x".into()],
+        ..Default::default()
+    };
+    let e = simulate(&fmu, &opts(100.0, true)).unwrap_err().to_string();
+    assert!(e.contains("fmi2ExitInitializationMode"), "refused at initialization: {e}");
+    assert!(e.contains("road.grid.length") && e.contains(">= 280 m"), "{e}");
+    // Without stopTime the model cannot know the run: it starts and fails at the step leaving the grid.
+    let e = simulate(&fmu, &opts(100.0, false)).unwrap_err().to_string();
+    assert!(e.contains("fmi2DoStep") && e.contains("left the road grid"), "{e}");
+    let r = simulate(&fmu, &opts(300.0, true)).unwrap();
+    let t = r.column("time").unwrap();
+    assert!((t[t.len() - 1] - 10.0).abs() < 1e-9, "ran to the stop time: {:?}", t.last());
+}

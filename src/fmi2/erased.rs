@@ -77,6 +77,7 @@ pub trait ErasedModel: Send {
     fn set_boolean(&mut self, vr: u32, v: bool, commit: bool) -> Result<(), String>;
     fn set_string(&mut self, vr: u32, v: &str, commit: bool) -> Result<(), String>;
     fn initialize(&mut self, t0: f64) -> Result<(), String>;
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>);
     fn tunable_changed(&mut self) -> Result<(), String>;
     fn update_outputs(&mut self);
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String>;
@@ -539,6 +540,9 @@ impl<M: Model> ErasedModel for Erased<M> {
     }
     fn initialize(&mut self, t0: f64) -> Result<(), String> {
         self.model.initialize(t0)
+    }
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) {
+        self.model.setup_experiment(start, stop)
     }
     fn tunable_changed(&mut self) -> Result<(), String> {
         self.model.tunable_changed()

@@ -380,6 +380,7 @@ impl Instance {
         self.time = start;
         self.last_successful_time = start;
         self.stop_time = stop;
+        self.model.setup_experiment(start, stop);
         Ok(())
     }
 

@@ -952,18 +952,20 @@ impl Mis2 {
         MfTyre::new(file, self.resource_dir.as_deref(), law, mu_s, pm[mf_contact::ZETA]).map(|t| Some(Arc::new(t)))
     }
 
-    /// The road grid must cover the run (internal roads with a planned stop time): the wheel
-    /// covers at most v0·(stop − start) from vehicle.x0, plus its radius ahead.
-    fn check_grid_covers_run(&self, road: &RoadTable, start: f64) -> Result<(), String> {
+    /// The road grid must cover the run (the Magic Formula law on an internal road with a
+    /// planned stop time): the wheel covers at most v0·(stop − start) from vehicle.x0, plus its
+    /// radius ahead. The tangential-spring law is left as it was (no check).
+    fn check_grid_covers_run(&self, road: &RoadTable, start: f64, mf: bool) -> Result<(), String> {
         let Some(stop) = self.stop_time else { return Ok(()) };
-        if road.env.is_none() || self.custom.is_some() {
+        if !mf || road.env.is_none() || self.custom.is_some() {
             return Ok(());
         }
         let need = self.p[V0] * (stop - start).max(0.0) + self.p[RW] + 1.0;
         let have = road.grid.x_end() - self.p[X0];
         if need > have {
             return Err(format!(
-                "road.grid.length = {} m does not cover the run: at vehicle.speed0 = {:.2} km/h the wheel can travel {:.1} m                  in {} s; set road.grid.length >= {:.0} m",
+                "road.grid.length = {} m does not cover the run: at vehicle.speed0 = {:.2} km/h the wheel can travel {:.1} m \
+                 in {} s; set road.grid.length >= {:.0} m",
                 self.p[GRID_LEN],
                 self.p[V0] * 3.6,
                 need - self.p[RW] - 1.0,
@@ -1578,6 +1580,13 @@ impl Model for Mis2 {
         self.check()
     }
 
+    /// fmi2SetupExperiment's stopTime (when defined) is the planned stop time of
+    /// [`Mis2::set_stop_time`]: fmi2ExitInitializationMode then refuses a road grid that the
+    /// run would leave, naming `road.grid.length` and the length it needs.
+    fn setup_experiment(&mut self, _start: f64, stop: Option<f64>) {
+        self.set_stop_time(stop);
+    }
+
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check()?;
         let ratio = Self::ratio_of(&self.p, &self.pi);
@@ -1586,7 +1595,7 @@ impl Model for Mis2 {
         ph.mu *= scale;
         ph.declutched = self.declutched;
         let mf = self.build_mf(&self.pi, &self.pm, self.mf_law, &self.tyre_file, scale)?;
-        self.check_grid_covers_run(&road, start_time)?;
+        self.check_grid_covers_run(&road, start_time, mf.is_some())?;
         self.d = Derived {
             p: self.p,
             pi: self.pi,
