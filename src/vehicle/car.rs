@@ -10,8 +10,11 @@
 //!
 //! The ground (`road.track`, [`Car::terrain`]): `flat`, a horizontal pad (μ_s =
 //! road.surface.frictionScale); `straight`, the road source's two-track profile laid along world x
-//! ([`crate::road::terrain::StraightRoad`], the `road.*` parameters of [`crate::road::source`]); or
-//! `inputs`, the importer's per-wheel road height, height rate and μ_s (the per-wheel contact
+//! ([`crate::road::terrain::StraightRoad`], the `road.*` parameters of [`crate::road::source`]);
+//! `c1` or a road-plan CSV file relative to the FMU's resources folder
+//! ([`crate::road::track::TrackTerrain`]: the plan's superelevation with the road source's profile
+//! along s under it, smooth when `road.source` is not a road; the car starts on the lane centre at
+//! station `initial.x`); or `inputs`, the importer's per-wheel road height, height rate and μ_s (the per-wheel contact
 //! positions are outputs for it to look them up).
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`]) of the 32 states with internal
@@ -34,6 +37,7 @@ use crate::model::{
 };
 use crate::road::source::{self, HasRoad, RoadConfig};
 use crate::road::terrain::{FlatPad, StraightRoad, Terrain};
+use crate::road::track::{load_plan, TrackTerrain};
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS};
 use crate::tyre::mf::{steady_state, SlipInput, TyreParams, TyreSide, COEFFICIENTS};
 use crate::tyre::transient::{self, Shape, WheelInput};
@@ -53,8 +57,9 @@ const MAXSUB: usize = 1;
 const NPI: usize = 2;
 const PI_DEFAULT: [i32; NPI] = [1, DEFAULT_MAX_SUB_STEPS];
 
-/// The `road.track` choices (the lead's join adds a track by name or file).
-pub const TRACK_CHOICES: &str = "flat, straight or inputs";
+/// The `road.track` choices.
+pub const TRACK_CHOICES: &str =
+    "flat, straight, inputs, c1 or a road-plan CSV file (relative to the FMU's resources folder)";
 
 // Slots: inputs, then outputs.
 const SW: usize = 0;
@@ -116,6 +121,17 @@ struct Derived {
     vehicle: Vehicle,
     /// None: the road comes from the inputs.
     terrain: Option<Arc<dyn Terrain>>,
+    /// On a road plan: the start pose (x, y, heading) and station of the CG, from `initial.*`.
+    start: Option<Start>,
+}
+
+/// Where the car starts on a road plan (module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Start {
+    x: f64,
+    y: f64,
+    yaw: f64,
+    s: f64,
 }
 
 /// The car (module documentation).
@@ -234,18 +250,42 @@ impl Car {
         m * ((b + tr) / (2.0 * cf) - (a - tf) / (2.0 * cr)) / (l + tr - tf)
     }
 
-    /// The ground of `road.track` (flat pad, straight road of the road source); the lead's join adds
-    /// the track plans here. `inputs` is not a terrain (the caller handles it).
+    /// The ground of `road.track`: the flat pad, the straight road of the road source, or a road plan
+    /// (`c1` or a plan CSV file, relative to `resource_dir`) with the road source's profile under it
+    /// ([`TrackTerrain`]; smooth when `road.source` is not a road), the car's track width as the
+    /// profile's track spacing. `inputs` is not a terrain (the caller handles it).
     pub fn terrain(&self, resource_dir: Option<&Path>) -> Result<Arc<dyn Terrain>, String> {
+        Ok(self.ground_of(resource_dir)?.0)
+    }
+
+    /// [`Car::terrain`] and, on a road plan, the start pose: `initial.x` is the station s_0 of the
+    /// CG along the plan [m], `initial.y` its offset from the lane centre n_c [m], `initial.yaw` its
+    /// heading relative to the plan's heading ψ(s_0) [rad]:
+    ///
+    /// ```text
+    /// (X_0, Y_0) = r(s_0) + (n_c + y_0) N(s_0),   ψ_0 = ψ(s_0) + yaw_0,   N = (−sin ψ, cos ψ)
+    /// ```
+    fn ground_of(&self, resource_dir: Option<&Path>) -> Result<(Arc<dyn Terrain>, Option<Start>), String> {
         match self.track.as_str() {
-            "flat" => Ok(Arc::new(FlatPad { z: 0.0, mu_scale: self.road.surface.friction_scale })),
+            "flat" => Ok((Arc::new(FlatPad { z: 0.0, mu_scale: self.road.surface.friction_scale }), None)),
             "straight" => {
                 let road = self.road.build(resource_dir)?.ok_or_else(|| {
                     "road.track = \"straight\" lays the road source's profile along x: set road.source to iso8608, surface or file (it is inputs)".to_string()
                 })?;
-                Ok(Arc::new(StraightRoad::new(road, self.p[params::TRACK])?))
+                Ok((Arc::new(StraightRoad::new(road, self.p[params::TRACK])?), None))
             }
-            other => Err(format!("road.track = \"{other}\" is not a track: give {TRACK_CHOICES}")),
+            other => {
+                let plan = load_plan(other, resource_dir)
+                    .map_err(|e| format!("road.track = \"{other}\" is not a track ({e}): give {TRACK_CHOICES}"))?;
+                let road = self.road.build(resource_dir)?;
+                let terrain = TrackTerrain::new(Arc::new(plan), road, self.p[params::TRACK])
+                    .map_err(|e| format!("road.track = \"{other}\": {e}"))?;
+                let s0 = self.p[params::X0];
+                let st = terrain.plan().at(s0);
+                let (x, y) = st.offset(terrain.lane_centre() + self.p[params::Y0]);
+                let start = Start { x, y, yaw: st.psi + self.p[params::YAW0], s: s0 };
+                Ok((Arc::new(terrain), Some(start)))
+            }
         }
     }
 
@@ -271,7 +311,12 @@ impl Car {
             None => read_tyre(&self.tyre_file, self.resource_dir.as_deref())?,
         };
         let vehicle = Vehicle::new(&self.p, self.pi[AXLE] == 2, Arc::new(tyre))?;
-        let terrain = if self.track == "inputs" { None } else { Some(self.terrain(self.resource_dir.as_deref())?) };
+        let (terrain, start) = if self.track == "inputs" {
+            (None, None)
+        } else {
+            let (t, start) = self.ground_of(self.resource_dir.as_deref())?;
+            (Some(t), start)
+        };
         Ok(Derived {
             p: self.p,
             pi: self.pi,
@@ -280,6 +325,7 @@ impl Car {
             road: self.road.clone(),
             vehicle,
             terrain,
+            start,
         })
     }
 
@@ -317,40 +363,82 @@ impl Car {
     }
 
     /// The static state on the ground at the initial position and speed (module documentation).
+    ///
+    /// Each wheel centre sits at its static tyre deflection ρ_0,i = F_z0,i / C_z along the ground
+    /// normal above the ground under it, Z_w,i = z_g,i + (R_0 − ρ_0,i) / n_z,i, and the chassis takes
+    /// the attitude that puts every corner point on its wheel centre (zero suspension travel, the
+    /// springs at their static preload). The corner heights are P_i,z = Z + r_20 c_i,x + r_21 c_i,y +
+    /// r_22 c_i,z (r_2· the third row of R); the corners are symmetric (c_x = a or −b, c_y = ±w/2,
+    /// c_z = R_0 − ρ_0,i − h_cg), so with d_i = Z_w,i − c_i,z (the ground's share; r_22 ≈ 1) the
+    /// least-squares fit of the four heights is
+    ///
+    /// ```text
+    /// r_21 = cos θ sin φ = mean over the axles of (d_L − d_R)/w
+    /// r_20 = −sin θ      = (mean front d − mean rear d)/(a + b)
+    /// Z = mean_i (Z_w,i − r_20 c_i,x − r_21 c_i,y − r_22 c_i,z)
+    /// ```
+    ///
+    /// exact on a plane (a superelevated road); the corners' ground points move with the attitude,
+    /// so the fit is repeated three times. On a flat pad it gives φ = θ = 0 exactly.
     fn initial_state(&mut self) {
         let v = self.d.vehicle.clone();
         let p = &self.d.p;
         let mut y = [0.0; NX];
-        let (x0, y0, yaw) = (p[params::X0], p[params::Y0], p[params::YAW0]);
+        let (x0, y0, yaw, hint0) = match self.d.start {
+            Some(st) => (st.x, st.y, st.yaw, st.s),
+            None => (p[params::X0], p[params::Y0], p[params::YAW0], p[params::X0]),
+        };
         y[IX] = x0;
         y[IX + 1] = y0;
         y[IROLL + 2] = yaw;
         y[IU] = p[params::V0];
-        let (s, c) = yaw.sin_cos();
         let r0 = v.tyre.unloaded_radius;
-        let mut body_z = 0.0;
-        for i in 0..4 {
-            let cr = v.corner[i];
-            let (wx, wy) = (x0 + c * cr[0] - s * cr[1], y0 + s * cr[0] + c * cr[1]);
-            let zg = match &self.d.terrain {
-                Some(t) => {
-                    let g = t.at(wx, wy, wx);
-                    self.hints[i] = g.s;
-                    g.z
-                }
-                None => {
-                    self.hints[i] = wx;
-                    self.io[RZ + i]
-                }
-            };
-            let zw = zg + r0 - v.fz0[i] / v.cz;
-            y[IZW + i] = zw;
-            body_z += 0.25 * (zw - cr[2]);
-            y[IOMEGA + i] = p[params::V0] / v.tyre.effective_rolling_radius(v.fz0[i]);
+        let (mut roll, mut pitch) = (0.0, 0.0);
+        let mut zw = [0.0; 4];
+        let mut hints = [hint0; 4];
+        for _ in 0..3 {
+            let r = dynamics::rotation(roll, pitch, yaw);
+            for i in 0..4 {
+                let cr = v.corner[i];
+                let rc = [0, 1].map(|k| r[k][0] * cr[0] + r[k][1] * cr[1] + r[k][2] * cr[2]);
+                let (wx, wy) = (x0 + rc[0], y0 + rc[1]);
+                let (zg, nz) = match &self.d.terrain {
+                    Some(t) => {
+                        let g = t.at(wx, wy, hint0);
+                        hints[i] = g.s;
+                        (g.z, g.normal()[2])
+                    }
+                    None => {
+                        hints[i] = wx;
+                        (self.io[RZ + i], 1.0)
+                    }
+                };
+                zw[i] = zg + (r0 - v.fz0[i] / v.cz) / nz;
+            }
+            let c = v.corner;
+            let d: [f64; 4] = std::array::from_fn(|i| zw[i] - c[i][2]);
+            let r21 = 0.5 * ((d[0] - d[1]) / (c[0][1] - c[1][1]) + (d[2] - d[3]) / (c[2][1] - c[3][1]));
+            let r20 = (0.5 * (d[0] + d[1]) - 0.5 * (d[2] + d[3])) / (c[0][0] - c[2][0]);
+            pitch = (-r20).clamp(-0.5, 0.5).asin();
+            roll = (r21 / pitch.cos()).clamp(-0.5, 0.5).asin();
         }
+        let r = dynamics::rotation(roll, pitch, yaw);
+        let body_z = (0..4)
+            .map(|i| {
+                let cr = v.corner[i];
+                0.25 * (zw[i] - (r[2][0] * cr[0] + r[2][1] * cr[1] + r[2][2] * cr[2]))
+            })
+            .sum();
         y[IX + 2] = body_z;
+        y[IROLL] = roll;
+        y[IROLL + 1] = pitch;
+        for i in 0..4 {
+            y[IZW + i] = zw[i];
+            y[IOMEGA + i] = p[params::V0] / v.tyre.effective_rolling_radius(v.fz0[i]);
+            self.hints[i] = hints[i];
+        }
         self.hints[4] = match &self.d.terrain {
-            Some(t) => t.at(x0, y0, x0).s,
+            Some(t) => t.at(x0, y0, hint0).s,
             None => x0,
         };
         self.y = y;
@@ -502,6 +590,7 @@ impl Model for Car {
             road: RoadConfig::default(),
             vehicle: vehicle.clone(),
             terrain: Some(Arc::new(FlatPad::default())),
+            start: None,
         };
         let mut m = Car {
             p,
@@ -558,7 +647,7 @@ impl Model for Car {
         );
         t.string(
             "road.track",
-            "Ground under the car: flat (a horizontal pad, mu_s = road.surface.frictionScale), straight (the road source's two tracks along world x, road.*), inputs (per-wheel road height, rate and mu_s inputs)",
+            "Ground under the car: flat (a horizontal pad, mu_s = road.surface.frictionScale), straight (the road source's two tracks along world x, road.*), inputs (per-wheel road height, rate and mu_s inputs), c1 (the built-in 2500 m road plan) or a road-plan CSV file relative to the FMU's resources folder (the plan's superelevation with the road source's profile along s under it, smooth when road.source = inputs; the car starts on the lane centre at station initial.x)",
             |m: &Self, _| m.track.clone(),
         )
         .parameter(Fixed)
@@ -655,7 +744,8 @@ impl Model for Car {
          ratio and Ackermann, brakes with a front/rear split, a powertrain with six gears, final drive and an open \
          differential, and four MF 5.2 tyres with transient slip (Pacejka, Tire and Vehicle Dynamics, 2006). \
          Inputs: steering-wheel angle, engine torque, brake pressure, gear. The ground is a flat pad, the road \
-         source's profile along a straight road, or per-wheel road inputs (road.track). Fixed-step RK4 with \
+         source's profile along a straight road, a road plan (the built-in c1 or a plan CSV file) with its \
+         superelevation and the road source's profile under it, or per-wheel road inputs (road.track). Fixed-step RK4 with \
          internal step solver.step. See docs/car.md."
     }
 

@@ -176,9 +176,9 @@ pub const PARAMS: [PDef; NP] = [
         display: Some("km/h"),
         ..pd("initial.speed", "m/s", 0.0, Any, "Forward speed at the start (wheels rolling freely, tyres without slip)")
     },
-    pd("initial.x", "m", 0.0, Any, "World x of the centre of gravity at the start"),
-    pd("initial.y", "m", 0.0, Any, "World y of the centre of gravity at the start"),
-    pd("initial.yaw", "rad", 0.0, Any, "Heading (yaw) at the start, from world x towards world y"),
+    pd("initial.x", "m", 0.0, Any, "World x of the centre of gravity at the start (on a road plan: its station s along the plan)"),
+    pd("initial.y", "m", 0.0, Any, "World y of the centre of gravity at the start (on a road plan: its offset from the lane centre, positive to the left)"),
+    pd("initial.yaw", "rad", 0.0, Any, "Heading (yaw) at the start, from world x towards world y (on a road plan: relative to the plan's heading at the start station)"),
     PDef {
         min: Some(MIN_SOLVER_STEP),
         max: Some(0.01),

@@ -1,5 +1,6 @@
 use super::*;
 use crate::tyre::transient::G;
+use std::path::Path;
 
 /// A car on the flat pad, initialized at `speed` [m/s].
 fn car(speed: f64) -> Car {
@@ -272,4 +273,129 @@ fn external_road_inputs_carry_the_car_like_the_pad() {
         a.do_step(k as f64 * 0.01, 0.01).unwrap();
     }
     assert!((out(&a, "chassis.z") - z0 - 0.01).abs() < 1e-3);
+}
+
+/// A car on road plan `track` (c1 or a file in `resources`), smooth (road.source = inputs), initialized
+/// at `speed` [m/s] at station 0 on the lane centre.
+fn car_on(track: &str, resources: Option<&Path>, speed: f64) -> Result<Car, String> {
+    let mut m = Car::new(&Context { resource_dir: resources.map(Path::to_path_buf) });
+    m.set_track(track);
+    m.set_real("initial.speed", speed)?;
+    m.initialize(0.0)?;
+    Ok(m)
+}
+
+#[test]
+fn at_rest_on_c1_the_car_sits_on_the_cross_slope_and_stays_put() {
+    let mut m = car_on("c1", None, 0.0).unwrap();
+    let v = m.vehicle().clone();
+    // The start: s = 0 on the lane centre, heading of the plan, the chassis parallel to the 2.5 %
+    // crossfall (falling to the right: roll positive = right side down), no suspension travel.
+    let (s0, n0) = (out(&m, "road.s"), out(&m, "road.n"));
+    assert!(s0.abs() < 1e-9 && n0.abs() < 1e-9, "start at s = {s0} m, n = {n0} m");
+    let roll = out(&m, "chassis.roll");
+    assert!((roll - 0.025f64.atan()).abs() < 1e-6, "roll {roll} rad vs atan 0.025");
+    // (Pitch: the corners sit at slightly different heights front and rear, so roll shifts their
+    // contact points across the slope by slightly different amounts.)
+    let pitch = out(&m, "chassis.pitch");
+    assert!(pitch.abs() < 1e-6 && out(&m, "chassis.yaw").abs() < 1e-12, "pitch {pitch} rad");
+    for w in WHEELS {
+        let t = out(&m, &format!("wheel.{w}.travel"));
+        assert!(t.abs() < 1e-6, "{w} travel {t} m");
+    }
+    // The loads along the normal carry the weight's normal component cos φ m g (the cross slope's
+    // share m g sin φ is for the tyres' lateral deflection to take up).
+    let weight = v.mass() * G;
+    let sum: f64 = WHEELS.iter().map(|w| out(&m, &format!("wheel.{w}.Fz"))).sum();
+    assert!((sum - weight * roll.cos()).abs() < 1e-3 * weight, "ΣFz {sum} N vs {weight} N");
+    let (x0, y0) = (out(&m, "chassis.x"), out(&m, "chassis.y"));
+    let h = 0.01;
+    let mut mid = (0.0, 0.0);
+    for k in 0..400 {
+        m.do_step(k as f64 * h, h).unwrap();
+        if k == 199 {
+            mid = (out(&m, "chassis.x"), out(&m, "chassis.y"));
+        }
+    }
+    let moved = (out(&m, "chassis.x") - x0).hypot(out(&m, "chassis.y") - y0);
+    let late = (out(&m, "chassis.x") - mid.0).hypot(out(&m, "chassis.y") - mid.1);
+    let (ds, dn) = (out(&m, "road.s") - s0, out(&m, "road.n") - n0);
+    let speed = out(&m, "chassis.speed");
+    println!("c1 at rest, 4 s: moved {moved:.3e} m (ds {ds:.3e}, dn {dn:.3e}), {late:.3e} m in the last 2 s, speed {speed:.3e} m/s");
+    // The tyres creep sideways (downhill, n < 0) until their lateral deflections carry m g sin φ:
+    // about a millimetre, most of it in the first second, then the car stands still.
+    assert!(moved < 2e-3 && dn.abs() < 2e-3 && ds.abs() < 5e-4, "drift {moved} m (ds {ds}, dn {dn})");
+    assert!(late < 0.2 * moved && speed < 1e-4, "still moving: {late} m in the last 2 s, {speed} m/s");
+}
+
+#[test]
+fn on_c1_a_straight_run_goes_along_s_and_keeps_its_lateral_offset() {
+    let run = |m: &mut Car| {
+        let n0 = out(m, "road.n");
+        let path = drive(m, 0.0, 20.0, 10.0, 10.0);
+        let (s, n) = (out(m, "road.s"), out(m, "road.n"));
+        let last = path[path.len() - 1];
+        (s, n - n0, last, out(m, "chassis.yaw"))
+    };
+    // c1's first straight with its 2.5 % crossfall to the right.
+    let mut m = car_on("c1", None, 20.0).unwrap();
+    let (s, dn, last, yaw) = run(&mut m);
+    println!("c1, 20 m/s, zero steer, 10 s: s = {s:.3} m, n - n0 = {dn:.4} m, yaw {yaw:.3e} rad");
+    assert!((s - 200.0).abs() < 2.0, "s = {s} m after 10 s at 20 m/s");
+    // The first straight runs along world x from the origin: s follows x.
+    assert!((s - last[0]).abs() < 1e-6, "s {s} vs x {}", last[0]);
+    // The same straight level across: no drift at all.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("level.csv"),
+        "s_start_m,type,length_m,turn,radius_start_m,radius_end_m,cross_slope_start_pct,cross_slope_end_pct\n\
+         0,straight,420,,,,0,0\n",
+    )
+    .unwrap();
+    let mut level = car_on("level.csv", Some(dir.path()), 20.0).unwrap();
+    let (s_l, dn_l, _, yaw_l) = run(&mut level);
+    println!("level copy: s = {s_l:.3} m, n - n0 = {dn_l:.3e} m, yaw {yaw_l:.3e} rad");
+    assert!(dn_l.abs() < 1e-3 && yaw_l.abs() < 1e-5, "level straight: drift {dn_l} m, yaw {yaw_l} rad");
+    // On the crossfall the side force m g sin φ pulls the car downhill (to the right, n < 0) and the
+    // understeering car (the front axle the more compliant) turns its nose downhill: a drift a
+    // driver corrects, of the order of a metre over 200 m, never uphill.
+    assert!(dn < 0.0 && yaw < 0.0 && dn > -2.5, "crossfall drift {dn} m, yaw {yaw} rad over 200 m");
+}
+
+#[test]
+fn a_plan_file_in_resources_is_the_ground_and_the_start() {
+    let dir = tempfile::tempdir().unwrap();
+    // A road heading north (90°) with the lane 1.5 m left of the reference line, level across.
+    std::fs::write(
+        dir.path().join("north.csv"),
+        "lane_offset_m,1.5\nstart_x_m,10\nstart_y_m,20\nstart_heading_deg,90\n\
+         s_start_m,type,length_m,turn,radius_start_m,radius_end_m,cross_slope_start_pct,cross_slope_end_pct\n\
+         0,straight,300,,,,0,0\n",
+    )
+    .unwrap();
+    let mut m = car_on("north.csv", Some(dir.path()), 15.0).unwrap();
+    // s = 0 on the lane centre: 1.5 m left of (10, 20) heading north is (8.5, 20).
+    let (x, y) = (out(&m, "chassis.x"), out(&m, "chassis.y"));
+    assert!((x - 8.5).abs() < 1e-9 && (y - 20.0).abs() < 1e-9, "start ({x}, {y})");
+    assert!((out(&m, "chassis.yaw") - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+    assert!((out(&m, "road.n") - 1.5).abs() < 1e-9 && out(&m, "road.s").abs() < 1e-9);
+    assert!(out(&m, "chassis.roll").abs() < 1e-12, "level road, roll {}", out(&m, "chassis.roll"));
+    drive(&mut m, 0.0, 15.0, 4.0, 0.0);
+    let (s, n) = (out(&m, "road.s"), out(&m, "road.n"));
+    assert!((s - 60.0).abs() < 1.0 && (s - (out(&m, "chassis.y") - 20.0)).abs() < 1e-6, "s = {s} m");
+    assert!((n - 1.5).abs() < 1e-3, "n = {n} m");
+    // The same file by an absolute path, without a resources folder.
+    let abs = dir.path().join("north.csv");
+    assert!(car_on(abs.to_str().unwrap(), None, 0.0).is_ok());
+}
+
+#[test]
+fn an_unknown_track_is_refused_by_name() {
+    let dir = tempfile::tempdir().unwrap();
+    let e = car_on("nowhere.csv", Some(dir.path()), 0.0).unwrap_err();
+    assert!(e.contains("road.track = \"nowhere.csv\"") && e.contains("c1"), "{e}");
+    // A plan file with an error: the message names the file's line.
+    std::fs::write(dir.path().join("bad.csv"), "s_start_m,type,length_m,turn,radius_start_m,radius_end_m,cross_slope_start_pct,cross_slope_end_pct\n0,arc,50,left,-20,,0,0\n").unwrap();
+    let e = car_on("bad.csv", Some(dir.path()), 0.0).unwrap_err();
+    assert!(e.contains("road.track = \"bad.csv\"") && e.contains("line 2"), "{e}");
 }
