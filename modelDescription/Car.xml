@@ -297,15 +297,15 @@
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="initial.x" valueReference="38" description="World x of the centre of gravity at the start" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.x" valueReference="38" description="World x of the centre of gravity at the start (on a road plan: its station s along the plan)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="initial.y" valueReference="39" description="World y of the centre of gravity at the start" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.y" valueReference="39" description="World y of the centre of gravity at the start (on a road plan: its offset from the lane centre, positive to the left)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="initial.yaw" valueReference="40" description="Heading (yaw) at the start, from world x towards world y" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="initial.yaw" valueReference="40" description="Heading (yaw) at the start, from world x towards world y (on a road plan: relative to the plan&apos;s heading at the start station)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
@@ -321,7 +321,7 @@
       <Integer start="1000000" min="1" max="10000000"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="road.track" valueReference="44" description="Ground under the car: flat (a horizontal pad, mu_s = road.surface.frictionScale), straight (the road source&apos;s two tracks along world x, road.*), inputs (per-wheel road height, rate and mu_s inputs)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.track" valueReference="44" description="Ground under the car: flat (a horizontal pad, mu_s = road.surface.frictionScale), straight (the road source&apos;s two tracks along world x, road.*), inputs (per-wheel road height, rate and mu_s inputs), c1 (the built-in 2500 m road plan) or a road-plan CSV file relative to the FMU&apos;s resources folder (the plan&apos;s superelevation with the road source&apos;s profile along s under it, smooth when road.source = inputs; the car starts on the lane centre at station initial.x)" causality="parameter" variability="fixed" initial="exact">
       <String start="flat"/>
     </ScalarVariable>
     <!-- index 46 -->
