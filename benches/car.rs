@@ -54,12 +54,24 @@ fn c_abi(c: &mut Criterion) {
     let (speed, gear, track, source) =
         (vr("initial.speed"), vr("powertrain.gear"), vr("road.track"), vr("road.source"));
     let inst = Instance::new(&fmu, "bench", false).unwrap();
-    for (name, road, src) in [("flat_pad", "flat", 1), ("straight_iso_class_c", "straight", 2)] {
+    // The stochastic-uneven surface (road.source = surface, road.surface.type = stochasticUneven,
+    // the 10th item) with 20 % of the road covered by defects up to 30 mm.
+    let (stype, share) = (vr("road.surface.type"), vr("road.surface.unevenness"));
+    let cases: [(&str, &str, i32, Option<(i32, f64)>); 3] = [
+        ("flat_pad", "flat", 1, None),
+        ("straight_iso_class_c", "straight", 2, None),
+        ("straight_uneven_20_percent", "straight", 3, Some((10, 0.2))),
+    ];
+    for (name, road, src, uneven) in cases {
         g.bench_function(name, |b| {
             b.iter(|| {
                 inst.reset().unwrap();
                 inst.set_real(&[speed], &[20.0]).unwrap();
                 inst.set_integer(&[gear, source], &[4, src]).unwrap();
+                if let Some((ty, i)) = uneven {
+                    inst.set_integer(&[stype], &[ty]).unwrap();
+                    inst.set_real(&[share], &[i]).unwrap();
+                }
                 inst.set_string(&[track], &[road]).unwrap();
                 inst.setup_experiment(0.0, None).unwrap();
                 inst.enter_initialization_mode().unwrap();
