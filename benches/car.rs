@@ -57,7 +57,8 @@ fn c_abi(c: &mut Criterion) {
     // The stochastic-uneven surface (road.source = surface, road.surface.type = stochasticUneven,
     // the 10th item) with 20 % of the road covered by defects up to 30 mm.
     let (stype, share) = (vr("road.surface.type"), vr("road.surface.unevenness"));
-    let cases: [(&str, &str, i32, Option<(i32, f64)>); 3] = [
+    type Case<'a> = (&'a str, &'a str, i32, Option<(i32, f64)>);
+    let cases: [Case; 3] = [
         ("flat_pad", "flat", 1, None),
         ("straight_iso_class_c", "straight", 2, None),
         ("straight_uneven_20_percent", "straight", 3, Some((10, 0.2))),
