@@ -32,6 +32,7 @@ pub mod params;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use super::tyre_state::{load_tyre, save_tyre};
 use crate::model::{
     Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
@@ -39,7 +40,7 @@ use crate::road::source::{self, HasRoad, RoadConfig};
 use crate::road::terrain::{FlatPad, StraightRoad, Terrain};
 use crate::road::track::{load_plan, TrackTerrain};
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS};
-use crate::tyre::mf::{steady_state, SlipInput, TyreParams, TyreSide, COEFFICIENTS};
+use crate::tyre::mf::{steady_state, SlipInput, TyreParams};
 use crate::tyre::transient::{self, Shape, WheelInput};
 
 use dynamics::{rhs, Aux, Controls, Ground, IDEFL, IOMEGA, IROLL, IU, IX, IZW, NX};
@@ -502,31 +503,6 @@ pub fn cornering_stiffness_and_trail(tyre: &TyreParams, fz: f64) -> (f64, f64) {
     let dfy = (p.fy - n.fy) / (2.0 * d);
     let dmz = (p.mz - n.mz) / (2.0 * d);
     (dfy.abs(), -dmz / dfy)
-}
-
-fn save_tyre(t: &TyreParams, w: &mut StateWriter) {
-    let v: Vec<f64> = COEFFICIENTS.iter().map(|c| t.get(c.key).unwrap_or(c.default)).collect();
-    w.f64s(&v);
-    w.bool(t.side == TyreSide::Right);
-    w.str(&t.name);
-}
-
-fn load_tyre(r: &mut StateReader<'_>) -> Result<TyreParams, String> {
-    let v = r.f64s()?;
-    if v.len() != COEFFICIENTS.len() {
-        return Err(format!(
-            "serialized state has {} tyre coefficients where {} were expected",
-            v.len(),
-            COEFFICIENTS.len()
-        ));
-    }
-    let mut t = TyreParams::defaults();
-    for (c, x) in COEFFICIENTS.iter().zip(v) {
-        t.set(c.key, x);
-    }
-    t.side = if r.bool()? { TyreSide::Right } else { TyreSide::Left };
-    t.name = r.str()?;
-    Ok(t)
 }
 
 fn shape_values(s: &Shape) -> [f64; 14] {

@@ -8,3 +8,4 @@ pub mod oscillator;
 pub mod tatra815;
 pub mod track_driver_fmu;
 pub mod tyre_fmu;
+mod tyre_state;

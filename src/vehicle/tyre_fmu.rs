@@ -31,12 +31,13 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+use super::tyre_state::{load_tyre, save_tyre};
 use crate::model::{
     Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::tyre::friction::{lambda_mu, FrictionLaw, LawConstants, LawKind};
-use crate::tyre::mf::{TyreParams, TyreSide, COEFFICIENTS};
+use crate::tyre::mf::{TyreParams, TyreSide};
 use crate::tyre::transient::{self, Contact, Shape, WheelInput};
 
 /// `tyre.friction.law`: the items of [`LawKind::ALL`] in that order.
@@ -343,31 +344,6 @@ impl TyreFmu {
         let mirror = if mounted == tyre.side { 1.0 } else { -1.0 };
         Ok(Derived { p, pi, file: file.to_string(), tyre: Arc::new(tyre), law, mirror })
     }
-}
-
-fn save_tyre(t: &TyreParams, w: &mut StateWriter) {
-    let v: Vec<f64> = COEFFICIENTS.iter().map(|c| t.get(c.key).unwrap_or(c.default)).collect();
-    w.f64s(&v);
-    w.bool(t.side == TyreSide::Right);
-    w.str(&t.name);
-}
-
-fn load_tyre(r: &mut StateReader<'_>) -> Result<TyreParams, String> {
-    let v = r.f64s()?;
-    if v.len() != COEFFICIENTS.len() {
-        return Err(format!(
-            "serialized state has {} tyre coefficients where {} were expected",
-            v.len(),
-            COEFFICIENTS.len()
-        ));
-    }
-    let mut t = TyreParams::defaults();
-    for (c, x) in COEFFICIENTS.iter().zip(v) {
-        t.set(c.key, x);
-    }
-    t.side = if r.bool()? { TyreSide::Right } else { TyreSide::Left };
-    t.name = r.str()?;
-    Ok(t)
 }
 
 impl Model for TyreFmu {
