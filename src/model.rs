@@ -881,6 +881,21 @@ pub trait Model: Clone + Send + 'static {
     }
 }
 
+/// Writes the tag that opens every model's FMU state: "<modelIdentifier> <version>".
+pub fn write_state_tag<M: Model>(w: &mut StateWriter) {
+    w.str(&format!("{} {}", M::IDENTIFIER, M::VERSION));
+}
+
+/// Reads the tag of [`write_state_tag`] and refuses a state of another model or version.
+pub fn read_state_tag<M: Model>(r: &mut StateReader<'_>) -> Result<(), String> {
+    let tag = r.str()?;
+    let want = format!("{} {}", M::IDENTIFIER, M::VERSION);
+    if tag != want {
+        return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
+    }
+    Ok(())
+}
+
 /// Little-endian binary writer for FMU states.
 #[derive(Default)]
 pub struct StateWriter {

@@ -403,7 +403,7 @@ impl Model for Driver {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        crate::model::write_state_tag::<Self>(w);
         w.f64s(&self.p);
         for v in self.pi {
             w.i32(v);
@@ -428,11 +428,7 @@ impl Model for Driver {
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
-        if tag != want {
-            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
-        }
+        crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
         r.f64s_into(&mut m.p)?;
         for v in m.pi.iter_mut() {

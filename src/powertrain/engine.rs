@@ -407,7 +407,7 @@ impl Model for Engine {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        crate::model::write_state_tag::<Self>(w);
         w.f64s(&self.p);
         w.str(&self.table_file);
         w.str(&self.built_file);
@@ -424,11 +424,7 @@ impl Model for Engine {
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
-        if tag != want {
-            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
-        }
+        crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
         r.f64s_into(&mut m.p)?;
         m.table_file = r.str()?;

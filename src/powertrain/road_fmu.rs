@@ -304,7 +304,7 @@ impl Model for RoadFmu {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        crate::model::write_state_tag::<Self>(w);
         self.road_cfg.save(w);
         match &self.built {
             Some((c, _)) => {
@@ -327,11 +327,7 @@ impl Model for RoadFmu {
     /// The built road is not serialized: it is rebuilt (deterministically, bit for bit) from the
     /// configuration it was built from, unless this instance already holds it.
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
-        if tag != want {
-            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
-        }
+        crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
         m.road_cfg.load(r)?;
         let built_cfg = if r.bool()? {

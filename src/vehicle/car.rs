@@ -807,7 +807,7 @@ impl Model for Car {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        crate::model::write_state_tag::<Self>(w);
         w.f64s(&self.p);
         w.f64s(&self.d.p);
         for v in self.pi.iter().chain(self.d.pi.iter()) {
@@ -832,11 +832,7 @@ impl Model for Car {
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
-        if tag != want {
-            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
-        }
+        crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
         r.f64s_into(&mut m.p)?;
         let mut built_p = [0.0; NP];

@@ -1177,11 +1177,7 @@ impl Mis2 {
     }
 
     fn load_inner(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
-        if tag != want {
-            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
-        }
+        crate::model::read_state_tag::<Self>(r)?;
         r.f64s_into(&mut self.p)?;
         let mut built_p = [0.0; NPF];
         r.f64s_into(&mut built_p)?;
@@ -1704,7 +1700,7 @@ impl Model for Mis2 {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        crate::model::write_state_tag::<Self>(w);
         w.f64s(&self.p);
         w.f64s(&self.d.p);
         for v in self.pi.iter().chain(self.d.pi.iter()) {

@@ -891,11 +891,7 @@ impl Tatra815 {
     }
 
     fn load_inner(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
-        if tag != want {
-            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
-        }
+        crate::model::read_state_tag::<Self>(r)?;
         let read_params = |r: &mut StateReader<'_>| -> Result<Params, String> {
             let mut p = Params::default();
             r.f64s_into(&mut p.mass)?;
@@ -1370,7 +1366,7 @@ impl Model for Tatra815 {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        crate::model::write_state_tag::<Self>(w);
         for p in [&self.p, &self.d.p] {
             w.f64s(&p.mass);
             w.f64s(&p.geom);

@@ -371,7 +371,7 @@ impl Model for TrackDriverFmu {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        crate::model::write_state_tag::<Self>(w);
         w.f64s(&self.p);
         w.str(&self.track);
         w.f64s(&self.built.0);
@@ -384,11 +384,7 @@ impl Model for TrackDriverFmu {
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        let want = format!("{} {}", Self::IDENTIFIER, Self::VERSION);
-        if tag != want {
-            return Err(format!("serialized state is of \"{tag}\", not \"{want}\""));
-        }
+        crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
         r.f64s_into(&mut m.p)?;
         m.track = r.str()?;
