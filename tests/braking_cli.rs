@@ -7,6 +7,7 @@ use std::process::Command;
 
 use wheelroad::model::Model;
 use wheelroad::study::braking::{self, Config, RoadKind};
+use wheelroad::tyre::transient::{self, Contact, WheelInput};
 use wheelroad::vehicle::mis2::Mis2;
 
 fn wheelroad(args: &[&str]) -> (bool, String, String) {
@@ -86,32 +87,70 @@ fn locked_wheel_stop_matches_the_sliding_grip_and_abs_is_shorter() {
     assert!(f(&va, "grip_mean") > f(&v, "grip_mean"));
 }
 
-/// After the stop the brake is held 5 s: no NaN; the tyre's stored deflection rocks the vehicle
-/// back once (a bounded rebound of the transient-slip state, below 0.3 m/s and 0.3 m, measured
-/// ≈ 0.17 m/s and 0.19 m), and over the last 2 s it stands still (no creeping).
+/// After the stop the brake is held 5 s (from 50 km/h, flat road, locked wheel). The tyre comes to
+/// rest carrying its sliding force F_slide = μ_slide F_z; the contact point then sticks and the
+/// vehicle rocks back by the release of the contact's elastic deflection, no more:
+///
+/// ```text
+/// |x − x_stop| ≤ 1.1 u_e,   u_e = σ_κ κ_e, F_x0(κ_e) = F_slide   (the tyre layer's elastic deflection,
+///                                                             ≈ F_slide / C_x, C_x = K_x/σ_κ)
+/// |v| ≤ 1.1 F_slide / k_x                                     (the release against the low-speed damper)
+/// ```
+///
+/// (u_e ≈ 68 mm and F_slide/k_x ≈ 0.11 m/s for the truck tyre at 53 kN; before the low-speed
+/// projection onto the elastic deflection the vehicle rocked back 0.19 m at up to 0.17 m/s). Then it
+/// stands: over the last 2.5 s |v| < 1 mm/s and it moves less than 1 mm; no NaN anywhere.
 #[test]
 fn standstill_holds_for_five_seconds() {
-    let r = braking::run(&Config { speed_kmh: 50.0, hold: 5.0, ..Config::default() }).unwrap();
+    let cfg = Config { speed_kmh: 50.0, hold: 5.0, ..Config::default() };
+    let r = braking::run(&cfg).unwrap();
     assert!(r.summary.stopped);
+    // The bounds, from the tyre layer at the static load, at standstill.
+    let model = cfg.model().unwrap();
+    let tyre = model.mf_tyre().unwrap();
+    let fz = r.summary.fz_static_n;
+    let f_slide = r.slide_peak.0 * fz;
+    let w = |vx: f64| WheelInput {
+        vx,
+        vy: 0.0,
+        omega: 0.0,
+        gamma: 0.0,
+        fz,
+        lambda_mu_x: tyre.mu_s,
+        lambda_mu_y: tyre.mu_s,
+        damping_ratio: tyre.zeta,
+    };
+    let c = Contact::new(&tyre.tyre, &w(-1e-6));
+    let mut s = [-c.sigma_kappa, 0.0];
+    transient::limit_state(&tyre.tyre, &c, &mut s);
+    let u_e = s[0].abs();
+    let c_x = c.kx0.abs() / c.sigma_kappa;
+    assert!(u_e > f_slide / c_x && u_e < 1.7 * f_slide / c_x, "u_e {u_e} m vs F/C_x {} m", f_slide / c_x);
+    assert!(u_e < 0.1, "an elastic deflection, centimetres: {u_e} m");
+    let v_max = f_slide / Contact::new(&tyre.tyre, &w(0.0)).damp_x;
+
     let t_stop = r.summary.stopping_time_s;
     let after: Vec<_> = r.samples.iter().filter(|s| s.t > t_stop).collect();
     let t_end = after.last().unwrap().t;
     assert!(t_end > t_stop + 4.9, "held 5 s");
     let x_stop = r.summary.stopping_distance_m;
+    let (mut dx, mut vm) = (0.0f64, 0.0f64);
     for s in &after {
         assert!(s.v.is_finite() && s.x.is_finite() && s.fx.is_finite() && s.kappa.is_finite(), "NaN at t = {}", s.t);
-        assert!(
-            s.v.abs() < 0.3 && (s.x - x_stop).abs() < 0.3,
-            "rebound at t = {}: v {} m/s, x − x_stop {} m",
-            s.t,
-            s.v,
-            s.x - x_stop
-        );
+        dx = dx.max((s.x - x_stop).abs());
+        vm = vm.max(s.v.abs());
     }
-    let last: Vec<_> = after.iter().filter(|s| s.t > t_end - 2.0).collect();
+    println!(
+        "standstill: rocked back {dx:.4} m at up to {vm:.4} m/s; u_e = {u_e:.4} m, F_slide/C_x = {:.4} m, \
+         F_slide/k_x = {v_max:.4} m/s",
+        f_slide / c_x
+    );
+    assert!(dx <= 1.1 * u_e, "rocked back {dx} m, elastic deflection u_e = {u_e} m");
+    assert!(vm <= 1.1 * v_max, "rocked back at up to {vm} m/s, F_slide/k_x = {v_max} m/s");
+    let last: Vec<_> = after.iter().filter(|s| s.t > t_end - 2.5).collect();
     for s in &last {
         assert!(s.v.abs() < 1e-3, "creeping at t = {}: v = {} m/s", s.t, s.v);
-        assert!((s.x - last[0].x).abs() < 2e-3, "moved {} m in the last 2 s", s.x - last[0].x);
+        assert!((s.x - last[0].x).abs() < 1e-3, "moved {} m in the last 2.5 s", s.x - last[0].x);
     }
 }
 

@@ -70,7 +70,7 @@ fn run(
         let omega = if blocked { 0.0 } else { y[2] };
         let c = contact(p, y[1], omega);
         let mut s = [y[3], y[4]];
-        transient::limit_state(&c, &mut s);
+        transient::limit_state(p, &c, &mut s);
         (y[3], y[4]) = (s[0], s[1]);
         let (f, _, _) = transient::forces(p, &c, &s);
         out.push([t + H, y[0], y[1], omega, f.fx]);
@@ -84,8 +84,10 @@ fn mu_peak(p: &TyreParams) -> f64 {
 
 /// Brake torque larger than the grip (1.5 μ F_z R_e, ramped in over 0.2 s) from 20 m/s: the wheel locks,
 /// the vehicle stops; no NaN, |F_x| ≤ μ F_z (1 + 1 %) at every step, and it stays stopped. When the
-/// sliding stops the tyre gives back its deflection: the vehicle rocks back by less than the deflection
-/// of the peak force σ_κ κ_peak, F_x overshoots zero by less than 5 % of F_z and changes sign at most
+/// sliding stops the tyre gives back its elastic deflection: the vehicle rocks back by at most 1.1 u_e,
+/// u_e = σ_κ κ_e with F_x0(κ_e) = F_x0(−1) the deflection carrying the sliding force (between F_slide/C_x
+/// and 1.7 F_slide/C_x, under half the peak's σ_κ κ_peak that the projection used before, which let it
+/// rock back 0.107 m), F_x overshoots zero by less than 5 % of F_z and changes sign at most
 /// twice (no chatter), and the position settles. The brake torque is T_b tanh(Ω/ω_ε) (a smooth Coulomb
 /// brake, ω_ε = 0.2 rad/s: explicit RK4 at 0.1 ms needs T_b h/(ω_ε J) < 2.7).
 #[test]
@@ -113,15 +115,25 @@ fn braked_to_standstill_stops_without_chatter_and_stays_stopped() {
     let t_stop = t_stop.expect("the vehicle stops");
     let last = hist.last().unwrap();
     let at9 = hist[(9.0 / H) as usize - 1];
-    let c = contact(&p, 0.0, 0.0);
-    let stored = c.sigma_kappa * c.shape.kappa_peak.1.abs();
+    // The elastic deflection carrying the sliding force at standstill (the tyre layer's projection of a
+    // locked state at rest: F_x0(κ_e) = F_x0(−1)); the projection onto the peak left σ_κ κ_peak.
+    let c = contact(&p, -1e-6, 0.0);
+    let peak_deflection = c.sigma_kappa * c.shape.kappa_peak.1.abs();
+    let mut s = [-c.sigma_kappa, 0.0];
+    transient::limit_state(&p, &c, &mut s);
+    let stored = s[0].abs();
+    let cx = c.kx0.abs() / c.sigma_kappa;
+    let f_slide = transient::forces(&p, &contact(&p, 1.0, 0.0), &[-c.sigma_kappa, 0.0]).0.fx.abs();
+    assert!(stored > f_slide / cx && stored < 1.7 * f_slide / cx && stored < 0.5 * peak_deflection);
     let k0 = (t_stop / H) as usize;
     let flips = hist[k0..].windows(2).filter(|w| w[0][4].abs() > 1.0 && w[0][4].signum() != w[1][4].signum()).count();
     println!(
         "stop at {t_stop:.3} s after {x_max:.3} m; max |Fx|/(mu Fz) = {max_ratio:.4}; max Fx = {max_pos_fx:.1} N; \
-         rocks back {:.4} m (sigma kappa_peak = {stored:.4} m); Fx sign changes after the stop: {flips}; \
+         rocks back {:.4} m (elastic deflection u_e = {stored:.4} m, F_slide/C_x = {:.4} m, \
+         sigma kappa_peak = {peak_deflection:.4} m); Fx sign changes after the stop: {flips}; \
          x(10 s) - x(9 s) = {:.2e} m; final V = {:.2e} m/s, Fx = {:.2e} N",
         x_max - last[1],
+        f_slide / cx,
         last[1] - at9[1],
         last[2],
         last[4]
@@ -129,7 +141,7 @@ fn braked_to_standstill_stops_without_chatter_and_stays_stopped() {
     assert!(max_ratio <= 1.01, "|F_x| exceeded the grip: {max_ratio}");
     assert!(max_pos_fx <= 0.05 * FZ, "F_x overshoots: {max_pos_fx} N");
     assert!(flips <= 2, "F_x flips sign {flips} times after the stop");
-    assert!(x_max - last[1] < stored, "rocks back {} m", x_max - last[1]);
+    assert!(x_max - last[1] < 1.1 * stored, "rocks back {} m, elastic deflection {stored} m", x_max - last[1]);
     // Stopping distance of the locked wheel ≈ v0²/(2 a) with a between the sliding and peak grip.
     assert!(x_max > v0 * v0 / (2.0 * mu * G) && x_max < 2.0 * v0 * v0 / (2.0 * mu * G), "{x_max}");
     assert!((last[1] - at9[1]).abs() < 1e-3, "it creeps after the stop: {} m", last[1] - at9[1]);

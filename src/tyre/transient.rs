@@ -39,6 +39,26 @@
 //!    "deflection" of most of a metre that would push the stopped vehicle back with the sliding force.
 //!    [`limit_state`] applies it after every step of the caller's integrator (as a friction limit is
 //!    applied to a spring state).
+//!
+//!    At low speed the peak's deflection is still a slip memory, not an elastic one: a wheel locked to
+//!    standstill stops with F_x = F_x0(−1) (the sliding force), and projecting it onto κ_peak (a
+//!    deflection σ_κ κ_peak ≈ 0.18 m for the truck tyre at 53 kN, with the peak force, *higher* than
+//!    the sliding one) made the braked vehicle rock back 0.19 m at up to 0.17 m/s, held only by the
+//!    low-speed damper. At standstill the contact point sticks and u is the contact-point deflection
+//!    of the spring C_x = K_x/σ_κ (Pacejka 2006 §7.2: at V_x = 0 the relaxation equation is du/dt =
+//!    −V_sx, a spring; MF-Tyre's low-speed model is this spring with the damping of item 3). So below
+//!    VXLOW the projection goes to the elastic deflection that carries the force the sliding contact
+//!    had, on the sticking branch of the pure-slip curve, blended with the weight of item 3:
+//!
+//!    ```text
+//!    κ'_new = (1 − w(V_x)) κ_peak + w(V_x) κ_e,   F_x0(κ_e) = F_x0(κ'),  0 < |κ_e| ≤ |κ_peak|
+//!    tan α'_new likewise with F_y0
+//!    ```
+//!
+//!    The force is continuous through the projection at standstill, and the deflection released when
+//!    the vehicle comes to rest is u_e = σ_κ κ_e ≈ F_x/C_x (above it by the curvature of the formula
+//!    below its peak: 56 mm instead of 42 mm for the truck tyre's sliding force of 27 kN at 53 kN, the
+//!    file's C_x = K_x/σ_κ ≈ 0.64 MN/m). Above VXLOW (w = 0) it is the peak's, as before.
 //! 2. **Bounded slip** |κ'| ≤ [`KAPPA_MAX`], |tan α'| ≤ [`TAN_ALPHA_MAX`]: a wheel spinning or locked at
 //!    standstill (|V_x| = 0, V_sx ≠ 0) would otherwise wind u up without limit. At the bound the driving
 //!    term is dropped while it points outwards (du/dt = −|V_x| u/σ_κ); a locked wheel at speed
@@ -334,20 +354,71 @@ pub fn derivatives(p: &TyreParams, c: &Contact, s: &[f64; 2]) -> [f64; 2] {
 }
 
 /// The state after a step of the caller's integrator: within the bounds of the slips (an RK4 stage may
-/// overshoot them by a hair), and projected onto the deflection of the peak when the slip velocity
-/// unwinds a state beyond it (module documentation, item 1).
-pub fn limit_state(c: &Contact, s: &mut [f64; 2]) {
+/// overshoot them by a hair), and, when the slip velocity unwinds a state beyond the peak (the sliding
+/// has stopped), projected back onto the sticking branch (module documentation, item 1):
+///
+/// ```text
+/// κ'_new = (1 − w(V_x)) κ_peak + w(V_x) κ_e,   F_x0(κ_e) = F_x0(κ'),  κ_e between 0 and κ_peak
+/// ```
+///
+/// (likewise tan α' with F_y0): above VXLOW (w = 0) the peak's deflection, at standstill (w = 1) the
+/// elastic deflection that carries the force the sliding contact had.
+pub fn limit_state(p: &TyreParams, c: &Contact, s: &mut [f64; 2]) {
+    limit_bounds(c, s);
+    let (kp, kn) = c.shape.kappa_peak;
+    let (ap, an) = c.shape.tan_alpha_peak;
+    let w = c.low_weight;
+    if -c.vsx * s[0] < 0.0 {
+        let (lo, hi) = (kn * c.sigma_kappa, kp * c.sigma_kappa);
+        if s[0] > hi || s[0] < lo {
+            s[0] = if w > 0.0 {
+                let peak = if s[0] > hi { kp } else { kn };
+                let fx0 = |x: f64| pure_fx(p, &slip_input(&c.input, c.fz, x, 0.0));
+                let k = s[0] / c.sigma_kappa;
+                ((1.0 - w) * peak + w * sticking_slip(fx0, fx0(k), peak)) * c.sigma_kappa
+            } else {
+                s[0].clamp(lo, hi)
+            };
+        }
+    }
+    if c.vsy * s[1] < 0.0 {
+        let (lo, hi) = (an * c.sigma_alpha, ap * c.sigma_alpha);
+        if s[1] > hi || s[1] < lo {
+            s[1] = if w > 0.0 {
+                let peak = if s[1] > hi { ap } else { an };
+                let fy0 = |t: f64| pure_fy(p, &slip_input(&c.input, c.fz, 0.0, t.atan()));
+                let ta = s[1] / c.sigma_alpha;
+                ((1.0 - w) * peak + w * sticking_slip(fy0, fy0(ta), peak)) * c.sigma_alpha
+            } else {
+                s[1].clamp(lo, hi)
+            };
+        }
+    }
+}
+
+/// The state within the bounds |κ'| ≤ [`KAPPA_MAX`], |tan α'| ≤ [`TAN_ALPHA_MAX`] (module documentation,
+/// item 2).
+fn limit_bounds(c: &Contact, s: &mut [f64; 2]) {
     let (lx, ly) = (KAPPA_MAX * c.sigma_kappa, TAN_ALPHA_MAX * c.sigma_alpha);
     s[0] = s[0].clamp(-lx, lx);
     s[1] = s[1].clamp(-ly, ly);
-    let (kp, kn) = c.shape.kappa_peak;
-    let (ap, an) = c.shape.tan_alpha_peak;
-    if -c.vsx * s[0] < 0.0 {
-        s[0] = s[0].clamp(kn * c.sigma_kappa, kp * c.sigma_kappa);
+}
+
+/// The slip between 0 and `peak` where the pure-slip curve `f` (monotone there) carries the force
+/// `target`, by 40 bisections; the end nearer the target's side if the force lies outside the branch
+/// (the sliding force of a curve is below its peak, so it lies inside in practice).
+fn sticking_slip(f: impl Fn(f64) -> f64, target: f64, peak: f64) -> f64 {
+    let (mut a, mut b) = (0.0, peak);
+    let below_at_zero = f(0.0) < target;
+    for _ in 0..40 {
+        let m = 0.5 * (a + b);
+        if (f(m) < target) == below_at_zero {
+            a = m;
+        } else {
+            b = m;
+        }
     }
-    if c.vsy * s[1] < 0.0 {
-        s[1] = s[1].clamp(an * c.sigma_alpha, ap * c.sigma_alpha);
-    }
+    0.5 * (a + b)
 }
 
 /// The steady state u = −σ_κ V_sx/|V_x|, v = σ_α V_sy/|V_x| (for |V_x| > 0; zero deflection otherwise),
@@ -357,7 +428,8 @@ pub fn steady_deflection(c: &Contact) -> [f64; 2] {
         return [0.0, 0.0];
     }
     let mut s = [-c.sigma_kappa * c.vsx / c.vx_abs, c.sigma_alpha * c.vsy / c.vx_abs];
-    limit_state(c, &mut s);
+    // The steady state never unwinds (−V_sx u ≥ 0, V_sy v ≥ 0): only the bounds apply.
+    limit_bounds(c, &mut s);
     s
 }
 
@@ -461,7 +533,7 @@ mod tests {
         let mut s = [0.0, 0.0];
         for k in 0..50_000 {
             rk4_step(&mut s, k as f64 * 1e-4, 1e-4, &mut |_t, y, dy| *dy = derivatives(&p, &c, y));
-            limit_state(&c, &mut s);
+            limit_state(&p, &c, &mut s);
             assert!(s[0].is_finite());
         }
         let (k, _) = c.relaxed(&s);
@@ -490,12 +562,40 @@ mod tests {
         // Locked wheel still sliding forward (V_sx > 0): the state −σ_κ stays.
         let c = Contact::new(&p, &wheel(0.5, 0.0, 0.0, 35_000.0));
         let mut s = [-c.sigma_kappa, 0.0];
-        limit_state(&c, &mut s);
+        limit_state(&p, &c, &mut s);
         assert_eq!(s[0], -c.sigma_kappa);
-        // The vehicle moves back (V_sx < 0): the sliding has stopped, the state drops to the peak's.
-        let c = Contact::new(&p, &wheel(-0.01, 0.0, 0.0, 35_000.0));
-        limit_state(&c, &mut s);
-        assert!((s[0] - kn * c.sigma_kappa).abs() < 1e-15, "{}", s[0]);
+        // Above VXLOW the wheel spins up again (V_sx < 0 at V_x = 5 m/s): the sliding has stopped, the
+        // state drops to the peak's.
+        let c = Contact::new(&p, &wheel(5.0, 5.0 / 0.45, 0.0, 35_000.0));
+        assert!(c.vsx < 0.0 && c.low_weight == 0.0);
+        let mut s = [-c.sigma_kappa, 0.0];
+        limit_state(&p, &c, &mut s);
+        assert_eq!(s[0], kn * c.sigma_kappa);
+        // At standstill (the vehicle rocks back, V_sx < 0, w = 1): onto the sticking branch with the
+        // force the sliding contact had, F_x0(κ_e) = F_x0(−1), |κ_e| < |κ_peak|: the elastic deflection.
+        let c = Contact::new(&p, &wheel(-1e-4, 0.0, 0.0, 35_000.0));
+        let mut s = [-c.sigma_kappa, 0.0];
+        limit_state(&p, &c, &mut s);
+        let ke = s[0] / c.sigma_kappa;
+        assert!(ke < 0.0 && ke > kn, "κ_e {ke} within the peak {kn}");
+        let fslide = f(-1.0);
+        assert!((f(ke) / fslide - 1.0).abs() < 1e-6, "force kept: {} vs {fslide}", f(ke));
+        // The deflection is near the linear spring's F/C_x (C_x = K_x/σ_κ), above it by the curvature.
+        let cx = c.kx0.abs() / c.sigma_kappa;
+        let lin = fslide.abs() / cx;
+        assert!(s[0].abs() > lin && s[0].abs() < 1.6 * lin, "u {} m vs F/C_x {lin} m", s[0]);
+        // Within the peak nothing moves; while still sliding nothing moves.
+        let mut s2 = [0.5 * kn * c.sigma_kappa, 0.0];
+        limit_state(&p, &c, &mut s2);
+        assert_eq!(s2[0], 0.5 * kn * c.sigma_kappa);
+        // Laterally likewise: onto the branch of F_y0 with the same force.
+        let c = Contact::new(&p, &wheel(1e-4, 0.0, 0.01, 35_000.0));
+        let mut s = [0.0, -2.0 * c.sigma_alpha];
+        limit_state(&p, &c, &mut s);
+        let fy = |t: f64| pure_fy(&p, &slip_input(&w, 35_000.0, 0.0, t.atan()));
+        let te = s[1] / c.sigma_alpha;
+        assert!(te < 0.0 && te > sh.tan_alpha_peak.1, "{te}");
+        assert!((fy(te) / fy(-2.0) - 1.0).abs() < 1e-6);
     }
 
     #[test]

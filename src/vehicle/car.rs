@@ -770,7 +770,7 @@ impl Model for Car {
                     self.shapes[i] = shape;
                     let c = transient::Contact { shape, ..c };
                     let mut d = [self.y[IDEFL + 2 * i], self.y[IDEFL + 2 * i + 1]];
-                    transient::limit_state(&c, &mut d);
+                    transient::limit_state(&v.tyre, &c, &mut d);
                     self.y[IDEFL + 2 * i] = d[0];
                     self.y[IDEFL + 2 * i + 1] = d[1];
                 }

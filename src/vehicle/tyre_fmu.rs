@@ -593,7 +593,7 @@ impl Model for TyreFmu {
         let tyre = &*self.d.tyre;
         for k in 0..n_do {
             rk4_step(&mut self.y, t + k as f64 * dt, dt, &mut |_t, y, dy| *dy = transient::derivatives(tyre, &c, y));
-            transient::limit_state(&c, &mut self.y);
+            transient::limit_state(tyre, &c, &mut self.y);
         }
         let end = if limited { t + n_do as f64 * dt } else { t + h };
         if !self.y.iter().all(|v| v.is_finite()) {

@@ -226,7 +226,7 @@ impl MfTyre {
     pub fn limit(&self, shape: &Shape, fz: f64, vx: f64, omega: f64, speed: f64, u: &mut f64) {
         let c = self.contact(shape, fz, vx, omega, speed);
         let mut s = [*u, 0.0];
-        transient::limit_state(&c, &mut s);
+        transient::limit_state(&self.tyre, &c, &mut s);
         *u = s[0];
     }
 
