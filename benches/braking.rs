@@ -1,6 +1,6 @@
 //! `wheelroad braking` in the library (`study::braking::run`, Mis2 with the Magic Formula tyre):
 //! one stop from 100 km/h on a flat road and on the 20 % stochastic-uneven road (locked wheel,
-//! about 5.7 s simulated each), and `--compare` with one seed per uneven case (30 stops, worker
+//! about 5.7 s simulated each), and `--compare` with one seed per uneven case (24 stops, rayon worker
 //! threads as the command uses). Simulated seconds per wall second = the stopping time / the time
 //! per run.
 

@@ -24,6 +24,8 @@
 //! R_e, F_z) are taken over the samples with v > 1 m/s (below, the low-speed damping of the tyre
 //! layer shapes the force, not the road).
 
+use rayon::prelude::*;
+
 use crate::model::Model;
 use crate::road::iso8608::RoadClass;
 use crate::tyre::friction::{fit_inverted_stribeck, lamm_herring, FrictionLaw, LawKind};
@@ -421,6 +423,17 @@ pub fn compare(
     seeds: usize,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<Vec<CompareRow>, String> {
+    compare_on(base, seeds, 0, progress)
+}
+
+/// [`compare`] on `threads` worker threads (0: one per core, rayon's default); the rows do not depend
+/// on the thread count (bit for bit).
+pub fn compare_on(
+    base: &Config,
+    seeds: usize,
+    threads: usize,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<Vec<CompareRow>, String> {
     let seeds = seeds.max(1);
     let laws = [
         ("constant", FrictionLaw::Constant),
@@ -449,39 +462,28 @@ pub fn compare(
         .collect();
     let total = jobs.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get()).clamp(1, 4);
-    let results: Vec<Result<(usize, Summary, Points), String>> = std::thread::scope(|s| {
-        let handles: Vec<_> = (0..threads)
-            .map(|_| {
-                s.spawn(|| {
-                    let mut out = Vec::new();
-                    loop {
-                        let j = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                        if j >= total {
-                            break;
-                        }
-                        let (k, cfg) = &jobs[j];
-                        let r = run(cfg).map(|r| {
-                            let pts: Vec<(f64, f64)> = r
-                                .samples
-                                .iter()
-                                .step_by(10)
-                                .filter(|s| s.v > 5.0 / 3.6 && s.fz > 0.0 && s.grip > 0.0 && s.t >= cfg.brake_rise)
-                                .map(|s| (s.v * 3.6, s.grip))
-                                .collect();
-                            (*k, r.summary, pts)
-                        });
-                        out.push(r);
-                        let d = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
-                        progress(d, total);
-                    }
-                    out
-                })
-            })
-            .collect();
-        handles.into_iter().flat_map(|h| h.join().unwrap_or_else(|_| vec![Err("a worker panicked".into())])).collect()
-    });
+    let one = |(k, cfg): &(usize, Config)| -> Result<(usize, Summary, Points), String> {
+        let r = run(cfg).map(|r| {
+            let pts: Vec<(f64, f64)> = r
+                .samples
+                .iter()
+                .step_by(10)
+                .filter(|s| s.v > 5.0 / 3.6 && s.fz > 0.0 && s.grip > 0.0 && s.t >= cfg.brake_rise)
+                .map(|s| (s.v * 3.6, s.grip))
+                .collect();
+            (*k, r.summary, pts)
+        });
+        let d = done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1;
+        progress(d, total);
+        r
+    };
+    // The stops on a rayon pool; `collect` keeps the order of `jobs`, so the averages below sum in the
+    // same order whatever the thread count (bit-identical results).
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| format!("cannot start {threads} worker threads: {e}"))?;
+    let results: Vec<Result<(usize, Summary, Points), String>> = pool.install(|| jobs.par_iter().map(one).collect());
     let mut per: Vec<Vec<(Summary, Points)>> = vec![Vec::new(); conds.len()];
     for r in results {
         let (k, s, p) = r?;
@@ -540,6 +542,24 @@ pub fn law_of_name(name: &str) -> Result<FrictionLaw, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The comparison on 1 and on 2 worker threads gives the same rows, bit for bit (the averages sum
+    /// in the order of the jobs), and reports every stop once (from 30 km/h: short stops).
+    #[test]
+    fn compare_does_not_depend_on_the_thread_count() {
+        let base = Config { speed_kmh: 30.0, ..Config::default() };
+        let calls = std::sync::atomic::AtomicUsize::new(0);
+        let count = |_: usize, total: usize| {
+            assert_eq!(total, 24);
+            calls.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        };
+        let one = compare_on(&base, 1, 1, &count).unwrap();
+        let two = compare_on(&base, 1, 2, &|_, _| {}).unwrap();
+        assert_eq!(calls.load(std::sync::atomic::Ordering::SeqCst), 24);
+        assert_eq!(one.len(), 24);
+        assert_eq!(format!("{one:?}"), format!("{two:?}"));
+        assert!(one.iter().all(|r| r.stopping_distance_m > 0.0 && r.inverted_mu0 > 0.0));
+    }
 
     #[test]
     fn flat_stop_energy_balance() {
