@@ -97,7 +97,7 @@ fn locked_wheel_stop_matches_the_sliding_grip_and_abs_is_shorter() {
 /// |v| ≤ 1.1 F_slide / k_x                                     (the release against the low-speed damper)
 /// ```
 ///
-/// (u_e ≈ 68 mm and F_slide/k_x ≈ 0.11 m/s for the truck tyre at 53 kN; before the low-speed
+/// (u_e ≈ 68 mm and F_slide/k_x ≈ 0.13 m/s for the truck tyre at 53 kN; before the low-speed
 /// projection onto the elastic deflection the vehicle rocked back 0.19 m at up to 0.17 m/s). Then it
 /// stands: over the last 2.5 s |v| < 1 mm/s and it moves less than 1 mm; no NaN anywhere.
 #[test]

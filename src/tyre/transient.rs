@@ -42,7 +42,7 @@
 //!
 //!    At low speed the peak's deflection is still a slip memory, not an elastic one: a wheel locked to
 //!    standstill stops with F_x = F_x0(−1) (the sliding force), and projecting it onto κ_peak (a
-//!    deflection σ_κ κ_peak ≈ 0.18 m for the truck tyre at 53 kN, with the peak force, *higher* than
+//!    deflection σ_κ κ_peak (κ_peak = −0.19 for the truck tyre at 53 kN), with the peak force, *higher* than
 //!    the sliding one) made the braked vehicle rock back 0.19 m at up to 0.17 m/s, held only by the
 //!    low-speed damper. At standstill the contact point sticks and u is the contact-point deflection
 //!    of the spring C_x = K_x/σ_κ (Pacejka 2006 §7.2: at V_x = 0 the relaxation equation is du/dt =
@@ -57,8 +57,8 @@
 //!
 //!    The force is continuous through the projection at standstill, and the deflection released when
 //!    the vehicle comes to rest is u_e = σ_κ κ_e ≈ F_x/C_x (above it by the curvature of the formula
-//!    below its peak: 56 mm instead of 42 mm for the truck tyre's sliding force of 27 kN at 53 kN, the
-//!    file's C_x = K_x/σ_κ ≈ 0.64 MN/m). Above VXLOW (w = 0) it is the peak's, as before.
+//!    below its peak: 68 mm instead of 52 mm for the truck tyre's sliding force of 26.6 kN at 53 kN, the
+//!    file's C_x = K_x/σ_κ ≈ 0.51 MN/m there). Above VXLOW (w = 0) it is the peak's, as before.
 //! 2. **Bounded slip** |κ'| ≤ [`KAPPA_MAX`], |tan α'| ≤ [`TAN_ALPHA_MAX`]: a wheel spinning or locked at
 //!    standstill (|V_x| = 0, V_sx ≠ 0) would otherwise wind u up without limit. At the bound the driving
 //!    term is dropped while it points outwards (du/dt = −|V_x| u/σ_κ); a locked wheel at speed
