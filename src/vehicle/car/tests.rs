@@ -135,6 +135,8 @@ fn braking_from_100_kmh_locks_the_wheels_at_the_grip_with_load_transfer_and_stay
     let r0 = v.tyre.unloaded_radius;
     let h_all = (v.ms * v.h_cg + 4.0 * v.mu * r0) / v.mass();
     let mut x_stop = 0.0;
+    // After the first rest (v_x ≤ 0): the largest excursion from it and the largest speed.
+    let (mut x_rest, mut rock, mut v_after) = (0.0, 0.0f64, 0.0f64);
     while t < 8.0 {
         m.set_controls(&Controls { steering_wheel: 0.0, engine_torque: 0.0, brake_pressure: 2e7, gear: 0 });
         m.do_step(t, h).unwrap();
@@ -160,13 +162,21 @@ fn braking_from_100_kmh_locks_the_wheels_at_the_grip_with_load_transfer_and_stay
         }
         if stopped_at.is_none() && out(&m, "chassis.vx") <= 0.0 {
             stopped_at = Some(t);
+            x_rest = out(&m, "chassis.x");
+        }
+        if stopped_at.is_some() {
+            rock = rock.max((out(&m, "chassis.x") - x_rest).abs());
+            v_after = v_after.max(out(&m, "chassis.speed"));
         }
         if (t - 6.0).abs() < 0.5 * h {
             x_stop = out(&m, "chassis.x");
         }
     }
     let (ax, pred) = (sum_ax / n_win as f64, sum_pred / n_win as f64);
-    println!("mean a_x {ax} predicted {pred}, stopped at {stopped_at:?} s, x {x_stop}, min omega {min_omega}");
+    println!(
+        "mean a_x {ax} predicted {pred}, stopped at {stopped_at:?} s, x {x_stop}, min omega {min_omega}; \
+         after the first rest: moved up to {rock} m at up to {v_after} m/s"
+    );
     assert!(ax < -8.0, "a locked car on mu 1 decelerates by about g: {ax} m/s2");
     assert!((ax - pred).abs() < 0.02 * pred.abs(), "mean deceleration {ax} vs grip with load transfer {pred} m/s2");
     assert!(min_omega > -1e-3, "a wheel spun backwards: {min_omega} rad/s");
@@ -175,6 +185,11 @@ fn braking_from_100_kmh_locks_the_wheels_at_the_grip_with_load_transfer_and_stay
     assert!(ts > 3.0 && ts < 4.0, "stopped after {ts} s");
     let x_end = out(&m, "chassis.x");
     assert!((x_end - x_stop).abs() < 0.01, "the stopped car moved from {x_stop} m (t = 6 s) to {x_end} m (t = 8 s)");
+    // After the first rest the locked tyres give back the elastic deflection that carried their
+    // sliding force (the tyre layer's projection at standstill, docs/tyre-fmu.md "Low-speed
+    // behaviour"), with the body's pitch: measured 37 mm at up to 0.12 m/s; a few centimetres, not
+    // the decimetres of the sliding slip memory.
+    assert!(rock < 0.05 && v_after < 0.15, "after the first rest: moved {rock} m at up to {v_after} m/s");
     assert!(out(&m, "chassis.speed") < 1e-2, "{}", out(&m, "chassis.speed"));
 }
 
