@@ -1,8 +1,14 @@
 //! `wheelroad track plan` through the built executable: the summary of c1, the sampled CSV (its
 //! length, its curvature against the plan's, the lane edges 3.75 m apart), the PNGs, a plan CSV of
-//! one's own, and errors naming the line or the value.
+//! one's own, and errors naming the line or the value. `wheelroad track` (the run) and its system:
+//! `wheelroad fmu` writes `track_c1.ssp`, `wheelroad cosim` on it equals `wheelroad track` within
+//! 1e-9, fmpy's `simulate_ssp` runs it; `--compare`'s six cases and JSON keys; bad input named.
+
+mod common;
 
 use std::process::Command;
+
+use common::{fmpy, library, python, read_csv};
 
 fn wheelroad(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
@@ -76,7 +82,140 @@ fn a_plan_file_of_ones_own_and_its_errors() {
     assert!(!ok && err.contains("\"c2\""), "{err}");
     let (ok, _, err) = wheelroad(&["track", "plan", "--ds", "0", "--out", dir.path().to_str().unwrap()]);
     assert!(!ok && err.contains("--ds = 0 m"), "{err}");
-    // The group needs its subcommand (the run itself comes with the car).
-    let (ok, _, err) = wheelroad(&["track"]);
-    assert!(!ok && err.contains("plan"), "{err}");
+}
+
+/// The JSON keys of a run: the figures and every setting.
+const KEYS: [&str; 29] = [
+    "distance_m",
+    "time_s",
+    "speed_max_kmh",
+    "speed_mean_kmh",
+    "lateral_offset_max_m",
+    "left_lane",
+    "ay_max_ms2",
+    "ax_min_ms2",
+    "ax_max_ms2",
+    "yaw_rate_max_rads",
+    "roll_rate_max_rads",
+    "vy_max_ms",
+    "vz_std_ms",
+    "kappa_abs_max",
+    "alpha_abs_max_rad",
+    "re_std_m",
+    "fz_std_N",
+    "track",
+    "surface",
+    "unevenness",
+    "path_const_m",
+    "class",
+    "mu_scale",
+    "seed",
+    "driver_ay_max_ms2",
+    "preview_time_s",
+    "stop_s",
+    "step_s",
+    "gear",
+];
+
+/// `wheelroad fmu` writes track_c1.ssp; `wheelroad cosim` on it (10 s, the system's step) gives the
+/// time histories of `wheelroad track --stop 10` within 1e-9 (every column); fmpy's simulate_ssp runs
+/// the system (its defaults: fmpy applies no parameter bindings) to 1 s with finite values.
+#[test]
+fn cosim_of_track_c1_equals_wheelroad_track_and_fmpy_runs_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmus = dir.path().join("fmu");
+    let lib = library();
+    let (ok, stdout, err) = wheelroad(&["fmu", "--out", fmus.to_str().unwrap(), "--lib", lib.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let ssp = fmus.join("track_c1.ssp");
+    assert!(ssp.is_file() && stdout.contains("track_c1.ssp"), "{stdout}");
+    let cos = dir.path().join("cosim.csv");
+    let (ok, _, err) = wheelroad(&[
+        "cosim",
+        ssp.to_str().unwrap(),
+        "--step",
+        "0.01",
+        "--stop",
+        "10",
+        "--output",
+        cos.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    let out = dir.path().join("run");
+    let (ok, stdout, err) = wheelroad(&["track", "--stop", "10", "--out", out.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(stdout.contains("distance") && stdout.contains("km/h"), "{stdout}");
+    let (hc, rc) = read_csv(&cos);
+    let (ht, rt) = read_csv(&out.join("track.csv"));
+    assert_eq!(rc.len(), 1001, "cosim rows");
+    assert_eq!(rt.len(), rc.len(), "track rows");
+    // track.csv's header carries the units: "Car.chassis.x [m]".
+    let names: Vec<String> = ht.iter().map(|h| h.split(" [").next().unwrap().to_string()).collect();
+    assert_eq!(names[0], "time");
+    let mut compared = 0;
+    for (j, n) in names.iter().enumerate() {
+        let k = hc.iter().position(|c| c == n).unwrap_or_else(|| panic!("cosim has no column {n}: {hc:?}"));
+        let scale = rc.iter().fold(1.0_f64, |a, r| a.max(r[k].abs()));
+        for (a, b) in rc.iter().zip(&rt) {
+            assert!((a[k] - b[j]).abs() <= 1e-9 * scale, "{n} at t = {}: cosim {} vs track {}", a[0], a[k], b[j]);
+        }
+        compared += 1;
+    }
+    assert_eq!(compared, hc.len(), "every cosim column is in track.csv");
+    // The car moved: 10 s from rest at the plan's 2 m/s².
+    let s = names.iter().position(|n| n == "Car.road.s").unwrap();
+    assert!(rt.last().unwrap()[s] > 60.0, "s(10 s) = {}", rt.last().unwrap()[s]);
+    let Some(py) = python() else { return };
+    let fo = dir.path().join("fmpy.csv");
+    fmpy(&py, &["ssp", ssp.to_str().unwrap(), "1", "0.01", fo.to_str().unwrap()]);
+    let (h, rows) = read_csv(&fo);
+    assert!(rows.len() >= 100, "fmpy rows: {}", rows.len());
+    assert!(h.iter().any(|c| c.contains("driver.steeringWheelAngle")), "{h:?}");
+    assert!(rows.iter().all(|r| r.iter().all(|v| v.is_finite())), "fmpy: a value is not finite");
+}
+
+#[test]
+fn compare_runs_the_six_cases_with_every_key_and_overlaid_charts() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("cmp");
+    let (ok, stdout, err) = wheelroad(&["track", "--compare", "--stop", "3", "--json", "--out", out.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&stdout).unwrap();
+    let cases = v["cases"].as_array().unwrap();
+    let names: Vec<&str> = cases.iter().map(|c| c["case"].as_str().unwrap()).collect();
+    assert_eq!(names, ["ideal 1", "ideal 2", "mu_s 0.8", "mu_s 0.8, 5 %", "mu_s 0.8, 10 %", "mu_s 0.8, 20 %"]);
+    for c in cases {
+        let mut keys: Vec<&str> = c.as_object().unwrap().keys().map(|k| k.as_str()).filter(|k| *k != "case").collect();
+        keys.sort();
+        let mut want = KEYS.to_vec();
+        want.sort();
+        assert_eq!(keys, want);
+        assert!(c["time_s"].as_f64().unwrap() == 3.0 && c["distance_m"].as_f64().unwrap() > 2.0, "{c}");
+    }
+    assert_eq!(cases[1]["unevenness"], 0.001);
+    assert_eq!(cases[5]["unevenness"], 0.2);
+    assert_eq!(cases[5]["path_const_m"], 0.03);
+    assert_eq!(cases[2]["mu_scale"], 0.8);
+    for png in ["compare_speed.png", "compare_wheel_forces.png", "compare_slip.png"] {
+        let b = std::fs::read(out.join(png)).unwrap();
+        assert!(b.len() > 10_000 && b.starts_with(b"\x89PNG"), "{png}");
+    }
+    assert!(out.join("track_mu_s_0_8__20__.csv").is_file());
+}
+
+#[test]
+fn bad_input_is_refused_by_name() {
+    for (args, want) in [
+        (&["track", "--ay-max", "0"][..], "--ay-max 0"),
+        (&["track", "--ay-max", "-2"][..], "--ay-max -2"),
+        (&["track", "--preview", "0"][..], "--preview 0"),
+        (&["track", "--preview", "-0.4"][..], "--preview -0.4"),
+        (&["track", "--track", "c7"][..], "c7"),
+        (&["track", "--surface", "gravel"][..], "gravel"),
+        (&["track", "--mu-scale", "0"][..], "--mu-scale 0"),
+        (&["track", "--compare", "--ay-max", "0"][..], "--ay-max 0"),
+    ] {
+        let (ok, _, err) = wheelroad(args);
+        assert!(!ok && err.contains(want), "{args:?}: {err}");
+    }
 }

@@ -1,4 +1,4 @@
-//! `wheelroad fmu`: packages every registered model as a .fmu.
+//! `wheelroad fmu`: packages every registered model as a .fmu, and the systems made of them (`track_c1.ssp`).
 
 use std::path::{Path, PathBuf};
 
@@ -55,6 +55,10 @@ pub fn package_all_as(out: &Path, lib: Option<&Path>, xml_dir: Option<&Path>, in
             println!("wrote {}", p.display());
         }
     }
+    println!(
+        "wrote {} (TrackDriver + Car on c1, step 0.01 s)",
+        wheelroad::vehicle::track_system::write_ssp(out).map_err(anyhow::Error::msg)?.display()
+    );
     println!("library: {}", lib.display());
     Ok(())
 }

@@ -7,5 +7,6 @@ pub mod mis2;
 pub mod oscillator;
 pub mod tatra815;
 pub mod track_driver_fmu;
+pub mod track_system;
 pub mod tyre_fmu;
 mod tyre_state;
