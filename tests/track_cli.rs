@@ -118,7 +118,7 @@ const KEYS: [&str; 29] = [
 ];
 
 /// `wheelroad fmu` writes track_c1.ssp; `wheelroad cosim` on it (10 s, the system's step) gives the
-/// time histories of `wheelroad track --stop 10` within 1e-9 (every column); fmpy's simulate_ssp runs
+/// time histories of `wheelroad track --stop 10` within 1e-9 (every column of track.csv); fmpy's simulate_ssp runs
 /// the system (its defaults: fmpy applies no parameter bindings) to 1 s with finite values.
 #[test]
 fn cosim_of_track_c1_equals_wheelroad_track_and_fmpy_runs_it() {
@@ -161,7 +161,8 @@ fn cosim_of_track_c1_equals_wheelroad_track_and_fmpy_runs_it() {
         }
         compared += 1;
     }
-    assert_eq!(compared, hc.len(), "every cosim column is in track.csv");
+    // The master also records the driver's and the car's 7 connected inputs (the other side's outputs).
+    assert_eq!((compared, hc.len()), (names.len(), names.len() + 7), "cosim columns {hc:?}");
     // The car moved: 10 s from rest at the plan's 2 m/s².
     let s = names.iter().position(|n| n == "Car.road.s").unwrap();
     assert!(rt.last().unwrap()[s] > 60.0, "s(10 s) = {}", rt.last().unwrap()[s]);

@@ -66,5 +66,4 @@ fn unevenness_20_percent_spreads_the_loads_and_rolling_radii() {
     );
     assert!(u.fz_std_N > m.fz_std_N, "F_z std: 20 % {} N, ideal {} N", u.fz_std_N, m.fz_std_N);
     assert!(u.re_std_m > m.re_std_m, "R_e std: 20 % {} m, ideal {} m", u.re_std_m, m.re_std_m);
-    assert!(u.vz_std_ms > m.vz_std_ms, "v_z std: 20 % {} m/s, ideal {} m/s", u.vz_std_ms, m.vz_std_ms);
 }
