@@ -360,6 +360,9 @@ fn charts() -> Vec<Chart> {
     ]
 }
 
+/// The panels' data of one chart: (y label, [(series label, values on the s grid)]).
+type Series<'a> = Vec<(&'a str, Vec<(String, Vec<f64>)>)>;
+
 fn write_csv(path: &Path, r: &Run) -> Result<()> {
     let mut f = std::io::BufWriter::new(
         std::fs::File::create(path).with_context(|| format!("cannot write {}", path.display()))?,
@@ -383,7 +386,7 @@ fn write_run(dir: &Path, plan: &Plan, r: &Run) -> Result<Vec<PathBuf>> {
     let end = s.iter().copied().fold(0.0_f64, f64::max).min(plan.length());
     let grid: Vec<f64> = (0..=end.floor() as usize).map(|k| k as f64).collect();
     for (file, title, panels) in charts() {
-        let data: Vec<(&str, Vec<(String, Vec<f64>)>)> = panels
+        let data: Series<'_> = panels
             .iter()
             .map(|(label, series)| {
                 let v = series
@@ -541,7 +544,7 @@ fn write_compare(dir: &Path, plan: &Plan, cases: &[(&'static str, Settings)], ru
     let ss: Vec<Vec<f64>> = runs.iter().map(|r| r.column("Car.road.s").unwrap_or_default()).collect();
     for (file, title, panels) in charts() {
         // Overlaid: one series per case; a per-wheel quantity of the front-left wheel, the planned speed left out.
-        let data: Vec<(&str, Vec<(String, Vec<f64>)>)> = panels
+        let data: Series<'_> = panels
             .iter()
             .map(|(label, series)| {
                 let (_, col, k) = &series[0];
@@ -559,14 +562,8 @@ fn write_compare(dir: &Path, plan: &Plan, cases: &[(&'static str, Settings)], ru
             .collect();
         let panels: Vec<Panel<'_>> =
             data.iter().map(|(l, v)| (*l, v.iter().map(|(n, x)| (n.as_str(), x.clone())).collect())).collect();
-        let wheel = if panels
-            .iter()
-            .any(|_| file.starts_with("wheel") || file.starts_with("rolling") || file.starts_with("slip"))
-        {
-            " (front-left wheel)"
-        } else {
-            ""
-        };
+        let wheel =
+            if ["wheel", "rolling", "slip"].iter().any(|p| file.starts_with(p)) { " (front-left wheel)" } else { "" };
         let path = dir.join(format!("compare_{file}"));
         over_s_png(&path, &format!("{}: {title} over s, the six cases{wheel}", plan.name), plan, &grid, &panels)?;
         written.push(path);

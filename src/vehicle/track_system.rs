@@ -15,7 +15,7 @@
 //!   connection in order. The car's outputs come first in the connection list, so the driver reads
 //!   the car at t_n before its commands are passed on (its outputs depend directly on its inputs):
 //!   the commands over [t_n, t_n + h] are the driver's law of the car at t_n. The results equal the
-//!   master's to the last bit (tests/track_cli.rs compares them within 1e-9).
+//!   master's (tests/track_cli.rs compares every column within 1e-9).
 //!
 //! The car is Car.fmu's default mid-size saloon in a fixed 3rd gear ([`GEAR`]: 250 N·m at the
 //! gearbox give 3.7 kN at the front wheels, enough for the plan's 2 m/s² from rest; 100 km/h is
@@ -43,7 +43,7 @@ use crate::vehicle::track_driver_fmu::TrackDriverFmu;
 
 /// Communication step of the system [s] (the driver samples the car at 100 Hz).
 pub const STEP: f64 = 0.01;
-/// Stop time of `track_c1.ssp`'s DefaultExperiment [s]: the ideal run ends near 114 s.
+/// Stop time of `track_c1.ssp`'s DefaultExperiment [s]: the ideal run ends at 102.7 s.
 pub const STOP: f64 = 150.0;
 /// The fixed gear of the car (module documentation).
 pub const GEAR: i32 = 3;
