@@ -896,6 +896,129 @@ pub fn read_state_tag<M: Model>(r: &mut StateReader<'_>) -> Result<(), String> {
     Ok(())
 }
 
+/// Refuses a step before the model was (re)initialized after a parameter change, and a
+/// communication step size h that is not a finite number > 0 (the two checks every stepping
+/// model makes first in [`Model::do_step`]).
+pub fn check_step(dirty: bool, h: f64) -> Result<(), String> {
+    if dirty {
+        return Err("parameters were changed after initialize(): call initialize() before stepping".into());
+    }
+    check_step_size(h)
+}
+
+/// Refuses a communication step size h that is not a finite number > 0.
+pub fn check_step_size(h: f64) -> Result<(), String> {
+    if !(h.is_finite() && h > 0.0) {
+        return Err(format!("communication step size h = {h} s must be > 0"));
+    }
+    Ok(())
+}
+
+/// Refuses a `solver.maxSubSteps` outside [1, [`MAX_MAX_SUB_STEPS`]].
+pub fn check_max_sub_steps(v: i32) -> Result<(), String> {
+    if !(1..=MAX_MAX_SUB_STEPS).contains(&v) {
+        return Err(format!(
+            "solver.maxSubSteps = {v} is out of range: it must be in [1, {MAX_MAX_SUB_STEPS}] (it bounds the work of one fmi2DoStep)"
+        ));
+    }
+    Ok(())
+}
+
+/// The internal steps of one communication step of a fixed-step model: h is split into
+///
+/// ```text
+/// n = max(1, ⌈h/step − 1e-9⌉) steps of exactly dt = h/n
+/// ```
+///
+/// (the 1e-9 keeps an h that is a whole multiple of the step, up to rounding, at that many
+/// steps), of which at most `limit` (`solver.maxSubSteps`; ≤ 0: no limit) are taken: a step
+/// that needs more is discarded at the last internal step reached.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SubSteps {
+    /// The communication step h [s].
+    pub h: f64,
+    /// The internal step asked for, `solver.step` [s].
+    pub step: f64,
+    /// The internal steps h needs.
+    pub n: u64,
+    /// The internal steps taken: n, or `limit` when n exceeds it.
+    pub taken: u64,
+    /// `solver.maxSubSteps`.
+    pub limit: i32,
+    /// The internal step in use, h/n [s].
+    pub dt: f64,
+}
+
+impl SubSteps {
+    /// Plans the step; refuses an h that needs 1e15 internal steps or more.
+    pub fn new(h: f64, step: f64, limit: i32) -> Result<SubSteps, String> {
+        let need = (h / step - 1e-9).ceil().max(1.0);
+        if !(need < 1e15) {
+            return Err(format!(
+                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
+            ));
+        }
+        let n = need as u64;
+        let taken = if limit > 0 && n > limit as u64 { limit as u64 } else { n };
+        Ok(SubSteps { h, step, n, taken, limit, dt: h / n as f64 })
+    }
+
+    /// True when the limit cut the step short.
+    pub fn limited(&self) -> bool {
+        self.taken < self.n
+    }
+
+    /// Where the step from `t` ends: t + h, or the last internal step reached when limited.
+    pub fn end(&self, t: f64) -> f64 {
+        if self.limited() {
+            t + self.taken as f64 * self.dt
+        } else {
+            t + self.h
+        }
+    }
+
+    /// The outcome of the step that ended at `end`: done, or discarded at `end` with a message
+    /// naming `solver.maxSubSteps`.
+    pub fn outcome(&self, end: f64) -> StepOutcome {
+        if self.limited() {
+            let (limit, h, n, step) = (self.limit, self.h, self.n, self.step);
+            StepOutcome::Discard {
+                last_time: end,
+                message: format!(
+                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
+                ),
+            }
+        } else {
+            StepOutcome::Done
+        }
+    }
+}
+
+/// Writes the parameters of a model that keeps the values it was built from: the Real
+/// parameters as set and as built, then the Integer ones as set and as built (without a length:
+/// their count is the model's). [`load_params`] reads them back.
+pub fn save_params(w: &mut StateWriter, p: &[f64], built_p: &[f64], pi: &[i32], built_pi: &[i32]) {
+    w.f64s(p);
+    w.f64s(built_p);
+    w.i32s_fixed(pi);
+    w.i32s_fixed(built_pi);
+}
+
+/// Reads what [`save_params`] wrote: the set values into `p` and `pi`; returns the built ones.
+pub fn load_params<const NP: usize, const NPI: usize>(
+    r: &mut StateReader<'_>,
+    p: &mut [f64; NP],
+    pi: &mut [i32; NPI],
+) -> Result<([f64; NP], [i32; NPI]), String> {
+    r.f64s_into(p)?;
+    let mut built_p = [0.0; NP];
+    r.f64s_into(&mut built_p)?;
+    r.i32s_fixed_into(pi)?;
+    let mut built_pi = [0; NPI];
+    r.i32s_fixed_into(&mut built_pi)?;
+    Ok((built_p, built_pi))
+}
+
 /// Little-endian binary writer for FMU states.
 #[derive(Default)]
 pub struct StateWriter {
@@ -930,6 +1053,20 @@ impl StateWriter {
     pub fn str(&mut self, s: &str) {
         self.u64(s.len() as u64);
         self.buf.extend_from_slice(s.as_bytes());
+    }
+    /// Integers without a length: the reader knows how many ([`StateReader::i32s_fixed_into`]).
+    pub fn i32s_fixed(&mut self, v: &[i32]) {
+        for x in v {
+            self.i32(*x);
+        }
+    }
+    /// A flag (is there a value?), then the value written by `f` when there is one
+    /// ([`StateReader::option`] reads it back).
+    pub fn option<T>(&mut self, v: Option<&T>, f: impl FnOnce(&mut Self, &T)) {
+        self.bool(v.is_some());
+        if let Some(v) = v {
+            f(self, v);
+        }
     }
 }
 
@@ -984,35 +1121,59 @@ impl<'a> StateReader<'a> {
         }
         Ok(n as usize)
     }
-    /// Reads a vector of exactly `out.len()` values.
-    pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
+    /// Reads a vector of exactly `out.len()` items (`what`, for the message), each by `read`.
+    fn array_into<T>(
+        &mut self,
+        out: &mut [T],
+        what: &str,
+        read: impl Fn(&mut Self) -> Result<T, String>,
+    ) -> Result<(), String> {
         let n = self.len(usize::MAX)?;
         if n != out.len() {
-            return Err(format!("serialized state has {n} values where {} were expected", out.len()));
+            return Err(format!("serialized state has {n} {what} where {} were expected", out.len()));
         }
         for x in out.iter_mut() {
-            *x = self.f64()?;
+            *x = read(self)?;
         }
         Ok(())
+    }
+    /// Reads a vector of exactly `out.len()` values.
+    pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
+        self.array_into(out, "values", Self::f64)
     }
     pub fn f64s(&mut self) -> Result<Vec<f64>, String> {
         let n = self.len(self.remaining() / 8)?;
         (0..n).map(|_| self.f64()).collect()
     }
     pub fn bools_into(&mut self, out: &mut [bool]) -> Result<(), String> {
-        let n = self.len(usize::MAX)?;
-        if n != out.len() {
-            return Err(format!("serialized state has {n} flags where {} were expected", out.len()));
-        }
-        for x in out.iter_mut() {
-            *x = self.bool()?;
-        }
-        Ok(())
+        self.array_into(out, "flags", Self::bool)
     }
     pub fn str(&mut self) -> Result<String, String> {
         let n = self.len(usize::MAX)?;
         let b = self.take(n)?;
         String::from_utf8(b.to_vec()).map_err(|_| "serialized state is corrupt: invalid UTF-8".to_string())
+    }
+    /// Reads `out.len()` integers written without a length ([`StateWriter::i32s_fixed`]).
+    pub fn i32s_fixed_into(&mut self, out: &mut [i32]) -> Result<(), String> {
+        for x in out.iter_mut() {
+            *x = self.i32()?;
+        }
+        Ok(())
+    }
+    /// Reads what [`StateWriter::option`] wrote: the flag, then the value by `f` when it is set.
+    pub fn option<T>(&mut self, f: impl FnOnce(&mut Self) -> Result<T, String>) -> Result<Option<T>, String> {
+        if self.bool()? {
+            f(self).map(Some)
+        } else {
+            Ok(None)
+        }
+    }
+    /// Refuses bytes left over after the whole state was read.
+    pub fn finish(&self) -> Result<(), String> {
+        if self.remaining() != 0 {
+            return Err(format!("serialized state has {} unexpected trailing bytes", self.remaining()));
+        }
+        Ok(())
     }
 }
 
@@ -1060,6 +1221,61 @@ mod tests {
         assert_ne!(a, guid_of("abd"));
         assert_eq!(a.len(), 38);
         assert!(a.starts_with('{') && a.ends_with('}'));
+    }
+
+    #[test]
+    fn sub_steps_split_h_exactly_and_a_limit_discards_at_the_last_step_reached() {
+        let s = SubSteps::new(1e-3, 1e-4, 100).unwrap();
+        assert_eq!((s.n, s.taken, s.dt, s.limited()), (10, 10, 1e-4, false), "a whole multiple up to rounding");
+        assert_eq!((s.end(0.5), s.outcome(0.501)), (0.5 + 1e-3, StepOutcome::Done));
+        let s = SubSteps::new(1e-3, 3e-4, 100).unwrap();
+        assert_eq!((s.n, s.dt), (4, 2.5e-4), "rounded up to equal steps");
+        let s = SubSteps::new(1.0, 1e-3, 10).unwrap();
+        assert!(s.limited() && s.taken == 10);
+        assert_eq!(s.end(2.0), 2.0 + 10.0 * 1e-3);
+        let StepOutcome::Discard { last_time, message } = s.outcome(s.end(2.0)) else { panic!("not discarded") };
+        assert_eq!(last_time, s.end(2.0));
+        assert!(message.starts_with("solver.maxSubSteps = 10 reached") && message.contains("needs 1000"), "{message}");
+        assert!(!SubSteps::new(1.0, 1e-3, 0).unwrap().limited(), "a limit <= 0 limits nothing");
+        for (h, step) in [(1e9, 1e-9), (1.0, 0.0)] {
+            let e = SubSteps::new(h, step, 10).unwrap_err();
+            assert!(e.contains("too many internal steps"), "h = {h}, step = {step}: {e}");
+        }
+        assert!(check_step(true, 1e-3).unwrap_err().contains("call initialize()"));
+        for h in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(check_step(false, h).unwrap_err().contains("must be > 0"), "h = {h}");
+        }
+        assert!(check_step(false, 1e-3).is_ok());
+        assert!(check_max_sub_steps(1).is_ok() && check_max_sub_steps(MAX_MAX_SUB_STEPS).is_ok());
+        let e = check_max_sub_steps(0).unwrap_err();
+        assert!(e.starts_with("solver.maxSubSteps = 0 is out of range: it must be in [1, 10000000]"), "{e}");
+    }
+
+    #[test]
+    fn params_options_and_fixed_integers_read_back_what_was_written() {
+        let mut w = StateWriter::default();
+        save_params(&mut w, &[1.0, 2.0], &[3.0, 4.0], &[5, 6, 7], &[8, 9, 10]);
+        w.option(Some(&-1.5), |w, x| w.f64(*x));
+        w.option(None::<&f64>, |w, x| w.f64(*x));
+        let n = w.buf.len();
+        assert_eq!(n, 2 * (8 + 16) + 6 * 4 + (1 + 8) + 1, "a length before each f64 array only");
+        let mut r = StateReader::new(&w.buf);
+        let (mut p, mut pi) = ([0.0; 2], [0; 3]);
+        let (bp, bpi) = load_params(&mut r, &mut p, &mut pi).unwrap();
+        assert_eq!((p, bp, pi, bpi), ([1.0, 2.0], [3.0, 4.0], [5, 6, 7], [8, 9, 10]));
+        assert_eq!(r.option(|r| r.f64()).unwrap(), Some(-1.5));
+        assert_eq!(r.option(|r| r.f64()).unwrap(), None);
+        r.finish().unwrap();
+        let mut longer = w.buf.clone();
+        longer.push(0);
+        let mut r = StateReader::new(&longer);
+        let (mut p, mut pi) = ([0.0; 2], [0; 3]);
+        load_params(&mut r, &mut p, &mut pi).unwrap();
+        r.option(|r| r.f64()).unwrap();
+        r.option(|r| r.f64()).unwrap();
+        assert_eq!(r.finish().unwrap_err(), "serialized state has 1 unexpected trailing bytes");
+        let (mut p3, mut pi) = ([0.0; 3], [0; 3]);
+        assert!(load_params(&mut StateReader::new(&w.buf), &mut p3, &mut pi).unwrap_err().contains("2 values where 3"));
     }
 
     #[test]
