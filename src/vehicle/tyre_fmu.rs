@@ -33,9 +33,10 @@ use std::sync::Arc;
 
 use super::tyre_state::{load_tyre, save_tyre};
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
+    check_step, load_params, save_params, Context, DefaultExperiment, EnumType, Model, RealParam, StateReader,
+    StateWriter, StepOutcome, SubSteps, Table, Variability,
 };
-use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
+use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::tyre::friction::{lambda_mu, FrictionLaw, LawConstants, LawKind};
 use crate::tyre::mf::{TyreParams, TyreSide};
 use crate::tyre::transient::{self, Contact, Shape, WheelInput};
@@ -192,10 +193,13 @@ impl Default for TyreFmu {
     }
 }
 
-/// The friction law of the parameters (SI values converted to the law's km/h and mm), validated.
-fn law_of(p: &[f64; NPF], law: i32) -> Result<FrictionLaw, String> {
+/// The friction law `law` (an item value of [`FRICTION_LAW`]) chosen by the parameter `name`, with
+/// its constants from the SI parameters `p[0..6]` (mu_0, the Stribeck speed v_s [m/s], the exponent
+/// a, gamma [s/m], the mean profile depth MPD [m], the texture slip; Tyre.fmu's and Mis2's
+/// Magic Formula law order) converted to the law's km/h and mm, validated.
+pub fn friction_law(name: &str, p: &[f64], law: i32) -> Result<FrictionLaw, String> {
     let kind = LawKind::from_fmi_value(law)
-        .ok_or_else(|| format!("tyre.friction.law = {law} is not an item of {}", FRICTION_LAW.name))?;
+        .ok_or_else(|| format!("{name} = {law} is not an item of {}", FRICTION_LAW.name))?;
     let mut c = LawConstants::default();
     match kind {
         LawKind::Constant | LawKind::LammHerring => {}
@@ -216,7 +220,7 @@ fn law_of(p: &[f64; NPF], law: i32) -> Result<FrictionLaw, String> {
             c.slip = Some(p[TEX_SLIP]);
         }
     }
-    FrictionLaw::from_constants(kind, &c).map_err(|e| format!("tyre.friction.law = {}: {e}", kind.fmi_item()))
+    FrictionLaw::from_constants(kind, &c).map_err(|e| format!("{name} = {}: {e}", kind.fmi_item()))
 }
 
 /// The tyre of `tyre.file`: empty = the built-in truck tyre; a relative path against `resource_dir`.
@@ -317,12 +321,7 @@ impl TyreFmu {
                 return Err(format!("{name} = {} is not an item of {}", self.pi[k], ty.name));
             }
         }
-        if !(1..=MAX_MAX_SUB_STEPS).contains(&self.pi[MAXSUB]) {
-            return Err(format!(
-                "solver.maxSubSteps = {} is out of range: it must be in [1, {MAX_MAX_SUB_STEPS}] (it bounds the work of one fmi2DoStep)",
-                self.pi[MAXSUB]
-            ));
-        }
+        crate::model::check_max_sub_steps(self.pi[MAXSUB])?;
         Ok(())
     }
 
@@ -331,7 +330,7 @@ impl TyreFmu {
             Some(t) => t,
             None => read_tyre(file, self.resource_dir.as_deref())?,
         };
-        let law = law_of(&p, pi[LAW])?;
+        let law = friction_law("tyre.friction.law", &p, pi[LAW])?;
         if law != FrictionLaw::Constant && !(tyre.mu_file_x() > 0.0 && tyre.mu_file_y() > 0.0) {
             return Err(format!(
                 "tyre.friction.law = {}: the tyre file's peak friction PDX1*LMUX = {} and PDY1*LMUY = {} must be > 0 for a friction law to scale them",
@@ -571,31 +570,17 @@ impl Model for TyreFmu {
 
     /// Advances by `h` in n = max(1, ⌈h/solver.step − 1e-9⌉) RK4 steps of exactly h/n, inputs held.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
-        let step = self.d.p[STEP];
-        let need = (h / step - 1e-9).ceil().max(1.0);
-        if !(need < 1e15) {
-            return Err(format!(
-                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
-            ));
-        }
-        let n = need as u64;
-        let limit = self.d.pi[MAXSUB];
-        let (n_do, limited) = if n > limit as u64 { (limit as u64, true) } else { (n, false) };
-        let dt = h / n as f64;
+        check_step(self.dirty, h)?;
+        let sub = SubSteps::new(h, self.d.p[STEP], self.d.pi[MAXSUB])?;
+        let dt = sub.dt;
         let c = self.contact();
         self.shape = c.shape;
         let tyre = &*self.d.tyre;
-        for k in 0..n_do {
+        for k in 0..sub.taken {
             rk4_step(&mut self.y, t + k as f64 * dt, dt, &mut |_t, y, dy| *dy = transient::derivatives(tyre, &c, y));
             transient::limit_state(&c, &mut self.y);
         }
-        let end = if limited { t + n_do as f64 * dt } else { t + h };
+        let end = sub.end(t);
         if !self.y.iter().all(|v| v.is_finite()) {
             return Err(format!(
                 "the contact deflection became non-finite in the step from t = {t} s to {end} s; check the inputs"
@@ -603,25 +588,12 @@ impl Model for TyreFmu {
         }
         self.time = end;
         self.compute_outputs();
-        if limited {
-            Ok(StepOutcome::Discard {
-                last_time: end,
-                message: format!(
-                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
-                ),
-            })
-        } else {
-            Ok(StepOutcome::Done)
-        }
+        Ok(sub.outcome(end))
     }
 
     fn save_state(&self, w: &mut StateWriter) {
         crate::model::write_state_tag::<Self>(w);
-        w.f64s(&self.p);
-        w.f64s(&self.d.p);
-        for v in self.pi.iter().chain(self.d.pi.iter()) {
-            w.i32(*v);
-        }
+        save_params(w, &self.p, &self.d.p, &self.pi, &self.d.pi);
         w.str(&self.file);
         w.str(&self.d.file);
         save_tyre(&self.d.tyre, w);
@@ -636,15 +608,7 @@ impl Model for TyreFmu {
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
         crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
-        r.f64s_into(&mut m.p)?;
-        let mut built_p = [0.0; NPF];
-        r.f64s_into(&mut built_p)?;
-        let mut ints = [0i32; 2 * NPI];
-        for v in ints.iter_mut() {
-            *v = r.i32()?;
-        }
-        m.pi.copy_from_slice(&ints[..NPI]);
-        let built_pi: [i32; NPI] = std::array::from_fn(|k| ints[NPI + k]);
+        let (built_p, built_pi) = load_params(r, &mut m.p, &mut m.pi)?;
         m.file = r.str()?;
         let built_file = r.str()?;
         let tyre = load_tyre(r)?;
@@ -654,9 +618,7 @@ impl Model for TyreFmu {
         r.f64s_into(&mut m.y)?;
         m.dirty = r.bool()?;
         m.fz_limited = r.bool()?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         m.d = m.build(built_p, built_pi, &built_file, Some(tyre)).map_err(|e| format!("serialized state: {e}"))?;
         m.shape.key = [f64::NAN; 4];
         *self = m;
