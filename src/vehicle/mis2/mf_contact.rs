@@ -31,9 +31,10 @@ use std::sync::Arc;
 use crate::model::param as pd;
 use crate::model::Lower::{Any, Min};
 use crate::model::RealParam;
-use crate::tyre::friction::{lambda_mu, FrictionLaw, LawConstants, LawKind};
+use crate::tyre::friction::{lambda_mu, FrictionLaw};
 use crate::tyre::mf::TyreParams;
 use crate::tyre::transient::{self, Contact, Shape, WheelInput};
+use crate::vehicle::tyre_fmu::friction_law;
 
 /// Indices of the MF rows ([`MF_PARAMS`]).
 pub const MU0: usize = 0;
@@ -109,32 +110,12 @@ pub fn mf_defaults() -> [f64; NMF] {
     std::array::from_fn(|k| MF_PARAMS[k].default)
 }
 
-/// The friction law of `tyre.mf.frictionLaw` (an item value of [`LawKind`]) and the constants.
+/// The friction law of `tyre.mf.frictionLaw` (an item value of [`crate::tyre::friction::LawKind`])
+/// and the constants (Tyre.fmu's [`friction_law`]: the same six constants first, in its order).
 pub fn law_of(p: &[f64; NMF], law: i32) -> Result<FrictionLaw, String> {
-    let kind = LawKind::from_fmi_value(law)
-        .ok_or_else(|| format!("tyre.mf.frictionLaw = {law} is not an item of FrictionLaw"))?;
-    let mut c = LawConstants::default();
-    match kind {
-        LawKind::Constant | LawKind::LammHerring => {}
-        LawKind::Stribeck => {
-            c.mu0 = Some(p[MU0]);
-            c.vs_kmh = Some(p[VS] * 3.6);
-            c.a = Some(p[EXP_A]);
-            c.gamma = Some(p[GAMMA] / 3.6);
-        }
-        LawKind::StribeckSimplified => {
-            c.mu0 = Some(p[MU0]);
-            c.vs_kmh = Some(p[VS] * 3.6);
-        }
-        LawKind::Texture => {
-            c.mu0 = Some(p[MU0]);
-            c.a = Some(p[EXP_A]);
-            c.mpd_mm = Some(p[MPD] * 1000.0);
-            c.slip = Some(p[TEX_SLIP]);
-        }
-    }
-    FrictionLaw::from_constants(kind, &c).map_err(|e| format!("tyre.mf.frictionLaw = {}: {e}", kind.fmi_item()))
+    friction_law("tyre.mf.frictionLaw", p, law)
 }
+const _: () = assert!(MU0 == 0 && VS == 1 && EXP_A == 2 && GAMMA == 3 && MPD == 4 && TEX_SLIP == 5);
 
 /// The tyre, friction law and road factor of a Magic Formula wheel (built at initialization).
 #[derive(Clone, Debug)]
