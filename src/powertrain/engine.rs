@@ -54,7 +54,7 @@ use super::curve::{read_csv, resolve, Curve};
 use crate::model::param as pd;
 use crate::model::Lower::Min;
 use crate::model::{
-    Context, DefaultExperiment, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
+    check_step, Context, DefaultExperiment, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
 
 /// 1 rpm in rad/s.
@@ -378,12 +378,7 @@ impl Model for Engine {
     /// T(t + h) = T_demand + (T(t) − T_demand)·exp(−h/τ) for a rising demand, else T_demand; inputs
     /// held over the step.
     fn do_step(&mut self, _t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
+        check_step(self.dirty, h)?;
         let target = self.demand();
         if self.clamped && !self.reported {
             self.reported = true;
@@ -445,9 +440,7 @@ impl Model for Engine {
         m.reported = r.bool()?;
         m.dirty = r.bool()?;
         m.warning = None;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         *self = m;
         Ok(())
     }
