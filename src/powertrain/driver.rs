@@ -35,7 +35,7 @@ use super::engine::RPM;
 use crate::model::param as pd;
 use crate::model::Lower::Min;
 use crate::model::{
-    Context, DefaultExperiment, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
+    check_step, Context, DefaultExperiment, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
 
 const TARGET: usize = 0;
@@ -370,12 +370,7 @@ impl Model for Driver {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
+        check_step(self.dirty, h)?;
         // The shift schedule on the engine speed at t.
         let w = self.io[OMEGA];
         if t - self.last_shift >= self.p[DWELL] {
@@ -405,19 +400,13 @@ impl Model for Driver {
     fn save_state(&self, w: &mut StateWriter) {
         crate::model::write_state_tag::<Self>(w);
         w.f64s(&self.p);
-        for v in self.pi {
-            w.i32(v);
-        }
+        w.i32s_fixed(&self.pi);
         w.str(&self.schedule_file);
-        match &self.schedule {
-            None => w.bool(false),
-            Some(s) => {
-                w.bool(true);
-                w.bool(s.axis == Axis::Distance);
-                w.f64s(&s.curve.x);
-                w.f64s(&s.curve.ys[0]);
-            }
-        }
+        w.option(self.schedule.as_deref(), |w, s| {
+            w.bool(s.axis == Axis::Distance);
+            w.f64s(&s.curve.x);
+            w.f64s(&s.curve.ys[0]);
+        });
         w.f64s(&self.io);
         w.f64(self.integral);
         w.i32(self.gear);
@@ -431,11 +420,9 @@ impl Model for Driver {
         crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
         r.f64s_into(&mut m.p)?;
-        for v in m.pi.iter_mut() {
-            *v = r.i32()?;
-        }
+        r.i32s_fixed_into(&mut m.pi)?;
         m.schedule_file = r.str()?;
-        m.schedule = if r.bool()? {
+        m.schedule = r.option(|r| {
             let axis = if r.bool()? { Axis::Distance } else { Axis::Time };
             let x = r.f64s()?;
             let y = r.f64s()?;
@@ -444,10 +431,8 @@ impl Model for Driver {
             }
             let rows: Vec<(usize, Vec<f64>)> =
                 x.iter().zip(&y).enumerate().map(|(k, (a, b))| (k + 1, vec![*a, *b])).collect();
-            Some(Arc::new(Schedule { axis, curve: Curve::from_rows("serialized state: schedule", "x", &rows)? }))
-        } else {
-            None
-        };
+            Ok(Arc::new(Schedule { axis, curve: Curve::from_rows("serialized state: schedule", "x", &rows)? }))
+        })?;
         r.f64s_into(&mut m.io)?;
         m.integral = r.f64()?;
         m.gear = r.i32()?;
@@ -455,9 +440,7 @@ impl Model for Driver {
         m.last_shift = r.f64()?;
         m.time = r.f64()?;
         m.dirty = r.bool()?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         *self = m;
         Ok(())
     }
