@@ -26,7 +26,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Kind, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
+    check_step, Context, DefaultExperiment, EnumType, Kind, Model, StateReader, StateWriter, StepOutcome, Table,
+    Variability,
 };
 use crate::road::source::{self, BuiltRoad, HasRoad, RoadConfig};
 use crate::road::Track;
@@ -286,12 +287,7 @@ impl Model for RoadFmu {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
+        check_step(self.dirty, h)?;
         // The road has no state: the step remembers the positions held over it (for the finite
         // difference at the next communication point); the outputs follow the next inputs.
         for k in 0..CONTACTS {
@@ -306,16 +302,8 @@ impl Model for RoadFmu {
     fn save_state(&self, w: &mut StateWriter) {
         crate::model::write_state_tag::<Self>(w);
         self.road_cfg.save(w);
-        match &self.built {
-            Some((c, _)) => {
-                w.bool(true);
-                c.save(w);
-            }
-            None => w.bool(false),
-        }
-        for v in self.track {
-            w.i32(v);
-        }
+        w.option(self.built.as_ref().map(|(c, _)| c), |w, c| c.save(w));
+        w.i32s_fixed(&self.track);
         w.bools(&self.use_speed);
         w.f64s(&self.io);
         w.f64s(&self.x_prev);
@@ -330,25 +318,18 @@ impl Model for RoadFmu {
         crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
         m.road_cfg.load(r)?;
-        let built_cfg = if r.bool()? {
+        let built_cfg = r.option(|r| {
             let mut c = RoadConfig::default();
-            c.load(r)?;
-            Some(c)
-        } else {
-            None
-        };
-        for v in m.track.iter_mut() {
-            *v = r.i32()?;
-        }
+            c.load(r).map(|()| c)
+        })?;
+        r.i32s_fixed_into(&mut m.track)?;
         r.bools_into(&mut m.use_speed)?;
         r.f64s_into(&mut m.io)?;
         r.f64s_into(&mut m.x_prev)?;
         m.h_prev = r.f64()?;
         m.time = r.f64()?;
         m.dirty = r.bool()?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         m.built = match built_cfg {
             None => None,
             Some(c) => match &self.built {
