@@ -10,13 +10,14 @@
 //! parameter (0: unlimited) makes a step longer than it a discarded step
 //! that does not advance, so a master's rollback can be exercised.
 
-use crate::model::{Context, DefaultExperiment, Model, StateReader, StateWriter, StepOutcome, Table, Variability};
+use crate::model::{
+    check_step_size, write_state_tag, Context, DefaultExperiment, GetReal, Model, SetReal, StateReader, StateWriter,
+    StepOutcome, Table, Variability,
+};
 
 /// Checks `h` and the `maxStep` limit shared by both models.
 fn check_step(t: f64, h: f64, max_step: f64) -> Result<Option<StepOutcome>, String> {
-    if !(h.is_finite() && h > 0.0) {
-        return Err(format!("communication step size h = {h} s must be > 0"));
-    }
+    check_step_size(h)?;
     if max_step > 0.0 && h > max_step * (1.0 + 1e-12) {
         return Ok(Some(StepOutcome::Discard {
             last_time: t,
@@ -24,6 +25,23 @@ fn check_step(t: f64, h: f64, max_step: f64) -> Result<Option<StepOutcome>, Stri
         }));
     }
     Ok(None)
+}
+
+/// Reads the tag of [`write_state_tag`] (without a check of trailing bytes, as these two
+/// models always did).
+fn read_tag<M: Model>(r: &mut StateReader<'_>) -> Result<(), String> {
+    let tag = r.str()?;
+    if tag != format!("{} {}", M::IDENTIFIER, M::VERSION) {
+        return Err(format!("the state is of {tag:?}, not {} {}", M::IDENTIFIER, M::VERSION));
+    }
+    Ok(())
+}
+
+/// The `maxStep` parameter row of both models.
+fn max_step_parameter<M: Model>(t: &mut Table<M>, get: GetReal<M>, set: SetReal<M>) {
+    t.real("maxStep", "Largest communication step accepted; a longer one is discarded (0: unlimited)", "s", get)
+        .parameter(Variability::Fixed, 0.0, set)
+        .non_negative();
 }
 
 fn check_max_step(max_step: f64) -> Result<(), String> {
@@ -60,14 +78,7 @@ impl Model for OscillatorPosition {
             1.0,
             |m, _, v| m.x0 = v,
         );
-        t.real(
-            "maxStep",
-            "Largest communication step accepted; a longer one is discarded (0: unlimited)",
-            "s",
-            |m: &Self, _| m.max_step,
-        )
-        .parameter(Variability::Fixed, 0.0, |m, _, v| m.max_step = v)
-        .non_negative();
+        max_step_parameter(&mut t, |m: &Self, _| m.max_step, |m, _, v| m.max_step = v);
         t.real("v", "Velocity input, held over a communication step", "m/s", |m: &Self, _| m.v)
             .input(0.0, |m, _, v| m.v = v);
         t.real("x", "Position (the state): x += v·h per communication step", "m", |m: &Self, _| m.x).depends_on(&[]);
@@ -98,17 +109,14 @@ impl Model for OscillatorPosition {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        write_state_tag::<Self>(w);
         for v in [self.x0, self.max_step, self.v, self.x, self.time] {
             w.f64(v);
         }
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        if tag != format!("{} {}", Self::IDENTIFIER, Self::VERSION) {
-            return Err(format!("the state is of {tag:?}, not {} {}", Self::IDENTIFIER, Self::VERSION));
-        }
+        read_tag::<Self>(r)?;
         *self = OscillatorPosition { x0: r.f64()?, max_step: r.f64()?, v: r.f64()?, x: r.f64()?, time: r.f64()? };
         Ok(())
     }
@@ -145,14 +153,7 @@ impl Model for OscillatorVelocity {
             0.0,
             |m, _, v| m.v0 = v,
         );
-        t.real(
-            "maxStep",
-            "Largest communication step accepted; a longer one is discarded (0: unlimited)",
-            "s",
-            |m: &Self, _| m.max_step,
-        )
-        .parameter(Variability::Fixed, 0.0, |m, _, v| m.max_step = v)
-        .non_negative();
+        max_step_parameter(&mut t, |m: &Self, _| m.max_step, |m, _, v| m.max_step = v);
         t.real("x", "Position input, held over a communication step", "m", |m: &Self, _| m.x)
             .input(0.0, |m, _, v| m.x = v);
         t.real("v", "Velocity (the state): v -= omega^2·x·h per communication step", "m/s", |m: &Self, _| m.v)
@@ -187,17 +188,14 @@ impl Model for OscillatorVelocity {
     }
 
     fn save_state(&self, w: &mut StateWriter) {
-        w.str(&format!("{} {}", Self::IDENTIFIER, Self::VERSION));
+        write_state_tag::<Self>(w);
         for v in [self.omega, self.v0, self.max_step, self.x, self.v, self.time] {
             w.f64(v);
         }
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
-        let tag = r.str()?;
-        if tag != format!("{} {}", Self::IDENTIFIER, Self::VERSION) {
-            return Err(format!("the state is of {tag:?}, not {} {}", Self::IDENTIFIER, Self::VERSION));
-        }
+        read_tag::<Self>(r)?;
         *self = OscillatorVelocity {
             omega: r.f64()?,
             v0: r.f64()?,
