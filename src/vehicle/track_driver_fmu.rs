@@ -350,12 +350,7 @@ impl Model for TrackDriverFmu {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
+        crate::model::check_step(self.dirty, h)?;
         let car = self.pose();
         if ![car.x, car.y, car.yaw, car.speed].iter().all(|v| v.is_finite()) {
             return Err(format!(
@@ -396,9 +391,7 @@ impl Model for TrackDriverFmu {
         m.st.s_hint = r.f64()?;
         m.time = r.f64()?;
         m.dirty = r.bool()?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         if !(m.st.integral.is_finite() && m.st.integral.abs() <= 1.0 && m.st.s_hint.is_finite()) {
             return Err("serialized state: the speed integral or the station hint is out of range".into());
         }
