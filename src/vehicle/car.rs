@@ -39,7 +39,7 @@ use crate::model::{
 use crate::road::source::{self, HasRoad, RoadConfig};
 use crate::road::terrain::{FlatPad, StraightRoad, Terrain};
 use crate::road::track::{load_plan, TrackTerrain};
-use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS};
+use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS};
 use crate::tyre::mf::{steady_state, SlipInput, TyreParams};
 use crate::tyre::transient::{self, Shape, WheelInput};
 
@@ -297,12 +297,7 @@ impl Car {
         if !DRIVEN_AXLE.contains(self.pi[AXLE]) {
             return Err(format!("powertrain.drivenAxle = {} is not an item of {}", self.pi[AXLE], DRIVEN_AXLE.name));
         }
-        if !(1..=MAX_MAX_SUB_STEPS).contains(&self.pi[MAXSUB]) {
-            return Err(format!(
-                "solver.maxSubSteps = {} is out of range: it must be in [1, {MAX_MAX_SUB_STEPS}] (it bounds the work of one fmi2DoStep)",
-                self.pi[MAXSUB]
-            ));
-        }
+        crate::model::check_max_sub_steps(self.pi[MAXSUB])?;
         Ok(())
     }
 
@@ -741,26 +736,12 @@ impl Model for Car {
 
     /// Advances by `h` in n = max(1, ⌈h/solver.step − 1e-9⌉) RK4 steps of exactly h/n, inputs held.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
-        let step = self.d.p[params::STEP];
-        let need = (h / step - 1e-9).ceil().max(1.0);
-        if !(need < 1e15) {
-            return Err(format!(
-                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
-            ));
-        }
-        let n = need as u64;
-        let limit = self.d.pi[MAXSUB];
-        let (n_do, limited) = if n > limit as u64 { (limit as u64, true) } else { (n, false) };
-        let dt = h / n as f64;
+        crate::model::check_step(self.dirty, h)?;
+        let sub = crate::model::SubSteps::new(h, self.d.p[params::STEP], self.d.pi[MAXSUB])?;
+        let dt = sub.dt;
         let controls = self.controls();
         let hints = self.hints4();
-        for k in 0..n_do {
+        for k in 0..sub.taken {
             let tk = t + k as f64 * dt;
             let (aux, _) = self.evaluate(tk, t);
             let v = &self.d.vehicle;
@@ -783,7 +764,7 @@ impl Model for Car {
             });
             self.y = y;
         }
-        let end = if limited { t + n_do as f64 * dt } else { t + h };
+        let end = sub.end(t);
         if !self.y.iter().all(|v| v.is_finite()) {
             return Err(format!(
                 "the car's state became non-finite in the step from t = {t} s to {end} s; check the inputs and solver.step"
@@ -794,25 +775,12 @@ impl Model for Car {
         for i in 0..4 {
             self.hints[i] = self.io[WOUT + NW * i + 11];
         }
-        if limited {
-            Ok(StepOutcome::Discard {
-                last_time: end,
-                message: format!(
-                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
-                ),
-            })
-        } else {
-            Ok(StepOutcome::Done)
-        }
+        Ok(sub.outcome(end))
     }
 
     fn save_state(&self, w: &mut StateWriter) {
         crate::model::write_state_tag::<Self>(w);
-        w.f64s(&self.p);
-        w.f64s(&self.d.p);
-        for v in self.pi.iter().chain(self.d.pi.iter()) {
-            w.i32(*v);
-        }
+        crate::model::save_params(w, &self.p, &self.d.p, &self.pi, &self.d.pi);
         w.str(&self.track);
         w.str(&self.d.track);
         w.str(&self.tyre_file);
@@ -834,15 +802,7 @@ impl Model for Car {
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
         crate::model::read_state_tag::<Self>(r)?;
         let mut m = self.clone();
-        r.f64s_into(&mut m.p)?;
-        let mut built_p = [0.0; NP];
-        r.f64s_into(&mut built_p)?;
-        let mut ints = [0i32; 2 * NPI];
-        for v in ints.iter_mut() {
-            *v = r.i32()?;
-        }
-        m.pi.copy_from_slice(&ints[..NPI]);
-        let built_pi: [i32; NPI] = std::array::from_fn(|k| ints[NPI + k]);
+        let (built_p, built_pi) = crate::model::load_params(r, &mut m.p, &mut m.pi)?;
         m.track = r.str()?;
         let built_track = r.str()?;
         m.tyre_file = r.str()?;
@@ -862,9 +822,7 @@ impl Model for Car {
             m.shapes[k] = shape_of(&v);
         }
         m.dirty = r.bool()?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         // The built car: this instance's when it was built from the same parameters, else built anew
         // from the saved ones (the tyre from the saved coefficients).
         let same = self.d.p.iter().zip(built_p.iter()).all(|(a, b)| a.to_bits() == b.to_bits())
