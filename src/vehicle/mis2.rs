@@ -99,7 +99,7 @@ use crate::model::{
 };
 use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
-use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
+use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::vehicle::tatra815::{G, INTEGRATOR};
 use mf_contact::{law_of, mf_defaults, MfForce, MfTyre, MF_PARAMS, NMF};
 
@@ -1039,12 +1039,7 @@ impl Mis2 {
                 return Err(format!("{name} = {} is not an item of {}", self.pi[k], ty.name));
             }
         }
-        if !(1..=MAX_MAX_SUB_STEPS).contains(&self.pi[MAXSUB]) {
-            return Err(format!(
-                "solver.maxSubSteps = {} is out of range: it must be in [1, {MAX_MAX_SUB_STEPS}] (it bounds the work of one fmi2DoStep)",
-                self.pi[MAXSUB]
-            ));
-        }
+        crate::model::check_max_sub_steps(self.pi[MAXSUB])?;
         let r = self.p[RW];
         if self.p[GRID_DX] > r / 4.0 {
             return Err(format!(
@@ -1178,18 +1173,7 @@ impl Mis2 {
 
     fn load_inner(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
         crate::model::read_state_tag::<Self>(r)?;
-        r.f64s_into(&mut self.p)?;
-        let mut built_p = [0.0; NPF];
-        r.f64s_into(&mut built_p)?;
-        let ints = |r: &mut StateReader<'_>| -> Result<[i32; NPI], String> {
-            let mut a = [0; NPI];
-            for v in a.iter_mut() {
-                *v = r.i32()?;
-            }
-            Ok(a)
-        };
-        self.pi = ints(r)?;
-        let built_pi = ints(r)?;
+        let (built_p, built_pi) = crate::model::load_params(r, &mut self.p, &mut self.pi)?;
         self.cfg.load(r)?;
         let mut built_cfg = RoadConfig::default();
         built_cfg.load(r)?;
@@ -1224,9 +1208,7 @@ impl Mis2 {
         self.tyre_file = r.str()?;
         let built_file = r.str()?;
         self.declutched = r.bool()?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         if has_custom_road && self.custom.is_none() {
             return Err("serialized state used a road given in Rust (set_profile), which this instance lacks".into());
         }
@@ -1618,33 +1600,19 @@ impl Model for Mis2 {
     /// exactly h/n with the inputs held; source `inputs` first stores road.z
     /// as the height at road.previewX.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
+        crate::model::check_step(self.dirty, h)?;
         if self.retune {
             self.apply_tunables()?;
         }
         if !self.road_z.is_finite() {
             return Err(format!("road.z = {} m is not finite", self.road_z));
         }
-        let step = self.d.p[STEP];
-        let need = (h / step - 1e-9).ceil().max(1.0);
-        if !(need < 1e15) {
-            return Err(format!(
-                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
-            ));
-        }
-        let n = need as u64;
-        let limit = self.d.pi[MAXSUB];
-        let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
+        let sub = crate::model::SubSteps::new(h, self.d.p[STEP], self.d.pi[MAXSUB])?;
         if self.road.received.is_some() {
             let xp = self.preview_x();
             Arc::make_mut(&mut self.road).ingest(xp, self.road_z);
         }
-        let dt = h / n as f64;
+        let dt = sub.dt;
         let (te, tb) = (self.engine_torque, self.brake_torque);
         let ph = self.d.ph;
         let shape = self.current_shape();
@@ -1652,7 +1620,7 @@ impl Model for Mis2 {
         let mf = self.d.mf.as_deref().zip(shape.as_ref());
         let road = &*self.road;
         let guess = self.guess_x;
-        for k in 0..n_do {
+        for k in 0..sub.taken {
             let mut clamp = false;
             let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
                 let e = eval(&ph, road, guess, y, te, tb, mf);
@@ -1672,7 +1640,7 @@ impl Model for Mis2 {
                 self.y[U] = self.y[U].clamp(-lim, lim);
             }
         }
-        let end = if limited { t + n_do as f64 * dt } else { t + h };
+        let end = sub.end(t);
         if self.d.mf.is_some() && self.road.env.is_some() && self.y[X] + self.d.ph.r > self.road.grid.x_end() {
             return Err(format!(
                 "the wheel left the road grid at x = {:.3} m (t = {end} s): the grid ends at {:.3} m; raise road.grid.length",
@@ -1687,25 +1655,12 @@ impl Model for Mis2 {
         }
         self.time = end;
         self.compute_outputs()?;
-        if limited {
-            Ok(StepOutcome::Discard {
-                last_time: end,
-                message: format!(
-                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
-                ),
-            })
-        } else {
-            Ok(StepOutcome::Done)
-        }
+        Ok(sub.outcome(end))
     }
 
     fn save_state(&self, w: &mut StateWriter) {
         crate::model::write_state_tag::<Self>(w);
-        w.f64s(&self.p);
-        w.f64s(&self.d.p);
-        for v in self.pi.iter().chain(self.d.pi.iter()) {
-            w.i32(*v);
-        }
+        crate::model::save_params(w, &self.p, &self.d.p, &self.pi, &self.d.pi);
         self.cfg.save(w);
         self.d.cfg.save(w);
         w.f64(self.engine_torque);
