@@ -907,13 +907,10 @@ impl Tatra815 {
         self.max_sub_steps = r.i32()?;
         self.contact_law = r.i32()?;
         self.road_cfg.load(r)?;
-        let built_cfg = if r.bool()? {
+        let built_cfg = r.option(|r| {
             let mut c = RoadConfig::default();
-            c.load(r)?;
-            Some(c)
-        } else {
-            None
-        };
+            c.load(r).map(|()| c)
+        })?;
         self.integrator = r.i32()?;
         r.f64s_into(self.road_inputs_mut())?;
         self.speed = r.f64()?;
@@ -926,9 +923,7 @@ impl Tatra815 {
         r.f64s_into(self.force_mut())?;
         r.bools_into(&mut self.lift)?;
         r.f64s_into(&mut self.acc)?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        r.finish()?;
         // Derived data are a deterministic function of the parameters they
         // were built from: rebuilding gives bit-identical matrices.
         self.d = Derived::new(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
@@ -1289,26 +1284,12 @@ impl Model for Tatra815 {
     /// Outputs (forces, lift-off, accelerations) are re-evaluated at the new
     /// state. Speed: see the module documentation.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
+        crate::model::check_step(self.dirty, h)?;
         if self.retune {
             self.rebuild_derived()?;
         }
-        let need = (h / self.step - 1e-9).ceil().max(1.0);
-        if need.is_nan() || need >= 1e15 {
-            return Err(format!(
-                "communication step h = {h} s needs too many internal steps of solver.step = {} s",
-                self.step
-            ));
-        }
-        let n = need as u64;
-        let limit = self.max_sub_steps;
-        let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
-        let dt = h / n as f64;
+        let sub = crate::model::SubSteps::new(h, self.step, self.max_sub_steps)?;
+        let (n_do, dt) = (sub.taken, sub.dt);
         let bilateral = self.contact_law == 2;
         let d = &self.d;
         let v = self.speed;
@@ -1337,7 +1318,7 @@ impl Model for Tatra815 {
                 self.x_front += dx;
             }
         }
-        let end = if limited { t + n_do as f64 * dt } else { t + h };
+        let end = sub.end(t);
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "the state became non-finite (state {i}) in the step from t = {t} s to {end} s; check the parameters and solver.step"
@@ -1345,17 +1326,7 @@ impl Model for Tatra815 {
         }
         self.time = end;
         self.compute_outputs_at(end - t);
-        if limited {
-            Ok(StepOutcome::Discard {
-                last_time: end,
-                message: format!(
-                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {} s; stopped at t = {end} s",
-                    self.step
-                ),
-            })
-        } else {
-            Ok(StepOutcome::Done)
-        }
+        Ok(sub.outcome(end))
     }
 
     fn slots(&self) -> &[f64] {
@@ -1378,10 +1349,7 @@ impl Model for Tatra815 {
         w.i32(self.max_sub_steps);
         w.i32(self.contact_law);
         self.road_cfg.save(w);
-        w.bool(self.built.is_some());
-        if let Some((c, _)) = &self.built {
-            c.save(w);
-        }
+        w.option(self.built.as_ref().map(|(c, _)| c), |w, c| c.save(w));
         w.i32(self.integrator);
         w.f64s(self.road_inputs());
         w.f64(self.speed);
