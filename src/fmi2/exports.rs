@@ -141,6 +141,64 @@ unsafe fn out_ptr<'a, T>(func: &str, what: &str, p: *mut T) -> Res<&'a mut T> {
     }
 }
 
+/// The FMU state behind `p`, or an error naming `what` (e.g. "FMUstate is NULL or not a state of
+/// this FMU").
+unsafe fn snapshot<'a>(func: &str, what: &str, p: fmi2FMUstate) -> Res<&'a mut Snapshot> {
+    Snapshot::from_ptr(p).ok_or_else(|| Fail::error(format!("{func}: {what}")))
+}
+
+/// Hands `snap` to the importer through `*slot`: a new FMU state when `*slot` is NULL, else
+/// written over the state of this FMU that `*slot` holds.
+unsafe fn store_snapshot(func: &str, slot: &mut fmi2FMUstate, snap: Snapshot) -> Res {
+    if slot.is_null() {
+        *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+    } else {
+        *snapshot(func, "*FMUstate is neither NULL nor a state of this FMU", *slot)? = snap;
+    }
+    Ok(())
+}
+
+/// An exported `fmi2Get<Type>` or `fmi2Set<Type>` without a hot path: the C signature (`value`
+/// of pointer type `$ptr`), the instance and state check ([`with_instance`], state mask `$mask`),
+/// the two arrays checked (`vr` by [`slice`], `value` by `$slice`: [`slice`] or [`slice_mut`]),
+/// then `$body` with the function's name, the instance, the value references and the values bound.
+macro_rules! values_fn {
+    ($name:ident, $ptr:ty, $mask:ident, $slice:ident, |$f:ident, $inst:ident, $vrs:ident, $vals:ident| $body:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            nvr: usize,
+            value: $ptr,
+        ) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with_instance(c, F, mask::$mask, |$inst| {
+                let $f = F;
+                let $vrs = slice(F, "vr", vr, nvr)?;
+                let $vals = $slice(F, "value", value, nvr)?;
+                $body
+            })
+        }
+    };
+}
+
+/// An exported `fmi2Get<Type>Status`: the C signature, the instance and state check, the output
+/// pointer checked ([`out_ptr`]), then `$body` with the function's name, the instance, the
+/// status kind and the output bound.
+macro_rules! status_fn {
+    ($name:ident, $t:ty, |$f:ident, $inst:ident, $s:ident, $out:ident| $body:expr) => {
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component, s: fmi2StatusKind, value: *mut $t) -> fmi2Status {
+            const F: &str = stringify!($name);
+            with_instance(c, F, mask::GET_STATUS, |$inst| {
+                let ($f, $s) = (F, s);
+                let $out = out_ptr(F, "value", value)?;
+                $body
+            })
+        }
+    };
+}
+
 // ---------------------------------------------------------------------------
 // Inquire platform and version number of the header files
 // ---------------------------------------------------------------------------
@@ -312,55 +370,20 @@ pub unsafe extern "C" fn fmi2GetReal(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetInteger(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    const F: &str = "fmi2GetInteger";
-    with_instance(c, F, mask::GET, |inst| {
-        let vrs = slice(F, "vr", vr, nvr)?;
-        let out = slice_mut(F, "value", value, nvr)?;
-        inst.get_values(F, vrs, out, |m, vrs, out| m.get_integers(vrs, out))
-    })
-}
+values_fn!(fmi2GetInteger, *mut fmi2Integer, GET, slice_mut, |f, inst, vrs, out| {
+    inst.get_values(f, vrs, out, |m, vrs, out| m.get_integers(vrs, out))
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBoolean(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    const F: &str = "fmi2GetBoolean";
-    with_instance(c, F, mask::GET, |inst| {
-        let vrs = slice(F, "vr", vr, nvr)?;
-        let out = slice_mut(F, "value", value, nvr)?;
-        let mut b = vec![false; out.len()];
-        inst.get_values(F, vrs, &mut b, |m, vrs, out| m.get_booleans(vrs, out))?;
-        for (o, v) in out.iter_mut().zip(b) {
-            *o = if v { fmi2True } else { fmi2False };
-        }
-        Ok(())
-    })
-}
+values_fn!(fmi2GetBoolean, *mut fmi2Boolean, GET, slice_mut, |f, inst, vrs, out| {
+    let mut b = vec![false; out.len()];
+    inst.get_values(f, vrs, &mut b, |m, vrs, out| m.get_booleans(vrs, out))?;
+    for (o, v) in out.iter_mut().zip(b) {
+        *o = if v { fmi2True } else { fmi2False };
+    }
+    Ok(())
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    const F: &str = "fmi2GetString";
-    with_instance(c, F, mask::GET, |inst| {
-        let vrs = slice(F, "vr", vr, nvr)?;
-        let out = slice_mut(F, "value", value, nvr)?;
-        inst.get_strings(vrs, out)
-    })
-}
+values_fn!(fmi2GetString, *mut fmi2String, GET, slice_mut, |_f, inst, vrs, out| inst.get_strings(vrs, out));
 
 #[no_mangle]
 pub unsafe extern "C" fn fmi2SetReal(
@@ -384,56 +407,23 @@ pub unsafe extern "C" fn fmi2SetReal(
     })
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetInteger(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Integer,
-) -> fmi2Status {
-    const F: &str = "fmi2SetInteger";
-    with_instance(c, F, mask::SET, |inst| {
-        let vrs = slice(F, "vr", vr, nvr)?;
-        let vals = slice(F, "value", value, nvr)?;
-        inst.set_values(F, vrs, vals, |m, vrs, vals, phase| m.set_integers(vrs, vals, phase))
-    })
-}
+values_fn!(fmi2SetInteger, *const fmi2Integer, SET, slice, |f, inst, vrs, vals| {
+    inst.set_values(f, vrs, vals, |m, vrs, vals, phase| m.set_integers(vrs, vals, phase))
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetBoolean(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2Boolean,
-) -> fmi2Status {
-    const F: &str = "fmi2SetBoolean";
-    with_instance(c, F, mask::SET, |inst| {
-        let vrs = slice(F, "vr", vr, nvr)?;
-        let vals = slice(F, "value", value, nvr)?;
-        let b: Vec<bool> = vals.iter().map(|v| *v != fmi2False).collect();
-        inst.set_values(F, vrs, &b, |m, vrs, vals, phase| m.set_booleans(vrs, vals, phase))
-    })
-}
+values_fn!(fmi2SetBoolean, *const fmi2Boolean, SET, slice, |f, inst, vrs, vals| {
+    let b: Vec<bool> = vals.iter().map(|v| *v != fmi2False).collect();
+    inst.set_values(f, vrs, &b, |m, vrs, vals, phase| m.set_booleans(vrs, vals, phase))
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2SetString(
-    c: fmi2Component,
-    vr: *const fmi2ValueReference,
-    nvr: usize,
-    value: *const fmi2String,
-) -> fmi2Status {
-    const F: &str = "fmi2SetString";
-    with_instance(c, F, mask::SET, |inst| {
-        let vrs = slice(F, "vr", vr, nvr)?;
-        let ptrs = slice(F, "value", value, nvr)?;
-        let mut vals = Vec::with_capacity(ptrs.len());
-        for (i, p) in ptrs.iter().enumerate() {
-            vals.push(c_str_lossy(*p).ok_or_else(|| Fail::error(format!("{F}: value[{i}] is NULL")))?);
-        }
-        let refs: Vec<&str> = vals.iter().map(|s| s.as_str()).collect();
-        inst.set_strings(vrs, &refs)
-    })
-}
+values_fn!(fmi2SetString, *const fmi2String, SET, slice, |f, inst, vrs, ptrs| {
+    let mut vals = Vec::with_capacity(ptrs.len());
+    for (i, p) in ptrs.iter().enumerate() {
+        vals.push(c_str_lossy(*p).ok_or_else(|| Fail::error(format!("{f}: value[{i}] is NULL")))?);
+    }
+    let refs: Vec<&str> = vals.iter().map(|s| s.as_str()).collect();
+    inst.set_strings(vrs, &refs)
+});
 
 // ---------------------------------------------------------------------------
 // Getting and setting the internal FMU state
@@ -444,15 +434,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
     const F: &str = "fmi2GetFMUstate";
     with_instance(c, F, mask::FMU_STATE, |inst| {
         let slot = out_ptr(F, "FMUstate", FMUstate)?;
-        let snap = inst.snapshot();
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        } else {
-            let old = Snapshot::from_ptr(*slot)
-                .ok_or_else(|| Fail::error(format!("{F}: *FMUstate is neither NULL nor a state of this FMU")))?;
-            *old = snap;
-        }
-        Ok(())
+        store_snapshot(F, slot, inst.snapshot())
     })
 }
 
@@ -460,8 +442,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
     const F: &str = "fmi2SetFMUstate";
     with_instance(c, F, mask::FMU_STATE, |inst| {
-        let snap = Snapshot::from_ptr(FMUstate)
-            .ok_or_else(|| Fail::error(format!("{F}: FMUstate is NULL or not a state of this FMU")))?;
+        let snap = snapshot(F, "FMUstate is NULL or not a state of this FMU", FMUstate)?;
         inst.restore(snap)
     })
 }
@@ -474,8 +455,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
         if slot.is_null() {
             return Ok(());
         }
-        let snap = Snapshot::from_ptr(*slot)
-            .ok_or_else(|| Fail::error(format!("{F}: *FMUstate is not a state of this FMU")))?;
+        let snap = snapshot(F, "*FMUstate is not a state of this FMU", *slot)?;
         snap.retire();
         drop(Box::from_raw(snap as *mut Snapshot));
         *slot = std::ptr::null_mut();
@@ -492,8 +472,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     const F: &str = "fmi2SerializedFMUstateSize";
     with_instance(c, F, mask::FMU_STATE, |inst| {
         let out = out_ptr(F, "size", size)?;
-        let snap = Snapshot::from_ptr(FMUstate)
-            .ok_or_else(|| Fail::error(format!("{F}: FMUstate is NULL or not a state of this FMU")))?;
+        let snap = snapshot(F, "FMUstate is NULL or not a state of this FMU", FMUstate)?;
         *out = inst.serialize(snap).len();
         Ok(())
     })
@@ -508,8 +487,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
 ) -> fmi2Status {
     const F: &str = "fmi2SerializeFMUstate";
     with_instance(c, F, mask::FMU_STATE, |inst| {
-        let snap = Snapshot::from_ptr(FMUstate)
-            .ok_or_else(|| Fail::error(format!("{F}: FMUstate is NULL or not a state of this FMU")))?;
+        let snap = snapshot(F, "FMUstate is NULL or not a state of this FMU", FMUstate)?;
         let bytes = inst.serialize(snap);
         if size < bytes.len() {
             return Err(Fail::error(format!("{F}: buffer of {size} bytes is too small: {} needed", bytes.len())));
@@ -532,14 +510,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         let slot = out_ptr(F, "FMUstate", FMUstate)?;
         let data = slice(F, "serializedState", serializedState as *const u8, size)?;
         let snap = inst.deserialize(data)?;
-        if slot.is_null() {
-            *slot = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
-        } else {
-            let old = Snapshot::from_ptr(*slot)
-                .ok_or_else(|| Fail::error(format!("{F}: *FMUstate is neither NULL nor a state of this FMU")))?;
-            *old = snap;
-        }
-        Ok(())
+        store_snapshot(F, slot, snap)
     })
 }
 
@@ -614,63 +585,26 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     with_instance(c, "fmi2CancelStep", mask::CANCEL_STEP, |_| Ok(()))
 }
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    const F: &str = "fmi2GetStatus";
-    with_instance(c, F, mask::GET_STATUS, |inst| {
-        let out = out_ptr(F, "value", value)?;
-        *out = inst.status_status(s)?;
-        Ok(())
-    })
-}
+status_fn!(fmi2GetStatus, fmi2Status, |_f, inst, s, out| {
+    *out = inst.status_status(s)?;
+    Ok(())
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
-    const F: &str = "fmi2GetRealStatus";
-    with_instance(c, F, mask::GET_STATUS, |inst| {
-        let out = out_ptr(F, "value", value)?;
-        *out = inst.status_real(s)?;
-        Ok(())
-    })
-}
+status_fn!(fmi2GetRealStatus, fmi2Real, |_f, inst, s, out| {
+    *out = inst.status_real(s)?;
+    Ok(())
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    const F: &str = "fmi2GetIntegerStatus";
-    with_instance(c, F, mask::GET_STATUS, |_inst| {
-        out_ptr(F, "value", value)?;
-        Err(Fail::new(fmi2Discard, format!("{F}: status kind {s} is not an Integer status")))
-    })
-}
+status_fn!(fmi2GetIntegerStatus, fmi2Integer, |f, _inst, s, _out| {
+    Err(Fail::new(fmi2Discard, format!("{f}: status kind {s} is not an Integer status")))
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    const F: &str = "fmi2GetBooleanStatus";
-    with_instance(c, F, mask::GET_STATUS, |inst| {
-        let out = out_ptr(F, "value", value)?;
-        *out = if inst.status_bool(s)? { fmi2True } else { fmi2False };
-        Ok(())
-    })
-}
+status_fn!(fmi2GetBooleanStatus, fmi2Boolean, |_f, inst, s, out| {
+    *out = if inst.status_bool(s)? { fmi2True } else { fmi2False };
+    Ok(())
+});
 
-#[no_mangle]
-pub unsafe extern "C" fn fmi2GetStringStatus(
-    c: fmi2Component,
-    s: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    const F: &str = "fmi2GetStringStatus";
-    with_instance(c, F, mask::GET_STATUS, |inst| {
-        let out = out_ptr(F, "value", value)?;
-        *out = inst.status_string(s)?;
-        Ok(())
-    })
-}
+status_fn!(fmi2GetStringStatus, fmi2String, |_f, inst, s, out| {
+    *out = inst.status_string(s)?;
+    Ok(())
+});
