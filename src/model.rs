@@ -953,7 +953,7 @@ impl SubSteps {
     /// Plans the step; refuses an h that needs 1e15 internal steps or more.
     pub fn new(h: f64, step: f64, limit: i32) -> Result<SubSteps, String> {
         let need = (h / step - 1e-9).ceil().max(1.0);
-        if !(need < 1e15) {
+        if need.is_nan() || need >= 1e15 {
             return Err(format!(
                 "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
             ));
