@@ -3,20 +3,13 @@
 //! force, ABS against the locked wheel, standstill, unevenness with ABS and with a locked wheel,
 //! the JSON keys, the grid check and clear errors.
 
-use std::process::Command;
+mod common;
+
+use common::wheelroad;
 
 use wheelroad::model::Model;
 use wheelroad::study::braking::{self, Config, RoadKind};
 use wheelroad::vehicle::mis2::Mis2;
-
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 fn json(args: &[&str]) -> serde_json::Value {
     let (ok, out, err) = wheelroad(args);

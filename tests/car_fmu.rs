@@ -8,7 +8,7 @@ use common::*;
 use wheelroad::master::instance::Instance;
 use wheelroad::master::md::Value;
 use wheelroad::master::open_fmu;
-use wheelroad::master::simulate::{simulate, InputTable, SimOptions, SimResult};
+use wheelroad::master::simulate::{InputTable, SimResult};
 use wheelroad::vehicle::car::Car;
 
 const RECORD: [&str; 14] = [
@@ -51,50 +51,16 @@ fn inputs() -> InputTable {
 const STARTS: [(&str, f64); 2] = [("initial.speed", 20.0), ("powertrain.gear", 3.0)];
 
 fn run_master(extra: &[(&str, Value)]) -> SimResult {
-    let fmu = open_fmu(fmu_path("Car")).unwrap();
     let mut start_values: Vec<(String, Value)> =
         vec![("initial.speed".into(), Value::Real(20.0)), ("powertrain.gear".into(), Value::Integer(3))];
     start_values.extend(extra.iter().map(|(n, v)| (n.to_string(), v.clone())));
-    let opts = SimOptions {
-        stop: Some(2.0),
-        step: Some(1e-3),
-        inputs: Some(inputs()),
-        start_values,
-        record: RECORD.iter().map(|s| s.to_string()).collect(),
-        ..Default::default()
-    };
-    simulate(&fmu, &opts).unwrap()
+    master_simulate("Car", 2.0, 1e-3, &inputs(), start_values, &RECORD)
 }
 
 fn run_fmpy(py: &std::path::Path, extra: &[&str]) -> (Vec<String>, Vec<Vec<f64>>) {
-    let dir = tempfile::tempdir().unwrap();
-    let inp = dir.path().join("in.csv");
-    write_input_csv(&inputs(), &inp);
-    let out = dir.path().join("out.csv");
-    let fmu = fmu_path("Car");
-    let rec = RECORD.join(",");
-    let mut args = vec![
-        "simulate",
-        fmu.to_str().unwrap(),
-        out.to_str().unwrap(),
-        "--stop",
-        "2.0",
-        "--step",
-        "1e-3",
-        "--input",
-        inp.to_str().unwrap(),
-        "--record",
-        &rec,
-        "--start",
-        "initial.speed=20.0",
-        "--start",
-        "powertrain.gear=3",
-    ];
-    for e in extra {
-        args.extend(["--start", e]);
-    }
-    fmpy(py, &args);
-    read_csv(&out)
+    let mut starts = vec!["initial.speed=20.0", "powertrain.gear=3"];
+    starts.extend(extra);
+    fmpy_simulate(py, "Car", &inputs(), ("2.0", "1e-3"), &RECORD, &starts)
 }
 
 #[test]

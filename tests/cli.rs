@@ -1,16 +1,9 @@
 //! The `wheelroad` command line: modal analysis output, packaging, and clear
 //! errors for bad input.
 
-use std::process::Command;
+mod common;
 
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::wheelroad;
 
 #[test]
 fn modal_json_has_the_documented_shape() {

@@ -72,16 +72,7 @@ fn torque_input() -> InputTable {
 }
 
 fn run_master(inputs: InputTable, starts: &[(&str, f64)], stop: f64) -> SimResult {
-    let fmu = open_fmu(fmu_path("Mis2")).unwrap();
-    let opts = SimOptions {
-        stop: Some(stop),
-        step: Some(1e-3),
-        inputs: Some(inputs),
-        start_values: start_values(starts),
-        record: RECORD.iter().map(|s| s.to_string()).collect(),
-        ..Default::default()
-    };
-    simulate(&fmu, &opts).unwrap()
+    master_simulate("Mis2", stop, 1e-3, &inputs, start_values(starts), &RECORD)
 }
 
 fn run_fmpy(

@@ -2,16 +2,9 @@
 //! physically sensible values, the effects of speed and gear, the files of
 //! `--out`, and clear errors for bad flags.
 
-use std::process::Command;
+mod common;
 
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::wheelroad;
 
 const KEYS: [&str; 10] = [
     "speed_start_kmh",

@@ -1,7 +1,9 @@
 //! `wheelroad pavement-load --seeds N` / `--profiles DIR`: the confidence
 //! interval shrinks as 1/√N; the JSON; measured sections from files.
 
-use std::process::Command;
+mod common;
+
+use common::wheelroad;
 
 use wheelroad::road::iso8608::RoadClass;
 use wheelroad::study::pavement::Config;
@@ -47,15 +49,6 @@ fn the_confidence_interval_shrinks_as_one_over_root_n() {
     assert!((one.tyres[0].dlc.half_width - 3.182446 * s / 2.0).abs() < 1e-15);
     assert!((one.tyres[0].dlc.mean - m).abs() < 1e-15);
     eprintln!("hw4/hw16 per statistic: {ratios:?} (expected {expected:.3})");
-}
-
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]

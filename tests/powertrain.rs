@@ -12,7 +12,7 @@ use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions};
 use wheelroad::master::instance::Instance;
 use wheelroad::master::md::Value;
 use wheelroad::master::open_fmu;
-use wheelroad::master::simulate::{simulate, InputTable, SimOptions};
+use wheelroad::master::simulate::InputTable;
 use wheelroad::powertrain::engine::{builtin_curve, RPM};
 
 /// Runs `id` in the bundled master and in fmpy with the same inputs and start values; the two
@@ -24,49 +24,14 @@ fn master_and_fmpy_agree(
     starts: &[(&str, Value, &str)],
     record: &[&str],
 ) -> wheelroad::master::SimResult {
-    let fmu = open_fmu(fmu_path(id)).unwrap();
-    let opts = SimOptions {
-        stop: Some(stop),
-        step: Some(1e-3),
-        inputs: Some(inputs.clone()),
-        start_values: starts.iter().map(|(n, v, _)| (n.to_string(), v.clone())).collect(),
-        record: record.iter().map(|s| s.to_string()).collect(),
-        ..Default::default()
-    };
-    let master = simulate(&fmu, &opts).unwrap();
+    let start_values = starts.iter().map(|(n, v, _)| (n.to_string(), v.clone())).collect();
+    let master = master_simulate(id, stop, 1e-3, &inputs, start_values, record);
     let Some(py) = python() else { return master };
     let v = fmpy(&py, &["validate", fmu_path(id).to_str().unwrap()]);
     assert_eq!(v["problems"], serde_json::json!([]), "fmpy validation of {id}: {v}");
-    let dir = tempfile::tempdir().unwrap();
-    let inp = dir.path().join("in.csv");
-    write_input_csv(&inputs, &inp);
-    let out = dir.path().join("out.csv");
-    let rec = record.join(",");
-    let stop_s = format!("{stop}");
-    let path = fmu_path(id);
-    let mut args: Vec<String> = [
-        "simulate",
-        path.to_str().unwrap(),
-        out.to_str().unwrap(),
-        "--stop",
-        &stop_s,
-        "--step",
-        "1e-3",
-        "--input",
-        inp.to_str().unwrap(),
-        "--record",
-        &rec,
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    for (n, _, text) in starts {
-        args.push("--start".into());
-        args.push(format!("{n}={text}"));
-    }
-    let args: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
-    fmpy(&py, &args);
-    let (h, rows) = read_csv(&out);
+    let texts: Vec<String> = starts.iter().map(|(n, _, text)| format!("{n}={text}")).collect();
+    let texts: Vec<&str> = texts.iter().map(|s| s.as_str()).collect();
+    let (h, rows) = fmpy_simulate(&py, id, &inputs, (&format!("{stop}"), "1e-3"), record, &texts);
     assert_tables_agree(&format!("{id}: fmpy vs master"), (&h, &rows), (&master.columns, &master.rows), 1e-9);
     master
 }

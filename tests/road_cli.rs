@@ -2,17 +2,11 @@
 //! the built executable: round trips, the CSV shape, the documented JSON,
 //! the bilateral scaling law, lift-off order, and clear errors.
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::wheelroad;
+
+use std::path::Path;
 
 fn ok_json(args: &[&str]) -> serde_json::Value {
     let (ok, out, err) = wheelroad(args);

@@ -12,8 +12,8 @@ use std::path::Path;
 use common::*;
 use wheelroad::master::instance::{Instance, StepStatus};
 use wheelroad::master::md::Value;
+use wheelroad::master::open_fmu;
 use wheelroad::master::simulate::{simulate, SimOptions, SimResult};
-use wheelroad::master::{open_fmu, MasterError};
 use wheelroad::road::iso8608::RoadClass;
 use wheelroad::study::pavement;
 use wheelroad::vehicle::tatra815::Tatra815;
@@ -212,18 +212,6 @@ fn file_source_reads_a_csv_from_the_resources_folder() {
     };
     let e = simulate(&plain, &opts).unwrap_err().to_string();
     assert!(e.contains("road.file = \"bump.csv\"") && e.contains("resources"), "{e}");
-}
-
-/// The log line of an fmi2Error from `f`.
-fn error_text(f: impl FnOnce() -> Result<(), MasterError>) -> String {
-    match f() {
-        Err(e @ MasterError::Call { .. }) => {
-            let MasterError::Call { ref log, .. } = e else { unreachable!() };
-            let lines: Vec<String> = log.iter().map(|r| r.message.clone()).collect();
-            format!("{e} | {}", lines.join(" | "))
-        }
-        other => panic!("expected an fmi2Error, got {other:?}"),
-    }
 }
 
 #[test]

@@ -3,17 +3,9 @@
 
 mod common;
 
-use std::path::Path;
-use std::process::Command;
+use common::wheelroad;
 
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use std::path::Path;
 
 fn write_spec(dir: &Path, name: &str, json: &serde_json::Value) -> String {
     let p = dir.join(name);

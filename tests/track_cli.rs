@@ -2,16 +2,9 @@
 //! length, its curvature against the plan's, the lane edges 3.75 m apart), the PNGs, a plan CSV of
 //! one's own, and errors naming the line or the value.
 
-use std::process::Command;
+mod common;
 
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::wheelroad;
 
 #[test]
 fn plan_of_c1_writes_the_csv_the_pngs_and_the_summary() {

@@ -7,7 +7,7 @@ use common::*;
 use wheelroad::master::instance::Instance;
 use wheelroad::master::md::Value;
 use wheelroad::master::open_fmu;
-use wheelroad::master::simulate::{simulate, InputTable, SimOptions, SimResult};
+use wheelroad::master::simulate::{InputTable, SimResult};
 use wheelroad::road::track::c1;
 use wheelroad::vehicle::track_driver_fmu::TrackDriverFmu;
 
@@ -38,15 +38,7 @@ fn inputs() -> InputTable {
 }
 
 fn run_master() -> SimResult {
-    let fmu = open_fmu(fmu_path("TrackDriver")).unwrap();
-    let opts = SimOptions {
-        stop: Some(10.0),
-        step: Some(1e-2),
-        inputs: Some(inputs()),
-        record: RECORD.iter().map(|s| s.to_string()).collect(),
-        ..Default::default()
-    };
-    simulate(&fmu, &opts).unwrap()
+    master_simulate("TrackDriver", 10.0, 1e-2, &inputs(), Vec::new(), &RECORD)
 }
 
 #[test]
@@ -66,29 +58,7 @@ fn fmpy_master_and_rust_agree_and_the_driver_brakes_for_the_bend() {
     let Some(py) = python() else { return };
     let v = fmpy(&py, &["validate", fmu_path("TrackDriver").to_str().unwrap()]);
     assert_eq!(v["problems"], serde_json::json!([]), "fmpy validation: {v}");
-    let dir = tempfile::tempdir().unwrap();
-    let inp = dir.path().join("in.csv");
-    write_input_csv(&inputs(), &inp);
-    let out = dir.path().join("out.csv");
-    let fmu = fmu_path("TrackDriver");
-    let rec = RECORD.join(",");
-    fmpy(
-        &py,
-        &[
-            "simulate",
-            fmu.to_str().unwrap(),
-            out.to_str().unwrap(),
-            "--stop",
-            "10",
-            "--step",
-            "1e-2",
-            "--input",
-            inp.to_str().unwrap(),
-            "--record",
-            &rec,
-        ],
-    );
-    let (h, rows) = read_csv(&out);
+    let (h, rows) = fmpy_simulate(&py, "TrackDriver", &inputs(), ("10", "1e-2"), &RECORD, &[]);
     assert_tables_agree("fmpy vs master", (&h, &rows), (&master.columns, &master.rows), 1e-9);
 }
 

@@ -1,19 +1,13 @@
 //! `wheelroad tyre eval|curves|check`: the JSON keys exactly, the table's units, the files of
 //! `curves`, the report of `check`, and clear errors for bad input.
 
+mod common;
+
+use common::wheelroad;
+
 use std::path::PathBuf;
-use std::process::Command;
 
 use wheelroad::tyre::mf::{steady_state, SlipInput, TyreParams};
-
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
 
 /// The third-party test data: `$CARGO_MANIFEST_DIR/../shared/data` (CI) or `../../shared/data` (a
 /// worktree); fails loudly if neither exists.

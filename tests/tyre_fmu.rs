@@ -8,8 +8,8 @@ mod common;
 use common::*;
 use wheelroad::master::instance::Instance;
 use wheelroad::master::md::Value;
-use wheelroad::master::simulate::{simulate, InputTable, SimOptions, SimResult};
-use wheelroad::master::{open_fmu, MasterError};
+use wheelroad::master::open_fmu;
+use wheelroad::master::simulate::{InputTable, SimResult};
 use wheelroad::model::Model;
 use wheelroad::tyre::mf::{steady_state, SlipInput, TyreParams};
 use wheelroad::tyre::tir::TRUCK_TIR;
@@ -55,16 +55,8 @@ fn inputs() -> InputTable {
 const STARTS: [(&str, f64); 2] = [("tyre.verticalMode", 2.0), ("tyre.load", FZ)];
 
 fn run_master() -> SimResult {
-    let fmu = open_fmu(fmu_path("Tyre")).unwrap();
-    let opts = SimOptions {
-        stop: Some(1.5),
-        step: Some(1e-3),
-        inputs: Some(inputs()),
-        start_values: vec![("tyre.verticalMode".into(), Value::Integer(2)), ("tyre.load".into(), Value::Real(FZ))],
-        record: RECORD.iter().map(|s| s.to_string()).collect(),
-        ..Default::default()
-    };
-    simulate(&fmu, &opts).unwrap()
+    let starts = vec![("tyre.verticalMode".into(), Value::Integer(2)), ("tyre.load".into(), Value::Real(FZ))];
+    master_simulate("Tyre", 1.5, 1e-3, &inputs(), starts, &RECORD)
 }
 
 #[test]
@@ -109,45 +101,10 @@ fn settles_on_the_steady_state_formula_and_fmpy_master_and_rust_agree() {
     let Some(py) = python() else { return };
     let v = fmpy(&py, &["validate", fmu_path("Tyre").to_str().unwrap()]);
     assert_eq!(v["problems"], serde_json::json!([]), "fmpy validation: {v}");
-    let dir = tempfile::tempdir().unwrap();
-    let inp = dir.path().join("in.csv");
-    write_input_csv(&inputs(), &inp);
-    let out = dir.path().join("out.csv");
-    let fmu = fmu_path("Tyre");
-    let rec = RECORD.join(",");
-    fmpy(
-        &py,
-        &[
-            "simulate",
-            fmu.to_str().unwrap(),
-            out.to_str().unwrap(),
-            "--stop",
-            "1.5",
-            "--step",
-            "1e-3",
-            "--input",
-            inp.to_str().unwrap(),
-            "--record",
-            &rec,
-            "--start",
-            "tyre.verticalMode=2",
-            "--start",
-            &format!("tyre.load={FZ:?}"),
-        ],
-    );
-    let (h, rows) = read_csv(&out);
+    let load = format!("tyre.load={FZ:?}");
+    let starts = ["tyre.verticalMode=2", load.as_str()];
+    let (h, rows) = fmpy_simulate(&py, "Tyre", &inputs(), ("1.5", "1e-3"), &RECORD, &starts);
     assert_tables_agree("fmpy vs master", (&h, &rows), (&master.columns, &master.rows), 1e-9);
-}
-
-fn error_text(f: impl FnOnce() -> Result<(), MasterError>) -> String {
-    match f() {
-        Err(e @ MasterError::Call { .. }) => {
-            let MasterError::Call { ref log, .. } = e else { unreachable!() };
-            let lines: Vec<String> = log.iter().map(|r| r.message.clone()).collect();
-            format!("{e} | {}", lines.join(" | "))
-        }
-        other => panic!("expected an fmi2Error, got {other:?}"),
-    }
 }
 
 fn instance(fmu: &wheelroad::master::Fmu, name: &str, values: &[(&str, Value)]) -> Instance {

@@ -7,9 +7,20 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex, OnceLock};
 
 use wheelroad::fmi2::types::*;
-use wheelroad::master::simulate::{interpolate, InputTable};
+use wheelroad::master::md::Value;
+use wheelroad::master::simulate::{interpolate, simulate, InputTable, SimOptions, SimResult};
 use wheelroad::model::{Kind, Model};
 use wheelroad::vehicle::tatra815::Tatra815;
+
+/// Runs the built `wheelroad` executable with `args`: (success, stdout, stderr).
+pub fn wheelroad(args: &[&str]) -> (bool, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
+    (
+        out.status.success(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
 
 /// The build's profile folder (target/<profile>), from the test executable's path.
 pub fn profile_dir() -> PathBuf {
@@ -191,6 +202,68 @@ pub fn assert_tables_agree(what: &str, a: (&[String], &[Vec<f64>]), b: (&[String
         compared += 1;
     }
     assert_eq!(compared, a.0.len());
+}
+
+/// The error of an fmi2 call from `f` (which must fail with fmi2Error) with its log lines:
+/// "<error> | <line> | <line> …".
+pub fn error_text(f: impl FnOnce() -> Result<(), wheelroad::master::MasterError>) -> String {
+    use wheelroad::master::MasterError;
+    match f() {
+        Err(e @ MasterError::Call { .. }) => {
+            let MasterError::Call { ref log, .. } = e else { unreachable!() };
+            let lines: Vec<String> = log.iter().map(|r| r.message.clone()).collect();
+            format!("{e} | {}", lines.join(" | "))
+        }
+        other => panic!("expected an fmi2Error, got {other:?}"),
+    }
+}
+
+/// The bundled master's run of the built FMU `identifier` from 0 to `stop` [s] in steps of `step`
+/// [s], with `inputs`, the start values and the variables `record` recorded.
+pub fn master_simulate(
+    identifier: &str,
+    stop: f64,
+    step: f64,
+    inputs: &InputTable,
+    start_values: Vec<(String, Value)>,
+    record: &[&str],
+) -> SimResult {
+    let fmu = wheelroad::master::open_fmu(fmu_path(identifier)).unwrap();
+    let opts = SimOptions {
+        stop: Some(stop),
+        step: Some(step),
+        inputs: Some(inputs.clone()),
+        start_values,
+        record: record.iter().map(|s| s.to_string()).collect(),
+        ..Default::default()
+    };
+    simulate(&fmu, &opts).unwrap()
+}
+
+/// `fmpy simulate` of the built FMU `identifier`: `inputs` written to a CSV for `--input`, `--stop`
+/// and `--step` [s] as given, `record` for `--record`, each of `starts` ("name=value") a `--start`.
+/// Returns fmpy's result CSV (header, rows).
+pub fn fmpy_simulate(
+    py: &Path,
+    identifier: &str,
+    inputs: &InputTable,
+    (stop, step): (&str, &str),
+    record: &[&str],
+    starts: &[&str],
+) -> (Vec<String>, Vec<Vec<f64>>) {
+    let dir = tempfile::tempdir().unwrap();
+    let inp = dir.path().join("in.csv");
+    write_input_csv(inputs, &inp);
+    let out = dir.path().join("out.csv");
+    let fmu = fmu_path(identifier);
+    let rec = record.join(",");
+    let mut args = vec!["simulate", fmu.to_str().unwrap(), out.to_str().unwrap(), "--stop", stop, "--step", step];
+    args.extend(["--input", inp.to_str().unwrap(), "--record", &rec]);
+    for s in starts {
+        args.extend(["--start", s]);
+    }
+    fmpy(py, &args);
+    read_csv(&out)
 }
 
 pub fn write_input_csv(t: &InputTable, path: &Path) {
