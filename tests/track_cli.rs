@@ -6,18 +6,7 @@
 
 mod common;
 
-use std::process::Command;
-
-use common::{fmpy, library, python, read_csv};
-
-fn wheelroad(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
-    (
-        out.status.success(),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
+use common::{fmpy, library, python, read_csv, wheelroad};
 
 #[test]
 fn plan_of_c1_writes_the_csv_the_pngs_and_the_summary() {
