@@ -171,7 +171,22 @@ const VEPS: usize = 21;
 const STEP: usize = 22;
 const GRID_DX: usize = 23;
 const GRID_LEN: usize = 24;
-const NPF: usize = 25;
+/// `drive.ratios[1]` is `p[RATIOS]`, gear n at `p[RATIOS + n - 1]`.
+const RATIOS: usize = 25;
+/// Gears of the ratio table `drive.ratios` (the range of `drive.gearCommand` is 0 … NGEARS).
+pub const NGEARS: usize = 12;
+const NPF: usize = RATIOS + NGEARS;
+
+/// Default overall ratios (gearbox × final drive) of the 12-speed table `drive.ratios`
+/// (docs/mis2.md, "Gear table"): a geometric series of step φ = (20.5/5.5)^(1/5) ≈ 1.301 through
+/// Mišún's 3rd and 5th gear overall ratios, 20.5 (gear 4 here) and 5.5 (gear 9), exact; the
+/// others rounded to 0.01. Spread 45.14/2.50 = 18.1, as a 12-speed heavy-truck gearbox with a
+/// final drive: with R = 0.5 m, gear 1 at 2000 rpm gives 8.4 km/h, gear 12 at 1200 rpm 90 km/h.
+///
+/// ```text
+/// i_n = 20.5 · φ^(4 − n),   n = 1 … 12
+/// ```
+pub const DEFAULT_RATIOS: [f64; NGEARS] = [45.14, 34.7, 26.67, 20.5, 15.76, 12.11, 9.31, 7.16, 5.5, 4.23, 3.25, 2.5];
 
 /// The Real parameters in table order. Defaults: Mišún 1990 (an
 /// empty 4x2 heavy truck; docs/mis2.md, "Parameters and defaults"); damping,
@@ -251,7 +266,24 @@ const PARAMS: [PDef; NPF] = [
         max: Some(100_000.0),
         ..pd("road.grid.length", "m", 100.0, Min(1.0), "Length of the surface grid ahead of the start; at least 1 m, and the grid has at most 2e7 samples")
     },
+    gear_row("drive.ratios[1]", 1, "Overall ratio i of gear 1 of the table (gearbox x final drive), used while drive.gearCommand = 1"),
+    gear_row("drive.ratios[2]", 2, "Overall ratio i of gear 2 of the table (gearbox x final drive), used while drive.gearCommand = 2"),
+    gear_row("drive.ratios[3]", 3, "Overall ratio i of gear 3 of the table (gearbox x final drive), used while drive.gearCommand = 3"),
+    gear_row("drive.ratios[4]", 4, "Overall ratio i of gear 4 of the table (gearbox x final drive), used while drive.gearCommand = 4"),
+    gear_row("drive.ratios[5]", 5, "Overall ratio i of gear 5 of the table (gearbox x final drive), used while drive.gearCommand = 5"),
+    gear_row("drive.ratios[6]", 6, "Overall ratio i of gear 6 of the table (gearbox x final drive), used while drive.gearCommand = 6"),
+    gear_row("drive.ratios[7]", 7, "Overall ratio i of gear 7 of the table (gearbox x final drive), used while drive.gearCommand = 7"),
+    gear_row("drive.ratios[8]", 8, "Overall ratio i of gear 8 of the table (gearbox x final drive), used while drive.gearCommand = 8"),
+    gear_row("drive.ratios[9]", 9, "Overall ratio i of gear 9 of the table (gearbox x final drive), used while drive.gearCommand = 9"),
+    gear_row("drive.ratios[10]", 10, "Overall ratio i of gear 10 of the table (gearbox x final drive), used while drive.gearCommand = 10"),
+    gear_row("drive.ratios[11]", 11, "Overall ratio i of gear 11 of the table (gearbox x final drive), used while drive.gearCommand = 11"),
+    gear_row("drive.ratios[12]", 12, "Overall ratio i of gear 12 of the table (gearbox x final drive), used while drive.gearCommand = 12"),
 ];
+
+/// Row of gear n of the ratio table: tunable, at least 0.1 (as `drive.ratio`).
+const fn gear_row(name: &'static str, n: usize, text: &'static str) -> PDef {
+    PDef { variability: Variability::Tunable, ..pd(name, "1", DEFAULT_RATIOS[n - 1], Min(0.1), text) }
+}
 
 // Indices of the Integer/Enumeration parameters.
 const GEAR_I: usize = 0;
@@ -788,6 +820,8 @@ struct Derived {
     tyre_file: String,
     /// The road's friction scale μ_s at the start (`ph.mu` = μ·μ_s).
     mu_scale: f64,
+    /// The gear command in use (`drive.gearInUse`: 0 = the `drive.gear` parameter).
+    gear_cmd: i32,
 }
 
 /// The MIS-2 model. See the module documentation for the equations.
@@ -803,6 +837,8 @@ pub struct Mis2 {
     engine_torque: f64,
     brake_torque: f64,
     road_z: f64,
+    /// `drive.gearCommand` (0 = the `drive.gear` parameter, n = gear n of `drive.ratios`).
+    gear_cmd: i32,
     // state
     time: f64,
     y: [f64; NS],
@@ -996,7 +1032,13 @@ impl Mis2 {
         v > 1.0 && self.y[WK] * self.effective_radius() < 0.05 * v
     }
 
-    fn ratio_of(p: &[f64; NPF], pi: &[i32; NPI]) -> f64 {
+    /// The overall ratio of a gear command and the parameters: gear n of the table
+    /// `drive.ratios` for a command n in 1 … [`NGEARS`], else (0) the `drive.gear` parameter
+    /// (third, fifth, or `drive.ratio`).
+    fn ratio_of(p: &[f64; NPF], pi: &[i32; NPI], cmd: i32) -> f64 {
+        if (1..=NGEARS as i32).contains(&cmd) {
+            return p[RATIOS + cmd as usize - 1];
+        }
         match pi[GEAR_I] {
             1 => GEAR_RATIOS[0],
             2 => GEAR_RATIOS[1],
@@ -1112,7 +1154,7 @@ impl Mis2 {
     /// applies the new limit.
     fn apply_tunables(&mut self) -> Result<(), String> {
         self.check()?;
-        let ratio = Self::ratio_of(&self.p, &self.pi);
+        let ratio = Self::ratio_of(&self.p, &self.pi, self.gear_cmd);
         let mut ph = Phys::of(&self.p, ratio);
         ph.mu *= self.d.mu_scale;
         ph.declutched = self.declutched;
@@ -1122,6 +1164,7 @@ impl Mis2 {
         self.d.p = self.p;
         self.d.pi = self.pi;
         self.d.ph = ph;
+        self.d.gear_cmd = self.gear_cmd;
         self.retune = false;
         Ok(())
     }
@@ -1224,6 +1267,8 @@ impl Mis2 {
         self.tyre_file = r.str()?;
         let built_file = r.str()?;
         self.declutched = r.bool()?;
+        self.gear_cmd = r.i32()?;
+        let built_cmd = r.i32()?;
         if r.remaining() != 0 {
             return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
         }
@@ -1238,7 +1283,7 @@ impl Mis2 {
             Some(t) => (Arc::new(t), 1.0),
             None => b.build_road(&built_cfg).map_err(|e| format!("serialized state: cannot rebuild the road: {e}"))?,
         };
-        let mut ph = Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi));
+        let mut ph = Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi, built_cmd));
         ph.mu *= scale;
         ph.declutched = self.declutched;
         let mf = self
@@ -1255,6 +1300,7 @@ impl Mis2 {
             mf_law: built_law,
             tyre_file: built_file,
             mu_scale: scale,
+            gear_cmd: built_cmd,
         };
         self.road = road;
         self.compute_outputs()
@@ -1281,7 +1327,7 @@ impl Model for Mis2 {
     fn new(ctx: &Context) -> Self {
         let p = defaults();
         let pi = PI_DEFAULT;
-        let ratio = Self::ratio_of(&p, &pi);
+        let ratio = Self::ratio_of(&p, &pi, 0);
         let ph = Phys::of(&p, ratio);
         let mut m = Mis2 {
             p,
@@ -1291,6 +1337,7 @@ impl Model for Mis2 {
             engine_torque: 0.0,
             brake_torque: 0.0,
             road_z: 0.0,
+            gear_cmd: 0,
             time: 0.0,
             y: [0.0; NS],
             dirty: false,
@@ -1307,6 +1354,7 @@ impl Model for Mis2 {
                 mf_law: 1,
                 tyre_file: String::new(),
                 mu_scale: 1.0,
+                gear_cmd: 0,
             },
             road: Arc::new(RoadTable::inputs(p[X0], p[RW], p[GRID_DX], 0.0)),
             custom: None,
@@ -1422,6 +1470,20 @@ impl Model for Mis2 {
             |m: &Self, _| m.road_z,
         )
         .input(0.0, |m, _, v| m.road_z = v);
+        // The gear input of a transmission controller (docs/mis2.md, "Gear shift"): a change is
+        // a shift at the next step (Mis2::apply_tunables); an unchanged value costs nothing.
+        t.integer(
+            "drive.gearCommand",
+            "Gear command: 0 = the drive.gear parameter, n = gear n of the table drive.ratios[n] (1 to 12); a change shifts at the next step",
+            |m: &Self, _| m.gear_cmd,
+        )
+        .input_int(0, |m, _, v| {
+            if v != m.gear_cmd {
+                m.gear_cmd = v;
+                m.retune = true;
+            }
+        })
+        .int_range(0, NGEARS as i32);
         // Outputs (none depends directly on an input: road.z is the height
         // at the leading edge, which the contact reaches only later).
         type Get = fn(&Mis2, usize) -> f64;
@@ -1513,6 +1575,12 @@ impl Model for Mis2 {
                 b.display_unit("km/h");
             }
         }
+        t.integer(
+            "drive.gearInUse",
+            "Gear of the table drive.ratios in use (0: the ratio of the drive.gear parameter; drive.ratioInUse gives the ratio)",
+            |m: &Self, _| m.d.gear_cmd,
+        )
+        .depends_on(&[]);
         t.boolean("tyre.inContact", "The tyre touches the road (rho > 0)", |m: &Self, _| m.out.e.in_contact)
             .depends_on(&[]);
         t.boolean("tyre.sliding", "The tangential force is at the friction limit", |m: &Self, _| m.out.e.sliding)
@@ -1585,7 +1653,7 @@ impl Model for Mis2 {
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check()?;
-        let ratio = Self::ratio_of(&self.p, &self.pi);
+        let ratio = Self::ratio_of(&self.p, &self.pi, self.gear_cmd);
         let mut ph = Phys::of(&self.p, ratio);
         let (road, scale) = self.build_road(&self.cfg)?;
         ph.mu *= scale;
@@ -1603,6 +1671,7 @@ impl Model for Mis2 {
             mf_law: self.mf_law,
             tyre_file: self.tyre_file.clone(),
             mu_scale: scale,
+            gear_cmd: self.gear_cmd,
         };
         let y = self.equilibrium(&ph, &road, self.p[X0])?;
         self.retune = false;
@@ -1735,6 +1804,8 @@ impl Model for Mis2 {
         w.str(&self.tyre_file);
         w.str(&self.d.tyre_file);
         w.bool(self.declutched);
+        w.i32(self.gear_cmd);
+        w.i32(self.d.gear_cmd);
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {

@@ -462,3 +462,64 @@ fn a_gear_shift_maps_the_engine_side_and_keeps_the_wheel_and_the_energy_bookkeep
     m.set_parameter("wheel.radius", 0.45).unwrap();
     assert!(m.do_step(1.0 + tiny, 1e-3).is_err());
 }
+
+/// The ratio table `drive.ratios` (12 gears, geometric through Mišún's 20.5 and 5.5) and the
+/// input `drive.gearCommand`: 0 keeps the `drive.gear` parameter; n selects gear n of the
+/// table at the next step (the same twist-keeping shift as the parameter: the engine side is
+/// re-mapped by i'/i, the wheel does not move), reported by `drive.gearInUse`; an FMU state
+/// keeps the command; a command outside 0 … 12 is refused where it is set, naming the value.
+#[test]
+fn the_gear_command_selects_a_gear_of_the_ratio_table_at_the_next_step() {
+    assert_eq!(DEFAULT_RATIOS[3], 20.5);
+    assert_eq!(DEFAULT_RATIOS[8], 5.5);
+    let phi = (20.5f64 / 5.5).powf(0.2);
+    for (n, w) in DEFAULT_RATIOS.windows(2).enumerate() {
+        assert!((w[0] / w[1] / phi - 1.0).abs() < 2e-3, "step {} -> {}: {}", n + 1, n + 2, w[0] / w[1]);
+    }
+    let gear_in_use = |m: &Mis2| {
+        let t = Mis2::table();
+        let (_, v) = t.by_name("drive.gearInUse").unwrap();
+        match v.kind {
+            Kind::Integer { get, .. } => get(m, v.arg),
+            _ => panic!("drive.gearInUse is not an Integer"),
+        }
+    };
+    let mut m = Mis2::default();
+    m.set_parameter("vehicle.speed0", 30.0 / 3.6).unwrap();
+    m.initialize(0.0).unwrap();
+    m.set_torques(300.0, 0.0);
+    run(&mut m, 0.5, 1e-3, |_| {});
+    assert_eq!((m.ratio(), gear_in_use(&m)), (20.5, 0), "command 0: the drive.gear parameter (third)");
+    let y0 = m.state();
+    let mut w = StateWriter::default();
+    m.save_state(&mut w);
+    m.set_choice("drive.gearCommand", "9").unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (20.5, 0), "not before the next step");
+    m.do_step(0.5, 1e-9).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (5.5, 9));
+    let y1 = m.state();
+    assert!((y1[WM] - 5.5 / 20.5 * y0[WM]).abs() < 1e-6 * y0[WM].abs(), "engine {} -> {}", y0[WM], y1[WM]);
+    assert!((y1[WK] - y0[WK]).abs() < 1e-6 * y0[WK].abs(), "wheel {} -> {}", y0[WK], y1[WK]);
+    // A tuned ratio of the gear in use is a shift too.
+    m.set_parameter("drive.ratios[9]", 6.0).unwrap();
+    m.do_step(0.5 + 1e-9, 1e-9).unwrap();
+    assert_eq!(m.ratio(), 6.0);
+    // Back to 0: the drive.gear parameter again.
+    m.set_choice("drive.gearCommand", "0").unwrap();
+    m.do_step(0.5 + 2e-9, 1e-9).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (20.5, 0));
+    // The state taken before the command restores gear and command.
+    m.load_state(&mut StateReader::new(&w.buf)).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m), m.gear_cmd), (20.5, 0, 0));
+    assert_eq!(m.state(), y0);
+    let e = m.set_choice("drive.gearCommand", "13").unwrap_err();
+    assert!(e.contains("drive.gearCommand") && e.contains("13"), "{e}");
+    assert_eq!(m.gear_cmd, 0);
+    // Set before initialization, the command is the start gear (φ̇M = i φ̇K).
+    let mut m = Mis2::default();
+    m.set_choice("drive.gearCommand", "12").unwrap();
+    m.initialize(0.0).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (2.5, 12));
+    let y = m.state();
+    assert!((y[WM] - 2.5 * y[WK]).abs() < 1e-12);
+}
