@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{67042b1b-a2f3-e574-d430-c4068a4f6d9f}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{019f0213-9ab7-e7d1-941c-8462577e2152}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -415,7 +415,7 @@
       <Real unit="1" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="road.surface.frictionScale" valueReference="63" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.frictionScale" valueReference="63" description="Friction scale factor mu_s of the surface" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->

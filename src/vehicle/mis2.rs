@@ -95,7 +95,8 @@
 use std::sync::Arc;
 
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
+    Context, DefaultExperiment, EnumType, Kind, Model, RealParam, StateReader, StateWriter, StepOutcome, Table,
+    Variability,
 };
 use crate::road::source::{add_parameters, HasRoad, RoadConfig};
 use crate::road::{envelope, Envelope, Profile, Track};
@@ -1152,10 +1153,25 @@ impl Mis2 {
     /// which the `energy.total` output shows as a step (the test checks the bookkeeping).
     /// A new friction coefficient keeps u; the next internal step's clamp |k_T u| ≤ μ F_R
     /// applies the new limit.
+    ///
+    /// A new road friction scale μ_s (`road.surface.frictionScale`, which acts on a `surface`
+    /// road only, as at initialization) rescales μ·μ_s of the tangential spring, and under the
+    /// Magic Formula the tyre's μ_s (λ_μ = μ_s·μ_law(V)/(PDX1·LMUX)): the curve peaks are taken
+    /// anew at the start of the step, the transient deflection u is kept.
     fn apply_tunables(&mut self) -> Result<(), String> {
         self.check()?;
         let ratio = Self::ratio_of(&self.p, &self.pi, self.gear_cmd);
         let mut ph = Phys::of(&self.p, ratio);
+        let on_surface =
+            self.custom.is_none() && self.d.cfg.source_kind() == Some(crate::road::source::Source::Surface);
+        if on_surface && self.cfg.surface.friction_scale != self.d.mu_scale {
+            let s = self.cfg.surface.friction_scale;
+            self.d.mu_scale = s;
+            self.d.cfg.surface.friction_scale = s;
+            if let Some(t) = &self.d.mf {
+                self.d.mf = Some(Arc::new(MfTyre { mu_s: s, ..(**t).clone() }));
+            }
+        }
         ph.mu *= self.d.mu_scale;
         ph.declutched = self.declutched;
         let q = ratio / self.d.ph.i;
@@ -1420,6 +1436,18 @@ impl Model for Mis2 {
         );
         // Every road.* parameter (road::source; the planar model reads the left track).
         add_parameters::<Self>(&mut t);
+        // μ_s is tunable in Mis2 (a wet patch mid-run, Mis2::apply_tunables); the road's geometry
+        // stays fixed.
+        if let Some(vr) = t.vr("road.surface.frictionScale") {
+            let v = &mut t.vars[vr as usize];
+            v.variability = Variability::Tunable;
+            if let Kind::Real { set, .. } = &mut v.kind {
+                *set = Some(|m: &mut Self, _, x| {
+                    m.cfg.surface.friction_scale = x;
+                    m.retune = true;
+                });
+            }
+        }
         // The Magic Formula law's parameters (tyre.law = magicFormula; mis2/mf_contact.rs).
         t.real_params(
             &MF_PARAMS,
@@ -1638,7 +1666,7 @@ impl Model for Mis2 {
          at road.previewX = x + R, the wheel's leading edge. Fixed-step RK4 with internal step solver.step."
     }
 
-    /// A gear, ratio, friction or rolling-resistance change while stepping: checked now,
+    /// A gear, ratio, friction, μ_s or rolling-resistance change while stepping: checked now,
     /// applied at the next step ([`Mis2::apply_tunables`]).
     fn tunable_changed(&mut self) -> Result<(), String> {
         self.check()

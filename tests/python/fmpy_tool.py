@@ -32,6 +32,13 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
       FMU2Slave: N communication steps of 1 ms, each setReal of the six road
       heights, doStep, getReal of ten outputs (six Fz, body.z, body.pitch,
       body.roll, body.az), timed with time.perf_counter: ns per step
+  steprun FMU OUT.csv --stop S --step H [--start NAME=VALUE ...]
+                      [--change T:NAME=VALUE ...] [--record NAME,NAME]
+      FMU2Slave driven by this loop, because simulate_fmu cannot set a value mid-run: the
+      --start values before fmi2EnterInitializationMode (by the variable's type), steps
+      doStep(k*H, H) to S, and at the first communication point >= T sets NAME=VALUE (a tunable
+      parameter or an input: setReal / setInteger / setBoolean by its type) before that step;
+      writes the recorded Real variables after every step (time = (k+1)*H), full precision
 """
 
 import json
@@ -244,6 +251,70 @@ def cmd_steploop(fmu, n):
     print(json.dumps({'steps': n, 'ns_per_step': (t1 - t0) * 1e9 / n, 'checksum': acc}))
 
 
+def cmd_steprun(fmu, out, args):
+    from fmpy import read_model_description, extract
+    from fmpy.fmi2 import FMU2Slave
+    stop, step, starts, changes, record = None, None, [], [], []
+    i = 0
+    while i < len(args):
+        a = args[i]
+        if a == '--stop':
+            stop = float(args[i + 1]); i += 2
+        elif a == '--step':
+            step = float(args[i + 1]); i += 2
+        elif a == '--start':
+            starts.append(args[i + 1].split('=', 1)); i += 2
+        elif a == '--change':
+            t, nv = args[i + 1].split(':', 1)
+            changes.append((float(t), nv.split('=', 1))); i += 2
+        elif a == '--record':
+            record = args[i + 1].split(','); i += 2
+        else:
+            raise SystemExit(f'unknown option {a}')
+    md = read_model_description(fmu)
+    var = {v.name: v for v in md.modelVariables}
+    d = extract(fmu)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName='steprun')
+
+    def put(name, text):
+        if name not in var:
+            raise SystemExit(f'no variable {name}')
+        v = var[name]
+        if v.type == 'Real':
+            s.setReal([v.valueReference], [float(text)])
+        elif v.type in ('Integer', 'Enumeration'):
+            s.setInteger([v.valueReference], [int(text)])
+        elif v.type == 'Boolean':
+            s.setBoolean([v.valueReference], [text in ('1', 'true')])
+        else:
+            raise SystemExit(f'{name}: type {v.type} is not supported here')
+
+    s.instantiate()
+    for name, text in starts:
+        put(name, text)
+    s.setupExperiment(startTime=0.0, stopTime=stop)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    vrs = [var[n].valueReference for n in record]
+    n = int(round(stop / step))
+    pending = sorted(changes)
+    rows = []
+    for k in range(n):
+        t = k * step
+        while pending and pending[0][0] <= t + 1e-12:
+            _, (name, text) = pending.pop(0)
+            put(name, text)
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        rows.append([(k + 1) * step] + list(s.getReal(vrs)))
+    s.terminate()
+    s.freeInstance()
+    with open(out, 'w') as f:
+        f.write(','.join(['time'] + record) + '\n')
+        f.write('\n'.join(','.join(repr(float(x)) for x in r) for r in rows))
+    print(json.dumps({'steps': n, 'changes': len(changes)}))
+
+
 def main(argv):
     if len(argv) < 2:
         raise SystemExit(__doc__)
@@ -264,6 +335,8 @@ def main(argv):
         cmd_container(argv[2], argv[3], argv[4])
     elif cmd == 'steploop':
         cmd_steploop(argv[2], int(argv[3]))
+    elif cmd == 'steprun':
+        cmd_steprun(argv[2], argv[3], argv[4:])
     else:
         raise SystemExit(f'unknown command {cmd}\n{__doc__}')
 

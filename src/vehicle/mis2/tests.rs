@@ -523,3 +523,112 @@ fn the_gear_command_selects_a_gear_of_the_ratio_table_at_the_next_step() {
     let y = m.state();
     assert!((y[WM] - 2.5 * y[WK]).abs() < 1e-12);
 }
+
+/// `road.surface.frictionScale` (μ_s) tunable on a `surface` road, under both tyre laws: not
+/// before the next step; at it the model equals one initialized with the new μ_s (μ·μ_s of the
+/// tangential spring, the MF tyre's μ_s), the state untouched but u (kept under the Magic
+/// Formula, clamped to the new |k_T u| ≤ μ μ_s F_R under the tangential spring); an FMU state taken
+/// before restores the old μ_s; the lower grip shows in the tangential force under a drive torque.
+#[test]
+fn the_road_friction_scale_is_tunable_under_both_tyre_laws() {
+    for law in ["tangentialSpring", "magicFormula"] {
+        let make = |mu_s: f64| {
+            let mut m = on_surface("flat", 0.0, 1.0, 30.0);
+            m.set_parameter("road.grid.length", 40.0).unwrap();
+            m.set_choice("tyre.law", law).unwrap();
+            m.set_parameter("road.surface.frictionScale", mu_s).unwrap();
+            m.initialize(0.0).unwrap();
+            m.set_torques(900.0, 0.0);
+            m
+        };
+        let mut m = make(1.0);
+        run(&mut m, 0.3, 1e-3, |_| {});
+        let (y0, ft0) = (m.state(), m.outputs().e.ft);
+        let mut w = StateWriter::default();
+        m.save_state(&mut w);
+        m.set_parameter("road.surface.frictionScale", 0.1).unwrap();
+        m.tunable_changed().unwrap();
+        assert_eq!(m.d.mu_scale, 1.0, "{law}: not before the next step");
+        m.do_step(0.3, 1e-9).unwrap();
+        let fresh = make(0.1);
+        assert_eq!(m.d.mu_scale, 0.1, "{law}");
+        assert_eq!(m.d.ph, fresh.d.ph, "{law}: the tangential spring's mu*mu_s of a fresh start");
+        assert_eq!(m.d.mf.as_ref().map(|t| t.mu_s), fresh.d.mf.as_ref().map(|t| t.mu_s), "{law}");
+        let u1 = m.state()[U];
+        if law == "magicFormula" {
+            // The transient slip's deflection is kept (the tiny step moves it by ~1e-9 s of du/dt).
+            assert!((u1 - y0[U]).abs() <= 1e-6 * y0[U].abs().max(1e-9), "{law}: u {} -> {u1}", y0[U]);
+        } else {
+            // The spring's u is clamped to the new limit |k_T u| <= mu*mu_s*F_R at once.
+            let lim = m.d.ph.mu * m.outputs().e.fr / m.d.ph.kt;
+            assert!(
+                u1.abs() <= lim * (1.0 + 1e-12) && u1.abs() < y0[U].abs(),
+                "{law}: u {} -> {u1} (limit {lim})",
+                y0[U]
+            );
+        }
+        run(&mut m, 0.1, 1e-3, |_| {});
+        let (fr, ft) = (m.outputs().e.fr, m.outputs().e.ft);
+        assert!(ft.abs() <= 0.1 * 1.2 * fr + 1.0, "{law}: |F_T| = {ft} N with mu_s 0.1 (F_R {fr} N, before {ft0} N)");
+        assert!(ft0.abs() > 0.2 * fr, "{law}: the drive torque must need more grip than 0.1: F_T {ft0} N");
+        // A saved state restores the old scale (and rebuilds the same tyre); one taken after
+        // the change, the new one.
+        m.load_state(&mut StateReader::new(&w.buf)).unwrap();
+        assert_eq!((m.d.mu_scale, m.state()), (1.0, y0), "{law}");
+        m.set_parameter("road.surface.frictionScale", 0.1).unwrap();
+        m.do_step(0.3, 1e-3).unwrap();
+        let mut w2 = StateWriter::default();
+        m.save_state(&mut w2);
+        let mut c = Mis2::default();
+        c.load_state(&mut StateReader::new(&w2.buf)).unwrap();
+        assert_eq!(c.d.ph, m.d.ph, "{law}");
+        assert_eq!(c.d.mf.as_ref().map(|t| t.mu_s), Some(0.1).filter(|_| law == "magicFormula"), "{law}");
+    }
+}
+
+/// Mis2 has no `road.zdot` input, because its contact never uses a road rate: with `road.source =
+/// inputs` the received heights are stored by distance as a road fixed in space, and the radial
+/// damper acts on the wheel centre's velocity along the normal at the nearest road point,
+/// F_R = k_R ρ − b_R (v_S·n) (the road point does not move). What remains is the sampling of
+/// the input: the exact road (here the internal grid's own polyline, read at road.previewX) fed
+/// once per step gives the internal road's forces, closer as the step (the input spacing v·h)
+/// shrinks. Measured on a 10 mm × 0.5 m sine at 30 km/h (input spacing 33, 17, 8.3, 4.2 mm on the
+/// 1 mm grid): RMS(ΔF_R)/RMS_dyn(F_R) = 0.022 (4 ms), 0.0080 (2 ms), 0.0034 (1 ms), 0.0017 (0.5 ms).
+#[test]
+fn the_inputs_road_converges_to_the_internal_road_as_the_step_shrinks() {
+    let internal = || {
+        let mut m = on_surface("sine", 0.01, 1.0, 30.0);
+        m.set_parameter("road.surface.wavelength", 0.5).unwrap();
+        m.set_parameter("road.grid.length", 20.0).unwrap();
+        m
+    };
+    let mut errs = Vec::new();
+    for h in [4e-3f64, 2e-3, 1e-3, 5e-4] {
+        let mut a = internal();
+        a.initialize(0.0).unwrap();
+        let mut b = Mis2::default();
+        b.set_parameter("vehicle.speed0", 30.0 / 3.6).unwrap();
+        b.initialize(0.0).unwrap();
+        let n = (1.5 / h).round() as usize;
+        let (mut d2, mut f, mut f2, mut cnt) = (0.0, 0.0, 0.0, 0.0);
+        for k in 0..n {
+            b.set_road_z(a.road.grid.height(b.preview_x()));
+            a.do_step(k as f64 * h, h).unwrap();
+            b.do_step(k as f64 * h, h).unwrap();
+            if a.state()[X] > 1.6 {
+                let (fa, fb) = (a.outputs().e.fr, b.outputs().e.fr);
+                d2 += (fa - fb) * (fa - fb);
+                f += fa;
+                f2 += fa * fa;
+                cnt += 1.0;
+            }
+        }
+        let dyn_rms = (f2 / cnt - (f / cnt) * (f / cnt)).sqrt();
+        errs.push((d2 / cnt).sqrt() / dyn_rms);
+    }
+    println!("RMS(dF_R)/RMS_dyn(F_R) at h = 4, 2, 1, 0.5 ms: {errs:?}");
+    for w in errs.windows(2) {
+        assert!(w[1] < 0.6 * w[0], "{errs:?}");
+    }
+    assert!(errs[2] < 0.01, "{errs:?}");
+}
