@@ -311,7 +311,7 @@
       <Real unit="1" start="2.5" min="0.1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="drive.gear" valueReference="37" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="drive.gear" valueReference="37" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio; used while drive.gearCommand = 0" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="Gear" start="1"/>
     </ScalarVariable>
     <!-- index 39 -->

@@ -43,6 +43,11 @@
 //! M_D = k_D (φM/i − φK) + b_D (φ̇M/i − φ̇K) (half-axle torque), M_S = M_D/i
 //! (clutch-shaft torque), reported also as M_S/M_ref.
 //!
+//! The ratio i: gear n of the table `drive.ratios[n]` ([`DEFAULT_RATIOS`]) while the Integer
+//! input `drive.gearCommand` = n ∈ 1 … 12, else the `drive.gear` parameter (Mišún's 3rd or 5th
+//! gear, or `drive.ratio`). A change of any of them is a shift at the next step
+//! ([`Mis2::apply_tunables`]: the twist at the wheel axle is kept, the engine side re-mapped).
+//!
 //! # Equations of motion (docs/mis2.md, "Equations of motion")
 //! ```text
 //! (M0 + MK) ẍ = F_x
@@ -1406,7 +1411,12 @@ impl Model for Mis2 {
             },
         );
         let choices: [(&str, &str, &'static EnumType, usize); 3] = [
-            ("drive.gear", "Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio", &GEAR, GEAR_I),
+            (
+                "drive.gear",
+                "Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio; used while drive.gearCommand = 0",
+                &GEAR,
+                GEAR_I,
+            ),
             ("tyre.law", "Longitudinal tyre law", &TYRE_LAW, LAW),
             ("solver.integrator", "Fixed-step integration method", &INTEGRATOR, INTEGR),
         ];
