@@ -462,3 +462,173 @@ fn a_gear_shift_maps_the_engine_side_and_keeps_the_wheel_and_the_energy_bookkeep
     m.set_parameter("wheel.radius", 0.45).unwrap();
     assert!(m.do_step(1.0 + tiny, 1e-3).is_err());
 }
+
+/// The ratio table `drive.ratios` (12 gears, geometric through Mišún's 20.5 and 5.5) and the
+/// input `drive.gearCommand`: 0 keeps the `drive.gear` parameter; n selects gear n of the
+/// table at the next step (the same twist-keeping shift as the parameter: the engine side is
+/// re-mapped by i'/i, the wheel does not move), reported by `drive.gearInUse`; an FMU state
+/// keeps the command; a command outside 0 … 12 is refused where it is set, naming the value.
+#[test]
+fn the_gear_command_selects_a_gear_of_the_ratio_table_at_the_next_step() {
+    assert_eq!(DEFAULT_RATIOS[3], 20.5);
+    assert_eq!(DEFAULT_RATIOS[8], 5.5);
+    let phi = (20.5f64 / 5.5).powf(0.2);
+    for (n, w) in DEFAULT_RATIOS.windows(2).enumerate() {
+        assert!((w[0] / w[1] / phi - 1.0).abs() < 2e-3, "step {} -> {}: {}", n + 1, n + 2, w[0] / w[1]);
+    }
+    let gear_in_use = |m: &Mis2| {
+        let t = Mis2::table();
+        let (_, v) = t.by_name("drive.gearInUse").unwrap();
+        match v.kind {
+            Kind::Integer { get, .. } => get(m, v.arg),
+            _ => panic!("drive.gearInUse is not an Integer"),
+        }
+    };
+    let mut m = Mis2::default();
+    m.set_parameter("vehicle.speed0", 30.0 / 3.6).unwrap();
+    m.initialize(0.0).unwrap();
+    m.set_torques(300.0, 0.0);
+    run(&mut m, 0.5, 1e-3, |_| {});
+    assert_eq!((m.ratio(), gear_in_use(&m)), (20.5, 0), "command 0: the drive.gear parameter (third)");
+    let y0 = m.state();
+    let mut w = StateWriter::default();
+    m.save_state(&mut w);
+    m.set_choice("drive.gearCommand", "9").unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (20.5, 0), "not before the next step");
+    m.do_step(0.5, 1e-9).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (5.5, 9));
+    let y1 = m.state();
+    assert!((y1[WM] - 5.5 / 20.5 * y0[WM]).abs() < 1e-6 * y0[WM].abs(), "engine {} -> {}", y0[WM], y1[WM]);
+    assert!((y1[WK] - y0[WK]).abs() < 1e-6 * y0[WK].abs(), "wheel {} -> {}", y0[WK], y1[WK]);
+    // A tuned ratio of the gear in use is a shift too.
+    m.set_parameter("drive.ratios[9]", 6.0).unwrap();
+    m.do_step(0.5 + 1e-9, 1e-9).unwrap();
+    assert_eq!(m.ratio(), 6.0);
+    // Back to 0: the drive.gear parameter again.
+    m.set_choice("drive.gearCommand", "0").unwrap();
+    m.do_step(0.5 + 2e-9, 1e-9).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (20.5, 0));
+    // The state taken before the command restores gear and command.
+    m.load_state(&mut StateReader::new(&w.buf)).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m), m.gear_cmd), (20.5, 0, 0));
+    assert_eq!(m.state(), y0);
+    let e = m.set_choice("drive.gearCommand", "13").unwrap_err();
+    assert!(e.contains("drive.gearCommand") && e.contains("13"), "{e}");
+    assert_eq!(m.gear_cmd, 0);
+    // Set before initialization, the command is the start gear (φ̇M = i φ̇K).
+    let mut m = Mis2::default();
+    m.set_choice("drive.gearCommand", "12").unwrap();
+    m.initialize(0.0).unwrap();
+    assert_eq!((m.ratio(), gear_in_use(&m)), (2.5, 12));
+    let y = m.state();
+    assert!((y[WM] - 2.5 * y[WK]).abs() < 1e-12);
+}
+
+/// `road.surface.frictionScale` (μ_s) tunable on a `surface` road, under both tyre laws: not
+/// before the next step; at it the model equals one initialized with the new μ_s (μ·μ_s of the
+/// tangential spring, the MF tyre's μ_s), the state untouched but u (kept under the Magic
+/// Formula, clamped to the new |k_T u| ≤ μ μ_s F_R under the tangential spring); an FMU state taken
+/// before restores the old μ_s; the lower grip shows in the tangential force under a drive torque.
+#[test]
+fn the_road_friction_scale_is_tunable_under_both_tyre_laws() {
+    for law in ["tangentialSpring", "magicFormula"] {
+        let make = |mu_s: f64| {
+            let mut m = on_surface("flat", 0.0, 1.0, 30.0);
+            m.set_parameter("road.grid.length", 40.0).unwrap();
+            m.set_choice("tyre.law", law).unwrap();
+            m.set_parameter("road.surface.frictionScale", mu_s).unwrap();
+            m.initialize(0.0).unwrap();
+            m.set_torques(900.0, 0.0);
+            m
+        };
+        let mut m = make(1.0);
+        run(&mut m, 0.3, 1e-3, |_| {});
+        let (y0, ft0) = (m.state(), m.outputs().e.ft);
+        let mut w = StateWriter::default();
+        m.save_state(&mut w);
+        m.set_parameter("road.surface.frictionScale", 0.1).unwrap();
+        m.tunable_changed().unwrap();
+        assert_eq!(m.d.mu_scale, 1.0, "{law}: not before the next step");
+        m.do_step(0.3, 1e-9).unwrap();
+        let fresh = make(0.1);
+        assert_eq!(m.d.mu_scale, 0.1, "{law}");
+        assert_eq!(m.d.ph, fresh.d.ph, "{law}: the tangential spring's mu*mu_s of a fresh start");
+        assert_eq!(m.d.mf.as_ref().map(|t| t.mu_s), fresh.d.mf.as_ref().map(|t| t.mu_s), "{law}");
+        let u1 = m.state()[U];
+        if law == "magicFormula" {
+            // The transient slip's deflection is kept (the tiny step moves it by ~1e-9 s of du/dt).
+            assert!((u1 - y0[U]).abs() <= 1e-6 * y0[U].abs().max(1e-9), "{law}: u {} -> {u1}", y0[U]);
+        } else {
+            // The spring's u is clamped to the new limit |k_T u| <= mu*mu_s*F_R at once.
+            let lim = m.d.ph.mu * m.outputs().e.fr / m.d.ph.kt;
+            assert!(
+                u1.abs() <= lim * (1.0 + 1e-12) && u1.abs() < y0[U].abs(),
+                "{law}: u {} -> {u1} (limit {lim})",
+                y0[U]
+            );
+        }
+        run(&mut m, 0.1, 1e-3, |_| {});
+        let (fr, ft) = (m.outputs().e.fr, m.outputs().e.ft);
+        assert!(ft.abs() <= 0.1 * 1.2 * fr + 1.0, "{law}: |F_T| = {ft} N with mu_s 0.1 (F_R {fr} N, before {ft0} N)");
+        assert!(ft0.abs() > 0.2 * fr, "{law}: the drive torque must need more grip than 0.1: F_T {ft0} N");
+        // A saved state restores the old scale (and rebuilds the same tyre); one taken after
+        // the change, the new one.
+        m.load_state(&mut StateReader::new(&w.buf)).unwrap();
+        assert_eq!((m.d.mu_scale, m.state()), (1.0, y0), "{law}");
+        m.set_parameter("road.surface.frictionScale", 0.1).unwrap();
+        m.do_step(0.3, 1e-3).unwrap();
+        let mut w2 = StateWriter::default();
+        m.save_state(&mut w2);
+        let mut c = Mis2::default();
+        c.load_state(&mut StateReader::new(&w2.buf)).unwrap();
+        assert_eq!(c.d.ph, m.d.ph, "{law}");
+        assert_eq!(c.d.mf.as_ref().map(|t| t.mu_s), Some(0.1).filter(|_| law == "magicFormula"), "{law}");
+    }
+}
+
+/// Mis2 has no `road.zdot` input, because its contact never uses a road rate: with `road.source =
+/// inputs` the received heights are stored by distance as a road fixed in space, and the radial
+/// damper acts on the wheel centre's velocity along the normal at the nearest road point,
+/// F_R = k_R ρ − b_R (v_S·n) (the road point does not move). What remains is the sampling of
+/// the input: the exact road (here the internal grid's own polyline, read at road.previewX) fed
+/// once per step gives the internal road's forces, closer as the step (the input spacing v·h)
+/// shrinks. Measured on a 10 mm × 0.5 m sine at 30 km/h (input spacing 33, 17, 8.3, 4.2 mm on the
+/// 1 mm grid): RMS(ΔF_R)/RMS_dyn(F_R) = 0.022 (4 ms), 0.0080 (2 ms), 0.0034 (1 ms), 0.0017 (0.5 ms).
+#[test]
+fn the_inputs_road_converges_to_the_internal_road_as_the_step_shrinks() {
+    let internal = || {
+        let mut m = on_surface("sine", 0.01, 1.0, 30.0);
+        m.set_parameter("road.surface.wavelength", 0.5).unwrap();
+        m.set_parameter("road.grid.length", 20.0).unwrap();
+        m
+    };
+    let mut errs = Vec::new();
+    for h in [4e-3f64, 2e-3, 1e-3, 5e-4] {
+        let mut a = internal();
+        a.initialize(0.0).unwrap();
+        let mut b = Mis2::default();
+        b.set_parameter("vehicle.speed0", 30.0 / 3.6).unwrap();
+        b.initialize(0.0).unwrap();
+        let n = (1.5 / h).round() as usize;
+        let (mut d2, mut f, mut f2, mut cnt) = (0.0, 0.0, 0.0, 0.0);
+        for k in 0..n {
+            b.set_road_z(a.road.grid.height(b.preview_x()));
+            a.do_step(k as f64 * h, h).unwrap();
+            b.do_step(k as f64 * h, h).unwrap();
+            if a.state()[X] > 1.6 {
+                let (fa, fb) = (a.outputs().e.fr, b.outputs().e.fr);
+                d2 += (fa - fb) * (fa - fb);
+                f += fa;
+                f2 += fa * fa;
+                cnt += 1.0;
+            }
+        }
+        let dyn_rms = (f2 / cnt - (f / cnt) * (f / cnt)).sqrt();
+        errs.push((d2 / cnt).sqrt() / dyn_rms);
+    }
+    println!("RMS(dF_R)/RMS_dyn(F_R) at h = 4, 2, 1, 0.5 ms: {errs:?}");
+    for w in errs.windows(2) {
+        assert!(w[1] < 0.6 * w[0], "{errs:?}");
+    }
+    assert!(errs[2] < 0.01, "{errs:?}");
+}
