@@ -361,7 +361,9 @@ impl Grid {
         if n < 2 {
             return 0;
         }
-        let t = ((x - self.prof.x0) / self.prof.dx).floor();
+        // ⌊t⌋ for t > 0 is the truncation `t as usize` (saturating): no call of floor (a libm
+        // call on the baseline x86-64 target), the same index for every t, NaN included.
+        let t = (x - self.prof.x0) / self.prof.dx;
         if !(t > 0.0) {
             0
         } else {
@@ -585,15 +587,46 @@ impl Grid {
     /// docs/roads.md, "Circular wheel envelope", over the samples within k ± m (the ends held), ties to
     /// the larger ξ: the same entry as [`crate::road::envelope`]'s table (a
     /// test checks it), in O(m). `caps[o + m]` = sqrt(R² − (oΔx)²).
+    ///
+    /// Speed: this runs once per communication step for source `inputs` (2m + 1 ≈ 1000
+    /// samples at R = 0.5 m, Δx = 1 mm); the samples inside the grid are read as one slice
+    /// zipped with `caps` (no clamp, no bounds check per sample), the held ends apart, in the
+    /// same order with the same comparisons, so the entry is the same to the bit.
     pub fn envelope_entry(&self, k: usize, caps: &[f64]) -> EnvelopePoint {
         let (z, dx) = (&self.prof.left, self.prof.dx);
         let (n, m) = (z.len() as i64, (caps.len() / 2) as i64);
         let (mut best, mut off) = (f64::NEG_INFINITY, 0i64);
-        for (c, o) in caps.iter().zip(-m..=m) {
-            let v = z[(k as i64 + o).clamp(0, n - 1) as usize] + c;
-            if v >= best {
-                (best, off) = (v, o);
+        let ki = k as i64;
+        // Offsets o in [-m, m]: k + o < 0 holds z[0], k + o > n − 1 holds z[n − 1], the rest
+        // reads z[k + o]: o_lo..=o_hi (empty when the window misses the grid).
+        let (o_lo, o_hi) = ((-ki).max(-m), (n - 1 - ki).min(m));
+        let held = |zv: f64, os: std::ops::RangeInclusive<i64>, best: &mut f64, off: &mut i64| {
+            for o in os {
+                let v = zv + caps[(o + m) as usize];
+                if v >= *best {
+                    (*best, *off) = (v, o);
+                }
             }
+        };
+        if o_lo > o_hi {
+            // The window misses the grid (k beyond its end): every sample is an end value.
+            for (c, o) in caps.iter().zip(-m..=m) {
+                let v = z[(ki + o).clamp(0, n - 1) as usize] + c;
+                if v >= best {
+                    (best, off) = (v, o);
+                }
+            }
+        } else {
+            held(z[0], -m..=o_lo - 1, &mut best, &mut off);
+            let (a, b) = ((ki + o_lo) as usize, (ki + o_hi) as usize);
+            let cs = &caps[(o_lo + m) as usize..=(o_hi + m) as usize];
+            for ((&zv, &c), o) in z[a..=b].iter().zip(cs).zip(o_lo..) {
+                let v = zv + c;
+                if v >= best {
+                    (best, off) = (v, o);
+                }
+            }
+            held(z[(n - 1) as usize], o_hi + 1..=m, &mut best, &mut off);
         }
         let arm = off as f64 * dx;
         let rx = caps[(off + m) as usize];

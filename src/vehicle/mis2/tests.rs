@@ -417,6 +417,42 @@ fn envelope_entries_equal_the_road_layers_table() {
     }
 }
 
+/// The envelope entry read as slices (`Grid::envelope_entry`) is bit for bit the entry of its
+/// definition with every index clamped, for every k from the grid's start to beyond its end
+/// (the window over the start, inside, over the end, past it) and for grids shorter than the
+/// window; and the segment index without floor is ⌊t⌋ clamped, NaN and negatives at 0.
+#[test]
+fn envelope_entry_slices_equal_the_clamped_definition() {
+    let clamped = |g: &Grid, k: usize, caps: &[f64]| -> (u64, i64) {
+        let (z, n, m) = (&g.prof.left, g.prof.left.len() as i64, (caps.len() / 2) as i64);
+        let (mut best, mut off) = (f64::NEG_INFINITY, 0i64);
+        for (c, o) in caps.iter().zip(-m..=m) {
+            let v = z[(k as i64 + o).clamp(0, n - 1) as usize] + c;
+            if v >= best {
+                (best, off) = (v, o);
+            }
+        }
+        (best.to_bits(), off)
+    };
+    for n in [1usize, 2, 7, 40, 300] {
+        // Plateaus (ties) and a spike, so that ties to the larger ξ matter.
+        let z: Vec<f64> = (0..n).map(|k| if k % 9 < 3 { 0.002 } else { 0.003 * ((k as f64) * 0.7).sin() }).collect();
+        let road = RoadTable::received(Grid::new(-0.05, 1e-3, z), 0.02, (0.0, 0.0));
+        let (g, m) = (&road.grid, road.caps.len() / 2);
+        assert!(m >= 10, "a window wider than the short grids: m = {m}");
+        for k in 0..n + m + 3 {
+            let p = g.envelope_entry(k, &road.caps);
+            let (best, off) = clamped(g, k, &road.caps);
+            assert_eq!(p.ye.to_bits(), best, "n {n}, k {k}");
+            assert_eq!(p.arm, off as f64 * 1e-3, "n {n}, k {k}");
+        }
+    }
+    let g = Grid::new(1.0, 0.1, vec![0.0; 11]);
+    for (x, i) in [(f64::NAN, 0), (-3.0, 0), (1.0, 0), (1.05, 0), (1.1 + 1e-12, 1), (1.55, 5), (1.95, 9), (9.0, 9)] {
+        assert_eq!(g.segment_index(x), i, "x = {x}");
+    }
+}
+
 /// A shift from 3rd (i = 20.5) to 5th (i = 5.5) while driving on a flat road (`drive.gear`
 /// tunable): nothing moves before the next step; at it the engine speed jumps by the ratio,
 /// the wheel speed and the vehicle do not, the half-axle torque changes only as far as the
