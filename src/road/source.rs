@@ -9,7 +9,13 @@
 //! [`RoadConfig::save`]/[`RoadConfig::load`]. The built road is an immutable
 //! [`BuiltRoad`] shared by `Arc` (FMU states and clones share it).
 //!
-//! # Parameters (all `fixed`, SI units; start value = default)
+//! # Parameters (SI units; start value = default)
+//!
+//! All `fixed`, except in Tatra815 and Mis2 ([`HasRoad::TUNABLE_ROAD`]) the class and the
+//! surface's geometry ([`TUNABLE`]: `road.iso.class`, `road.iso.s0`, every `road.surface.*`
+//! but `frictionScale`), which are `tunable`: set while stepping, the new road replaces the
+//! old one ahead of the vehicle at the next step ([`RoadChange`], [`BuiltRoad::spliced`],
+//! [`RoadConfig::check_change`]; docs/roads.md, "Changing the road while stepping").
 //!
 //! | name | type | unit | default | meaning |
 //! |---|---|---|---|---|
@@ -321,6 +327,15 @@ pub trait HasRoad {
     fn road_mut(&mut self) -> &mut RoadConfig;
     /// Called after a road parameter was set (e.g. to mark derived data stale).
     fn road_changed(&mut self) {}
+    /// True for a model whose road class and surface are tunable ([`TUNABLE`]: the road
+    /// changes ahead of the vehicle, [`RoadChange`]); false keeps every `road.*` fixed.
+    const TUNABLE_ROAD: bool = false;
+    /// Called after a tunable road parameter ([`TUNABLE`]) was set; by default the same as
+    /// [`HasRoad::road_changed`]. A model with [`HasRoad::TUNABLE_ROAD`] marks the change to be
+    /// applied at the next step (ahead of the vehicle) instead.
+    fn road_tuned(&mut self) {
+        self.road_changed();
+    }
 }
 
 /// Adds every `road.*` parameter (the table in the module documentation) to
@@ -337,11 +352,12 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         m.road_changed();
     });
     // ISO 8608.
+    let tun = if M::TUNABLE_ROAD { Variability::Tunable } else { Fixed };
     t.enumeration("road.iso.class", "ISO 8608 road class (source iso8608)", &ROAD_CLASS, |m: &M, _| m.road().iso.class)
-        .parameter(Fixed)
+        .parameter(tun)
         .start_int(d.iso.class, |m: &mut M, _, v| {
             m.road_mut().iso.class = v;
-            m.road_changed();
+            m.road_tuned();
         });
     t.integer("road.iso.seed", "Seed of the ChaCha20 random phase stream", |m: &M, _| m.road().iso.seed)
         .parameter(Fixed)
@@ -390,21 +406,26 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         t,
         "road.iso",
         &iso_rows,
+        |i| if i == 0 { tun } else { Fixed },
         |i| *iso_field(&d.iso, i),
         |m: &M, i| *iso_field(&m.road().iso, i),
         |m: &mut M, i, v| {
             *iso_field_mut(&mut m.road_mut().iso, i) = v;
-            m.road_changed();
+            if i == 0 {
+                m.road_tuned();
+            } else {
+                m.road_changed();
+            }
         },
     );
     // Deterministic surface.
     t.enumeration("road.surface.type", "Deterministic surface type (source surface)", &SURFACE_TYPE, |m: &M, _| {
         m.road().surface.kind
     })
-    .parameter(Fixed)
+    .parameter(tun)
     .start_int(d.surface.kind, |m: &mut M, _, v| {
         m.road_mut().surface.kind = v;
-        m.road_changed();
+        m.road_tuned();
     });
     let rows: [Row; 10] = [
         ("height", "Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude", "m", Bound::Free),
@@ -423,15 +444,21 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         ("waves", "Number of sine waves (0 = endless)", "1", Bound::NonNegative),
         ("frictionScale", "Friction scale factor mu_s of the surface", "1", Bound::NonNegative),
     ];
+    // Every geometric row is tunable; frictionScale (the last) is not.
     real_rows(
         t,
         "road.surface",
         &rows,
+        |i| if i == FRICTION_FIELD { Fixed } else { tun },
         |i| *surface_field(&d.surface, i),
         |m: &M, i| *surface_field(&m.road().surface, i),
         |m: &mut M, i, v| {
             *surface_field_mut(&mut m.road_mut().surface, i) = v;
-            m.road_changed();
+            if i == FRICTION_FIELD {
+                m.road_changed();
+            } else {
+                m.road_tuned();
+            }
         },
     );
     t.enumeration(
@@ -440,10 +467,10 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         &SURFACE_TRACKS,
         |m: &M, _| m.road().surface.tracks,
     )
-    .parameter(Fixed)
+    .parameter(tun)
     .start_int(d.surface.tracks, |m: &mut M, _, v| {
         m.road_mut().surface.tracks = v;
-        m.road_changed();
+        m.road_tuned();
     });
     // Measured file.
     t.string(
@@ -473,7 +500,7 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
 
 /// The stochastic-uneven surface's rows (`road.surface.type = stochasticUneven`).
 fn add_uneven_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
-    use Variability::Fixed;
+    let tun = if M::TUNABLE_ROAD { Variability::Tunable } else { Variability::Fixed };
     let d = UnevenConfig::default();
     let rows: [Row; 4] = [
         (
@@ -500,20 +527,21 @@ fn add_uneven_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         t,
         "road.surface",
         &rows,
+        |_| tun,
         |i| *uneven_field(&d, i),
         |m: &M, i| *uneven_field(&m.road().uneven, i),
         |m: &mut M, i, v| {
             *uneven_field_mut(&mut m.road_mut().uneven, i) = v;
-            m.road_changed();
+            m.road_tuned();
         },
     );
     t.integer("road.surface.seed", "Stochastic-uneven: seed of the ChaCha20 defect stream", |m: &M, _| {
         m.road().uneven.seed
     })
-    .parameter(Fixed)
+    .parameter(tun)
     .start_int(d.seed, |m: &mut M, _, v| {
         m.road_mut().uneven.seed = v;
-        m.road_changed();
+        m.road_tuned();
     })
     .int_range(0, i32::MAX);
     t.enumeration(
@@ -522,29 +550,30 @@ fn add_uneven_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
         &UNEVEN_BASE,
         |m: &M, _| m.road().uneven.base,
     )
-    .parameter(Fixed)
+    .parameter(tun)
     .start_int(d.base, |m: &mut M, _, v| {
         m.road_mut().uneven.base = v;
-        m.road_changed();
+        m.road_tuned();
     });
 }
 
 /// A Real parameter row: (name after the prefix, description, unit, range).
 type Row = (&'static str, &'static str, &'static str, Bound);
 
-/// Adds fixed Real parameters `prefix.name` for `rows`, row i with the
-/// accessors' argument i and the start value `default(i)`.
+/// Adds Real parameters `prefix.name` for `rows`, row i with the accessors' argument i, the
+/// variability `variability(i)` and the start value `default(i)`.
 fn real_rows<M>(
     t: &mut Table<M>,
     prefix: &str,
     rows: &[Row],
+    variability: impl Fn(usize) -> Variability,
     default: impl Fn(usize) -> f64,
     get: GetReal<M>,
     set: SetReal<M>,
 ) {
     for (i, (name, text, unit, b)) in rows.iter().enumerate() {
         let row =
-            t.real(format!("{prefix}.{name}"), *text, unit, get).parameter(Variability::Fixed, default(i), set).arg(i);
+            t.real(format!("{prefix}.{name}"), *text, unit, get).parameter(variability(i), default(i), set).arg(i);
         b.apply(row);
     }
 }
@@ -607,6 +636,8 @@ indexed_fields!(uneven_field, uneven_field_mut, UnevenConfig, [unevenness, defec
 const ISO_FIELDS: usize = 9;
 const UNEVEN_FIELDS: usize = 4;
 const SURFACE_FIELDS: usize = 10;
+/// Index of `frictionScale` among the surface fields (the one surface row that is not tunable).
+const FRICTION_FIELD: usize = 9;
 
 impl RoadConfig {
     /// The source as an enum (`None` for a value outside [`ROAD_SOURCE`]).
@@ -890,8 +921,39 @@ impl RoadConfig {
 #[derive(Debug, Clone)]
 enum Built {
     Profile(Profile),
-    Surface { surface: Surface, only: Option<Track> },
+    Surface {
+        surface: Surface,
+        only: Option<Track>,
+    },
     Measured(Measured),
+    /// A road changed ahead of the vehicle ([`BuiltRoad::spliced`]).
+    Spliced(Box<Splice>),
+}
+
+/// The old road up to x_s, the new one from x_s + L on, the raised-cosine blend between.
+#[derive(Debug, Clone)]
+struct Splice {
+    old: Arc<BuiltRoad>,
+    new: Arc<BuiltRoad>,
+    xs: f64,
+    blend: f64,
+}
+
+impl Splice {
+    #[inline]
+    fn z_slope(&self, track: Track, x: f64) -> (f64, f64) {
+        if x < self.xs {
+            return self.old.z_slope(track, x);
+        }
+        let (zn, sn) = self.new.z_slope(track, x);
+        let u = (x - self.xs) / self.blend;
+        if u >= 1.0 {
+            return (zn, sn);
+        }
+        let (zo, so) = self.old.z_slope(track, x);
+        let (w, dw) = blend_weight(u);
+        (zo + w * (zn - zo), so + w * (sn - so) + dw / self.blend * (zn - zo))
+    }
 }
 
 /// An immutable road: height and slope of either track at any x [m]
@@ -908,6 +970,24 @@ impl BuiltRoad {
         BuiltRoad { kind: Built::Profile(p) }
     }
 
+    /// The road `old` changed to `new` ahead of x_s = `xs` [m] with a blend of length
+    /// L = `blend` [m] (> 0; docs/roads.md, "Changing the road while stepping"):
+    ///
+    /// ```text
+    /// z(x) = z_old(x)                                  x < x_s
+    ///      = z_old(x) + w(u)·(z_new(x) − z_old(x))     x_s ≤ x < x_s + L,  u = (x − x_s)/L
+    ///      = z_new(x)                                  x ≥ x_s + L
+    /// w(u) = (1 − cos πu)/2   (raised cosine: w = w' = 0 at u = 0, w = 1, w' = 0 at u = 1)
+    /// ∂z/∂x = ∂z_old/∂x + w·(∂z_new/∂x − ∂z_old/∂x) + (w'(u)/L)·(z_new − z_old)
+    /// ```
+    ///
+    /// The join is C¹ in the weight: it adds no step and no kink of its own (where both roads
+    /// are continuous, so is z; where both are C¹, so is z). Behind x_s the lookup is the old
+    /// road's, bit for bit. `old` may itself be spliced: repeated changes stack.
+    pub fn spliced(old: Arc<BuiltRoad>, new: Arc<BuiltRoad>, xs: f64, blend: f64) -> BuiltRoad {
+        BuiltRoad { kind: Built::Spliced(Box::new(Splice { old, new, xs, blend })) }
+    }
+
     /// Height of `track` at `x` [m].
     #[inline]
     pub fn z(&self, track: Track, x: f64) -> f64 {
@@ -918,6 +998,7 @@ impl BuiltRoad {
                 _ => surface.height(track, x),
             },
             Built::Measured(m) => m.height(track, x),
+            Built::Spliced(s) => s.z_slope(track, x).0,
         }
     }
 
@@ -931,6 +1012,7 @@ impl BuiltRoad {
                 _ => surface.slope(track, x),
             },
             Built::Measured(m) => m.slope(track, x),
+            Built::Spliced(s) => s.z_slope(track, x).1,
         }
     }
 
@@ -939,6 +1021,7 @@ impl BuiltRoad {
     pub fn z_slope(&self, track: Track, x: f64) -> (f64, f64) {
         match &self.kind {
             Built::Profile(p) => p.height_slope(track, x),
+            Built::Spliced(s) => s.z_slope(track, x),
             _ => (self.z(track, x), self.slope(track, x)),
         }
     }
@@ -947,16 +1030,226 @@ impl BuiltRoad {
     pub fn friction_scale(&self, x: f64) -> f64 {
         match &self.kind {
             Built::Surface { surface, .. } => surface.friction_scale(x),
+            Built::Spliced(s) if x < s.xs => s.old.friction_scale(x),
+            Built::Spliced(s) => s.new.friction_scale(x),
             _ => 1.0,
         }
     }
 
-    /// The sampled profile of an `iso8608` road.
+    /// The sampled profile of an `iso8608` road (None once the road was changed while stepping).
     pub fn profile(&self) -> Option<&Profile> {
         match &self.kind {
             Built::Profile(p) => Some(p),
             _ => None,
         }
+    }
+}
+
+/// The road parameters that are tunable in a model with [`HasRoad::TUNABLE_ROAD`] (Tatra815,
+/// Mis2): the class and the surface's geometry. Every other `road.*` stays fixed
+/// (`road.surface.frictionScale` too).
+pub const TUNABLE: [&str; 19] = [
+    "road.iso.class",
+    "road.iso.s0",
+    "road.surface.type",
+    "road.surface.height",
+    "road.surface.length",
+    "road.surface.start",
+    "road.surface.offset",
+    "road.surface.slope",
+    "road.surface.bevel",
+    "road.surface.wavelength",
+    "road.surface.wavelengthEnd",
+    "road.surface.waves",
+    "road.surface.tracks",
+    "road.surface.unevenness",
+    "road.surface.defectDepth",
+    "road.surface.correlation",
+    "road.surface.unevenLength",
+    "road.surface.seed",
+    "road.surface.unevenBase",
+];
+
+/// Distance [m] added ahead of the frontmost point a tyre can touch in a step when the road
+/// changes while stepping ([`RoadChange`]): covers a speed change within the step.
+pub const CHANGE_MARGIN: f64 = 0.5;
+/// Length L [m] of the raised-cosine join from the old road to the new one ([`BuiltRoad::spliced`]).
+pub const CHANGE_BLEND: f64 = 2.0;
+/// Most road changes one FMU state carries (a bound on what a corrupt state can make us build).
+const MAX_CHANGES: u64 = 1_000_000;
+
+/// The raised-cosine weight w(u) = (1 − cos πu)/2 and dw/du = (π/2)·sin πu of
+/// [`BuiltRoad::spliced`], u in [0, 1].
+#[inline]
+pub fn blend_weight(u: f64) -> (f64, f64) {
+    let a = std::f64::consts::PI * u;
+    (0.5 - 0.5 * a.cos(), 0.5 * std::f64::consts::PI * a.sin())
+}
+
+/// One change of the road while stepping: the road of `cfg` replaces the one before from
+/// `xs` [m] on, joined over `blend` [m] ([`BuiltRoad::spliced`]). A model keeps the list of
+/// its changes in its FMU state; the road is a deterministic function of the configuration at
+/// initialization and this list.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RoadChange {
+    /// The road parameters from x_s on.
+    pub cfg: RoadConfig,
+    /// x_s [m]: the road behind it is the old one.
+    pub xs: f64,
+    /// Blend length L [m].
+    pub blend: f64,
+}
+
+impl RoadChange {
+    /// Appends a list of changes to an FMU state.
+    pub fn save_all(list: &[RoadChange], w: &mut StateWriter) {
+        w.u64(list.len() as u64);
+        for c in list {
+            c.cfg.save(w);
+            w.f64(c.xs);
+            w.f64(c.blend);
+        }
+    }
+
+    /// Reads what [`RoadChange::save_all`] wrote.
+    pub fn load_all(r: &mut StateReader<'_>) -> Result<Vec<RoadChange>, String> {
+        let n = r.u64()?;
+        if n > MAX_CHANGES {
+            return Err(format!("serialized state is corrupt: {n} road changes"));
+        }
+        let mut out = Vec::new();
+        for _ in 0..n {
+            let mut cfg = RoadConfig::default();
+            cfg.load(r)?;
+            let (xs, blend) = (r.f64()?, r.f64()?);
+            if !(xs.is_finite() && blend > 0.0 && blend.is_finite()) {
+                return Err(format!("serialized state is corrupt: a road change at x_s = {xs} m, blend {blend} m"));
+            }
+            out.push(RoadChange { cfg, xs, blend });
+        }
+        Ok(out)
+    }
+
+    /// The road `base` (built from the configuration at initialization) with every change of
+    /// `list` applied in order (each one's road built from its configuration).
+    pub fn replay(
+        base: &Arc<BuiltRoad>,
+        list: &[RoadChange],
+        resource_dir: Option<&Path>,
+    ) -> Result<Arc<BuiltRoad>, String> {
+        let mut road = base.clone();
+        for c in list {
+            let new = c.cfg.build(resource_dir)?.ok_or("a road change to road.source = inputs")?;
+            road = Arc::new(BuiltRoad::spliced(road, new, c.xs, c.blend));
+        }
+        Ok(road)
+    }
+}
+
+impl RoadConfig {
+    /// The tunable road parameters ([`TUNABLE`]) of `self` that differ from `other`: (name,
+    /// value as text).
+    fn tuned_differences(&self, other: &RoadConfig) -> Vec<(String, String)> {
+        let mut out = Vec::new();
+        let mut int = |name: &str, a: i32, b: i32, ty: Option<&EnumType>| {
+            if a != b {
+                let v = ty.and_then(|t| t.item_name(a)).map_or(a.to_string(), |n| format!("{a} ({n})"));
+                out.push((name.to_string(), v));
+            }
+        };
+        int("road.iso.class", self.iso.class, other.iso.class, Some(&ROAD_CLASS));
+        int("road.surface.type", self.surface.kind, other.surface.kind, Some(&SURFACE_TYPE));
+        int("road.surface.tracks", self.surface.tracks, other.surface.tracks, Some(&SURFACE_TRACKS));
+        int("road.surface.seed", self.uneven.seed, other.uneven.seed, None);
+        int("road.surface.unevenBase", self.uneven.base, other.uneven.base, Some(&UNEVEN_BASE));
+        let mut real = |name: String, a: f64, b: f64| {
+            if a.to_bits() != b.to_bits() {
+                out.push((name, format!("{a}")));
+            }
+        };
+        real("road.iso.s0".into(), self.iso.s0, other.iso.s0);
+        const SURF: [&str; SURFACE_FIELDS] = [
+            "height",
+            "length",
+            "start",
+            "offset",
+            "slope",
+            "bevel",
+            "wavelength",
+            "wavelengthEnd",
+            "waves",
+            "frictionScale",
+        ];
+        for (i, n) in SURF.iter().enumerate().filter(|(i, _)| *i != FRICTION_FIELD) {
+            real(format!("road.surface.{n}"), *surface_field(&self.surface, i), *surface_field(&other.surface, i));
+        }
+        const UNEV: [&str; UNEVEN_FIELDS] = ["unevenness", "defectDepth", "correlation", "unevenLength"];
+        for (i, n) in UNEV.iter().enumerate() {
+            real(format!("road.surface.{n}"), *uneven_field(&self.uneven, i), *uneven_field(&other.uneven, i));
+        }
+        out
+    }
+
+    /// `self` with the tunable parameters of `from` (and every other one of `self`).
+    fn with_tunables_of(&self, from: &RoadConfig) -> RoadConfig {
+        let mut c = self.clone();
+        c.iso.class = from.iso.class;
+        c.iso.s0 = from.iso.s0;
+        let friction = c.surface.friction_scale;
+        c.surface = from.surface.clone();
+        c.surface.friction_scale = friction;
+        c.uneven = from.uneven.clone();
+        c
+    }
+
+    /// A change of the road parameters set while stepping, against `applied` (the road in
+    /// effect): Ok(false) when there is none, Ok(true) for a change that splices a new road
+    /// ahead of the vehicle at the next step. Refused, naming the variable and its value:
+    /// a change of a fixed `road.*` parameter; any change with `road.source = inputs` (the
+    /// road is the inputs) or `file` (the road is the file); a `road.surface.*` change on an
+    /// `iso8608` road and a `road.iso.*` change on a `surface` road (the parameter is not
+    /// part of the road: the change would do nothing); a new configuration that
+    /// [`RoadConfig::check`] refuses.
+    pub fn check_change(&self, applied: &RoadConfig) -> Result<bool, String> {
+        if self == applied {
+            return Ok(false);
+        }
+        if applied.with_tunables_of(self) != *self {
+            return Err("a fixed road.* parameter changed after initialization: only road.iso.class, road.iso.s0 \
+                 and the geometric road.surface.* parameters may change while stepping"
+                .into());
+        }
+        let diff = self.tuned_differences(applied);
+        let Some((name, value)) = diff.first() else { return Ok(false) };
+        let src = ROAD_SOURCE.item_name(self.source).unwrap_or("?");
+        let refuse = |why: &str| Err(format!("{name} = {value} cannot be changed while stepping: {why}"));
+        match self.source_kind() {
+            Some(Source::Iso8608) => {
+                if let Some((n, _)) = diff.iter().find(|(n, _)| n.starts_with("road.surface.")) {
+                    return Err(format!(
+                        "{n} cannot be changed while stepping with road.source = iso8608: the road does not use it \
+                         (only road.iso.class and road.iso.s0 change an iso8608 road)"
+                    ));
+                }
+            }
+            Some(Source::Surface) => {
+                if let Some((n, _)) = diff.iter().find(|(n, _)| n.starts_with("road.iso.")) {
+                    return Err(format!(
+                        "{n} cannot be changed while stepping with road.source = surface: the road does not use it \
+                         (road.surface.* change a surface road)"
+                    ));
+                }
+            }
+            Some(Source::Inputs) => {
+                return refuse("with road.source = inputs the road is the model's road inputs; feed the new road there")
+            }
+            Some(Source::File) => {
+                return refuse("with road.source = file the road is the file road.file, which is fixed")
+            }
+            None => return refuse(&format!("road.source = {src} is not an item of RoadSource")),
+        }
+        self.check().map_err(|e| format!("{name} = {value} (set while stepping): {e}"))?;
+        Ok(true)
     }
 }
 

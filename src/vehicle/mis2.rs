@@ -97,7 +97,7 @@ use std::sync::Arc;
 use crate::model::{
     Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
-use crate::road::source::{add_parameters, HasRoad, RoadConfig};
+use crate::road::source::{add_parameters, blend_weight, HasRoad, RoadChange, RoadConfig, CHANGE_BLEND, CHANGE_MARGIN};
 use crate::road::{envelope, Envelope, Profile, Track};
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::vehicle::tatra815::{G, INTEGRATOR};
@@ -538,6 +538,61 @@ impl RoadTable {
         self.received = Some((xp, z));
     }
 
+    /// A road change ahead of the wheel (docs/mis2.md, "Changing the road while stepping"):
+    /// the samples from x_s on become
+    ///
+    /// ```text
+    /// z_k ← z_k + w(u_k)·(z_new(x_k) − z_k),  u_k = (x_k − x_s)/L,  w(u) = (1 − cos πu)/2 (u < 1)
+    /// z_k ← z_new(x_k)                                                                 (u ≥ 1)
+    /// ```
+    ///
+    /// with x_s = `xs` rounded up to the grid (sample k_s = ⌈(x_s − x0)/Δx⌉ keeps w = 0, so the
+    /// polyline up to x_{k_s} is the old one, bit for bit) and L = `blend`: the samples of
+    /// [`crate::road::source::BuiltRoad::spliced`]. Only the spliced part is rebuilt: the
+    /// block maxima from k_s's block on, and the envelope entries from k_s − m on (m = ⌊R/Δx⌋,
+    /// an entry sees the samples within ±m), computed from the samples from k_s − 2m on and
+    /// equal to the entries of a table built over the whole grid. A change beyond the grid's
+    /// end changes nothing (the road there is the last sample, held).
+    fn splice(&mut self, z_new: impl Fn(f64) -> f64, xs: f64, blend: f64) -> Result<(), String> {
+        let (x0, dx) = (self.grid.prof.x0, self.grid.prof.dx);
+        let n = self.grid.prof.left.len();
+        let ks = ((xs - x0) / dx).ceil().max(0.0);
+        if !(ks < n as f64) {
+            return Ok(());
+        }
+        let ks = ks as usize;
+        let xs = x0 + ks as f64 * dx;
+        for k in ks..n {
+            let x = x0 + k as f64 * dx;
+            let u = (x - xs) / blend;
+            let zn = z_new(x);
+            let z = &mut self.grid.prof.left[k];
+            *z = if u >= 1.0 { zn } else { *z + blend_weight(u).0 * (zn - *z) };
+        }
+        self.grid.rebuild_blocks((ks / BLOCK).saturating_sub(1));
+        if let Some(env) = &mut self.env {
+            let r = env.radius;
+            let mut m = (r / dx).floor() as usize;
+            while m > 0 && (m as f64 * dx) * (m as f64 * dx) > r * r {
+                m -= 1;
+            }
+            let from = ks.saturating_sub(2 * m);
+            let sub = Grid::new(x0 + from as f64 * dx, dx, self.grid.prof.left[from..].to_vec());
+            let se = envelope(&sub.prof, Track::Left, r).map_err(|e| e.to_string())?;
+            for k in ks.saturating_sub(m)..n {
+                let j = k - from;
+                let off = (se.ry[j] / dx).round() as i64;
+                env.ye[k] = se.ye[j];
+                env.contact_x[k] = x0 + (k as i64 + off) as f64 * dx;
+                env.contact_y[k] = se.contact_y[j];
+                env.ry[k] = se.ry[j];
+                env.rx[k] = se.rx[j];
+                env.alpha[k] = se.alpha[j];
+            }
+        }
+        Ok(())
+    }
+
     /// Where the contact search starts for a wheel centre at x.
     fn guess(&self, x: f64, fallback: f64) -> f64 {
         match &self.env {
@@ -812,6 +867,13 @@ pub struct Mis2 {
     retune: bool,
     /// Where the contact search starts when the road has no envelope table.
     guess_x: f64,
+    /// The road changes made while stepping, in order ([`Mis2::apply_road_change`]).
+    road_changes: Vec<RoadChange>,
+    /// A tunable road parameter was set while stepping: applied at the start of the next step.
+    road_retune: bool,
+    /// The road parameters last accepted (at initialization or by a set while stepping): a
+    /// refused change restores them. Not part of the FMU state (it equals `cfg` there).
+    road_accepted: RoadConfig,
     d: Derived,
     road: Arc<RoadTable>,
     /// A road given in Rust ([`Mis2::set_profile`]): overrides `road.source`.
@@ -1126,6 +1188,47 @@ impl Mis2 {
         Ok(())
     }
 
+    /// The road changes made while stepping, in order (x_s as computed, before it is rounded
+    /// up to the grid, and the blend length).
+    pub fn road_changes(&self) -> &[RoadChange] {
+        &self.road_changes
+    }
+
+    /// Applies a road change set while stepping at the start of the step of length `h`
+    /// (docs/mis2.md, "Changing the road while stepping"): the road of the new parameters
+    /// replaces the old one on the wheel's grid from
+    ///
+    /// ```text
+    /// x_s = x + R + |ẋ|·h + margin
+    /// ```
+    ///
+    /// on (x + R the front of the wheel, the farthest point the contact search and the envelope
+    /// reach; |ẋ|·h the distance covered in the step; margin = [`CHANGE_MARGIN`]), joined over
+    /// L = [`CHANGE_BLEND`] ([`RoadTable::splice`], which rebuilds the envelope table over the
+    /// spliced part only).
+    fn apply_road_change(&mut self, h: f64) -> Result<(), String> {
+        self.road_retune = false;
+        let applied = self.road_changes.last().map_or(&self.d.cfg, |c| &c.cfg);
+        if self.custom.is_some() || !self.cfg.check_change(applied)? {
+            return Ok(());
+        }
+        let xs = self.y[X] + self.d.ph.r + self.y[VX].abs() * h + CHANGE_MARGIN;
+        let change = RoadChange { cfg: self.cfg.clone(), xs, blend: CHANGE_BLEND };
+        Self::splice_road(&mut self.road, &change, self.resource_dir.as_deref())?;
+        self.road_changes.push(change);
+        Ok(())
+    }
+
+    /// Applies one road change to the road table (also when an FMU state is restored).
+    fn splice_road(
+        road: &mut Arc<RoadTable>,
+        c: &RoadChange,
+        resource_dir: Option<&std::path::Path>,
+    ) -> Result<(), String> {
+        let new = c.cfg.build(resource_dir)?.ok_or("a road change to road.source = inputs")?;
+        Arc::make_mut(road).splice(|x| new.z(Track::Left, x), c.xs, c.blend)
+    }
+
     /// Static equilibrium at x (module documentation, "Start").
     fn equilibrium(&self, ph: &Phys, road: &RoadTable, x: f64) -> Result<[f64; NS], String> {
         let weight = (ph.m0 + ph.mk) * G;
@@ -1224,6 +1327,8 @@ impl Mis2 {
         self.tyre_file = r.str()?;
         let built_file = r.str()?;
         self.declutched = r.bool()?;
+        let changes = RoadChange::load_all(r)?;
+        self.road_retune = r.bool()?;
         if r.remaining() != 0 {
             return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
         }
@@ -1234,10 +1339,19 @@ impl Mis2 {
         // parameters they were built from: rebuilding gives the same bits.
         let mut b = self.clone();
         b.p = built_p;
-        let (road, scale) = match road {
+        let (mut road, scale) = match road {
             Some(t) => (Arc::new(t), 1.0),
             None => b.build_road(&built_cfg).map_err(|e| format!("serialized state: cannot rebuild the road: {e}"))?,
         };
+        // The changes made while stepping, replayed in order: the same samples, bit for bit.
+        if self.custom.is_none() {
+            for c in &changes {
+                Self::splice_road(&mut road, c, self.resource_dir.as_deref())
+                    .map_err(|e| format!("serialized state: cannot rebuild a road change: {e}"))?;
+            }
+        }
+        self.road_changes = changes;
+        self.road_accepted = self.cfg.clone();
         let mut ph = Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi));
         ph.mu *= scale;
         ph.declutched = self.declutched;
@@ -1271,6 +1385,10 @@ impl HasRoad for Mis2 {
     fn road_changed(&mut self) {
         self.dirty = true;
     }
+    const TUNABLE_ROAD: bool = true;
+    fn road_tuned(&mut self) {
+        self.road_retune = true;
+    }
 }
 
 impl Model for Mis2 {
@@ -1296,6 +1414,9 @@ impl Model for Mis2 {
             dirty: false,
             retune: false,
             guess_x: 0.0,
+            road_changes: Vec::new(),
+            road_retune: false,
+            road_accepted: RoadConfig::default(),
             d: Derived {
                 p,
                 pi,
@@ -1571,8 +1692,23 @@ impl Model for Mis2 {
     }
 
     /// A gear, ratio, friction or rolling-resistance change while stepping: checked now,
-    /// applied at the next step ([`Mis2::apply_tunables`]).
+    /// applied at the next step ([`Mis2::apply_tunables`]). A road parameter: checked now
+    /// against the road in use ([`RoadConfig::check_change`], then the model's own rules; a
+    /// refused one is restored to its last accepted value), applied at the next step ahead of
+    /// the wheel ([`Mis2::apply_road_change`]).
     fn tunable_changed(&mut self) -> Result<(), String> {
+        if self.cfg != self.road_accepted {
+            let ok = if self.custom.is_some() {
+                Err("road.* cannot change while stepping: the road is the one given in Rust (set_profile)".to_string())
+            } else {
+                self.cfg.check_change(&self.road_accepted).and_then(|_| self.check())
+            };
+            if let Err(e) = ok {
+                self.cfg = self.road_accepted.clone();
+                return Err(e);
+            }
+            self.road_accepted = self.cfg.clone();
+        }
         self.check()
     }
 
@@ -1606,6 +1742,9 @@ impl Model for Mis2 {
         };
         let y = self.equilibrium(&ph, &road, self.p[X0])?;
         self.retune = false;
+        self.road_changes.clear();
+        self.road_retune = false;
+        self.road_accepted = self.cfg.clone();
         self.road = road;
         self.y = y;
         self.time = start_time;
@@ -1626,6 +1765,9 @@ impl Model for Mis2 {
         }
         if self.retune {
             self.apply_tunables()?;
+        }
+        if self.road_retune {
+            self.apply_road_change(h)?;
         }
         if !self.road_z.is_finite() {
             return Err(format!("road.z = {} m is not finite", self.road_z));
@@ -1735,6 +1877,8 @@ impl Model for Mis2 {
         w.str(&self.tyre_file);
         w.str(&self.d.tyre_file);
         w.bool(self.declutched);
+        RoadChange::save_all(&self.road_changes, w);
+        w.bool(self.road_retune);
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {

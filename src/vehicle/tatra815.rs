@@ -78,7 +78,7 @@ use std::sync::Arc;
 use crate::model::{
     Context, DefaultExperiment, EnumType, Model, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
-use crate::road::source::{self, BuiltRoad, HasRoad, RoadConfig};
+use crate::road::source::{self, BuiltRoad, HasRoad, RoadChange, RoadConfig, CHANGE_BLEND, CHANGE_MARGIN};
 use crate::road::Track;
 use crate::solver::{rk4_step_with, Rhs, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 
@@ -575,9 +575,17 @@ pub struct Tatra815 {
     integrator: i32,
     /// The FMU's resources folder (relative `road.file` paths).
     resource_dir: Option<PathBuf>,
-    /// The road built at initialization (None for `road.source = inputs`)
-    /// and the configuration it was built from (rebuilt only when that changes).
+    /// The road in use (None for `road.source = inputs`) and the configuration it was built
+    /// from at initialization (rebuilt only when that changes); with [`Tatra815::road_changes`]
+    /// applied.
     built: Option<(RoadConfig, Arc<BuiltRoad>)>,
+    /// The road changes made while stepping, in order ([`Tatra815::apply_road_change`]).
+    road_changes: Vec<RoadChange>,
+    /// A tunable road parameter was set while stepping: applied at the start of the next step.
+    road_retune: bool,
+    /// The road parameters last accepted (at initialization, or by a set while stepping): a
+    /// refused change restores them. Not part of the FMU state (it equals `road_cfg` there).
+    road_accepted: RoadConfig,
     // --- inputs and outputs exchanged every step: `io[ROAD + j]` the road
     // height under tyre j, `io[FORCE + j]` its compressive load, `io[RATE + j]`
     // the road's vertical velocity under tyre j (the model's slot array, see
@@ -803,6 +811,60 @@ impl Tatra815 {
         Ok(())
     }
 
+    /// The road parameters of the road in effect (the last change's, else initialization's).
+    fn applied_road(&self) -> Option<&RoadConfig> {
+        self.road_changes.last().map(|c| &c.cfg).or(self.built.as_ref().map(|(c, _)| c))
+    }
+
+    /// The road changes made while stepping, in order (x_s and blend length of each).
+    pub fn road_changes(&self) -> &[RoadChange] {
+        &self.road_changes
+    }
+
+    /// Applies a road change set while stepping, at the start of the step of length `h`
+    /// (docs/tatra815.md, "Changing the road while stepping"): the road of the new parameters
+    /// replaces the old one from
+    ///
+    /// ```text
+    /// x_s = max_j x_j + l_c/2 + v·h + margin
+    /// ```
+    ///
+    /// on (x_j the tyre positions now, the front axle's the largest; l_c the contact-length
+    /// filter `road.iso.contactLength` of an iso8608 road, 0 for point contact; v·h the
+    /// distance the lorry covers in this step; margin = [`CHANGE_MARGIN`]), joined over
+    /// L = [`CHANGE_BLEND`] by [`BuiltRoad::spliced`]'s raised cosine. No tyre reaches x_s in
+    /// this step, so none sees its road change under it: every tyre meets the new road
+    /// through the join, the rear ones later by their offset. The change lives in the road
+    /// table ([`BuiltRoad`]), so the per-stage lookup is the same code with or without one.
+    fn apply_road_change(&mut self, h: f64) -> Result<(), String> {
+        self.road_retune = false;
+        let Some(applied) = self.applied_road() else {
+            // road.source = inputs: a change was refused where it was set.
+            return Ok(());
+        };
+        if !self.road_cfg.check_change(applied)? {
+            return Ok(());
+        }
+        let Some((base_cfg, old)) = self.built.take() else { return Ok(()) };
+        let reach = if self.road_cfg.source == 2 { 0.5 * self.road_cfg.iso.contact_length } else { 0.0 };
+        let front = self.tyre_positions().iter().fold(f64::NEG_INFINITY, |a, &x| a.max(x));
+        let xs = front + reach + self.speed * h + CHANGE_MARGIN;
+        let new = match self.road_cfg.build(self.resource_dir.as_deref()) {
+            Ok(Some(r)) => r,
+            Ok(None) => {
+                self.built = Some((base_cfg, old));
+                return Err("a road change to road.source = inputs".into());
+            }
+            Err(e) => {
+                self.built = Some((base_cfg, old));
+                return Err(e);
+            }
+        };
+        self.built = Some((base_cfg, Arc::new(BuiltRoad::spliced(old, new, xs, CHANGE_BLEND))));
+        self.road_changes.push(RoadChange { cfg: self.road_cfg.clone(), xs, blend: CHANGE_BLEND });
+        Ok(())
+    }
+
     /// Undamped modal analysis of (K, M) (docs/tatra815.md, "Modal analysis").
     ///
     /// Method: M is diagonal, so its Cholesky factor is M^½; the symmetric
@@ -926,26 +988,32 @@ impl Tatra815 {
         r.f64s_into(self.force_mut())?;
         r.bools_into(&mut self.lift)?;
         r.f64s_into(&mut self.acc)?;
+        let changes = RoadChange::load_all(r)?;
+        self.road_retune = r.bool()?;
         if r.remaining() != 0 {
             return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
         }
         // Derived data are a deterministic function of the parameters they
         // were built from: rebuilding gives bit-identical matrices.
         self.d = Derived::new(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
-        // The road is a deterministic function of its configuration: keep
-        // the one built already when it matches, else build it again.
-        if self.built.as_ref().map(|(c, _)| c) != built_cfg.as_ref() {
+        // The road is a deterministic function of its configuration at initialization and of
+        // the changes since: keep the one in use when both match, else build it again.
+        if self.built.as_ref().map(|(c, _)| c) != built_cfg.as_ref() || self.road_changes != changes {
             self.built = match built_cfg {
                 Some(c) => {
-                    let road = c
+                    let fail = |e: String| format!("serialized state: cannot rebuild its road: {e}");
+                    let base = c
                         .build(self.resource_dir.as_deref())
-                        .map_err(|e| format!("serialized state: cannot rebuild its road: {e}"))?
+                        .map_err(fail)?
                         .ok_or("serialized state: a built road with road.source = inputs")?;
+                    let road = RoadChange::replay(&base, &changes, self.resource_dir.as_deref()).map_err(fail)?;
                     Some((c, road))
                 }
                 None => None,
             };
         }
+        self.road_changes = changes;
+        self.road_accepted = self.road_cfg.clone();
         Ok(())
     }
 
@@ -989,6 +1057,10 @@ impl HasRoad for Tatra815 {
     fn road_changed(&mut self) {
         self.mark();
     }
+    const TUNABLE_ROAD: bool = true;
+    fn road_tuned(&mut self) {
+        self.road_retune = true;
+    }
 }
 
 impl Model for Tatra815 {
@@ -1010,6 +1082,9 @@ impl Model for Tatra815 {
             integrator: 1,
             resource_dir: ctx.resource_dir.clone(),
             built: None,
+            road_changes: Vec::new(),
+            road_retune: false,
+            road_accepted: RoadConfig::default(),
             io: [0.0; 18],
             speed: 10.0,
             time: 0.0,
@@ -1247,7 +1322,17 @@ impl Model for Tatra815 {
 
     /// A mass, stiffness or damper set while stepping: checked now (the static equilibrium
     /// must exist and load every tyre), applied at the next step ([`Tatra815::rebuild_derived`]).
+    /// A road parameter: checked now against the road in use ([`RoadConfig::check_change`]; a
+    /// refused one is restored to its last accepted value), applied at the next step ahead of
+    /// the lorry ([`Tatra815::apply_road_change`]).
     fn tunable_changed(&mut self) -> Result<(), String> {
+        if self.road_cfg != self.road_accepted {
+            if let Err(e) = self.road_cfg.check_change(&self.road_accepted) {
+                self.road_cfg = self.road_accepted.clone();
+                return Err(e);
+            }
+            self.road_accepted = self.road_cfg.clone();
+        }
         Derived::new(&self.p).map(|_| ())
     }
 
@@ -1265,9 +1350,12 @@ impl Model for Tatra815 {
         self.check_settings()?;
         self.road_cfg.check()?;
         let d = Derived::new(&self.p)?;
-        if self.built.as_ref().map(|(c, _)| c) != Some(&self.road_cfg) {
+        if self.built.as_ref().map(|(c, _)| c) != Some(&self.road_cfg) || !self.road_changes.is_empty() {
             self.built = self.road_cfg.build(self.resource_dir.as_deref())?.map(|r| (self.road_cfg.clone(), r));
         }
+        self.road_changes.clear();
+        self.road_retune = false;
+        self.road_accepted = self.road_cfg.clone();
         self.d = d;
         self.dirty = false;
         self.retune = false;
@@ -1297,6 +1385,9 @@ impl Model for Tatra815 {
         }
         if self.retune {
             self.rebuild_derived()?;
+        }
+        if self.road_retune {
+            self.apply_road_change(h)?;
         }
         let need = (h / self.step - 1e-9).ceil().max(1.0);
         if need.is_nan() || need >= 1e15 {
@@ -1394,6 +1485,8 @@ impl Model for Tatra815 {
         w.f64s(&self.io[FORCE..FORCE + 6]);
         w.bools(&self.lift);
         w.f64s(&self.acc);
+        RoadChange::save_all(&self.road_changes, w);
+        w.bool(self.road_retune);
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {

@@ -32,6 +32,13 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
       FMU2Slave: N communication steps of 1 ms, each setReal of the six road
       heights, doStep, getReal of ten outputs (six Fz, body.z, body.pitch,
       body.roll, body.az), timed with time.perf_counter: ns per step
+  tune FMU OUT.csv STOP STEP [--start NAME=VALUE ...] [--change T NAME=VALUE ...]
+                             [--record NAME,NAME]
+      FMU2Slave loop (simulate_fmu cannot set a parameter mid-run): the start
+      values set after instantiation, then at each communication point t the
+      changes due at t (|T - t| < STEP/2) set in Step mode before fmi2DoStep
+      from t = k*STEP to (k+1)*STEP (simulate_fmu's grid); the recorded variables (Real) written at t = 0 and after every
+      step as `simulate` does
 """
 
 import json
@@ -244,6 +251,67 @@ def cmd_steploop(fmu, n):
     print(json.dumps({'steps': n, 'ns_per_step': (t1 - t0) * 1e9 / n, 'checksum': acc}))
 
 
+def cmd_tune(fmu, out, stop, step, args):
+    from fmpy import read_model_description, extract
+    from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(fmu)
+    var = {v.name: v for v in md.modelVariables}
+    starts, changes, record = [], [], []
+    i = 0
+    while i < len(args):
+        if args[i] == '--start':
+            n, v = args[i + 1].split('=', 1)
+            starts.append((n, parse_value(v)))
+            i += 2
+        elif args[i] == '--change':
+            n, v = args[i + 2].split('=', 1)
+            changes.append((float(args[i + 1]), n, parse_value(v)))
+            i += 3
+        elif args[i] == '--record':
+            record = args[i + 1].split(',')
+            i += 2
+        else:
+            raise SystemExit(f'tune: unknown argument {args[i]}')
+
+    def put(s, name, value):
+        v = var[name]
+        if v.type == 'Real':
+            s.setReal([v.valueReference], [float(value)])
+        elif v.type in ('Integer', 'Enumeration'):
+            s.setInteger([v.valueReference], [int(value)])
+        elif v.type == 'Boolean':
+            s.setBoolean([v.valueReference], [bool(value)])
+        else:
+            s.setString([v.valueReference], [str(value)])
+
+    d = extract(fmu)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
+                  instanceName='tune')
+    s.instantiate()
+    for n, v in starts:
+        put(s, n, v)
+    s.setupExperiment(startTime=0.0, stopTime=stop)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    vrs = [var[n].valueReference for n in record]
+    rows = [[0.0] + list(s.getReal(vrs))]
+    n = int(round(stop / step))
+    for k in range(n):
+        t = k * step
+        for (tc, name, value) in changes:
+            if abs(tc - t) < 0.5 * step:
+                put(s, name, value)
+        # as simulate_fmu (and the bundled master): to the next grid point (k+1)*STEP
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=(k + 1) * step - t)
+        rows.append([(k + 1) * step] + list(s.getReal(vrs)))
+    s.terminate()
+    s.freeInstance()
+    with open(out, 'w') as f:
+        f.write(','.join(['time'] + record) + '\n')
+        f.write('\n'.join(','.join(repr(float(x)) for x in r) for r in rows))
+    print(json.dumps({'rows': len(rows)}))
+
+
 def main(argv):
     if len(argv) < 2:
         raise SystemExit(__doc__)
@@ -264,6 +332,8 @@ def main(argv):
         cmd_container(argv[2], argv[3], argv[4])
     elif cmd == 'steploop':
         cmd_steploop(argv[2], int(argv[3]))
+    elif cmd == 'tune':
+        cmd_tune(argv[2], argv[3], float(argv[4]), float(argv[5]), argv[6:])
     else:
         raise SystemExit(f'unknown command {cmd}\n{__doc__}')
 
