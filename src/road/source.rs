@@ -1378,6 +1378,83 @@ mod tests {
         assert_eq!(RoadConfig::default().build(None).unwrap().map(|_| ()), None);
     }
 
+    /// A splice of class C into class E: the old road behind x_s bit for bit, the new one
+    /// from x_s + L, continuous height and slope across both ends of the join (the slope is the
+    /// derivative of the height: central differences), while a join of 1 µm jumps by the
+    /// roads' difference (the case the raised cosine avoids).
+    #[test]
+    fn a_splice_joins_the_old_and_the_new_road_continuously() {
+        let mut c = RoadConfig { source: 2, ..Default::default() };
+        let old = c.build(None).unwrap().unwrap();
+        c.iso.class = 5;
+        let new = c.build(None).unwrap().unwrap();
+        let (xs, l) = (30.004, CHANGE_BLEND);
+        let r = BuiltRoad::spliced(old.clone(), new.clone(), xs, l);
+        for k in 0..2990 {
+            let x = k as f64 * 0.01001;
+            assert!(x < xs);
+            for t in [Track::Left, Track::Right] {
+                assert_eq!(r.z_slope(t, x), old.z_slope(t, x), "behind x_s at {x}");
+                let y = xs + l + x;
+                assert_eq!(r.z_slope(t, y), new.z_slope(t, y), "beyond the join at {y}");
+            }
+        }
+        let eps = 1e-7;
+        for x in [xs, xs + l] {
+            let jump = (r.z(Track::Left, x + eps) - r.z(Track::Left, x - eps)).abs();
+            assert!(jump < 1e-6, "height continuous at {x}: {jump} m");
+        }
+        // Inside the join the slope is the derivative of the height (away from the samples).
+        for k in 1..20 {
+            let x = xs + 0.1 * k as f64 + 0.0031;
+            let h = 1e-6;
+            let fd = (r.z(Track::Right, x + h) - r.z(Track::Right, x - h)) / (2.0 * h);
+            let s = r.slope(Track::Right, x);
+            assert!((fd - s).abs() < 1e-6 * s.abs().max(1e-3), "slope at {x}: {s} vs {fd}");
+        }
+        let (zo, zn) = (old.z(Track::Left, xs + 0.5), new.z(Track::Left, xs + 0.5));
+        assert!((zn - zo).abs() > 1e-3, "the roads differ there");
+        let sharp = BuiltRoad::spliced(old, new, xs + 0.5, 1e-6);
+        let jump = (sharp.z(Track::Left, xs + 0.5 + 2e-6) - sharp.z(Track::Left, xs + 0.5 - 1e-9)).abs();
+        assert!(jump > 0.9 * (zn - zo).abs(), "a 1 µm join jumps: {jump} m");
+    }
+
+    #[test]
+    fn check_change_names_what_may_not_change() {
+        let iso = RoadConfig { source: 2, ..Default::default() };
+        let mut c = iso.clone();
+        assert!(!c.check_change(&iso).unwrap());
+        c.iso.class = 5;
+        assert!(c.check_change(&iso).unwrap());
+        c.surface.height = 0.05;
+        let e = c.check_change(&iso).unwrap_err();
+        assert!(e.contains("road.surface.height") && e.contains("iso8608"), "{e}");
+        let mut c = iso.clone();
+        c.iso.seed = 3;
+        assert!(c.check_change(&iso).unwrap_err().contains("fixed"));
+        let inputs = RoadConfig::default();
+        let mut c = inputs.clone();
+        c.iso.s0 = 1e-5;
+        let e = c.check_change(&inputs).unwrap_err();
+        assert!(e.contains("road.iso.s0 = 0.00001") && e.contains("inputs"), "{e}");
+        let surf = RoadConfig { source: 3, ..Default::default() };
+        let mut c = surf.clone();
+        c.surface.kind = 5;
+        c.surface.bevel = 0.4;
+        let e = c.check_change(&surf).unwrap_err();
+        assert!(e.contains("road.surface.bevel"), "{e}");
+        c.surface.bevel = 0.1;
+        assert!(c.check_change(&surf).unwrap());
+        let mut c = surf.clone();
+        c.iso.class = 4;
+        assert!(c.check_change(&surf).unwrap_err().contains("road.iso.class = 4 (D)"));
+        // The change list round-trips.
+        let list = vec![RoadChange { cfg: surf.clone(), xs: 12.5, blend: CHANGE_BLEND }];
+        let mut w = StateWriter::default();
+        RoadChange::save_all(&list, &mut w);
+        assert_eq!(RoadChange::load_all(&mut StateReader::new(&w.buf)).unwrap(), list);
+    }
+
     #[test]
     fn save_load_round_trip() {
         let mut c = RoadConfig { source: 3, ..Default::default() };

@@ -83,6 +83,10 @@
 //! `road.grid.dx`, over `road.grid.length` from 0.5 m + R behind the start;
 //! heights beyond are held), with its envelope table. The planar model uses
 //! the left track (`Track::Left`).
+//! The class and the surface are tunable: a change set while stepping
+//! splices the new road into the grid ahead of the wheel, from x_s = x + R +
+//! |ẋ|·h + margin on, and rebuilds the envelope over the spliced part only
+//! ([`Mis2::apply_road_change`], [`RoadTable::splice`]).
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
 //! docs/architecture.md, "Numerics") with internal step `solver.step`; n = ⌈h/solver.step⌉

@@ -57,6 +57,10 @@
 //! sub-step from t_i, x_j(τ) = X(t_i) + v·(τ − t_i) − offset_j, and the road
 //! moves under the tyre with U̇_j = v·∂z/∂x(x_j), which enters the tyre
 //! damper through ė = Aᵀṙ − U̇.
+//! The class and the surface are tunable: a change set while stepping
+//! replaces the road ahead of the lorry from x_s = X + l_c/2 + v·h + margin
+//! on, with a raised-cosine join, inside the road table
+//! ([`Tatra815::apply_road_change`], [`BuiltRoad::spliced`]).
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
 //! docs/architecture.md, "Numerics") with internal step `solver.step`, landing exactly on the
