@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{b74ba82f-9bfb-e4b3-6bc9-ead3ac618b8e}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{ff86bded-ef61-f0c0-be0d-d5c216b73fe1}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -283,7 +283,7 @@
       <Enumeration declaredType="RoadSource" start="1"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="road.iso.class" valueReference="30" description="ISO 8608 road class (source iso8608)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.iso.class" valueReference="30" description="ISO 8608 road class (source iso8608)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="RoadClass" start="3"/>
     </ScalarVariable>
     <!-- index 32 -->
@@ -291,7 +291,7 @@
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="road.iso.s0" valueReference="32" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.iso.s0" valueReference="32" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 34 -->
@@ -327,43 +327,43 @@
       <Real unit="rad/m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="road.surface.type" valueReference="41" description="Deterministic surface type (source surface)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.type" valueReference="41" description="Deterministic surface type (source surface)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="SurfaceType" start="2"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="road.surface.height" valueReference="42" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.height" valueReference="42" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.02"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="road.surface.length" valueReference="43" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.length" valueReference="43" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="road.surface.start" valueReference="44" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.start" valueReference="44" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="10.0"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="road.surface.offset" valueReference="45" description="Height offset of the surface" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.offset" valueReference="45" description="Height offset of the surface" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="road.surface.slope" valueReference="46" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.slope" valueReference="46" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.1" min="0.0001"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="road.surface.bevel" valueReference="47" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.bevel" valueReference="47" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="road.surface.wavelength" valueReference="48" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.wavelength" valueReference="48" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="2.0" min="0.001"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="49" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="49" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="road.surface.waves" valueReference="50" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.waves" valueReference="50" description="Number of sine waves (0 = endless)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
@@ -371,7 +371,7 @@
       <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="road.surface.tracks" valueReference="52" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.tracks" valueReference="52" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="SurfaceTracks" start="1"/>
     </ScalarVariable>
     <!-- index 54 -->
@@ -387,27 +387,27 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="road.surface.unevenness" valueReference="56" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.unevenness" valueReference="56" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="road.surface.defectDepth" valueReference="57" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.defectDepth" valueReference="57" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="road.surface.correlation" valueReference="58" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.correlation" valueReference="58" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="road.surface.unevenLength" valueReference="59" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.unevenLength" valueReference="59" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="road.surface.seed" valueReference="60" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.seed" valueReference="60" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="road.surface.unevenBase" valueReference="61" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.unevenBase" valueReference="61" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 63 -->
