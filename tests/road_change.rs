@@ -187,21 +187,21 @@ fn tatra815_class_change_ahead_of_the_lorry() {
     assert_eq!(bits(&changed[..reach]), bits(&plain[..reach]), "nothing changes before the front tyre reaches x_s");
     assert_ne!(bits(&changed[reach..reach + 300]), bits(&plain[reach..reach + 300]), "the new road shows");
 
-    for j in 0..6 {
+    for (j, tyre) in TYRES.iter().enumerate() {
         let (f, x) = (1 + j, 7 + j);
         // Steps while tyre j crosses the join, with 0.5 m on either side.
         let at = |pos: f64| changed.iter().position(|r| r[x] >= pos).expect("tyre j crosses the join");
         let (a, b) = (at(xs - 0.5), at(xs + CHANGE_BLEND + 0.5));
         let join = max_jump(&changed, f, a..b);
         let bound = max_jump(&plain, f, 1..kc).max(max_jump(&e_only, f, 1..kend));
-        assert!(join <= bound, "tyre {}: one-step change {join} N at the join > {bound} N", TYRES[j]);
+        assert!(join <= bound, "tyre {}: one-step change {join} N at the join > {bound} N", tyre);
         // The statistics of class E after the join.
         let from =
             at(xs + CHANGE_BLEND + 3.0).max(changed.iter().position(|r| r[12] >= xs + CHANGE_BLEND + 3.0).unwrap());
         let (r_new, r_e) = (rms(&changed, f, from..kend), rms(&e_only, f, from..kend));
         let r_c = rms(&plain, f, from..kend);
-        assert!((r_new - r_e).abs() <= 0.03 * r_e, "tyre {}: RMS {r_new} N after the change vs {r_e} N on E", TYRES[j]);
-        assert!(r_e > 1.5 * r_c, "tyre {}: class E ({r_e} N) is rougher than C ({r_c} N)", TYRES[j]);
+        assert!((r_new - r_e).abs() <= 0.03 * r_e, "tyre {}: RMS {r_new} N after the change vs {r_e} N on E", tyre);
+        assert!(r_e > 1.5 * r_c, "tyre {}: class E ({r_e} N) is rougher than C ({r_c} N)", tyre);
     }
 
     // A state taken before the change restores the old road; one taken after, the splice.

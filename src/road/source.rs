@@ -1191,19 +1191,20 @@ impl RoadConfig {
     }
 
     /// `self` with the tunable parameters of `from` (and every other one of `self`).
+    /// `road.surface.frictionScale` is taken from `from` too: it is not part of the road's
+    /// geometry, and a model that makes it tunable applies it on its own (no splice).
     fn with_tunables_of(&self, from: &RoadConfig) -> RoadConfig {
         let mut c = self.clone();
         c.iso.class = from.iso.class;
         c.iso.s0 = from.iso.s0;
-        let friction = c.surface.friction_scale;
         c.surface = from.surface.clone();
-        c.surface.friction_scale = friction;
         c.uneven = from.uneven.clone();
         c
     }
 
     /// A change of the road parameters set while stepping, against `applied` (the road in
-    /// effect): Ok(false) when there is none, Ok(true) for a change that splices a new road
+    /// effect): Ok(false) when there is none (a `road.surface.frictionScale` change alone is
+    /// none: it is not geometry), Ok(true) for a change that splices a new road
     /// ahead of the vehicle at the next step. Refused, naming the variable and its value:
     /// a change of a fixed `road.*` parameter; any change with `road.source = inputs` (the
     /// road is the inputs) or `file` (the road is the file); a `road.surface.*` change on an
@@ -1447,7 +1448,8 @@ mod tests {
         assert!(c.check_change(&surf).unwrap());
         let mut c = surf.clone();
         c.iso.class = 4;
-        assert!(c.check_change(&surf).unwrap_err().contains("road.iso.class = 4 (D)"));
+        let e = c.check_change(&surf).unwrap_err();
+        assert!(e.contains("road.iso.class") && e.contains("road.source = surface"), "{e}");
         // The change list round-trips.
         let list = vec![RoadChange { cfg: surf.clone(), xs: 12.5, blend: CHANGE_BLEND }];
         let mut w = StateWriter::default();

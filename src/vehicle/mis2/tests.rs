@@ -462,3 +462,31 @@ fn a_gear_shift_maps_the_engine_side_and_keeps_the_wheel_and_the_energy_bookkeep
     m.set_parameter("wheel.radius", 0.45).unwrap();
     assert!(m.do_step(1.0 + tiny, 1e-3).is_err());
 }
+
+/// A splice of the wheel's grid rebuilds only the spliced part, and gives the same grid, block
+/// maxima and envelope table (bit for bit) as a table built over the whole spliced grid; the
+/// samples before x_s (rounded up to the grid) are the old ones.
+#[test]
+fn a_grid_splice_equals_a_table_built_over_the_spliced_grid() {
+    let (r, dx) = (0.5, 1e-3);
+    let old = |x: f64| 0.01 * (1.3 * x).sin();
+    let new = |x: f64| 0.03 * (2.1 * x).cos() + 0.005;
+    let mut t = RoadTable::sampled(old, -1.0, 30.0, dx, r).unwrap();
+    let before = t.clone();
+    let xs = 7.0004;
+    t.splice(new, xs, CHANGE_BLEND).unwrap();
+    let ks = ((xs + 1.0) / dx).ceil() as usize;
+    assert_eq!(t.grid.prof.left[..=ks], before.grid.prof.left[..=ks], "behind x_s the old samples");
+    assert_ne!(t.grid.prof.left[ks + 1], before.grid.prof.left[ks + 1]);
+    let whole = RoadTable::from_grid(Grid::new(-1.0, dx, t.grid.prof.left.clone()), r).unwrap();
+    assert_eq!(t.grid, whole.grid, "samples and block maxima");
+    assert_eq!(t.env, whole.env, "the envelope table");
+    let x = xs + CHANGE_BLEND + 1.0;
+    // (linear between 1 mm samples: |z''|·dx²/8 = 1.6e-8 m)
+    assert!((t.grid.height(x) - new(x)).abs() < 1e-7, "the new road after the join");
+    // The entries well behind x_s are the old table's.
+    let e0 = before.env.as_ref().unwrap();
+    let e1 = t.env.as_ref().unwrap();
+    let k = ks - 600;
+    assert_eq!((e1.ye[..k].to_vec(), e1.contact_x[..k].to_vec()), (e0.ye[..k].to_vec(), e0.contact_x[..k].to_vec()));
+}
