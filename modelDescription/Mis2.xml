@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{ff86bded-ef61-f0c0-be0d-d5c216b73fe1}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{9b68aaad-ebce-ee16-2510-58c622dd4803}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -263,381 +263,424 @@
       <Real unit="m" start="100.0" min="1.0" max="100000.0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="drive.gear" valueReference="25" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio" causality="parameter" variability="tunable" initial="exact">
-      <Enumeration declaredType="Gear" start="1"/>
+    <ScalarVariable name="drive.ratios[1]" valueReference="25" description="Overall ratio i of gear 1 of the table (gearbox x final drive), used while drive.gearCommand = 1" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="45.14" min="0.1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="tyre.law" valueReference="26" description="Longitudinal tyre law" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="TyreLaw" start="1"/>
+    <ScalarVariable name="drive.ratios[2]" valueReference="26" description="Overall ratio i of gear 2 of the table (gearbox x final drive), used while drive.gearCommand = 2" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="34.7" min="0.1"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="solver.integrator" valueReference="27" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Integrator" start="1"/>
+    <ScalarVariable name="drive.ratios[3]" valueReference="27" description="Overall ratio i of gear 3 of the table (gearbox x final drive), used while drive.gearCommand = 3" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="26.67" min="0.1"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="solver.maxSubSteps" valueReference="28" description="Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1000000" min="1" max="10000000"/>
+    <ScalarVariable name="drive.ratios[4]" valueReference="28" description="Overall ratio i of gear 4 of the table (gearbox x final drive), used while drive.gearCommand = 4" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="20.5" min="0.1"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="road.source" valueReference="29" description="Source of the road heights under the tyres" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="RoadSource" start="1"/>
+    <ScalarVariable name="drive.ratios[5]" valueReference="29" description="Overall ratio i of gear 5 of the table (gearbox x final drive), used while drive.gearCommand = 5" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="15.76" min="0.1"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="road.iso.class" valueReference="30" description="ISO 8608 road class (source iso8608)" causality="parameter" variability="tunable" initial="exact">
-      <Enumeration declaredType="RoadClass" start="3"/>
+    <ScalarVariable name="drive.ratios[6]" valueReference="30" description="Overall ratio i of gear 6 of the table (gearbox x final drive), used while drive.gearCommand = 6" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="12.11" min="0.1"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="road.iso.seed" valueReference="31" description="Seed of the ChaCha20 random phase stream" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="0" max="2147483647"/>
+    <ScalarVariable name="drive.ratios[7]" valueReference="31" description="Overall ratio i of gear 7 of the table (gearbox x final drive), used while drive.gearCommand = 7" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="9.31" min="0.1"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="road.iso.s0" valueReference="32" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
+    <ScalarVariable name="drive.ratios[8]" valueReference="32" description="Overall ratio i of gear 8 of the table (gearbox x final drive), used while drive.gearCommand = 8" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="7.16" min="0.1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="road.iso.waviness" valueReference="33" description="Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2.0" min="0.0" max="10.0"/>
+    <ScalarVariable name="drive.ratios[9]" valueReference="33" description="Overall ratio i of gear 9 of the table (gearbox x final drive), used while drive.gearCommand = 9" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="5.5" min="0.1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="road.iso.correlation" valueReference="34" description="Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="-1.0" max="1.0"/>
+    <ScalarVariable name="drive.ratios[10]" valueReference="34" description="Overall ratio i of gear 10 of the table (gearbox x final drive), used while drive.gearCommand = 10" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="4.23" min="0.1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="road.iso.length" valueReference="35" description="Profile length N*dx (the period of the periodic profile; &gt;= 1 m, N = length/dx &lt;= 1e8 samples)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="102.4" min="1.0"/>
+    <ScalarVariable name="drive.ratios[11]" valueReference="35" description="Overall ratio i of gear 11 of the table (gearbox x final drive), used while drive.gearCommand = 11" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="3.25" min="0.1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="road.iso.dx" valueReference="36" description="Sample spacing dx of the generated profile (&gt;= 0.1 mm: finer than any measured road; N = length/dx &lt;= 1e8)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.01" min="0.0001"/>
+    <ScalarVariable name="drive.ratios[12]" valueReference="36" description="Overall ratio i of gear 12 of the table (gearbox x final drive), used while drive.gearCommand = 12" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="2.5" min="0.1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="road.iso.nMin" valueReference="37" description="Lower band limit in cycle/m (0 = none)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" start="0.0" min="0.0"/>
+    <ScalarVariable name="drive.gear" valueReference="37" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio; used while drive.gearCommand = 0" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="Gear" start="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="road.iso.nMax" valueReference="38" description="Upper band limit in cycle/m (0 = none: the grid&apos;s limit)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1/m" start="0.0" min="0.0"/>
+    <ScalarVariable name="tyre.law" valueReference="38" description="Longitudinal tyre law" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="TyreLaw" start="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="road.iso.contactLength" valueReference="39" description="Tyre contact-length filter: moving average over this length (0 = point contact)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0" min="0.0"/>
+    <ScalarVariable name="solver.integrator" valueReference="39" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Integrator" start="1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="road.iso.coherenceWaveNumber" valueReference="40" description="Wave-number dependent coherence gamma = exp(-Omega/Omegac) of the tracks instead of R (0 = constant R)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="rad/m" start="0.0" min="0.0"/>
+    <ScalarVariable name="solver.maxSubSteps" valueReference="40" description="Maximum internal steps per communication step: a step that needs more is discarded (fmi2Discard at the last internal step reached); at most 1e7, which bounds the work of one fmi2DoStep" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1000000" min="1" max="10000000"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="road.surface.type" valueReference="41" description="Deterministic surface type (source surface)" causality="parameter" variability="tunable" initial="exact">
-      <Enumeration declaredType="SurfaceType" start="2"/>
+    <ScalarVariable name="road.source" valueReference="41" description="Source of the road heights under the tyres" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RoadSource" start="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="road.surface.height" valueReference="42" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.02"/>
+    <ScalarVariable name="road.iso.class" valueReference="42" description="ISO 8608 road class (source iso8608)" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="RoadClass" start="3"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="road.surface.length" valueReference="43" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.5" min="0.001"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="road.surface.start" valueReference="44" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="10.0"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="road.surface.offset" valueReference="45" description="Height offset of the surface" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="road.surface.slope" valueReference="46" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.1" min="0.0001"/>
-    </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="road.surface.bevel" valueReference="47" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="road.surface.wavelength" valueReference="48" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="2.0" min="0.001"/>
-    </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="49" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.5" min="0.001"/>
-    </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="road.surface.waves" valueReference="50" description="Number of sine waves (0 = endless)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 52 -->
-    <ScalarVariable name="road.surface.frictionScale" valueReference="51" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="road.surface.tracks" valueReference="52" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="tunable" initial="exact">
-      <Enumeration declaredType="SurfaceTracks" start="1"/>
-    </ScalarVariable>
-    <!-- index 54 -->
-    <ScalarVariable name="road.file" valueReference="53" description="Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
-    </ScalarVariable>
-    <!-- index 55 -->
-    <ScalarVariable name="road.file.vLeft" valueReference="54" description="OpenCRG: lateral position v of the left track (v &gt; 0 is left)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.98"/>
-    </ScalarVariable>
-    <!-- index 56 -->
-    <ScalarVariable name="road.file.vRight" valueReference="55" description="OpenCRG: lateral position v of the right track" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-0.98"/>
-    </ScalarVariable>
-    <!-- index 57 -->
-    <ScalarVariable name="road.surface.unevenness" valueReference="56" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="road.surface.defectDepth" valueReference="57" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.03" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 59 -->
-    <ScalarVariable name="road.surface.correlation" valueReference="58" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
-    </ScalarVariable>
-    <!-- index 60 -->
-    <ScalarVariable name="road.surface.unevenLength" valueReference="59" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="road.surface.seed" valueReference="60" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="road.iso.seed" valueReference="43" description="Seed of the ChaCha20 random phase stream" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
-    <!-- index 62 -->
-    <ScalarVariable name="road.surface.unevenBase" valueReference="61" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
-      <Enumeration declaredType="UnevenBase" start="1"/>
+    <!-- index 45 -->
+    <ScalarVariable name="road.iso.s0" valueReference="44" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <!-- index 63 -->
-    <ScalarVariable name="tyre.mf.mu0" valueReference="62" description="Magic Formula law: grip mu0 at zero speed (stribeck, stribeckSimplified, texture)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.7" min="0.01" max="3.0"/>
+    <!-- index 46 -->
+    <ScalarVariable name="road.iso.waviness" valueReference="45" description="Waviness w of S(Omega) = S(Omega0)*(Omega/Omega0)^-w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0" min="0.0" max="10.0"/>
     </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="tyre.mf.vs" valueReference="63" description="Magic Formula law: Stribeck speed V_s (stribeck, stribeckSimplified)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" start="22.22222222222222" min="0.01"/>
+    <!-- index 47 -->
+    <ScalarVariable name="road.iso.correlation" valueReference="46" description="Correlation R of the right track with the left: z_right = R*z_left + sqrt(1 - R^2)*z_indep" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="-1.0" max="1.0"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="tyre.mf.a" valueReference="64" description="Magic Formula law: exponent a (stribeck: of V/V_s; texture: of MPD in mm)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.01"/>
+    <!-- index 48 -->
+    <ScalarVariable name="road.iso.length" valueReference="47" description="Profile length N*dx (the period of the periodic profile; &gt;= 1 m, N = length/dx &lt;= 1e8 samples)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="102.4" min="1.0"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="tyre.mf.gamma" valueReference="65" description="Magic Formula law: linear coefficient gamma of the Stribeck law" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/m" displayUnit="h/km" start="0.0"/>
+    <!-- index 49 -->
+    <ScalarVariable name="road.iso.dx" valueReference="48" description="Sample spacing dx of the generated profile (&gt;= 0.1 mm: finer than any measured road; N = length/dx &lt;= 1e8)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.01" min="0.0001"/>
     </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="tyre.mf.mpd" valueReference="66" description="Magic Formula law: mean profile depth MPD of the road texture (texture)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.001" min="1e-5" max="0.01"/>
+    <!-- index 50 -->
+    <ScalarVariable name="road.iso.nMin" valueReference="49" description="Lower band limit in cycle/m (0 = none)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="tyre.mf.slip" valueReference="67" description="Magic Formula law: slip kappa of V_s = 117 MPD^a kappa^0.9 (texture)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.3" min="0.001" max="0.999"/>
+    <!-- index 51 -->
+    <ScalarVariable name="road.iso.nMax" valueReference="50" description="Upper band limit in cycle/m (0 = none: the grid&apos;s limit)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="tyre.mf.lowSpeedDampingRatio" valueReference="68" description="Magic Formula law: damping ratio zeta of the low-speed damping below VXLOW" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2.0" min="0.0"/>
+    <!-- index 52 -->
+    <ScalarVariable name="road.iso.contactLength" valueReference="51" description="Tyre contact-length filter: moving average over this length (0 = point contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="tyre.mf.frictionLaw" valueReference="69" description="Magic Formula law: grip law mu(V) of the road over the vehicle speed (sets the peak)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="FrictionLaw" start="1"/>
+    <!-- index 53 -->
+    <ScalarVariable name="road.iso.coherenceWaveNumber" valueReference="52" description="Wave-number dependent coherence gamma = exp(-Omega/Omegac) of the tracks instead of R (0 = constant R)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/m" start="0.0" min="0.0"/>
     </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="tyre.file" valueReference="70" description="Magic Formula law: tyre property file (.tir), relative to the FMU&apos;s resources folder or absolute; empty = the built-in truck tyre" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
+    <!-- index 54 -->
+    <ScalarVariable name="road.surface.type" valueReference="53" description="Deterministic surface type (source surface)" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="SurfaceType" start="2"/>
     </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="drive.engine.torque" valueReference="71" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <!-- index 55 -->
+    <ScalarVariable name="road.surface.height" valueReference="54" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.02"/>
     </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="brake.torque" valueReference="72" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0" min="0.0"/>
+    <!-- index 56 -->
+    <ScalarVariable name="road.surface.length" valueReference="55" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="road.z" valueReference="73" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+    <!-- index 57 -->
+    <ScalarVariable name="road.surface.start" valueReference="56" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="10.0"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="road.surface.offset" valueReference="57" description="Height offset of the surface" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="road.surface.slope" valueReference="58" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.1" min="0.0001"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="road.surface.bevel" valueReference="59" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="road.surface.wavelength" valueReference="60" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="2.0" min="0.001"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="61" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.5" min="0.001"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="road.surface.waves" valueReference="62" description="Number of sine waves (0 = endless)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="road.surface.frictionScale" valueReference="63" description="Friction scale factor mu_s of the surface" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="1.0" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="road.surface.tracks" valueReference="64" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="SurfaceTracks" start="1"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="road.file" valueReference="65" description="Road profile file (CSV x,z or x,z_left,z_right; or OpenCRG .crg), absolute or relative to the FMU&apos;s resources folder" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="road.file.vLeft" valueReference="66" description="OpenCRG: lateral position v of the left track (v &gt; 0 is left)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.98"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="road.file.vRight" valueReference="67" description="OpenCRG: lateral position v of the right track" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.98"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="road.surface.unevenness" valueReference="68" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="road.surface.defectDepth" valueReference="69" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="road.surface.correlation" valueReference="70" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="road.surface.unevenLength" valueReference="71" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="road.surface.seed" valueReference="72" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="road.surface.unevenBase" valueReference="73" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
+    </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="vehicle.x" valueReference="74" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.mf.mu0" valueReference="74" description="Magic Formula law: grip mu0 at zero speed (stribeck, stribeckSimplified, texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.7" min="0.01" max="3.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="vehicle.speed" valueReference="75" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="tyre.mf.vs" valueReference="75" description="Magic Formula law: Stribeck speed V_s (stribeck, stribeckSimplified)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" start="22.22222222222222" min="0.01"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="vehicle.ax" valueReference="76" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="tyre.mf.a" valueReference="76" description="Magic Formula law: exponent a (stribeck: of V/V_s; texture: of MPD in mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="body.y" valueReference="77" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.mf.gamma" valueReference="77" description="Magic Formula law: linear coefficient gamma of the Stribeck law" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" displayUnit="h/km" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="body.ay" valueReference="78" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="tyre.mf.mpd" valueReference="78" description="Magic Formula law: mean profile depth MPD of the road texture (texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.001" min="1e-5" max="0.01"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheel.y" valueReference="79" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.mf.slip" valueReference="79" description="Magic Formula law: slip kappa of V_s = 117 MPD^a kappa^0.9 (texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3" min="0.001" max="0.999"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheel.angle" valueReference="80" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.mf.lowSpeedDampingRatio" valueReference="80" description="Magic Formula law: damping ratio zeta of the low-speed damping below VXLOW" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="wheel.speed" valueReference="81" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="tyre.mf.frictionLaw" valueReference="81" description="Magic Formula law: grip law mu(V) of the road over the vehicle speed (sets the peak)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionLaw" start="1"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="drive.engine.angle" valueReference="82" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="tyre.file" valueReference="82" description="Magic Formula law: tyre property file (.tir), relative to the FMU&apos;s resources folder or absolute; empty = the built-in truck tyre" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="drive.engine.speed" valueReference="83" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="drive.engine.torque" valueReference="83" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="road.height" valueReference="84" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="brake.torque" valueReference="84" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="road.envelope" valueReference="85" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="road.z" valueReference="85" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="road.contactArm" valueReference="86" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="drive.gearCommand" valueReference="86" description="Gear command: 0 = the drive.gear parameter, n = gear n of the table drive.ratios[n] (1 to 12); a change shifts at the next step" causality="input" variability="discrete">
+      <Integer start="0" min="0" max="12"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="road.contactAngle" valueReference="87" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="vehicle.x" valueReference="87" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="road.previewX" valueReference="88" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="vehicle.speed" valueReference="88" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="tyre.contactX" valueReference="89" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="vehicle.ax" valueReference="89" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="tyre.contactY" valueReference="90" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.y" valueReference="90" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="tyre.Fx" valueReference="91" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="body.ay" valueReference="91" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="tyre.Fy" valueReference="92" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="tyre.FR" valueReference="93" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="tyre.FT" valueReference="94" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="tyre.contactMoment" valueReference="95" description="Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="tyre.deflection" valueReference="96" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.y" valueReference="92" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="wheel.angle" valueReference="93" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="wheel.speed" valueReference="94" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="drive.engine.angle" valueReference="95" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="drive.engine.speed" valueReference="96" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="tyre.tangentialDeflection" valueReference="97" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height" valueReference="97" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="tyre.slipVelocity" valueReference="98" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="road.envelope" valueReference="98" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="tyre.slip" valueReference="99" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="road.contactArm" valueReference="99" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="tyre.frictionInUse" valueReference="100" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s (the MF&apos;s peak |F_x|/F_z under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="road.contactAngle" valueReference="100" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="tyre.rollingRadius" valueReference="101" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF&apos;s R_e under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.previewX" valueReference="101" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="drive.halfAxle.torque" valueReference="102" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 104 -->
-    <ScalarVariable name="drive.clutch.torque" valueReference="103" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
-    </ScalarVariable>
-    <!-- index 105 -->
-    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="104" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 106 -->
-    <ScalarVariable name="energy.total" valueReference="105" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
-    </ScalarVariable>
-    <!-- index 107 -->
-    <ScalarVariable name="tyre.inContact" valueReference="106" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 108 -->
-    <ScalarVariable name="tyre.sliding" valueReference="107" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="tyre.gripInUse" valueReference="108" description="Engaged grip |F_T|/F_R (0 off the road)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="wheel.locked" valueReference="109" description="Wheel locked: omega*R_e &lt; 0.05*dx/dt while dx/dt &gt; 1 m/s (R_e: the MF&apos;s, or R - rho)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
-    </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="drive.ratioInUse" valueReference="110" description="Overall gear ratio i in use" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="drive.stiffness" valueReference="111" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="N.m/rad"/>
-    </ScalarVariable>
-    <!-- index 113 -->
-    <ScalarVariable name="drive.damping" valueReference="112" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="N.m.s/rad"/>
-    </ScalarVariable>
-    <!-- index 114 -->
-    <ScalarVariable name="suspension.freeLength" valueReference="113" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.contactX" valueReference="102" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="tyre.contactY" valueReference="103" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="tyre.Fx" valueReference="104" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="tyre.Fy" valueReference="105" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="tyre.FR" valueReference="106" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="tyre.FT" valueReference="107" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="tyre.contactMoment" valueReference="108" description="Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="tyre.deflection" valueReference="109" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="tyre.tangentialDeflection" valueReference="110" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="tyre.slipVelocity" valueReference="111" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="tyre.slip" valueReference="112" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="tyre.frictionInUse" valueReference="113" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s (the MF&apos;s peak |F_x|/F_z under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="tyre.staticLoad" valueReference="114" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="tyre.rollingRadius" valueReference="114" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF&apos;s R_e under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="drive.halfAxle.torque" valueReference="115" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="drive.clutch.torque" valueReference="116" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="117" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="energy.total" valueReference="118" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="drive.gearInUse" valueReference="119" description="Gear of the table drive.ratios in use (0: the ratio of the drive.gear parameter; drive.ratioInUse gives the ratio)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="tyre.inContact" valueReference="120" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="tyre.sliding" valueReference="121" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="tyre.gripInUse" valueReference="122" description="Engaged grip |F_T|/F_R (0 off the road)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="wheel.locked" valueReference="123" description="Wheel locked: omega*R_e &lt; 0.05*dx/dt while dx/dt &gt; 1 m/s (R_e: the MF&apos;s, or R - rho)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="drive.ratioInUse" valueReference="124" description="Overall gear ratio i in use" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="drive.stiffness" valueReference="125" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.m/rad"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="drive.damping" valueReference="126" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="suspension.freeLength" valueReference="127" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="tyre.staticLoad" valueReference="128" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
-      <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
-      <Unknown index="79" dependencies=""/>
-      <Unknown index="80" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
-      <Unknown index="84" dependencies=""/>
-      <Unknown index="85" dependencies=""/>
-      <Unknown index="86" dependencies=""/>
-      <Unknown index="87" dependencies=""/>
       <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
@@ -661,21 +704,22 @@
       <Unknown index="108" dependencies=""/>
       <Unknown index="109" dependencies=""/>
       <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
@@ -704,6 +748,20 @@
       <Unknown index="113"/>
       <Unknown index="114"/>
       <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
