@@ -99,6 +99,9 @@ fn tunables<M: Model>() -> Vec<Tunable> {
         .vars
         .iter()
         .filter(|v| v.causality == Causality::Parameter && v.variability == Variability::Tunable)
+        // The road's geometry (`road.iso.*`, `road.surface.*` but μ_s) changes ahead of the
+        // vehicle, not at once under it: `tests/road_change.rs` checks those.
+        .filter(|v| !v.name.starts_with("road.") || v.name == "road.surface.frictionScale")
         .map(|v| match v.kind {
             Kind::Real { start: Some(s), .. } => Tunable::Real(v.name.clone(), s),
             Kind::Enumeration { start: Some(s), .. } => Tunable::Enum(v.name.clone(), s),
