@@ -287,6 +287,7 @@ fn powertrain_system(dir: &std::path::Path, stop: f64) -> std::path::PathBuf {
         ],
         start: 0.0,
         stop,
+        step: None,
     };
     let path = dir.join("powertrain_fixed_gear.ssp");
     sys.write(&path).unwrap();

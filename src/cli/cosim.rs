@@ -13,9 +13,10 @@ use super::simulate::{unit_of, write_atomically};
 pub struct CosimArgs {
     /// The .ssp archive
     pub ssp: PathBuf,
-    /// Communication step [s] (required: an SSD has no step size)
+    /// Communication step [s] (default: the SSD's, the baseStepSize of its
+    /// com.opensimulationplatform annotation, as libcosim reads it)
     #[arg(long)]
-    pub step: f64,
+    pub step: Option<f64>,
     /// Stop time [s] (default: the SSD's DefaultExperiment)
     #[arg(long)]
     pub stop: Option<f64>,
@@ -49,6 +50,12 @@ pub fn run(a: &CosimArgs) -> Result<()> {
         other => bail!("unknown --algorithm {other:?}: give jacobi or gauss-seidel"),
     };
     let sys = open_ssp(ssp).with_context(|| format!("cannot open {}", ssp.display()))?;
+    let Some(step) = step.or(sys.ssd.step_size) else {
+        bail!(
+            "{} gives no step size (no osp:FixedStepAlgorithm baseStepSize in its DefaultExperiment): give --step SECONDS",
+            ssp.display()
+        );
+    };
     let opts = CosimOptions { step, stop, algorithm, rollback, record, ..Default::default() };
     let r = cosimulate(&sys, &opts).with_context(|| format!("co-simulation of {} failed", ssp.display()))?;
     match output {

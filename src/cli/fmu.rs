@@ -55,6 +55,10 @@ pub fn package_all_as(out: &Path, lib: Option<&Path>, xml_dir: Option<&Path>, in
             println!("wrote {}", p.display());
         }
     }
+    wheelroad::powertrain::systems::write_shipped(&lib, out)
+        .map_err(anyhow::Error::msg)?
+        .iter()
+        .for_each(|p| println!("wrote {} (SSP system)", p.display()));
     println!("library: {}", lib.display());
     Ok(())
 }

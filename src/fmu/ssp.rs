@@ -4,6 +4,24 @@
 //! Association 2019). The SSD is in the form the bundled master (`master::cosim`), fmpy 0.3.32's
 //! `simulate_ssp` and libcosim read: one flat `ssd:System`, typed connectors, parameter values
 //! inline as `ssv:ParameterSet` bindings, and a `DefaultExperiment`.
+//!
+//! SSP 1.0 has no attribute for the communication step. The step size is written where
+//! libcosim reads it, the Open Simulation Platform's annotation of the default experiment
+//! (OSP-IS, "Open Simulation Platform Interface Specification"; libcosim's `ssp_parser`):
+//!
+//! ```text
+//! <ssd:DefaultExperiment startTime="0" stopTime="50">
+//!   <ssd:Annotations>
+//!     <ssc:Annotation type="com.opensimulationplatform">
+//!       <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.001"/></osp:Algorithm>
+//!     </ssc:Annotation>
+//!   </ssd:Annotations>
+//! </ssd:DefaultExperiment>
+//! ```
+//!
+//! The bundled master reads the same annotation (`master::cosim::Ssd::step_size`, the default of
+//! `wheelroad cosim --step`). fmpy 0.3.32's `simulate_ssp` reads no step size (its default is
+//! 1 % of the stop time): pass `step_size` to it explicitly (docs/powertrain.md).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -67,7 +85,13 @@ pub struct System {
     pub connections: Vec<Connection>,
     pub start: f64,
     pub stop: f64,
+    /// The communication step [s] of the default experiment (the OSP annotation, module
+    /// documentation); None: no step is written.
+    pub step: Option<f64>,
 }
+
+/// The namespace of the Open Simulation Platform's SSD annotations.
+pub const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 
 fn esc(s: &str) -> String {
     s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
@@ -109,6 +133,14 @@ impl System {
         if !(self.start.is_finite() && self.stop.is_finite() && self.stop > self.start) {
             return Err(format!("stop time {} s must be after the start time {} s", self.stop, self.start));
         }
+        if let Some(h) = self.step {
+            if !(h.is_finite() && h > 0.0 && h <= self.stop - self.start) {
+                return Err(format!(
+                    "step size {h} s must be positive and at most the run's length {} s",
+                    self.stop - self.start
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -137,7 +169,7 @@ impl System {
     pub fn ssd(&self) -> Result<String, String> {
         self.check()?;
         let mut s = format!(
-            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssd:SystemStructureDescription version=\"1.0\" name=\"{n}\"\n    xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n    xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n    xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\">\n  <ssd:System name=\"{n}\">\n    <ssd:Elements>\n",
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<ssd:SystemStructureDescription version=\"1.0\" name=\"{n}\"\n    xmlns:ssc=\"http://ssp-standard.org/SSP1/SystemStructureCommon\"\n    xmlns:ssd=\"http://ssp-standard.org/SSP1/SystemStructureDescription\"\n    xmlns:ssv=\"http://ssp-standard.org/SSP1/SystemStructureParameterValues\"\n    xmlns:osp=\"{NS_OSP}\">\n  <ssd:System name=\"{n}\">\n    <ssd:Elements>\n",
             n = esc(&self.name)
         );
         for c in &self.components {
@@ -188,9 +220,16 @@ impl System {
             ));
         }
         s.push_str(&format!(
-            "    </ssd:Connections>\n  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\"/>\n</ssd:SystemStructureDescription>\n",
+            "    </ssd:Connections>\n  </ssd:System>\n  <ssd:DefaultExperiment startTime=\"{:?}\" stopTime=\"{:?}\"",
             self.start, self.stop
         ));
+        match self.step {
+            None => s.push_str("/>\n"),
+            Some(h) => s.push_str(&format!(
+                ">\n    <ssd:Annotations>\n      <ssc:Annotation type=\"com.opensimulationplatform\">\n        <osp:Algorithm><osp:FixedStepAlgorithm baseStepSize=\"{h:?}\"/></osp:Algorithm>\n      </ssc:Annotation>\n    </ssd:Annotations>\n  </ssd:DefaultExperiment>\n"
+            )),
+        }
+        s.push_str("</ssd:SystemStructureDescription>\n");
         Ok(s)
     }
 
@@ -250,6 +289,7 @@ mod tests {
             }],
             start: 0.0,
             stop: 2.5,
+            step: Some(1e-3),
         }
     }
 
@@ -264,6 +304,7 @@ mod tests {
         assert_eq!(ssd.components[1].connectors[0].kind, "input");
         assert_eq!(ssd.connections[0].end_connector, "drive.engine.torque");
         assert_eq!(ssd.stop_time, Some(2.5));
+        assert_eq!(ssd.step_size, Some(1e-3));
         assert_eq!(
             ssd.components[0].parameters[0],
             ("engine.torqueTable".to_string(), crate::master::Value::String("a&b.csv".into()))
@@ -282,5 +323,8 @@ mod tests {
         let mut s = sys();
         s.stop = 0.0;
         assert!(s.ssd().unwrap_err().contains("stop time"));
+        let mut s = sys();
+        s.step = Some(-1e-3);
+        assert!(s.ssd().unwrap_err().contains("step size -0.001 s"));
     }
 }

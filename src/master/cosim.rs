@@ -25,6 +25,9 @@ use super::simulate::{ColumnKind, SimResult};
 
 pub const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
 pub const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+pub const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+/// The Open Simulation Platform's annotations (the step size libcosim reads).
+pub const NS_OSP: &str = "http://opensimulationplatform.com/SSP/OSPAnnotations";
 
 /// How the components are coupled within a communication step.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -70,6 +73,10 @@ pub struct Ssd {
     pub connections: Vec<SsdConnection>,
     pub start_time: Option<f64>,
     pub stop_time: Option<f64>,
+    /// The communication step of the DefaultExperiment: SSP 1.0 has no attribute for it, so it is
+    /// read where libcosim reads it, `ssd:Annotations/ssc:Annotation[@type =
+    /// "com.opensimulationplatform"]/osp:Algorithm/osp:FixedStepAlgorithm/@baseStepSize`.
+    pub step_size: Option<f64>,
 }
 
 /// An element with its namespace resolved.
@@ -220,6 +227,20 @@ pub fn parse_ssd(text: &str, read: &dyn Fn(&str) -> Result<String, String>) -> R
     if let Some(de) = root.child(NS_SSD, "DefaultExperiment") {
         ssd.start_time = real_attr(de, "startTime")?;
         ssd.stop_time = real_attr(de, "stopTime")?;
+        let osp = de
+            .path(&[(NS_SSD, "Annotations"), (NS_SSC, "Annotation")])
+            .into_iter()
+            .filter(|a| a.attr("type") == Some("com.opensimulationplatform"))
+            .flat_map(|a| a.path(&[(NS_OSP, "Algorithm"), (NS_OSP, "FixedStepAlgorithm")]))
+            .next();
+        if let Some(f) = osp {
+            let h = real_attr(f, "baseStepSize")?
+                .ok_or_else(|| format!("line {}: osp:FixedStepAlgorithm has no baseStepSize", f.line))?;
+            if !(h.is_finite() && h > 0.0) {
+                return Err(format!("line {}: osp:FixedStepAlgorithm baseStepSize = {h} s must be positive", f.line));
+            }
+            ssd.step_size = Some(h);
+        }
     }
     let elements = system.child(NS_SSD, "Elements");
     if let Some(sub) = elements.and_then(|e| e.child(NS_SSD, "System")) {
@@ -341,7 +362,7 @@ pub fn open_ssp(path: impl AsRef<Path>) -> Result<SspSystem, MasterError> {
 /// Options of a coupled run.
 #[derive(Debug, Clone)]
 pub struct CosimOptions {
-    /// Communication step (required: an SSD has none).
+    /// Communication step [s] (`wheelroad cosim` takes the SSD's [`Ssd::step_size`] when no --step is given).
     pub step: f64,
     /// Default: the SSD's DefaultExperiment, else 0.
     pub start: Option<f64>,
@@ -355,6 +376,10 @@ pub struct CosimOptions {
     pub min_step_divisor: f64,
     /// `Component.variable` columns; empty: every connector of the SSD.
     pub record: Vec<String>,
+    /// fmpy's convention (`fmpy.ssp.simulation.simulate_ssp`): no connection is propagated in
+    /// initialization mode, every connected input gets 0 for the first step instead. Only to
+    /// reproduce fmpy's results (tests/powertrain_systems.rs); the default propagates the outputs.
+    pub connected_inputs_start_at_zero: bool,
 }
 
 impl Default for CosimOptions {
@@ -367,6 +392,7 @@ impl Default for CosimOptions {
             rollback: false,
             min_step_divisor: 1024.0,
             record: Vec::new(),
+            connected_inputs_start_at_zero: false,
         }
     }
 }
@@ -380,28 +406,55 @@ struct Link {
     ty: VarType,
 }
 
-fn transfer(insts: &[Instance], l: &Link) -> Result<(), MasterError> {
-    let (a, b) = (&insts[l.from], &insts[l.to]);
-    match l.ty {
+/// A value in transit along a link.
+enum Carried {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+    String(String),
+}
+
+/// The value of the link's output now.
+fn fetch(insts: &[Instance], l: &Link) -> Result<Carried, MasterError> {
+    let a = &insts[l.from];
+    Ok(match l.ty {
         VarType::Real => {
             let mut v = [0.0];
             a.get_real(&[l.from_vr], &mut v)?;
-            b.set_real(&[l.to_vr], &v)
+            Carried::Real(v[0])
         }
         VarType::Integer | VarType::Enumeration => {
             let mut v = [0];
             a.get_integer(&[l.from_vr], &mut v)?;
-            b.set_integer(&[l.to_vr], &v)
+            Carried::Integer(v[0])
         }
         VarType::Boolean => {
             let mut v = [false];
             a.get_boolean(&[l.from_vr], &mut v)?;
-            b.set_boolean(&[l.to_vr], &v)
+            Carried::Boolean(v[0])
         }
-        VarType::String => {
-            let v = a.get_string(&[l.from_vr])?;
-            b.set_string(&[l.to_vr], &[v[0].as_str()])
-        }
+        VarType::String => Carried::String(a.get_string(&[l.from_vr])?.swap_remove(0)),
+    })
+}
+
+/// Sets the link's input to `v`.
+fn deliver(insts: &[Instance], l: &Link, v: &Carried) -> Result<(), MasterError> {
+    let b = &insts[l.to];
+    match v {
+        Carried::Real(x) => b.set_real(&[l.to_vr], &[*x]),
+        Carried::Integer(i) => b.set_integer(&[l.to_vr], &[*i]),
+        Carried::Boolean(x) => b.set_boolean(&[l.to_vr], &[*x]),
+        Carried::String(t) => b.set_string(&[l.to_vr], &[t.as_str()]),
+    }
+}
+
+/// The zero of the link's type (fmpy's start value of every connector).
+fn zero(l: &Link) -> Carried {
+    match l.ty {
+        VarType::Real => Carried::Real(0.0),
+        VarType::Integer | VarType::Enumeration => Carried::Integer(0),
+        VarType::Boolean => Carried::Boolean(false),
+        VarType::String => Carried::String(String::new()),
     }
 }
 
@@ -424,13 +477,24 @@ enum MacroOutcome {
 impl<'a> Runner<'a> {
     fn push_outputs_of(&self, comp: usize) -> Result<(), MasterError> {
         for l in self.links.iter().filter(|l| l.from == comp) {
-            transfer(self.insts, l)?;
+            deliver(self.insts, l, &fetch(self.insts, l)?)?;
         }
         Ok(())
     }
+    /// Every output is read before any input is set, so an output with direct feedthrough
+    /// (Road.fmu's heights from the positions) passes on the value of the communication point,
+    /// as libcosim and fmpy pass it, not one already updated by this exchange.
     fn push_all(&self) -> Result<(), MasterError> {
+        let values = self.links.iter().map(|l| fetch(self.insts, l)).collect::<Result<Vec<_>, _>>()?;
+        for (l, v) in self.links.iter().zip(&values) {
+            deliver(self.insts, l, v)?;
+        }
+        Ok(())
+    }
+    /// fmpy's start: every connected input 0.
+    fn zero_all(&self) -> Result<(), MasterError> {
         for l in &self.links {
-            transfer(self.insts, l)?;
+            deliver(self.insts, l, &zero(l))?;
         }
         Ok(())
     }
@@ -689,9 +753,16 @@ pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, Master
         states: None,
         min_step: o.step / o.min_step_divisor,
     };
-    runner.push_all()?;
+    if !o.connected_inputs_start_at_zero {
+        runner.push_all()?;
+    }
     for inst in &insts {
         inst.exit_initialization_mode()?;
+    }
+    if o.connected_inputs_start_at_zero {
+        // fmpy initializes every FMU with its own start values and sets the connected inputs
+        // to 0 just before the first step.
+        runner.zero_all()?;
     }
     if o.rollback {
         runner.states = Some(insts.iter().map(|i| i.get_fmu_state()).collect::<Result<_, _>>()?);

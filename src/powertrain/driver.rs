@@ -2,7 +2,17 @@
 //! schedule on engine speed (docs/powertrain.md).
 //!
 //! Target speed v_t: `driver.targetSpeed`, or a schedule `driver.schedule` (CSV over time or over
-//! distance, linear between rows, held beyond the ends; [`super::curve`]).
+//! distance, linear between rows, held beyond the ends; [`super::curve`]), plus a step of
+//! `driver.step.height` Δv at `driver.step.time` t_s (the speed step of a step-response test,
+//! set by numbers alone, so that every master can bind it):
+//!
+//! ```text
+//! v_t(t) = max(v_base(t) + Δv·H(t − t_s), 0) from t_s on, v_base(t) before,   H(τ) = 1 for τ ≥ −1e-9 s
+//! ```
+//!
+//! (the 1 ns allowance: a master that adds up its steps, as fmpy does, reaches 30 s as
+//! 29.999999999996 s; it must see the step at the same communication point as one that
+//! multiplies.)
 //!
 //! Speed controller: a PI controller sampled at the communication points, its output split into
 //! throttle and brake (one pedal signal, as a driver model in a longitudinal vehicle simulation;
@@ -33,7 +43,7 @@ use std::sync::Arc;
 use super::curve::{read_csv, resolve, Curve};
 use super::engine::RPM;
 use crate::model::param as pd;
-use crate::model::Lower::Min;
+use crate::model::Lower::{Any, Min};
 use crate::model::{
     Context, DefaultExperiment, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
 };
@@ -46,7 +56,9 @@ const BRAKE_MAX: usize = 4;
 const UP: usize = 5;
 const DOWN: usize = 6;
 const DWELL: usize = 7;
-const NP: usize = 8;
+const STEP_TIME: usize = 8;
+const STEP_HEIGHT: usize = 9;
+const NP: usize = 10;
 
 const PARAMS: [RealParam; NP] = [
     RealParam {
@@ -93,6 +105,11 @@ const PARAMS: [RealParam; NP] = [
         )
     },
     pd("driver.shift.minInterval", "s", 1.0, Min(0.0), "Least time between two shifts"),
+    pd("driver.step.time", "s", 0.0, Any, "Time t_s of the target-speed step"),
+    RealParam {
+        display: Some("km/h"),
+        ..pd("driver.step.height", "m/s", 0.0, Any, "Target-speed step dv added from driver.step.time on (0: no step)")
+    },
 ];
 
 const GEARS: usize = 0;
@@ -196,7 +213,7 @@ impl Driver {
     }
 
     fn target(&self) -> f64 {
-        match &self.schedule {
+        let base = match &self.schedule {
             None => self.p[TARGET],
             Some(s) => {
                 let at = match s.axis {
@@ -205,6 +222,11 @@ impl Driver {
                 };
                 s.curve.eval::<1>(at)[0]
             }
+        };
+        if self.time >= self.p[STEP_TIME] - 1e-9 {
+            (base + self.p[STEP_HEIGHT]).max(0.0)
+        } else {
+            base
         }
     }
 
