@@ -11,7 +11,8 @@
 //! (`ssd:ParameterBindings/ssd:ParameterBinding/ssd:ParameterValues/ssv:ParameterSet`)
 //! or in an .ssv file of the archive (`source`). Unlike fmpy the bindings
 //! are applied (as start values, before initialization), connections are
-//! propagated once in initialization mode, and outputs of the step
+//! propagated in initialization mode (in connection order, the pass repeated
+//! once per component), and outputs of the step
 //! [t, t+h] are recorded at t+h, including a row at the start time.
 
 use std::collections::HashMap;
@@ -491,6 +492,18 @@ impl<'a> Runner<'a> {
         }
         Ok(())
     }
+    /// In initialization mode: every link in connection order, each output read after the inputs
+    /// set before it (a direct feedthrough, as Road.fmu's heights from the positions, passes the
+    /// position just set), the whole pass repeated once per component, so that any acyclic chain
+    /// of feedthroughs settles (libcosim iterates its initial exchange the same way).
+    fn propagate_initial_values(&self) -> Result<(), MasterError> {
+        for _ in 0..self.insts.len() {
+            for l in &self.links {
+                deliver(self.insts, l, &fetch(self.insts, l)?)?;
+            }
+        }
+        Ok(())
+    }
     /// fmpy's start: every connected input 0.
     fn zero_all(&self) -> Result<(), MasterError> {
         for l in &self.links {
@@ -754,7 +767,7 @@ pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, Master
         min_step: o.step / o.min_step_divisor,
     };
     if !o.connected_inputs_start_at_zero {
-        runner.push_all()?;
+        runner.propagate_initial_values()?;
     }
     for inst in &insts {
         inst.exit_initialization_mode()?;

@@ -2,7 +2,8 @@
 //! `wheelroad fmu` into its output folder:
 //!
 //! - `powertrain_mis2.ssp`: Driver + Engine + Mis2 on an ISO 8608 class C road. The driver holds
-//!   36 km/h, then steps to 50 km/h at 30 s; its shift schedule commands Mis2's gear.
+//!   36 km/h, then steps to 50 km/h at 30 s; its shift schedule commands Mis2's gear
+//!   (`drive.gearCommand`), one upshift from gear 8 to 9 on the way.
 //! - `tatra_road.ssp`: Road.fmu + Tatra815 with `road.source = inputs`. Road.fmu gives the
 //!   heights and rates (`road.<tyre>.z`, `road.<tyre>.zdot`) at the six tyre positions
 //!   (`tyre.<tyre>.x`), with the road settings of Tatra815's internal `iso8608` source, so that
@@ -92,11 +93,7 @@ pub fn powertrain_mis2(f: &FmuDir) -> System {
                 name: "Driver".into(),
                 fmu: f.fmu("Driver"),
                 parameters: driver_parameters(),
-                outputs: vec![
-                    ("driver.target".into(), r),
-                    ("driver.shiftCount".into(), ConnectorType::Integer),
-                    ("drive.gearCommand".into(), ConnectorType::Integer),
-                ],
+                outputs: vec![("driver.target".into(), r), ("driver.shiftCount".into(), ConnectorType::Integer)],
             },
             Component {
                 name: "Engine".into(),
@@ -108,7 +105,11 @@ pub fn powertrain_mis2(f: &FmuDir) -> System {
                 name: "Mis2".into(),
                 fmu: f.fmu("Mis2"),
                 parameters: mis2,
-                outputs: vec![("drive.clutch.torque".into(), r), ("drive.ratioInUse".into(), r)],
+                outputs: vec![
+                    ("drive.clutch.torque".into(), r),
+                    ("drive.ratioInUse".into(), r),
+                    ("drive.gearInUse".into(), ConnectorType::Integer),
+                ],
             },
         ],
         connections: powertrain_connections(),
@@ -126,12 +127,26 @@ fn driver_parameters() -> Vec<(String, ParamValue)> {
         real("driver.step.time", STEP_TIME),
         real("driver.step.height", STEP_SPEED - HOLD_SPEED),
         real("driver.throttle0", 0.06),
+        real("driver.shift.upSpeed", UP_SPEED),
+        int("driver.gears", crate::vehicle::mis2::NGEARS as i32),
+        int("driver.gear0", START_GEAR as i32),
     ]
 }
 
-/// Mis2's gear: 5th (i = 5.5) at 36 km/h, the engine at 1050 rpm.
+/// The start gear: gear 8 of Mis2's 12-speed table (i = 7.16), the engine at 1370 rpm at 36 km/h;
+/// the step to 50 km/h takes it past the upshift speed ([`UP_SPEED`]) into gear 9 (i = 5.5, Mišún's
+/// 5th). Mis2's `drive.gear` parameter (used while the command is 0, as in fmpy's first step,
+/// where every connector starts at 0) is set to the same ratio.
+pub const START_GEAR: usize = 8;
+/// The driver's upshift speed [rad/s] (1600 rpm): gear 9 at the 50 km/h target (1460 rpm, up to
+/// 1490 rpm at the speed's peak) stays clear of it, so the run has exactly one upshift.
+pub const UP_SPEED: f64 = 1600.0 * crate::powertrain::engine::RPM;
+
 fn gear_parameters() -> Vec<(String, ParamValue)> {
-    vec![int("drive.gear", item(&crate::vehicle::mis2::GEAR, "fifth"))]
+    vec![
+        int("drive.gear", item(&crate::vehicle::mis2::GEAR, "ratio")),
+        real("drive.ratio", crate::vehicle::mis2::DEFAULT_RATIOS[START_GEAR - 1]),
+    ]
 }
 
 fn powertrain_connections() -> Vec<Connection> {
@@ -144,6 +159,7 @@ fn powertrain_connections() -> Vec<Connection> {
         link("Mis2", "drive.engine.speed", "Driver", "engine.speed", r),
         link("Mis2", "vehicle.speed", "Driver", "vehicle.speed", r),
         link("Mis2", "vehicle.x", "Driver", "vehicle.x", r),
+        link("Driver", "drive.gearCommand", "Mis2", "drive.gearCommand", ConnectorType::Integer),
     ]
 }
 

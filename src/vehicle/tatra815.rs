@@ -48,7 +48,8 @@
 //!
 //! Road source (`road.source`, [`crate::road::source`]): `inputs` takes U
 //! from the six `road.<tyre>.z` inputs, held over a communication step
-//! (U̇ = 0). With a road inside the model (`iso8608`, `surface`, `file`) the
+//! (U̇ = 0), and starts in static equilibrium on the heights they hold at
+//! initialization (an external road model's heights at X(0)). With a road inside the model (`iso8608`, `surface`, `file`) the
 //! road is built once at initialization and the vehicle is put in static
 //! equilibrium on it ([`Tatra815::settle_on_road`]); tyre j then sees its own
 //! track ([`TYRE_TRACK`]) at its own position x_j = X − offset_j (offset 0
@@ -1260,7 +1261,9 @@ impl Model for Tatra815 {
     /// With a road inside the model the road is built here, once (again
     /// only when a `road.*` parameter changed), and the vehicle is put in
     /// static equilibrium on the road under its tyres at X(0)
-    /// ([`Tatra815::settle_on_road`]).
+    /// ([`Tatra815::settle_on_road`]). With `road.source = inputs` the vehicle is put in static
+    /// equilibrium on the `road.<tyre>.z` inputs set before (or in) initialization mode; all zero,
+    /// the state is the equilibrium on the flat road (y = 0), as before.
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
         self.check_settings()?;
         self.road_cfg.check()?;
@@ -1277,6 +1280,11 @@ impl Model for Tatra815 {
         if self.built.is_some() {
             let z = self.road_under_tyres();
             self.settle(z).map_err(|e| format!("road.source = {}: {e}", self.road_source_name()))?;
+        } else if self.road_inputs().iter().any(|&z| z != 0.0) {
+            // road.source = inputs with the heights an external road model set in
+            // initialization mode: the same static equilibrium on them as on an internal road.
+            let z = *self.road_inputs();
+            self.settle(z).map_err(|e| format!("road.source = inputs: {e}"))?;
         } else {
             self.compute_outputs();
         }

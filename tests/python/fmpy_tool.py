@@ -23,6 +23,11 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
       fmpy.ssp.simulation.simulate_ssp(SSP, stop_time=STOP, step_size=STEP)
       (Jacobi; it ignores parameter bindings, starts every connector at 0,
       labels the outputs of the step [t, t+h] with t); written as `simulate`
+  ssp-bound SSP STOP STEP OUT.csv
+      as `ssp`, with the SSD's parameter bindings (read by fmpy's own read_ssd) passed to
+      simulate_ssp as its parameter_set, named Component.variable, each value converted to its
+      type (fmpy's set_value takes a Boolean as `value != 0.0`, so the text "false" would be
+      true). fmpy's start convention stays: every connector is 0 for the first step
   container IN.fmu OUT.fmu STEP
       fmpy.container_fmu.cli.create_container_fmu (FMI 2.0 flavour, fmpy's
       prebuilt container_fmu binary) around one Tatra815 component: variable
@@ -163,6 +168,35 @@ def cmd_ssp(ssp, stop, step, out):
                       'first_time': float(result['time'][0]), 'last_time': float(result['time'][-1])}))
 
 
+def bound_parameter_set(ssp):
+    from fmpy.ssp.ssd import read_ssd, find_components, ParameterSet, Parameter
+    ssd = read_ssd(ssp)
+    convert = {'Real': float, 'Integer': int, 'Enumeration': int,
+               'Boolean': lambda v: v in ('true', '1')}
+    out = ParameterSet(name='bindings', parameters=[])
+    for c in find_components(ssd.system):
+        for b in c.parameterBindings:
+            for ps in b.parameterValues:
+                for p in ps.parameters:
+                    if p.type not in convert:
+                        raise SystemExit('%s.%s: fmpy cannot set a %s parameter' % (c.name, p.name, p.type))
+                    out.parameters.append(Parameter(name=c.name + '.' + p.name, type=p.type,
+                                                    value=convert[p.type](p.value)))
+    return out
+
+
+def cmd_ssp_bound(ssp, stop, step, out):
+    import time
+    from fmpy.ssp.simulation import simulate_ssp
+    ps = bound_parameter_set(ssp)
+    t0 = time.perf_counter()
+    result = simulate_ssp(ssp, stop_time=float(stop), step_size=float(step), parameter_set=ps)
+    wall = time.perf_counter() - t0
+    write_result(result, out)
+    print(json.dumps({'rows': len(result), 'columns': list(result.dtype.names), 'parameters': len(ps.parameters),
+                      'wall_s': wall}))
+
+
 TYRES = ['frontRight', 'frontLeft', 'rearRight1', 'rearRight2', 'rearLeft1', 'rearLeft2']
 
 
@@ -260,6 +294,8 @@ def main(argv):
         cmd_readcsv(argv[2])
     elif cmd == 'ssp':
         cmd_ssp(argv[2], argv[3], argv[4], argv[5])
+    elif cmd == 'ssp-bound':
+        cmd_ssp_bound(argv[2], argv[3], argv[4], argv[5])
     elif cmd == 'container':
         cmd_container(argv[2], argv[3], argv[4])
     elif cmd == 'steploop':
