@@ -221,8 +221,18 @@ fn the_three_masters_agree_on_both_systems() {
         let name = ssp.file_name().unwrap().to_string_lossy().to_string();
         let sys = open_ssp(ssp).unwrap();
         let h = sys.ssd.step_size.unwrap();
-        let ours = cosimulate(&sys, &CosimOptions { step: h, ..Default::default() }).unwrap();
-        // libcosim: every recorded column, rows after each step.
+        // libcosim's observer reads back an input as it was set before the step, ours after the
+        // exchange that ends it: the outputs are compared.
+        let outputs: Vec<String> = sys
+            .ssd
+            .components
+            .iter()
+            .flat_map(|c| {
+                c.connectors.iter().filter(|k| k.kind == "output").map(move |k| format!("{}.{}", c.name, k.name))
+            })
+            .collect();
+        let ours = cosimulate(&sys, &CosimOptions { step: h, record: outputs, ..Default::default() }).unwrap();
+        // libcosim: every output, rows after each step.
         if let Some(cpy) = &cosim_py {
             let out = dir.path().join(format!("{name}.libcosim.csv"));
             let rec = ours.columns[1..].join(",");
