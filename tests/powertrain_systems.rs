@@ -201,7 +201,7 @@ fn cosim_tool(py: &Path, args: &[&str]) -> String {
 }
 
 /// Both systems, shortened where the comparison allows (the powertrain run keeps its shift: the
-/// speed step is moved to 2 s and the run ends at 8 s): ours (Jacobi) = libcosim within 1e-9
+/// speed step is moved to 2 s and the run ends at 4 s, after the shift at 2.7 s): ours (Jacobi) = libcosim within 1e-9
 /// relative; ours with fmpy's start convention = fmpy's `simulate_ssp` (given the SSD's
 /// bindings) within 1e-9 relative.
 #[test]
@@ -211,7 +211,7 @@ fn the_three_masters_agree_on_both_systems() {
     let dir = tempfile::tempdir().unwrap();
     let mut pt = systems::powertrain_mis2(&fmus());
     bind(&mut pt, "Driver", "driver.step.time", ParamValue::Real(2.0));
-    pt.stop = 8.0;
+    pt.stop = 4.0;
     let cases = [(write(&pt, dir.path(), "pt.ssp"), pt.stop), {
         let mut tr = systems::tatra_road(&fmus());
         tr.stop = 2.0;

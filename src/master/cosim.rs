@@ -513,7 +513,9 @@ impl<'a> Runner<'a> {
     }
 
     /// One attempt of the macro step [t, t+h].
-    fn try_step(&self, t: f64, h: f64) -> Result<MacroOutcome, MasterError> {
+    /// `exchange`: whether a Jacobi step ends with its exchange (else [`Runner::finish`] does it,
+    /// after the outputs are recorded).
+    fn try_step(&self, t: f64, h: f64, exchange: bool) -> Result<MacroOutcome, MasterError> {
         match self.algorithm {
             Algorithm::Jacobi => {
                 for &c in &self.order {
@@ -521,7 +523,9 @@ impl<'a> Runner<'a> {
                         return Ok(MacroOutcome::Discarded(c));
                     }
                 }
-                self.push_all()?;
+                if exchange {
+                    self.push_all()?;
+                }
             }
             Algorithm::GaussSeidel => {
                 for &c in &self.order {
@@ -535,14 +539,24 @@ impl<'a> Runner<'a> {
         Ok(MacroOutcome::Done)
     }
 
-    /// The macro step [t, t+h], halved recursively on discard when states are kept.
-    fn step(&mut self, t: f64, h: f64) -> Result<(), MasterError> {
+    /// The exchange a Jacobi macro step left to its caller ([`Runner::step`] with `exchange` false).
+    fn finish(&self) -> Result<(), MasterError> {
+        match self.algorithm {
+            Algorithm::Jacobi => self.push_all(),
+            Algorithm::GaussSeidel => Ok(()),
+        }
+    }
+
+    /// The macro step [t, t+h], halved recursively on discard when states are kept; a Jacobi
+    /// step's final exchange only when `exchange` (the halves of a redone step exchange between
+    /// them).
+    fn step(&mut self, t: f64, h: f64, exchange: bool) -> Result<(), MasterError> {
         if let Some(states) = self.states.as_mut() {
             for (inst, s) in self.insts.iter().zip(states.iter_mut()) {
                 inst.update_fmu_state(s)?;
             }
         }
-        match self.try_step(t, h)? {
+        match self.try_step(t, h, exchange)? {
             MacroOutcome::Done => Ok(()),
             MacroOutcome::Discarded(c) => {
                 let why = self.insts[c]
@@ -568,8 +582,8 @@ impl<'a> Runner<'a> {
                         self.names[c], self.min_step
                     )));
                 }
-                self.step(t, half)?;
-                self.step(t + half, half)
+                self.step(t, half, true)?;
+                self.step(t + half, half, exchange)
             }
         }
     }
@@ -680,6 +694,7 @@ pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, Master
     let mut columns = vec!["time".to_string()];
     let mut kinds = vec![ColumnKind::Real];
     let mut rec: Vec<(usize, u32, VarType)> = Vec::new();
+    let mut is_input: Vec<bool> = Vec::new();
     let names: Vec<String> = if o.record.is_empty() {
         ssd.components.iter().flat_map(|c| c.connectors.iter().map(move |k| format!("{}.{}", c.name, k.name))).collect()
     } else {
@@ -703,6 +718,7 @@ pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, Master
         columns.push(n.clone());
         kinds.push(column_kind(v.var_type));
         rec.push((ci, v.value_reference, v.var_type));
+        is_input.push(v.causality == Causality::Input);
     }
     if o.rollback {
         if let Some((c, _)) = ssd
@@ -780,15 +796,22 @@ pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, Master
     if o.rollback {
         runner.states = Some(insts.iter().map(|i| i.get_fmu_state()).collect::<Result<_, _>>()?);
     }
-    let record_row = |t: f64| -> Result<Vec<f64>, MasterError> {
-        let mut row = Vec::with_capacity(rec.len() + 1);
-        row.push(t);
-        for &(c, vr, ty) in &rec {
-            row.push(read_value(&insts[c], vr, ty)?);
+    // A row at t+h: the inputs as the exchange at t+h set them, everything else as the FMUs
+    // left it at the end of their step, before the exchange (as fmpy records: the outputs read
+    // right after fmi2DoStep, the input connectors after the connections; libcosim's observer
+    // reads the same outputs).
+    let record = |row: &mut Vec<f64>, inputs: bool| -> Result<(), MasterError> {
+        for (k, &(c, vr, ty)) in rec.iter().enumerate() {
+            if is_input[k] == inputs {
+                row[k + 1] = read_value(&insts[c], vr, ty)?;
+            }
         }
-        Ok(row)
+        Ok(())
     };
-    let mut rows = vec![record_row(start)?];
+    let mut first = vec![start; rec.len() + 1];
+    record(&mut first, false)?;
+    record(&mut first, true)?;
+    let mut rows = vec![first];
     // Communication points start + n·h (not repeated additions); every
     // step is h exactly (as fmpy passes it), except a shorter last one when
     // stop − start is not a multiple of h; the last row is labelled stop.
@@ -797,9 +820,13 @@ pub fn cosimulate(sys: &SspSystem, o: &CosimOptions) -> Result<SimResult, Master
     for n in 1..=n_steps {
         let grid = start + n as f64 * o.step;
         let h = if n == n_steps && (stop - grid).abs() > 1e-9 * o.step { stop - t } else { o.step };
-        runner.step(t, h)?;
+        runner.step(t, h, false)?;
         t = if n == n_steps { stop } else { grid };
-        rows.push(record_row(t)?);
+        let mut row = vec![t; rec.len() + 1];
+        record(&mut row, false)?;
+        runner.finish()?;
+        record(&mut row, true)?;
+        rows.push(row);
     }
     drop(runner);
     for inst in &insts {
