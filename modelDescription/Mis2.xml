@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{67042b1b-a2f3-e574-d430-c4068a4f6d9f}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{9b68aaad-ebce-ee16-2510-58c622dd4803}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -311,7 +311,7 @@
       <Real unit="1" start="2.5" min="0.1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="drive.gear" valueReference="37" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="drive.gear" valueReference="37" description="Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio; used while drive.gearCommand = 0" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="Gear" start="1"/>
     </ScalarVariable>
     <!-- index 39 -->
@@ -331,7 +331,7 @@
       <Enumeration declaredType="RoadSource" start="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="road.iso.class" valueReference="42" description="ISO 8608 road class (source iso8608)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.iso.class" valueReference="42" description="ISO 8608 road class (source iso8608)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="RoadClass" start="3"/>
     </ScalarVariable>
     <!-- index 44 -->
@@ -339,7 +339,7 @@
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="road.iso.s0" valueReference="44" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.iso.s0" valueReference="44" description="PSD S(Omega0) at Omega0 = 1 rad/m (0 = the class&apos;s geometric mean)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m2/(rad/m)" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 46 -->
@@ -375,51 +375,51 @@
       <Real unit="rad/m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="road.surface.type" valueReference="53" description="Deterministic surface type (source surface)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.type" valueReference="53" description="Deterministic surface type (source surface)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="SurfaceType" start="2"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="road.surface.height" valueReference="54" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.height" valueReference="54" description="Height of step, ramp, plank and roof; depth of the pot-hole; sine amplitude" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.02"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="road.surface.length" valueReference="55" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.length" valueReference="55" description="Length of plank, pot-hole and roof; length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="road.surface.start" valueReference="56" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.start" valueReference="56" description="Start x0 of the obstacle (the edge of a step)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="10.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="road.surface.offset" valueReference="57" description="Height offset of the surface" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.offset" valueReference="57" description="Height offset of the surface" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="road.surface.slope" valueReference="58" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.slope" valueReference="58" description="Ramp slope |dz/dx| (&gt;= 1e-4: a flatter ramp is a flat road)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.1" min="0.0001"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="road.surface.bevel" valueReference="59" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.bevel" valueReference="59" description="Plank edge (bevel) length (0 = vertical edges)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="road.surface.wavelength" valueReference="60" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.wavelength" valueReference="60" description="Sine wave length; start wave length of the sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="2.0" min="0.001"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="61" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.wavelengthEnd" valueReference="61" description="End wave length of the sine sweep (&gt;= 1 mm)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.5" min="0.001"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="road.surface.waves" valueReference="62" description="Number of sine waves (0 = endless)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.waves" valueReference="62" description="Number of sine waves (0 = endless)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="road.surface.frictionScale" valueReference="63" description="Friction scale factor mu_s of the surface" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.frictionScale" valueReference="63" description="Friction scale factor mu_s of the surface" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="road.surface.tracks" valueReference="64" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.tracks" valueReference="64" description="Tracks that carry the surface (the other is flat at the offset)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="SurfaceTracks" start="1"/>
     </ScalarVariable>
     <!-- index 66 -->
@@ -435,27 +435,27 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="road.surface.unevenness" valueReference="68" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.unevenness" valueReference="68" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="road.surface.defectDepth" valueReference="69" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.defectDepth" valueReference="69" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.surface.correlation" valueReference="70" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.correlation" valueReference="70" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="road.surface.unevenLength" valueReference="71" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.unevenLength" valueReference="71" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="road.surface.seed" valueReference="72" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.seed" valueReference="72" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
       <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="road.surface.unevenBase" valueReference="73" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.surface.unevenBase" valueReference="73" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
       <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 75 -->

@@ -43,6 +43,11 @@
 //! M_D = k_D (φM/i − φK) + b_D (φ̇M/i − φ̇K) (half-axle torque), M_S = M_D/i
 //! (clutch-shaft torque), reported also as M_S/M_ref.
 //!
+//! The ratio i: gear n of the table `drive.ratios[n]` ([`DEFAULT_RATIOS`]) while the Integer
+//! input `drive.gearCommand` = n ∈ 1 … 12, else the `drive.gear` parameter (Mišún's 3rd or 5th
+//! gear, or `drive.ratio`). A change of any of them is a shift at the next step
+//! ([`Mis2::apply_tunables`]: the twist at the wheel axle is kept, the engine side re-mapped).
+//!
 //! # Equations of motion (docs/mis2.md, "Equations of motion")
 //! ```text
 //! (M0 + MK) ẍ = F_x
@@ -83,6 +88,10 @@
 //! `road.grid.dx`, over `road.grid.length` from 0.5 m + R behind the start;
 //! heights beyond are held), with its envelope table. The planar model uses
 //! the left track (`Track::Left`).
+//! The class and the surface are tunable: a change set while stepping
+//! splices the new road into the grid ahead of the wheel, from x_s = x + R +
+//! |ẋ|·h + margin on, and rebuilds the envelope over the spliced part only
+//! ([`Mis2::apply_road_change`], [`RoadTable::splice`]).
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
 //! docs/architecture.md, "Numerics") with internal step `solver.step`; n = ⌈h/solver.step⌉
@@ -95,11 +104,12 @@
 use std::sync::Arc;
 
 use crate::model::{
-    Context, DefaultExperiment, EnumType, Model, RealParam, StateReader, StateWriter, StepOutcome, Table, Variability,
+    Context, DefaultExperiment, EnumType, Kind, Model, RealParam, StateReader, StateWriter, StepOutcome, Table,
+    Variability,
 };
-use crate::road::source::{add_parameters, HasRoad, RoadConfig};
+use crate::road::source::{add_parameters, blend_weight, HasRoad, RoadChange, RoadConfig, CHANGE_BLEND, CHANGE_MARGIN};
 use crate::road::{envelope, Envelope, Profile, Track};
-use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MAX_MAX_SUB_STEPS, MIN_SOLVER_STEP};
+use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MIN_SOLVER_STEP};
 use crate::vehicle::tatra815::{G, INTEGRATOR};
 use mf_contact::{law_of, mf_defaults, MfForce, MfTyre, MF_PARAMS, NMF};
 
@@ -393,7 +403,9 @@ impl Grid {
         if n < 2 {
             return 0;
         }
-        let t = ((x - self.prof.x0) / self.prof.dx).floor();
+        // ⌊t⌋ for t > 0 is the truncation `t as usize` (saturating): no call of floor (a libm
+        // call on the baseline x86-64 target), the same index for every t, NaN included.
+        let t = (x - self.prof.x0) / self.prof.dx;
         if !(t > 0.0) {
             0
         } else {
@@ -570,6 +582,61 @@ impl RoadTable {
         self.received = Some((xp, z));
     }
 
+    /// A road change ahead of the wheel (docs/mis2.md, "Changing the road while stepping"):
+    /// the samples from x_s on become
+    ///
+    /// ```text
+    /// z_k ← z_k + w(u_k)·(z_new(x_k) − z_k),  u_k = (x_k − x_s)/L,  w(u) = (1 − cos πu)/2 (u < 1)
+    /// z_k ← z_new(x_k)                                                                 (u ≥ 1)
+    /// ```
+    ///
+    /// with x_s = `xs` rounded up to the grid (sample k_s = ⌈(x_s − x0)/Δx⌉ keeps w = 0, so the
+    /// polyline up to x_{k_s} is the old one, bit for bit) and L = `blend`: the samples of
+    /// [`crate::road::source::BuiltRoad::spliced`]. Only the spliced part is rebuilt: the
+    /// block maxima from k_s's block on, and the envelope entries from k_s − m on (m = ⌊R/Δx⌋,
+    /// an entry sees the samples within ±m), computed from the samples from k_s − 2m on and
+    /// equal to the entries of a table built over the whole grid. A change beyond the grid's
+    /// end changes nothing (the road there is the last sample, held).
+    fn splice(&mut self, z_new: impl Fn(f64) -> f64, xs: f64, blend: f64) -> Result<(), String> {
+        let (x0, dx) = (self.grid.prof.x0, self.grid.prof.dx);
+        let n = self.grid.prof.left.len();
+        let ks = ((xs - x0) / dx).ceil().max(0.0);
+        if !(ks < n as f64) {
+            return Ok(());
+        }
+        let ks = ks as usize;
+        let xs = x0 + ks as f64 * dx;
+        for k in ks..n {
+            let x = x0 + k as f64 * dx;
+            let u = (x - xs) / blend;
+            let zn = z_new(x);
+            let z = &mut self.grid.prof.left[k];
+            *z = if u >= 1.0 { zn } else { *z + blend_weight(u).0 * (zn - *z) };
+        }
+        self.grid.rebuild_blocks((ks / BLOCK).saturating_sub(1));
+        if let Some(env) = &mut self.env {
+            let r = env.radius;
+            let mut m = (r / dx).floor() as usize;
+            while m > 0 && (m as f64 * dx) * (m as f64 * dx) > r * r {
+                m -= 1;
+            }
+            let from = ks.saturating_sub(2 * m);
+            let sub = Grid::new(x0 + from as f64 * dx, dx, self.grid.prof.left[from..].to_vec());
+            let se = envelope(&sub.prof, Track::Left, r).map_err(|e| e.to_string())?;
+            for k in ks.saturating_sub(m)..n {
+                let j = k - from;
+                let off = (se.ry[j] / dx).round() as i64;
+                env.ye[k] = se.ye[j];
+                env.contact_x[k] = x0 + (k as i64 + off) as f64 * dx;
+                env.contact_y[k] = se.contact_y[j];
+                env.ry[k] = se.ry[j];
+                env.rx[k] = se.rx[j];
+                env.alpha[k] = se.alpha[j];
+            }
+        }
+        Ok(())
+    }
+
     /// Where the contact search starts for a wheel centre at x.
     fn guess(&self, x: f64, fallback: f64) -> f64 {
         match &self.env {
@@ -617,15 +684,46 @@ impl Grid {
     /// docs/roads.md, "Circular wheel envelope", over the samples within k ± m (the ends held), ties to
     /// the larger ξ: the same entry as [`crate::road::envelope`]'s table (a
     /// test checks it), in O(m). `caps[o + m]` = sqrt(R² − (oΔx)²).
+    ///
+    /// Speed: this runs once per communication step for source `inputs` (2m + 1 ≈ 1000
+    /// samples at R = 0.5 m, Δx = 1 mm); the samples inside the grid are read as one slice
+    /// zipped with `caps` (no clamp, no bounds check per sample), the held ends apart, in the
+    /// same order with the same comparisons, so the entry is the same to the bit.
     pub fn envelope_entry(&self, k: usize, caps: &[f64]) -> EnvelopePoint {
         let (z, dx) = (&self.prof.left, self.prof.dx);
         let (n, m) = (z.len() as i64, (caps.len() / 2) as i64);
         let (mut best, mut off) = (f64::NEG_INFINITY, 0i64);
-        for (c, o) in caps.iter().zip(-m..=m) {
-            let v = z[(k as i64 + o).clamp(0, n - 1) as usize] + c;
-            if v >= best {
-                (best, off) = (v, o);
+        let ki = k as i64;
+        // Offsets o in [-m, m]: k + o < 0 holds z[0], k + o > n − 1 holds z[n − 1], the rest
+        // reads z[k + o]: o_lo..=o_hi (empty when the window misses the grid).
+        let (o_lo, o_hi) = ((-ki).max(-m), (n - 1 - ki).min(m));
+        let held = |zv: f64, os: std::ops::RangeInclusive<i64>, best: &mut f64, off: &mut i64| {
+            for o in os {
+                let v = zv + caps[(o + m) as usize];
+                if v >= *best {
+                    (*best, *off) = (v, o);
+                }
             }
+        };
+        if o_lo > o_hi {
+            // The window misses the grid (k beyond its end): every sample is an end value.
+            for (c, o) in caps.iter().zip(-m..=m) {
+                let v = z[(ki + o).clamp(0, n - 1) as usize] + c;
+                if v >= best {
+                    (best, off) = (v, o);
+                }
+            }
+        } else {
+            held(z[0], -m..=o_lo - 1, &mut best, &mut off);
+            let (a, b) = ((ki + o_lo) as usize, (ki + o_hi) as usize);
+            let cs = &caps[(o_lo + m) as usize..=(o_hi + m) as usize];
+            for ((&zv, &c), o) in z[a..=b].iter().zip(cs).zip(o_lo..) {
+                let v = zv + c;
+                if v >= best {
+                    (best, off) = (v, o);
+                }
+            }
+            held(z[(n - 1) as usize], o_hi + 1..=m, &mut best, &mut off);
         }
         let arm = off as f64 * dx;
         let rx = caps[(off + m) as usize];
@@ -848,6 +946,13 @@ pub struct Mis2 {
     retune: bool,
     /// Where the contact search starts when the road has no envelope table.
     guess_x: f64,
+    /// The road changes made while stepping, in order ([`Mis2::apply_road_change`]).
+    road_changes: Vec<RoadChange>,
+    /// A tunable road parameter was set while stepping: applied at the start of the next step.
+    road_retune: bool,
+    /// The road parameters last accepted (at initialization or by a set while stepping): a
+    /// refused change restores them. Not part of the FMU state (it equals `cfg` there).
+    road_accepted: RoadConfig,
     d: Derived,
     road: Arc<RoadTable>,
     /// A road given in Rust ([`Mis2::set_profile`]): overrides `road.source`.
@@ -1081,12 +1186,7 @@ impl Mis2 {
                 return Err(format!("{name} = {} is not an item of {}", self.pi[k], ty.name));
             }
         }
-        if !(1..=MAX_MAX_SUB_STEPS).contains(&self.pi[MAXSUB]) {
-            return Err(format!(
-                "solver.maxSubSteps = {} is out of range: it must be in [1, {MAX_MAX_SUB_STEPS}] (it bounds the work of one fmi2DoStep)",
-                self.pi[MAXSUB]
-            ));
-        }
+        crate::model::check_max_sub_steps(self.pi[MAXSUB])?;
         let r = self.p[RW];
         if self.p[GRID_DX] > r / 4.0 {
             return Err(format!(
@@ -1152,10 +1252,25 @@ impl Mis2 {
     /// which the `energy.total` output shows as a step (the test checks the bookkeeping).
     /// A new friction coefficient keeps u; the next internal step's clamp |k_T u| ≤ μ F_R
     /// applies the new limit.
+    ///
+    /// A new road friction scale μ_s (`road.surface.frictionScale`, which acts on a `surface`
+    /// road only, as at initialization) rescales μ·μ_s of the tangential spring, and under the
+    /// Magic Formula the tyre's μ_s (λ_μ = μ_s·μ_law(V)/(PDX1·LMUX)): the curve peaks are taken
+    /// anew at the start of the step, the transient deflection u is kept.
     fn apply_tunables(&mut self) -> Result<(), String> {
         self.check()?;
         let ratio = Self::ratio_of(&self.p, &self.pi, self.gear_cmd);
         let mut ph = Phys::of(&self.p, ratio);
+        let on_surface =
+            self.custom.is_none() && self.d.cfg.source_kind() == Some(crate::road::source::Source::Surface);
+        if on_surface && self.cfg.surface.friction_scale != self.d.mu_scale {
+            let s = self.cfg.surface.friction_scale;
+            self.d.mu_scale = s;
+            self.d.cfg.surface.friction_scale = s;
+            if let Some(t) = &self.d.mf {
+                self.d.mf = Some(Arc::new(MfTyre { mu_s: s, ..(**t).clone() }));
+            }
+        }
         ph.mu *= self.d.mu_scale;
         ph.declutched = self.declutched;
         let q = ratio / self.d.ph.i;
@@ -1167,6 +1282,47 @@ impl Mis2 {
         self.d.gear_cmd = self.gear_cmd;
         self.retune = false;
         Ok(())
+    }
+
+    /// The road changes made while stepping, in order (x_s as computed, before it is rounded
+    /// up to the grid, and the blend length).
+    pub fn road_changes(&self) -> &[RoadChange] {
+        &self.road_changes
+    }
+
+    /// Applies a road change set while stepping at the start of the step of length `h`
+    /// (docs/mis2.md, "Changing the road while stepping"): the road of the new parameters
+    /// replaces the old one on the wheel's grid from
+    ///
+    /// ```text
+    /// x_s = x + R + |ẋ|·h + margin
+    /// ```
+    ///
+    /// on (x + R the front of the wheel, the farthest point the contact search and the envelope
+    /// reach; |ẋ|·h the distance covered in the step; margin = [`CHANGE_MARGIN`]), joined over
+    /// L = [`CHANGE_BLEND`] ([`RoadTable::splice`], which rebuilds the envelope table over the
+    /// spliced part only).
+    fn apply_road_change(&mut self, h: f64) -> Result<(), String> {
+        self.road_retune = false;
+        let applied = self.road_changes.last().map_or(&self.d.cfg, |c| &c.cfg);
+        if self.custom.is_some() || !self.cfg.check_change(applied)? {
+            return Ok(());
+        }
+        let xs = self.y[X] + self.d.ph.r + self.y[VX].abs() * h + CHANGE_MARGIN;
+        let change = RoadChange { cfg: self.cfg.clone(), xs, blend: CHANGE_BLEND };
+        Self::splice_road(&mut self.road, &change, self.resource_dir.as_deref())?;
+        self.road_changes.push(change);
+        Ok(())
+    }
+
+    /// Applies one road change to the road table (also when an FMU state is restored).
+    fn splice_road(
+        road: &mut Arc<RoadTable>,
+        c: &RoadChange,
+        resource_dir: Option<&std::path::Path>,
+    ) -> Result<(), String> {
+        let new = c.cfg.build(resource_dir)?.ok_or("a road change to road.source = inputs")?;
+        Arc::make_mut(road).splice(|x| new.z(Track::Left, x), c.xs, c.blend)
     }
 
     /// Static equilibrium at x (module documentation, "Start").
@@ -1221,18 +1377,7 @@ impl Mis2 {
 
     fn load_inner(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
         crate::model::read_state_tag::<Self>(r)?;
-        r.f64s_into(&mut self.p)?;
-        let mut built_p = [0.0; NPF];
-        r.f64s_into(&mut built_p)?;
-        let ints = |r: &mut StateReader<'_>| -> Result<[i32; NPI], String> {
-            let mut a = [0; NPI];
-            for v in a.iter_mut() {
-                *v = r.i32()?;
-            }
-            Ok(a)
-        };
-        self.pi = ints(r)?;
-        let built_pi = ints(r)?;
+        let (built_p, built_pi) = crate::model::load_params(r, &mut self.p, &mut self.pi)?;
         self.cfg.load(r)?;
         let mut built_cfg = RoadConfig::default();
         built_cfg.load(r)?;
@@ -1269,9 +1414,9 @@ impl Mis2 {
         self.declutched = r.bool()?;
         self.gear_cmd = r.i32()?;
         let built_cmd = r.i32()?;
-        if r.remaining() != 0 {
-            return Err(format!("serialized state has {} unexpected trailing bytes", r.remaining()));
-        }
+        let changes = RoadChange::load_all(r)?;
+        self.road_retune = r.bool()?;
+        r.finish()?;
         if has_custom_road && self.custom.is_none() {
             return Err("serialized state used a road given in Rust (set_profile), which this instance lacks".into());
         }
@@ -1279,10 +1424,19 @@ impl Mis2 {
         // parameters they were built from: rebuilding gives the same bits.
         let mut b = self.clone();
         b.p = built_p;
-        let (road, scale) = match road {
+        let (mut road, scale) = match road {
             Some(t) => (Arc::new(t), 1.0),
             None => b.build_road(&built_cfg).map_err(|e| format!("serialized state: cannot rebuild the road: {e}"))?,
         };
+        // The changes made while stepping, replayed in order: the same samples, bit for bit.
+        if self.custom.is_none() {
+            for c in &changes {
+                Self::splice_road(&mut road, c, self.resource_dir.as_deref())
+                    .map_err(|e| format!("serialized state: cannot rebuild a road change: {e}"))?;
+            }
+        }
+        self.road_changes = changes;
+        self.road_accepted = self.cfg.clone();
         let mut ph = Phys::of(&built_p, Self::ratio_of(&built_p, &built_pi, built_cmd));
         ph.mu *= scale;
         ph.declutched = self.declutched;
@@ -1317,6 +1471,10 @@ impl HasRoad for Mis2 {
     fn road_changed(&mut self) {
         self.dirty = true;
     }
+    const TUNABLE_ROAD: bool = true;
+    fn road_tuned(&mut self) {
+        self.road_retune = true;
+    }
 }
 
 impl Model for Mis2 {
@@ -1343,6 +1501,9 @@ impl Model for Mis2 {
             dirty: false,
             retune: false,
             guess_x: 0.0,
+            road_changes: Vec::new(),
+            road_retune: false,
+            road_accepted: RoadConfig::default(),
             d: Derived {
                 p,
                 pi,
@@ -1390,7 +1551,12 @@ impl Model for Mis2 {
             },
         );
         let choices: [(&str, &str, &'static EnumType, usize); 3] = [
-            ("drive.gear", "Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio", &GEAR, GEAR_I),
+            (
+                "drive.gear",
+                "Gear: 3rd (i = 20.5), 5th (i = 5.5), or drive.ratio; used while drive.gearCommand = 0",
+                &GEAR,
+                GEAR_I,
+            ),
             ("tyre.law", "Longitudinal tyre law", &TYRE_LAW, LAW),
             ("solver.integrator", "Fixed-step integration method", &INTEGRATOR, INTEGR),
         ];
@@ -1420,6 +1586,18 @@ impl Model for Mis2 {
         );
         // Every road.* parameter (road::source; the planar model reads the left track).
         add_parameters::<Self>(&mut t);
+        // μ_s is tunable in Mis2 (a wet patch mid-run, Mis2::apply_tunables); the road's geometry
+        // stays fixed.
+        if let Some(vr) = t.vr("road.surface.frictionScale") {
+            let v = &mut t.vars[vr as usize];
+            v.variability = Variability::Tunable;
+            if let Kind::Real { set, .. } = &mut v.kind {
+                *set = Some(|m: &mut Self, _, x| {
+                    m.cfg.surface.friction_scale = x;
+                    m.retune = true;
+                });
+            }
+        }
         // The Magic Formula law's parameters (tyre.law = magicFormula; mis2/mf_contact.rs).
         t.real_params(
             &MF_PARAMS,
@@ -1638,9 +1816,24 @@ impl Model for Mis2 {
          at road.previewX = x + R, the wheel's leading edge. Fixed-step RK4 with internal step solver.step."
     }
 
-    /// A gear, ratio, friction or rolling-resistance change while stepping: checked now,
-    /// applied at the next step ([`Mis2::apply_tunables`]).
+    /// A gear, ratio, friction, μ_s or rolling-resistance change while stepping: checked now,
+    /// applied at the next step ([`Mis2::apply_tunables`]). A road parameter: checked now
+    /// against the road in use ([`RoadConfig::check_change`], then the model's own rules; a
+    /// refused one is restored to its last accepted value), applied at the next step ahead of
+    /// the wheel ([`Mis2::apply_road_change`]).
     fn tunable_changed(&mut self) -> Result<(), String> {
+        if self.cfg != self.road_accepted {
+            let ok = if self.custom.is_some() {
+                Err("road.* cannot change while stepping: the road is the one given in Rust (set_profile)".to_string())
+            } else {
+                self.cfg.check_change(&self.road_accepted).and_then(|_| self.check())
+            };
+            if let Err(e) = ok {
+                self.cfg = self.road_accepted.clone();
+                return Err(e);
+            }
+            self.road_accepted = self.cfg.clone();
+        }
         self.check()
     }
 
@@ -1675,6 +1868,9 @@ impl Model for Mis2 {
         };
         let y = self.equilibrium(&ph, &road, self.p[X0])?;
         self.retune = false;
+        self.road_changes.clear();
+        self.road_retune = false;
+        self.road_accepted = self.cfg.clone();
         self.road = road;
         self.y = y;
         self.time = start_time;
@@ -1687,33 +1883,22 @@ impl Model for Mis2 {
     /// exactly h/n with the inputs held; source `inputs` first stores road.z
     /// as the height at road.previewX.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
-        if self.dirty {
-            return Err("parameters were changed after initialize(): call initialize() before stepping".into());
-        }
-        if !(h.is_finite() && h > 0.0) {
-            return Err(format!("communication step size h = {h} s must be > 0"));
-        }
+        crate::model::check_step(self.dirty, h)?;
         if self.retune {
             self.apply_tunables()?;
+        }
+        if self.road_retune {
+            self.apply_road_change(h)?;
         }
         if !self.road_z.is_finite() {
             return Err(format!("road.z = {} m is not finite", self.road_z));
         }
-        let step = self.d.p[STEP];
-        let need = (h / step - 1e-9).ceil().max(1.0);
-        if !(need < 1e15) {
-            return Err(format!(
-                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
-            ));
-        }
-        let n = need as u64;
-        let limit = self.d.pi[MAXSUB];
-        let (n_do, limited) = if limit > 0 && n > limit as u64 { (limit as u64, true) } else { (n, false) };
+        let sub = crate::model::SubSteps::new(h, self.d.p[STEP], self.d.pi[MAXSUB])?;
         if self.road.received.is_some() {
             let xp = self.preview_x();
             Arc::make_mut(&mut self.road).ingest(xp, self.road_z);
         }
-        let dt = h / n as f64;
+        let dt = sub.dt;
         let (te, tb) = (self.engine_torque, self.brake_torque);
         let ph = self.d.ph;
         let shape = self.current_shape();
@@ -1721,7 +1906,7 @@ impl Model for Mis2 {
         let mf = self.d.mf.as_deref().zip(shape.as_ref());
         let road = &*self.road;
         let guess = self.guess_x;
-        for k in 0..n_do {
+        for k in 0..sub.taken {
             let mut clamp = false;
             let mut f = |_t: f64, y: &[f64; NS], dy: &mut [f64; NS]| {
                 let e = eval(&ph, road, guess, y, te, tb, mf);
@@ -1741,7 +1926,7 @@ impl Model for Mis2 {
                 self.y[U] = self.y[U].clamp(-lim, lim);
             }
         }
-        let end = if limited { t + n_do as f64 * dt } else { t + h };
+        let end = sub.end(t);
         if self.d.mf.is_some() && self.road.env.is_some() && self.y[X] + self.d.ph.r > self.road.grid.x_end() {
             return Err(format!(
                 "the wheel left the road grid at x = {:.3} m (t = {end} s): the grid ends at {:.3} m; raise road.grid.length",
@@ -1756,25 +1941,12 @@ impl Model for Mis2 {
         }
         self.time = end;
         self.compute_outputs()?;
-        if limited {
-            Ok(StepOutcome::Discard {
-                last_time: end,
-                message: format!(
-                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
-                ),
-            })
-        } else {
-            Ok(StepOutcome::Done)
-        }
+        Ok(sub.outcome(end))
     }
 
     fn save_state(&self, w: &mut StateWriter) {
         crate::model::write_state_tag::<Self>(w);
-        w.f64s(&self.p);
-        w.f64s(&self.d.p);
-        for v in self.pi.iter().chain(self.d.pi.iter()) {
-            w.i32(*v);
-        }
+        crate::model::save_params(w, &self.p, &self.d.p, &self.pi, &self.d.pi);
         self.cfg.save(w);
         self.d.cfg.save(w);
         w.f64(self.engine_torque);
@@ -1806,6 +1978,8 @@ impl Model for Mis2 {
         w.bool(self.declutched);
         w.i32(self.gear_cmd);
         w.i32(self.d.gear_cmd);
+        RoadChange::save_all(&self.road_changes, w);
+        w.bool(self.road_retune);
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
