@@ -10,11 +10,13 @@
 //! - [`run`] runs the same two models in-process through the same FMI instance layer
 //!   ([`crate::fmi2::instance::Instance`], the code behind the exported fmi2 functions) in the
 //!   bundled master's order (`master::cosim`, Jacobi): set up both, bind the parameters, enter
-//!   initialization, pass every connection once in connection order, exit initialization; then
-//!   per communication step h = [`STEP`] at t_n = n·h: step the car, step the driver, pass every
-//!   connection in order. The car's outputs come first in the connection list, so the driver reads
-//!   the car at t_n before its commands are passed on (its outputs depend directly on its inputs):
-//!   the commands over [t_n, t_n + h] are the driver's law of the car at t_n. The results equal the
+//!   initialization, pass every connection in connection order (the pass repeated once per
+//!   component), exit initialization; then per communication step h = [`STEP`] at t_n = n·h:
+//!   step the car, step the driver, read every connected output, then set every input (Jacobi).
+//!   The driver's outputs depend directly on its inputs, so the commands it hands on at t_n are
+//!   its law of the car at t_(n−1): the coupling adds one step (10 ms) of reaction delay. The
+//!   rows hold the outputs as read before the exchange, as the master records them. The results
+//!   equal the
 //!   master's (tests/track_cli.rs compares every column within 1e-9).
 //!
 //! The car is Car.fmu's default mid-size saloon in a fixed 3rd gear ([`GEAR`]: 250 N·m at the
@@ -505,14 +507,25 @@ pub fn run(settings: &Settings, until_end: bool, progress: &(dyn Fn(f64) + Sync)
             }
         }
     }
+    // The master's Jacobi exchange: every output read before any input is set.
     let push_all = |comps: &mut [Local; 2]| -> Result<(), String> {
+        let mut values = vec![0.0; links.len()];
+        for (k, &(a, va, _, _)) in links.iter().enumerate() {
+            values[k] = comps[a].get_real(va)?;
+        }
+        for (k, &(_, _, b, vb)) in links.iter().enumerate() {
+            comps[b].set_real(vb, values[k])?;
+        }
+        Ok(())
+    };
+    // The master's initial exchange: link by link in connection order, the pass repeated once
+    // per component.
+    for _ in 0..comps.len() {
         for &(a, va, b, vb) in &links {
             let x = comps[a].get_real(va)?;
             comps[b].set_real(vb, x)?;
         }
-        Ok(())
-    };
-    push_all(&mut comps)?;
+    }
     for c in comps.iter_mut() {
         c.inst.exit_initialization_mode().map_err(c.fail("fmi2ExitInitializationMode"))?;
     }
@@ -539,9 +552,10 @@ pub fn run(settings: &Settings, until_end: bool, progress: &(dyn Fn(f64) + Sync)
             let comp = &mut comps[c];
             comp.inst.do_step(t, h).map_err(|f| format!("t = {t} s: component {}: {}", comp.name, f.message()))?;
         }
-        push_all(&mut comps)?;
         t = if n == n_steps { stop } else { grid };
+        // Recorded (every column is an output) as the master records outputs: before the exchange.
         let row = record(&mut comps, t)?;
+        push_all(&mut comps)?;
         let s = row[1 + s_col];
         if !row.iter().all(|v| v.is_finite()) {
             return Err(format!("t = {t} s: the run diverged (a recorded value is not finite) at s = {s} m"));
