@@ -187,7 +187,13 @@ pub fn write_fmu_as(
         z.write_all(xml().as_bytes()).map_err(werr)?;
         z.add_directory("binaries/", opt).map_err(zerr)?;
         z.add_directory(format!("binaries/{PLATFORM}/"), opt).map_err(zerr)?;
-        z.start_file(format!("binaries/{PLATFORM}/{id}.so"), opt.unix_permissions(0o755)).map_err(zerr)?;
+        // The library is stored, not deflated: inflating its 3.4 MB was ≈ 45 M of the ≈ 55 M
+        // instructions a `wheelroad simulate` of the .fmu spent before its first step
+        // (docs/benchmarks.md, "Where the end-to-end time goes"); a stored entry is plain
+        // zip (method 0), which every FMU reader takes (fmpy, libcosim: tests/fmpy_cross.rs,
+        // tests/libcosim_cross.rs). The .fmu grows from ≈ 1.2 MB to ≈ 3.5 MB.
+        let stored = opt.compression_method(zip::CompressionMethod::Stored).unix_permissions(0o755);
+        z.start_file(format!("binaries/{PLATFORM}/{id}.so"), stored).map_err(zerr)?;
         z.write_all(&lib_bytes).map_err(werr)?;
         z.add_directory("documentation/", opt).map_err(zerr)?;
         z.start_file("documentation/index.html", opt).map_err(zerr)?;
