@@ -373,20 +373,50 @@ impl Derived {
 /// known at compile time (no bounds check).
 #[inline(always)]
 fn a_t(g: &[f64; 5], y: &[f64; NS], o: usize) -> [f64; 10] {
-    let [a, b, c, hd, he] = *g;
+    let [a, b, _, hd, he] = *g;
     let x = |i: usize| y[o + i];
+    let t = a_t_tyres(g, y, o);
     [
         x(0) - a * x(1) - hd * x(2) - x(3),
         x(0) - a * x(1) + hd * x(2) - x(4),
         x(0) + b * x(1) - he * x(2) - x(5),
         x(0) + b * x(1) + he * x(2) - x(7),
-        x(3),
-        x(4),
-        x(5) - c * x(6),
-        x(5) + c * x(6),
-        x(7) - c * x(8),
-        x(7) + c * x(8),
+        t[0],
+        t[1],
+        t[2],
+        t[3],
+        t[4],
+        t[5],
     ]
+}
+
+/// Rows 5..10 of Aᵀ x (the six tyre springs) alone, the same expressions as in [`a_t`]:
+/// what the tyre loads at the end of a step need ([`Tatra815::compute_outputs_at`]).
+#[inline(always)]
+fn a_t_tyres(g: &[f64; 5], y: &[f64; NS], o: usize) -> [f64; 6] {
+    let c = g[2];
+    let x = |i: usize| y[o + i];
+    [x(3), x(4), x(5) - c * x(6), x(5) + c * x(6), x(7) - c * x(8), x(7) + c * x(8)]
+}
+
+/// The force s_j of tyre spring j = t + 5 (t = 0..5, tyre order of [`TYRES`]) from its
+/// elongation e_j = (Aᵀr)_j and rate ė_j = (Aᵀṙ)_j over the road U_t, U̇_t, and whether the
+/// tyre has lifted off (docs/tatra815.md, "Equations"):
+///
+/// ```text
+/// s_j = k_j (e_j − U_t) + c_j (ė_j − U̇_t);  unilateral law: F_t = F_t,static − s_j ≤ 0 ⇒ s_j = F_t,static (F_t = 0)
+/// ```
+///
+/// One function for the right-hand side ([`rhs`]) and the outputs, so the loads reported
+/// are those of the dynamics to the bit.
+#[inline(always)]
+fn tyre_spring(d: &Derived, t: usize, e: f64, ed: f64, road: f64, road_rate: f64, bilateral: bool) -> (f64, bool) {
+    let j = t + 4;
+    // e = Aᵀ r − U, ė = Aᵀ ṙ − U̇ on the tyre rows.
+    let sj = d.p.k[j] * (e - road) + d.p.c[j] * (ed - road_rate);
+    // F = F_static − s; a tyre cannot pull (unilateral law): total force 0.
+    let off = !bilateral && d.fz0[t] - sj <= 0.0;
+    (if off { d.fz0[t] } else { sj }, off)
 }
 
 /// Right-hand side of M r̈ = −A s (docs/tatra815.md, "Equations") for y = [r, ṙ].
@@ -422,15 +452,7 @@ fn rhs(
     }
     for t in 0..6 {
         let j = t + 4;
-        // e = Aᵀ r − U, ė = Aᵀ ṙ − U̇ on the tyre rows.
-        let mut sj = k[j] * (e[j] - road[t]) + cd[j] * (ed[j] - road_rate[t]);
-        // F = F_static − s; a tyre cannot pull (unilateral law): total force 0.
-        let off = !bilateral && d.fz0[t] - sj <= 0.0;
-        if off {
-            sj = d.fz0[t];
-        }
-        lift[t] = off;
-        s[j] = sj;
+        (s[j], lift[t]) = tyre_spring(d, t, e[j], ed[j], road[t], road_rate[t], bilateral);
     }
     // M r̈ = −A s, A = (Aᵀ)ᵀ: column i of the springs table.
     let f = [
@@ -611,7 +633,10 @@ pub struct Tatra815 {
     d: Derived,
     // --- outputs at the current state (and the forces in `io`)
     lift: [bool; 6],
-    acc: [f64; 9],
+    /// The time [s] since the road inputs were set at which the outputs were evaluated (the
+    /// end of the ramp [`road_ramp`]: the step's length after a step, 0 after a set): the
+    /// accelerations are evaluated there when asked for ([`Tatra815::accelerations`]).
+    out_since: f64,
 }
 
 impl Default for Tatra815 {
@@ -774,19 +799,44 @@ impl Tatra815 {
     /// Recomputes forces, lift-off and accelerations at the current state
     /// and inputs (or the internal road at the current tyre positions); `since` is the time
     /// [s] since the road inputs were set (the end of their ramp, [`road_ramp`]).
+    ///
+    /// Only the tyre loads F_t = F_t,static − s_j and the lift-off flags are computed here (the
+    /// six tyre rows of Aᵀr, Aᵀṙ and [`tyre_spring`], the same arithmetic as the right-hand
+    /// side's); the accelerations, a whole right-hand side, wait until a get asks for them
+    /// ([`Tatra815::accelerations`], at the same point `since`), so a step whose master
+    /// records only loads does not pay a ninth right-hand side for them.
     fn compute_outputs_at(&mut self, since: f64) {
-        let mut dy = [0.0; NS];
-        let mut s = [0.0; 10];
-        let (u, ud) = match &self.built {
-            Some((_, road)) => tyre_road(road, &self.d.offset, self.x_front, self.speed),
-            None => (road_ramp(self.road_inputs(), self.rate_inputs(), since), *self.rate_inputs()),
-        };
-        rhs(&self.d, &u, &ud, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut self.lift);
-        let fz0 = self.d.fz0;
-        for (t, f) in self.force_mut().iter_mut().enumerate() {
-            *f = fz0[t] - s[t + 4];
+        self.out_since = since;
+        let (u, ud) = self.output_road();
+        let (d, bilateral) = (&self.d, self.contact_law == 2);
+        let e = a_t_tyres(&d.p.geom, &self.y, 0);
+        let ed = a_t_tyres(&d.p.geom, &self.y, 9);
+        let mut f = [0.0; 6];
+        for t in 0..6 {
+            let (st, off) = tyre_spring(d, t, e[t], ed[t], u[t], ud[t], bilateral);
+            f[t] = d.fz0[t] - st;
+            self.lift[t] = off;
         }
-        self.acc.copy_from_slice(&dy[9..18]);
+        *self.force_mut() = f;
+    }
+
+    /// The road heights U and rates U̇ under the tyres where the outputs are evaluated: the
+    /// internal road at the tyre positions, or the ramp of the inputs at `out_since`.
+    #[inline(always)]
+    fn output_road(&self) -> ([f64; 6], [f64; 6]) {
+        match &self.built {
+            Some((_, road)) => tyre_road(road, &self.d.offset, self.x_front, self.speed),
+            None => (road_ramp(self.road_inputs(), self.rate_inputs(), self.out_since), *self.rate_inputs()),
+        }
+    }
+
+    /// The accelerations r̈ at the current state and inputs (M r̈ = −A s, the right-hand
+    /// side [`rhs`] at the point of the last [`Tatra815::compute_outputs_at`]) [m/s², rad/s²].
+    pub fn accelerations(&self) -> [f64; 9] {
+        let (u, ud) = self.output_road();
+        let (mut dy, mut s, mut lift) = ([0.0; NS], [0.0; 10], [false; 6]);
+        rhs(&self.d, &u, &ud, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut lift);
+        std::array::from_fn(|i| dy[9 + i])
     }
 
     /// [`Tatra815::compute_outputs_at`] right after the inputs were set.
@@ -989,7 +1039,7 @@ impl Tatra815 {
         r.f64s_into(self.rate_inputs_mut())?;
         r.f64s_into(self.force_mut())?;
         r.bools_into(&mut self.lift)?;
-        r.f64s_into(&mut self.acc)?;
+        self.out_since = r.f64()?;
         let changes = RoadChange::load_all(r)?;
         self.road_retune = r.bool()?;
         r.finish()?;
@@ -1093,7 +1143,7 @@ impl Model for Tatra815 {
             dirty: false,
             retune: false,
             lift: [false; 6],
-            acc: [0.0; 9],
+            out_since: 0.0,
             d,
         };
         m.compute_outputs();
@@ -1281,8 +1331,10 @@ impl Model for Tatra815 {
         }
         let roads: Vec<String> = TYRES.iter().flat_map(|n| [format!("road.{n}.z"), format!("road.{n}.zdot")]).collect();
         let roads: Vec<&str> = roads.iter().map(|s| s.as_str()).collect();
-        t.real("body.az", "Body vertical acceleration (second derivative of r1)", "m/s2", |m: &Self, _| m.acc[0])
-            .depends_on(&roads);
+        t.real("body.az", "Body vertical acceleration (second derivative of r1)", "m/s2", |m: &Self, _| {
+            m.accelerations()[0]
+        })
+        .depends_on(&roads);
         t.real("vehicle.x", "Longitudinal position X of the front axle", "m", |m: &Self, _| m.x_front).depends_on(&[]);
         // Calculated parameters.
         for j in 0..6 {
@@ -1422,7 +1474,10 @@ impl Model for Tatra815 {
             }
         }
         let end = sub.end(t);
-        if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
+        // All finite, tested without an early exit (the 18 tests are independent, a few
+        // vector instructions); the first non-finite one is looked for only on failure.
+        if !self.y.iter().fold(true, |ok, v| ok & v.is_finite()) {
+            let i = self.y.iter().position(|v| !v.is_finite()).unwrap_or(0);
             return Err(format!(
                 "the state became non-finite (state {i}) in the step from t = {t} s to {end} s; check the parameters and solver.step"
             ));
@@ -1464,7 +1519,7 @@ impl Model for Tatra815 {
         w.f64s(self.rate_inputs());
         w.f64s(&self.io[FORCE..FORCE + 6]);
         w.bools(&self.lift);
-        w.f64s(&self.acc);
+        w.f64(self.out_since);
         RoadChange::save_all(&self.road_changes, w);
         w.bool(self.road_retune);
     }

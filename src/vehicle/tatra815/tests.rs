@@ -62,7 +62,7 @@ fn rest_stays_exactly_at_equilibrium() {
             assert_eq!(l, [false; 6]);
         }
         assert_eq!(m.displacements(), [0.0; 9]);
-        assert_eq!(m.acc, [0.0; 9]);
+        assert_eq!(m.accelerations(), [0.0; 9]);
         let x = m.tyre_positions();
         assert!((x[0] - (4.87 + 5.0 * v)).abs() < 1e-9, "{x:?}");
     }
@@ -224,7 +224,7 @@ fn settle_on_a_plane_road_keeps_the_static_loads_and_stays_put() {
         for j in 0..6 {
             assert!((m.tyre_forces()[j] - fz0[j]).abs() < 1e-6, "{:?} vs {fz0:?}", m.tyre_forces());
         }
-        assert!(m.acc.iter().all(|a| a.abs() < 1e-9), "{:?}", m.acc);
+        assert!(m.accelerations().iter().all(|a| a.abs() < 1e-9), "{:?}", m.accelerations());
         // Zero speed, road held: nothing dynamic happens.
         let out = run(&mut m, 0.0, 2.0, 1e-3, |_, _| z);
         for (f, l) in out {
@@ -251,7 +251,7 @@ fn settle_on_a_twisted_road_is_an_equilibrium() {
     assert!(f0 != m.static_loads(), "a twist redistributes the loads");
     let sum: f64 = f0.iter().sum();
     assert!((sum - m.d.weight).abs() < 1e-6 * m.d.weight, "{sum}");
-    assert!(m.acc.iter().all(|a| a.abs() < 1e-9), "{:?}", m.acc);
+    assert!(m.accelerations().iter().all(|a| a.abs() < 1e-9), "{:?}", m.accelerations());
     let r = m.displacements();
     for (f, _) in run(&mut m, 0.0, 2.0, 1e-3, |_, _| z) {
         for j in 0..6 {
@@ -727,4 +727,45 @@ fn a_payload_change_keeps_positions_and_settles_on_the_new_equilibrium() {
         assert!((f[j] - f0[j]).abs() < 1e-3 * f0[j], "tyre {j}: {} N vs new static {} N", f[j], f0[j]);
     }
     assert!((f.iter().sum::<f64>() - m.d.weight).abs() < 1e-3 * m.d.weight);
+}
+
+/// The outputs computed at the end of a step (the tyre loads and lift-off flags from the six
+/// tyre rows alone, `compute_outputs_at`) and the accelerations computed when asked for
+/// (`accelerations`) are bit for bit those of one whole right-hand side at the step's end
+/// (the former way): held road and road-rate ramp, both contact laws, on a road that lifts a
+/// tyre off; and a saved state gives the same accelerations after loading.
+#[test]
+fn outputs_are_those_of_a_whole_right_hand_side() {
+    for (law, rate) in [(1, 0.0), (2, 0.0), (1, 0.4), (2, -0.4)] {
+        let mut m = Tatra815 { contact_law: law, ..Tatra815::default() };
+        init(&mut m);
+        m.set_road_rate([rate, 0.0, -rate, 0.0, 0.5 * rate, 0.0]);
+        let h = 1e-3;
+        let mut lifted = 0;
+        for i in 0..1500 {
+            let t = i as f64 * h;
+            let z = if (0.2..0.3).contains(&t) { -0.3 } else { 0.02 * (9.0 * t).sin() };
+            m.set_road([z, 0.0, 0.0, 0.01, 0.0, 0.0]);
+            m.do_step(t, h).unwrap();
+            // The end of the ramp as `do_step` has it: (t + h) − t, not h.
+            let since = (t + h) - t;
+            let (u, ud) = (road_ramp(m.road_inputs(), m.rate_inputs(), since), *m.rate_inputs());
+            let (mut dy, mut s, mut lift) = ([0.0; NS], [0.0; 10], [false; 6]);
+            rhs(&m.d, &u, &ud, law == 2, &m.y, &mut dy, &mut s, &mut lift);
+            let f: [f64; 6] = std::array::from_fn(|t| m.d.fz0[t] - s[t + 4]);
+            assert_eq!(m.tyre_forces().map(f64::to_bits), f.map(f64::to_bits), "law {law}, rate {rate}, t = {t}");
+            assert_eq!(m.lift_off(), lift, "law {law}, rate {rate}, t = {t}");
+            let acc: [f64; 9] = std::array::from_fn(|i| dy[9 + i]);
+            assert_eq!(m.accelerations().map(f64::to_bits), acc.map(f64::to_bits), "law {law}, rate {rate}, t = {t}");
+            lifted += usize::from(lift[0]);
+        }
+        if law == 1 {
+            assert!(lifted > 10, "the 0.3 m drop must lift the front right tyre off (law {law}, rate {rate})");
+        }
+        let mut w = StateWriter::default();
+        m.save_state(&mut w);
+        let mut b = Tatra815::default();
+        b.load_state(&mut StateReader::new(&w.buf)).unwrap();
+        assert_eq!(b.accelerations().map(f64::to_bits), m.accelerations().map(f64::to_bits));
+    }
 }
