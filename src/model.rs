@@ -951,24 +951,28 @@ pub struct SubSteps {
 
 impl SubSteps {
     /// Plans the step; refuses an h that needs 1e15 internal steps or more.
+    ///
+    /// The ceiling is taken by [`ceil_at_least_1`] (an integer truncation, inlined), not
+    /// `f64::ceil`, which the baseline x86-64 target calls in libm once per communication step.
+    #[inline]
     pub fn new(h: f64, step: f64, limit: i32) -> Result<SubSteps, String> {
-        let need = (h / step - 1e-9).ceil().max(1.0);
-        if need.is_nan() || need >= 1e15 {
+        let Some(n) = ceil_at_least_1(h / step - 1e-9) else {
             return Err(format!(
                 "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
             ));
-        }
-        let n = need as u64;
+        };
         let taken = if limit > 0 && n > limit as u64 { limit as u64 } else { n };
         Ok(SubSteps { h, step, n, taken, limit, dt: h / n as f64 })
     }
 
     /// True when the limit cut the step short.
+    #[inline]
     pub fn limited(&self) -> bool {
         self.taken < self.n
     }
 
     /// Where the step from `t` ends: t + h, or the last internal step reached when limited.
+    #[inline]
     pub fn end(&self, t: f64) -> f64 {
         if self.limited() {
             t + self.taken as f64 * self.dt
@@ -979,19 +983,42 @@ impl SubSteps {
 
     /// The outcome of the step that ended at `end`: done, or discarded at `end` with a message
     /// naming `solver.maxSubSteps`.
+    #[inline]
     pub fn outcome(&self, end: f64) -> StepOutcome {
         if self.limited() {
-            let (limit, h, n, step) = (self.limit, self.h, self.n, self.step);
-            StepOutcome::Discard {
-                last_time: end,
-                message: format!(
-                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
-                ),
-            }
+            self.discarded(end)
         } else {
             StepOutcome::Done
         }
     }
+
+    #[cold]
+    fn discarded(&self, end: f64) -> StepOutcome {
+        let (limit, h, n, step) = (self.limit, self.h, self.n, self.step);
+        StepOutcome::Discard {
+            last_time: end,
+            message: format!(
+                "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
+            ),
+        }
+    }
+}
+
+/// max(1, ⌈q⌉) as an integer, or None when ⌈q⌉ ≥ 1e15: the same as `q.ceil().max(1.0)`
+/// (with ≥ 1e15 refused) for every f64 q, NaN included (`max` gives 1 for it). For
+/// 1 < q ≤ 1e15 − 1 the truncation t = q as u64 is exact, and ⌈q⌉ is t, or t + 1 when q has a
+/// fraction.
+#[inline(always)]
+pub fn ceil_at_least_1(q: f64) -> Option<u64> {
+    if q.is_nan() || q <= 1.0 {
+        return Some(1);
+    }
+    // ⌈q⌉ ≥ 1e15 ⇔ q > 1e15 − 1 (both integers, exactly representable).
+    if q > 1e15 - 1.0 {
+        return None;
+    }
+    let t = q as u64;
+    Some(if (t as f64) < q { t + 1 } else { t })
 }
 
 /// Writes the parameters of a model that keeps the values it was built from: the Real
@@ -1200,6 +1227,38 @@ pub fn guid<M: Model>() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The integer ceiling of `SubSteps::new` against `f64::ceil` (the former code) on the
+    /// edges (integers, their neighbours one ulp away, 1, 1e15 − 1 and 1e15, NaN, ±inf,
+    /// negatives) and on 10⁵ random quotients of a communication and an internal step.
+    #[test]
+    fn ceil_at_least_1_is_ceil_max_1() {
+        // The former code of `SubSteps::new`, word for word.
+        let former = |q: f64| {
+            let need = q.ceil().max(1.0);
+            (!(need.is_nan() || need >= 1e15)).then_some(need as u64)
+        };
+        assert_eq!(ceil_at_least_1(f64::NAN), Some(1), "f64::max gives 1 for NaN");
+        let mut qs = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0, -1.5, 0.5, 1.0, 1e15, 1e15 - 1.0];
+        for k in [1.0f64, 2.0, 3.0, 10.0, 4096.0, 1e9, 1e15 - 1.0, 1e15, 2e15] {
+            qs.extend([k, k.next_up(), k.next_down(), k - 1e-9, k + 0.5]);
+        }
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        for _ in 0..100_000 {
+            // xorshift: h in (0, 10) s, step in (1e-6, 1) s.
+            let mut next = || {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                (x >> 11) as f64 / (1u64 << 53) as f64
+            };
+            let (h, step) = (10.0 * next(), 1e-6 + next());
+            qs.push(h / step - 1e-9);
+        }
+        for q in qs {
+            assert_eq!(ceil_at_least_1(q), former(q), "q = {q:e}");
+        }
+    }
 
     #[test]
     fn a_real_param_row_checks_its_inclusive_bounds_by_name() {

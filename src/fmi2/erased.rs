@@ -185,7 +185,9 @@ impl Plans {
     /// The plan of `vrs`, if it has one.
     #[inline]
     fn find(&self, vrs: &[u32]) -> Option<&Plan> {
-        self.0.iter().find(|p| *p.vrs == *vrs)
+        // Element by element, not `==` on the slices: that is a call of libc's memcmp, ≈ 20
+        // instructions a step for the one- to six-value lists of a co-simulation step.
+        self.0.iter().find(|p| p.vrs.len() == vrs.len() && p.vrs.iter().zip(vrs).all(|(a, b)| a == b))
     }
     /// Resolves `vrs` if every one is a slot-backed Real of `fast` that
     /// accepts the same values in both phases.
@@ -423,6 +425,8 @@ impl<M: Model> ErasedModel for Erased<M> {
         let Some(plan) = self.get_plans.find(vrs) else { return false };
         let slots = self.model.slots();
         match plan.run.and_then(|a| slots.get(a..a + out.len())) {
+            // One value (a master recording one output): a move, not a call of memcpy.
+            Some([x]) if out.len() == 1 => out[0] = *x,
             Some(run) => out.copy_from_slice(run),
             None => {
                 for (&s, o) in plan.slots.iter().zip(out.iter_mut()) {
