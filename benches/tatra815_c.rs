@@ -13,10 +13,17 @@
 //!   `wheelroad simulate Tatra815.fmu --stop 1000 --step 0.001 --set solver.step=0.0005
 //!   --record tyre.frontRight.Fz --output FILE` (start, unzip, 10⁶ steps, 10⁶ CSV rows).
 //!
+//! Each group also times the C loop compiled with `-ffp-contract=off`
+//! (`a2_c_loop_no_fma*`): GCC contracts `a*b + c` into fused multiply-adds by
+//! default, which changes the rounding, and the Rust model cannot do that
+//! without changing its results; without contraction the C loop does the
+//! model's arithmetic to the bit (`tests/c_reference.rs`), so both ratios are
+//! printed, labelled.
+//!
 //! Before timing, the C loop and the Rust model must give the same tyre loads
-//! to rounding (the bench stops otherwise), so the comparison is of the same
-//! work. At the end the ratios C time / Rust time (1 = as fast as C) are
-//! printed from criterion's medians.
+//! to rounding (the bench stops otherwise; bit for bit for the loop without
+//! contraction), so the comparison is of the same work. At the end the ratios
+//! C time / Rust time (1 = as fast as C) are printed from criterion's medians.
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -83,6 +90,11 @@ fn side_by_side(c: &mut Criterion) {
         native.flags
     );
     assert!(rel < 1e-9, "the C loop and the Rust model differ by {rel:e} (relative): not the same computation");
+    let no_fma = CLoop::build(tmp.path(), "t815_no_fma", &["-march=native", "-ffp-contract=off"])
+        .unwrap_or_else(|e| panic!("{e}"));
+    let rel = max_difference(&no_fma, &roads);
+    println!("C loop ({}) vs the Rust model: largest load difference {rel:.1e}", no_fma.flags);
+    assert!(rel == 0.0, "the C loop without contraction differs from the Rust model by {rel:e} (relative)");
 
     let mut m0 = Tatra815::new(&Context::default());
     m0.initialize(0.0).expect("default Tatra815 initializes");
@@ -95,6 +107,13 @@ fn side_by_side(c: &mut Criterion) {
         b.iter(|| {
             let mut y = [0.0; 18];
             native.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz);
+            black_box(fz[STEPS - 1][0])
+        })
+    });
+    g.bench_function("a2_c_loop_no_fma", |b| {
+        b.iter(|| {
+            let mut y = [0.0; 18];
+            no_fma.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz);
             black_box(fz[STEPS - 1][0])
         })
     });
@@ -155,6 +174,13 @@ fn side_by_side(c: &mut Criterion) {
             black_box(fz_long[n_comm - 1][0])
         })
     });
+    g.bench_function("a2_c_loop_no_fma_1000s", |b| {
+        b.iter(|| {
+            let mut y = [0.0; 18];
+            no_fma.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long);
+            black_box(fz_long[n_comm - 1][0])
+        })
+    });
     let out = tmp.path().join("fz.csv");
     let exe = env!("CARGO_BIN_EXE_wheelroad");
     g.bench_function("b_wheelroad_simulate_process", |b| {
@@ -181,6 +207,19 @@ fn side_by_side(c: &mut Criterion) {
         ("the Rust model alone", "tatra815_vs_c_10s", "a_c_loop", "b_rust_model"),
         ("the Rust model through the C ABI", "tatra815_vs_c_10s", "a_c_loop", "c_rust_fmu_through_c_abi"),
         ("end to end (wheelroad simulate)", "tatra815_end_to_end", "a_c_loop_1000s", "b_wheelroad_simulate_process"),
+        ("the Rust model alone, C without FMA", "tatra815_vs_c_10s", "a2_c_loop_no_fma", "b_rust_model"),
+        (
+            "the Rust model through the C ABI, C without FMA",
+            "tatra815_vs_c_10s",
+            "a2_c_loop_no_fma",
+            "c_rust_fmu_through_c_abi",
+        ),
+        (
+            "end to end (wheelroad simulate), C without FMA",
+            "tatra815_end_to_end",
+            "a2_c_loop_no_fma_1000s",
+            "b_wheelroad_simulate_process",
+        ),
     ] {
         if let Some(r) = ratio(g, c_id, r_id) {
             println!("speed of {what} relative to the C loop (C time / Rust time, medians): {r:.3}");
