@@ -7,7 +7,8 @@
 //!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`, `sweep.rs`, `track.rs` (`track plan`):
 //!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
 //! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
-//!   embedded font; `series.rs`: simulate/cosim results, one panel per unit; `track.rs`: the
+//!   embedded font; `series.rs`: simulate/cosim results, one panel per unit; `convergence.rs`:
+//!   `cosim --convergence`'s error against the step, log–log; `track.rs`: the
 //!   road plan's plan view and charts over s under its curvature diagram),
 //!   drawn from the library's data types or the plot module's own.
 //!

@@ -244,7 +244,7 @@ pub(crate) fn unit_of(md: &ModelDescription, name: &str) -> String {
 }
 
 /// "no variable "x"; did you mean a, b?" among the variables `eligible` allows.
-fn unknown(md: &ModelDescription, name: &str, eligible: impl Fn(&ScalarVariable) -> bool) -> String {
+pub(crate) fn unknown(md: &ModelDescription, name: &str, eligible: impl Fn(&ScalarVariable) -> bool) -> String {
     let mut close: Vec<(usize, &str)> = md
         .model_variables
         .iter()
@@ -283,7 +283,7 @@ fn range(md: &ModelDescription, v: &ScalarVariable) -> (Option<f64>, Option<f64>
 }
 
 /// `--set NAME=VALUE` → (name, typed value), checked against type and range.
-fn start_value(md: &ModelDescription, arg: &str) -> Result<(String, Value)> {
+pub(crate) fn start_value(md: &ModelDescription, arg: &str) -> Result<(String, Value)> {
     let (name, text) = arg.split_once('=').ok_or_else(|| anyhow!("--set {arg:?}: expected NAME=VALUE"))?;
     let (name, text) = (name.trim(), text.trim());
     let v = md.variable_by_name(name).ok_or_else(|| anyhow!("--set {arg}: {}", unknown(md, name, settable)))?;

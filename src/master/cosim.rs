@@ -318,6 +318,16 @@ impl SspSystem {
     pub fn path(&self) -> &Path {
         &self.path
     }
+    /// Binds `value` to `variable` of `component` (a start value applied before initialization,
+    /// as the SSD's own bindings), replacing the SSD's binding of that variable if it has one.
+    pub fn bind(&mut self, component: &str, variable: &str, value: Value) -> Result<(), MasterError> {
+        let c = self.ssd.components.iter_mut().find(|c| c.name == component).ok_or_else(|| {
+            MasterError::Argument(format!("--set {component}.{variable}: the system has no component {component:?}"))
+        })?;
+        c.parameters.retain(|(n, _)| n != variable);
+        c.parameters.push((variable.to_owned(), value));
+        Ok(())
+    }
 }
 
 /// Opens an .ssp archive: unpacks it safely (as an .fmu), parses

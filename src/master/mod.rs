@@ -7,10 +7,13 @@
 //! - [`logger`]: the Rust side of the C logger shim (logger_shim.c);
 //! - [`instance`]: one FMU instance, RAII, every status checked;
 //! - [`cosim`]: coupled FMUs of an SSP system (Jacobi, Gauss–Seidel, rollback);
+//! - [`convergence`]: the coupling error against the communication step (Jacobi and
+//!   Gauss–Seidel against a fine-step reference, the fitted order);
 //! - [`simulate`]: a single-FMU run with fmpy 0.3.32's `simulateCS` semantics;
 //! - [`csv`]: the result rows as CSV (shortest round-trip reals, one buffer).
 
 pub mod archive;
+pub mod convergence;
 pub mod cosim;
 pub mod csv;
 pub mod error;

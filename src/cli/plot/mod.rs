@@ -14,6 +14,7 @@ use wheelroad::road::{Profile, Psd, Stats, Track};
 use wheelroad::study::pavement::ClassResult;
 use wheelroad::vehicle::tatra815::TYRES;
 
+pub mod convergence;
 pub mod series;
 pub mod track;
 
