@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use anyhow::{anyhow, bail, Result};
+use plotters::coord::combinators::BindKeyPoints as _;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use wheelroad::master::convergence::{algorithm_name, Convergence};
@@ -99,12 +100,11 @@ where
             .margin(14)
             .x_label_area_size(45)
             .y_label_area_size(85)
-            .build_cartesian_2d((x0..x1).log_scale(), (lo..hi).log_scale())
+            .build_cartesian_2d((x0..x1).log_scale().with_key_points(c.steps.clone()), (lo..hi).log_scale())
             .map_err(e)?;
         let u = if unit.is_empty() { "1" } else { unit };
         chart
             .configure_mesh()
-            .x_labels(8)
             .light_line_style(BLACK.mix(0.05))
             .x_desc("communication step H [s]")
             .y_desc(format!("largest |y_H − y_ref| [{u}]"))
