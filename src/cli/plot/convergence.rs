@@ -15,6 +15,9 @@ use super::COLORS;
 
 const WIDTH: u32 = 1100;
 
+/// One line of a panel: the variable's index, the algorithm, the (step, error) points.
+type Line = (usize, Algorithm, Vec<(f64, f64)>);
+
 /// A panel's height: at least 420 px, more when the legend needs it.
 fn panel_height(lines: usize) -> u32 {
     (200 + 22 * lines as u32).max(420)
@@ -69,7 +72,7 @@ where
     let (hmin, hmax) = (c.steps[0], c.steps[c.steps.len() - 1]);
     let (x0, x1) = (hmin / 1.5, hmax * 1.5);
     for (k, (area, (unit, vars))) in areas.iter().zip(groups).enumerate() {
-        let series: Vec<(usize, Algorithm, Vec<(f64, f64)>)> = vars
+        let series: Vec<Line> = vars
             .iter()
             .flat_map(|&v| [Algorithm::Jacobi, Algorithm::GaussSeidel].map(|a| (v, a)))
             .map(|(v, a)| {
