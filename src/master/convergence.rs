@@ -349,7 +349,7 @@ mod tests {
     fn steps_are_checked_against_the_reference() {
         assert_eq!(check_steps(&[1e-3, 2e-3], None).unwrap(), 2.5e-4);
         assert_eq!(check_steps(&[0.01, 0.005], Some(1e-3)).unwrap(), 1e-3);
-        let e = check_steps(&[1e-3, 2.5e-3], Some(1e-3)).unwrap_err().to_string();
+        let e = check_steps(&[2e-3, 2.5e-3], Some(1e-3)).unwrap_err().to_string();
         assert!(e.contains("0.0025 s") && e.contains("0.001 s") && e.contains("multiple"), "{e}");
         let e = check_steps(&[1e-3, -2e-3], None).unwrap_err().to_string();
         assert!(e.contains("-0.002 s"), "{e}");
