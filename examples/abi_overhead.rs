@@ -12,7 +12,10 @@
 //!         target/release/examples/abi_overhead $m $n 2>&1 | grep Collected; done; done
 //!
 //! (count(3000) − count(1000)) / 2000 is the cost of one step; the difference
-//! between `b` (or `c`) and `a` is what the export layer adds. A third
+//! between `b` (or `c`) and `a` is what the export layer adds. Mode `i` is the
+//! model loop on the road inside the model (`road.source = iso8608`, class C,
+//! 15 m/s), the path of the per-stage road lookup; `i STEPS 1 CHANGE_AT` sets
+//! `road.iso.class = D` while stepping after CHANGE_AT steps (a road change ahead). A third
 //! argument R repeats the run R times and prints the best wall time.
 //!
 //! On a noisy machine wall times of separate runs scatter more than the
@@ -27,10 +30,11 @@ use wheelroad::vehicle::tatra815::{Tatra815, TYRES};
 const H: f64 = 1e-3;
 
 fn main() {
-    let usage = "usage: abi_overhead a|b|c|ratio STEPS [REPEATS]";
+    let usage = "usage: abi_overhead a|b|c|i|ratio STEPS [REPEATS [CHANGE_AT]]";
     let mode = std::env::args().nth(1).expect(usage);
     let steps: usize = std::env::args().nth(2).and_then(|s| s.parse().ok()).expect(usage);
     let reps: usize = std::env::args().nth(3).map(|s| s.parse().expect(usage)).unwrap_or(1);
+    let change_at: Option<usize> = std::env::args().nth(4).map(|s| s.parse().expect(usage));
     let roads: Vec<[f64; 6]> =
         (0..steps).map(|k| std::array::from_fn(|j| 0.01 * (7.0 * k as f64 * H + j as f64).sin())).collect();
     if mode == "ratio" {
@@ -45,6 +49,7 @@ fn main() {
             "a" => rust_loop(&roads).0,
             "b" => loader_loop(&fmu.as_ref().unwrap().1, &roads).0,
             "c" => exports_loop(&roads).0,
+            "i" => road_loop(steps, change_at).0,
             _ => panic!("{usage}"),
         };
         best = best.min(t0.elapsed().as_secs_f64());
@@ -109,6 +114,27 @@ fn rust_loop(roads: &[[f64; 6]]) -> (f64, f64) {
     let t0 = std::time::Instant::now();
     for (k, z) in roads.iter().enumerate() {
         m.set_road(*z);
+        m.do_step(k as f64 * H, H).unwrap();
+        acc += m.tyre_forces()[0];
+    }
+    (acc, t0.elapsed().as_secs_f64())
+}
+
+/// The model loop on the iso8608 road inside the model (class C, 15 m/s), a change to class D
+/// set while stepping after `change_at` steps if given.
+fn road_loop(steps: usize, change_at: Option<usize>) -> (f64, f64) {
+    let table = Tatra815::table();
+    let mut m = Tatra815::new(&Context::default());
+    table.set_choice(&mut m, "road.source", "iso8608").unwrap();
+    table.set_choice(&mut m, "road.iso.class", "C").unwrap();
+    table.set_real(&mut m, "vehicle.speed", 15.0).unwrap();
+    m.initialize(0.0).unwrap();
+    let mut acc = 0.0;
+    let t0 = std::time::Instant::now();
+    for k in 0..steps {
+        if change_at == Some(k) {
+            table.set_choice(&mut m, "road.iso.class", "D").unwrap();
+        }
         m.do_step(k as f64 * H, H).unwrap();
         acc += m.tyre_forces()[0];
     }

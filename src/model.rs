@@ -951,24 +951,34 @@ pub struct SubSteps {
 
 impl SubSteps {
     /// Plans the step; refuses an h that needs 1e15 internal steps or more.
+    ///
+    /// This and the other small methods are `#[inline]` (the messages out of line, `#[cold]`):
+    /// they sit on every model's per-step path, and called out of line across codegen units
+    /// they cost Tatra815 13 instructions a step (callgrind, docs/benchmarks.md).
+    #[inline]
     pub fn new(h: f64, step: f64, limit: i32) -> Result<SubSteps, String> {
         let need = (h / step - 1e-9).ceil().max(1.0);
         if need.is_nan() || need >= 1e15 {
-            return Err(format!(
-                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
-            ));
+            return Err(Self::too_many(h, step));
         }
         let n = need as u64;
         let taken = if limit > 0 && n > limit as u64 { limit as u64 } else { n };
         Ok(SubSteps { h, step, n, taken, limit, dt: h / n as f64 })
     }
 
+    #[cold]
+    fn too_many(h: f64, step: f64) -> String {
+        format!("communication step h = {h} s needs too many internal steps of solver.step = {step} s")
+    }
+
     /// True when the limit cut the step short.
+    #[inline]
     pub fn limited(&self) -> bool {
         self.taken < self.n
     }
 
     /// Where the step from `t` ends: t + h, or the last internal step reached when limited.
+    #[inline]
     pub fn end(&self, t: f64) -> f64 {
         if self.limited() {
             t + self.taken as f64 * self.dt
@@ -979,17 +989,23 @@ impl SubSteps {
 
     /// The outcome of the step that ended at `end`: done, or discarded at `end` with a message
     /// naming `solver.maxSubSteps`.
+    #[inline]
     pub fn outcome(&self, end: f64) -> StepOutcome {
         if self.limited() {
-            let (limit, h, n, step) = (self.limit, self.h, self.n, self.step);
-            StepOutcome::Discard {
-                last_time: end,
-                message: format!(
-                    "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
-                ),
-            }
+            self.discard(end)
         } else {
             StepOutcome::Done
+        }
+    }
+
+    #[cold]
+    fn discard(&self, end: f64) -> StepOutcome {
+        let (limit, h, n, step) = (self.limit, self.h, self.n, self.step);
+        StepOutcome::Discard {
+            last_time: end,
+            message: format!(
+                "solver.maxSubSteps = {limit} reached: the communication step h = {h} s needs {n} internal steps of solver.step = {step} s; stopped at t = {end} s"
+            ),
         }
     }
 }

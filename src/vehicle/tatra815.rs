@@ -586,8 +586,6 @@ pub struct Tatra815 {
     built: Option<(RoadConfig, Arc<BuiltRoad>)>,
     /// The road changes made while stepping, in order ([`Tatra815::apply_road_change`]).
     road_changes: Vec<RoadChange>,
-    /// A tunable road parameter was set while stepping: applied at the start of the next step.
-    road_retune: bool,
     /// The road parameters last accepted (at initialization, or by a set while stepping): a
     /// refused change restores them. Not part of the FMU state (it equals `road_cfg` there).
     road_accepted: RoadConfig,
@@ -603,10 +601,11 @@ pub struct Tatra815 {
     x_front: f64,
     /// A parameter was set since the derived data were built.
     dirty: bool,
-    /// A tunable parameter (a mass, a stiffness, a damper) was set while
-    /// stepping: [`Tatra815::rebuild_derived`] applies it at the start of the
-    /// next step.
-    retune: bool,
+    /// What was set while stepping and waits for the start of the next step, one flag word
+    /// ([`Tatra815::apply_retune`]): [`RETUNE_DERIVED`] (a mass, a stiffness, a damper;
+    /// [`Tatra815::rebuild_derived`]), [`RETUNE_ROAD`] (a tunable road parameter;
+    /// [`Tatra815::apply_road_change`]); 0 when nothing waits, the one test a step makes.
+    retune: u8,
     // --- derived
     d: Derived,
     // --- outputs at the current state (and the forces in `io`)
@@ -619,6 +618,11 @@ impl Default for Tatra815 {
         Self::new(&Context::default())
     }
 }
+
+/// [`Tatra815::retune`] flag: a mass, a stiffness or a damper was set while stepping.
+const RETUNE_DERIVED: u8 = 1;
+/// [`Tatra815::retune`] flag: a tunable road parameter was set while stepping.
+const RETUNE_ROAD: u8 = 2;
 
 /// Offsets in the slot array `io`: road heights, tyre loads, road rates.
 const ROAD: usize = 0;
@@ -714,7 +718,7 @@ impl Tatra815 {
     /// [`Model::initialize`] does this itself on the road under the tyres
     /// at X(0), and `z` must be those heights.
     pub fn settle_on_road(&mut self, z: [f64; 6]) -> Result<(), String> {
-        if self.dirty || self.retune {
+        if self.dirty || self.retune & RETUNE_DERIVED != 0 {
             return Err("parameters were changed after initialize(): call initialize() before settle_on_road()".into());
         }
         if z.iter().all(|v| v.is_finite()) {
@@ -812,7 +816,23 @@ impl Tatra815 {
             self.y[i] += self.d.rs[i] - d.rs[i];
         }
         self.d = d;
-        self.retune = false;
+        self.retune &= !RETUNE_DERIVED;
+        Ok(())
+    }
+
+    /// Applies what was set while stepping ([`Tatra815::retune`]) at the start of the step of
+    /// length `h`: first the derived data ([`Tatra815::rebuild_derived`]), then the road change
+    /// ([`Tatra815::apply_road_change`]). Out of line: a step without a pending change only
+    /// tests the flag word.
+    #[cold]
+    #[inline(never)]
+    fn apply_retune(&mut self, h: f64) -> Result<(), String> {
+        if self.retune & RETUNE_DERIVED != 0 {
+            self.rebuild_derived()?;
+        }
+        if self.retune & RETUNE_ROAD != 0 {
+            self.apply_road_change(h)?;
+        }
         Ok(())
     }
 
@@ -842,7 +862,7 @@ impl Tatra815 {
     /// through the join, the rear ones later by their offset. The change lives in the road
     /// table ([`BuiltRoad`]), so the per-stage lookup is the same code with or without one.
     fn apply_road_change(&mut self, h: f64) -> Result<(), String> {
-        self.road_retune = false;
+        self.retune &= !RETUNE_ROAD;
         let Some(applied) = self.applied_road() else {
             // road.source = inputs: a change was refused where it was set.
             return Ok(());
@@ -985,14 +1005,21 @@ impl Tatra815 {
         r.f64s_into(&mut self.y)?;
         self.x_front = r.f64()?;
         self.dirty = r.bool()?;
-        self.retune = r.bool()?;
+        let derived = r.bool()?;
         r.f64s_into(self.rate_inputs_mut())?;
         r.f64s_into(self.force_mut())?;
         r.bools_into(&mut self.lift)?;
         r.f64s_into(&mut self.acc)?;
         let changes = RoadChange::load_all(r)?;
-        self.road_retune = r.bool()?;
+        let road = r.bool()?;
         r.finish()?;
+        self.retune = 0;
+        if derived {
+            self.retune |= RETUNE_DERIVED;
+        }
+        if road {
+            self.retune |= RETUNE_ROAD;
+        }
         // Derived data are a deterministic function of the parameters they
         // were built from: rebuilding gives bit-identical matrices.
         self.d = Derived::new(&built).map_err(|e| format!("serialized state has invalid parameters: {e}"))?;
@@ -1059,7 +1086,7 @@ impl HasRoad for Tatra815 {
     }
     const TUNABLE_ROAD: bool = true;
     fn road_tuned(&mut self) {
-        self.road_retune = true;
+        self.retune |= RETUNE_ROAD;
     }
 }
 
@@ -1083,7 +1110,6 @@ impl Model for Tatra815 {
             resource_dir: ctx.resource_dir.clone(),
             built: None,
             road_changes: Vec::new(),
-            road_retune: false,
             road_accepted: RoadConfig::default(),
             io: [0.0; 18],
             speed: 10.0,
@@ -1091,7 +1117,7 @@ impl Model for Tatra815 {
             y: [0.0; NS],
             x_front: 4.87,
             dirty: false,
-            retune: false,
+            retune: 0,
             lift: [false; 6],
             acc: [0.0; 9],
             d,
@@ -1122,7 +1148,7 @@ impl Model for Tatra815 {
             t.real(MASS_NAMES[i], text, unit, |m: &Self, i| m.p.mass[i])
                 .parameter(Tunable, def.mass[i], |m, i, v| {
                     m.p.mass[i] = v;
-                    m.retune = true;
+                    m.retune |= RETUNE_DERIVED;
                 })
                 .min(if unit == "kg" { MIN_MASS } else { MIN_INERTIA })
                 .arg(i);
@@ -1155,7 +1181,7 @@ impl Model for Tatra815 {
                 )
                 .parameter(Tunable, def.k[j], |m, j, v| {
                     m.p.k[j] = v;
-                    m.retune = true;
+                    m.retune |= RETUNE_DERIVED;
                 })
                 .min(MIN_STIFFNESS)
                 .arg(j);
@@ -1170,7 +1196,7 @@ impl Model for Tatra815 {
                 )
                 .parameter(Tunable, def.c[j], |m, j, v| {
                     m.p.c[j] = v;
-                    m.retune = true;
+                    m.retune |= RETUNE_DERIVED;
                 })
                 .non_negative()
                 .arg(j);
@@ -1356,11 +1382,10 @@ impl Model for Tatra815 {
             self.built = self.road_cfg.build(self.resource_dir.as_deref())?.map(|r| (self.road_cfg.clone(), r));
         }
         self.road_changes.clear();
-        self.road_retune = false;
         self.road_accepted = self.road_cfg.clone();
         self.d = d;
         self.dirty = false;
-        self.retune = false;
+        self.retune = 0;
         self.time = start_time;
         self.y = [0.0; NS];
         self.x_front = self.x0;
@@ -1385,11 +1410,8 @@ impl Model for Tatra815 {
     /// state. Speed: see the module documentation.
     fn do_step(&mut self, t: f64, h: f64) -> Result<StepOutcome, String> {
         crate::model::check_step(self.dirty, h)?;
-        if self.retune {
-            self.rebuild_derived()?;
-        }
-        if self.road_retune {
-            self.apply_road_change(h)?;
+        if self.retune != 0 {
+            self.apply_retune(h)?;
         }
         let sub = crate::model::SubSteps::new(h, self.step, self.max_sub_steps)?;
         let (n_do, dt) = (sub.taken, sub.dt);
@@ -1460,13 +1482,13 @@ impl Model for Tatra815 {
         w.f64s(&self.y);
         w.f64(self.x_front);
         w.bool(self.dirty);
-        w.bool(self.retune);
+        w.bool(self.retune & RETUNE_DERIVED != 0);
         w.f64s(self.rate_inputs());
         w.f64s(&self.io[FORCE..FORCE + 6]);
         w.bools(&self.lift);
         w.f64s(&self.acc);
         RoadChange::save_all(&self.road_changes, w);
-        w.bool(self.road_retune);
+        w.bool(self.retune & RETUNE_ROAD != 0);
     }
 
     fn load_state(&mut self, r: &mut StateReader<'_>) -> Result<(), String> {
