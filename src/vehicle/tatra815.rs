@@ -1413,8 +1413,10 @@ impl Model for Tatra815 {
         if self.retune != 0 {
             self.apply_retune(h)?;
         }
+        // The plan's end and outcome are taken before the loop: only n and dt stay live in it.
         let sub = crate::model::SubSteps::new(h, self.step, self.max_sub_steps)?;
-        let (n_do, dt) = (sub.taken, sub.dt);
+        let (n_do, dt, end) = (sub.taken, sub.dt, sub.end(t));
+        let outcome = sub.outcome(end);
         let bilateral = self.contact_law == 2;
         let d = &self.d;
         let v = self.speed;
@@ -1443,7 +1445,6 @@ impl Model for Tatra815 {
                 self.x_front += dx;
             }
         }
-        let end = sub.end(t);
         if let Some(i) = self.y.iter().position(|v| !v.is_finite()) {
             return Err(format!(
                 "the state became non-finite (state {i}) in the step from t = {t} s to {end} s; check the parameters and solver.step"
@@ -1451,7 +1452,7 @@ impl Model for Tatra815 {
         }
         self.time = end;
         self.compute_outputs_at(end - t);
-        Ok(sub.outcome(end))
+        Ok(outcome)
     }
 
     fn slots(&self) -> &[f64] {
