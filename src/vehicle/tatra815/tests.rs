@@ -728,3 +728,47 @@ fn a_payload_change_keeps_positions_and_settles_on_the_new_equilibrium() {
     }
     assert!((f.iter().sum::<f64>() - m.d.weight).abs() < 1e-3 * m.d.weight);
 }
+
+/// A mass and a road class set while stepping wait in the one flag word until the next step
+/// ([`Tatra815::apply_retune`]); an FMU state taken while both wait carries both: restored into
+/// a fresh model, the next steps equal the original's bit for bit, both changes are applied
+/// there (the new weight, one road change ahead), and the forces differ from a run where
+/// neither was set.
+#[test]
+fn pending_retunes_survive_an_fmu_state() {
+    let t = Tatra815::table();
+    let mut a = Tatra815::default();
+    t.set_choice(&mut a, "road.source", "iso8608").unwrap();
+    t.set_real(&mut a, "vehicle.speed", 15.0).unwrap();
+    init(&mut a);
+    let h = 1e-3;
+    let steps = |m: &mut Tatra815, k0: usize, n: usize| -> Vec<[u64; 6]> {
+        (k0..k0 + n)
+            .map(|k| {
+                m.do_step(k as f64 * h, h).unwrap();
+                m.tyre_forces().map(f64::to_bits)
+            })
+            .collect()
+    };
+    steps(&mut a, 0, 200);
+    let mut plain = a.clone();
+    let w0 = a.d.weight;
+    t.set_real(&mut a, "body.mass", 22_950.0 + 5_000.0).unwrap();
+    a.tunable_changed().unwrap();
+    t.set_choice(&mut a, "road.iso.class", "E").unwrap();
+    a.tunable_changed().unwrap();
+    assert_eq!(a.retune, RETUNE_DERIVED | RETUNE_ROAD);
+    let mut w = StateWriter::default();
+    a.save_state(&mut w);
+    let mut b = Tatra815::default();
+    b.load_state(&mut StateReader::new(&w.buf)).unwrap();
+    assert_eq!(b.retune, RETUNE_DERIVED | RETUNE_ROAD);
+    let (fa, fb, fp) = (steps(&mut a, 200, 2000), steps(&mut b, 200, 2000), steps(&mut plain, 200, 2000));
+    assert_eq!(fa, fb);
+    for m in [&a, &b] {
+        assert_eq!(m.retune, 0);
+        assert_eq!(m.road_changes().len(), 1);
+        assert!((m.d.weight - w0 - 5_000.0 * G).abs() < 1e-6, "weight {}", m.d.weight);
+    }
+    assert_ne!(fa, fp, "the pending changes must show after the next step");
+}
