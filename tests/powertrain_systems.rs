@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 
 use common::*;
 use wheelroad::fmu::ssp::{ParamValue, System};
-use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions};
+use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions, SspSystem};
 use wheelroad::master::SimResult;
 use wheelroad::powertrain::engine::RPM;
 use wheelroad::powertrain::systems::{self, FmuDir};
@@ -112,72 +112,106 @@ fn the_powertrain_holds_36_kmh_steps_to_50_without_overshoot_and_shifts_on_sched
     assert!(col(&r, "Mis2.drive.clutch.torque").iter().any(|m| m.abs() > 100.0), "the drive line carries torque");
 }
 
-/// Tatra815 on its internal road (`road.source = iso8608`, the system's road settings) at 1 ms,
-/// its six tyre forces after every step.
-fn internal_road_forces(stop: f64) -> Vec<[f64; 6]> {
-    use wheelroad::model::Model;
-    use wheelroad::vehicle::tatra815::Tatra815;
-    let t = Tatra815::table();
-    let mut m = Tatra815::default();
-    t.set_choice(&mut m, "road.source", "iso8608").unwrap();
-    for (name, v) in systems::road_parameters() {
-        match v {
-            ParamValue::Integer(i) => t.set_choice(&mut m, &name, &i.to_string()).unwrap(),
-            ParamValue::Real(x) => t.set_real(&mut m, &name, x).unwrap(),
-            other => panic!("{name} = {other:?}"),
-        }
+/// `tatra_road.ssp` with Tatra815's and Road.fmu's extra bindings, and Tatra815 alone on its
+/// internal road (`road.source = iso8608`, the same road settings and the same Tatra815 bindings),
+/// both written to `dir` and opened.
+fn tatra_pair(dir: &Path, name: &str, tatra: &[(&str, f64)], road: &[(&str, ParamValue)]) -> (SspSystem, SspSystem) {
+    let mut sys = systems::tatra_road(&fmus());
+    for (n, v) in tatra {
+        bind(&mut sys, "Tatra815", n, ParamValue::Real(*v));
     }
-    m.set_speed(systems::TATRA_SPEED);
-    m.initialize(0.0).unwrap();
-    let n = (stop / 1e-3).round() as usize;
-    (0..n)
-        .map(|k| {
-            m.do_step(k as f64 * 1e-3, 1e-3).unwrap();
-            m.tyre_forces()
-        })
-        .collect()
+    for (n, v) in road {
+        bind(&mut sys, "Road", n, v.clone());
+    }
+    let mut alone = sys.clone();
+    alone.connections.clear();
+    alone.components.retain(|c| c.name == "Tatra815");
+    bind(&mut alone, "Tatra815", "road.source", ParamValue::Integer(2));
+    let open = |s: &System, file: String| open_ssp(&write(s, dir, &file)).unwrap();
+    (open(&sys, format!("{name}.ssp")), open(&alone, format!("{name}-alone.ssp")))
 }
 
+/// The largest RMS difference of Tatra815's `vars` between the coupled system (step `h`,
+/// coupling `alg`) and Tatra815 alone on its internal road (1 ms), as a fraction of each
+/// variable's dynamic RMS, over the 1 ms points of the first `stop` seconds.
+fn road_criterion((sys, alone): &(SspSystem, SspSystem), vars: &[String], h: f64, alg: Algorithm, stop: f64) -> f64 {
+    let cols: Vec<String> = vars.iter().map(|v| format!("Tatra815.{v}")).collect();
+    let go = |s: &SspSystem, h: f64, alg| {
+        cosimulate(
+            s,
+            &CosimOptions { step: h, stop: Some(stop), algorithm: alg, record: cols.clone(), ..Default::default() },
+        )
+        .unwrap()
+    };
+    let reference = go(alone, 1e-3, Algorithm::Jacobi);
+    let r = go(sys, h, alg);
+    let every = (1e-3 / h).round() as usize;
+    let mut worst: f64 = 0.0;
+    for c in &cols {
+        let (f, refj) = (col(&r, c), col(&reference, c));
+        let n = refj.len() - 1;
+        // Row 0 is the start; row k ends the k-th 1 ms step of the reference.
+        let ours: Vec<f64> = (1..=n).map(|k| f[k * every]).collect();
+        let refj = &refj[1..];
+        let mean = refj.iter().sum::<f64>() / n as f64;
+        let dyn_rms = (refj.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64).sqrt();
+        let diff = (ours.iter().zip(refj).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / n as f64).sqrt();
+        worst = worst.max(diff / dyn_rms);
+    }
+    worst
+}
+
+/// Road.fmu + Tatra815 against Tatra815 on its internal road, each coupling with the meaning of
+/// Road.fmu's outputs that fits it (docs/powertrain.md, "What the outputs at a communication
+/// point mean"): Jacobi (the shipped system, as libcosim runs it) with the outputs extrapolated to
+/// the step's end, Gauss–Seidel (Tatra815 steps first and hands Road.fmu the positions of the
+/// step's end) with them held.
+///
+/// - The body's motion (heave, pitch, roll) within 0.1 % of its dynamic RMS at 1 ms and 0.5 ms;
+///   the other pairing (the road one step behind, or ahead) is ten times further off.
+/// - The tyre forces within 5 % at 1 ms and closer at 0.5 ms, with the tyre dampers off and the
+///   tyres off the road's 1 cm samples at the communication points. With the dampers on (the
+///   shipped system), a force read at a communication point holds c_t·ż, and ż changes at every
+///   sample (each 1 ms step at 10 m/s crosses one): the figures are printed, not bounded.
 #[test]
 fn road_fmu_and_tatra815_reproduce_the_internal_road_better_with_a_smaller_step() {
     let dir = tempfile::tempdir().unwrap();
-    let ssp = write(&systems::tatra_road(&fmus()), dir.path(), "tatra_road.ssp");
+    let held = [("outputs.extrapolate", ParamValue::Boolean(false))];
     let stop = 3.0;
-    let reference = internal_road_forces(stop);
-    let mut worst_by_step = Vec::new();
-    for (h, alg) in [
-        (1e-3, Algorithm::GaussSeidel),
-        (5e-4, Algorithm::GaussSeidel),
-        (1e-3, Algorithm::Jacobi),
-        (5e-4, Algorithm::Jacobi),
-    ] {
-        let r = run(&ssp, h, Some(stop), alg);
-        let every = (1e-3 / h).round() as usize;
-        let mut worst: f64 = 0.0;
-        for (j, tyre) in TYRES.iter().enumerate() {
-            let f = col(&r, &format!("Tatra815.tyre.{tyre}.Fz"));
-            // Rows 1.. are the ends of the steps; the reference's row k ends at (k+1) ms.
-            let ours: Vec<f64> = (0..reference.len()).map(|k| f[(k + 1) * every]).collect();
-            let refj: Vec<f64> = reference.iter().map(|row| row[j]).collect();
-            let mean = refj.iter().sum::<f64>() / refj.len() as f64;
-            let dyn_rms = (refj.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / refj.len() as f64).sqrt();
-            let diff = (ours.iter().zip(&refj).map(|(a, b)| (a - b).powi(2)).sum::<f64>() / refj.len() as f64).sqrt();
-            worst = worst.max(diff / dyn_rms);
-        }
-        eprintln!("{alg:?} h = {h} s: largest RMS difference {:.3} % of the dynamic RMS", 100.0 * worst);
-        worst_by_step.push((h, alg, worst));
+    let body: Vec<String> = ["body.z", "body.pitch", "body.roll"].iter().map(|s| s.to_string()).collect();
+    let forces: Vec<String> = TYRES.iter().map(|t| format!("tyre.{t}.Fz")).collect();
+    let undamped: Vec<(String, f64)> =
+        TYRES.iter().map(|t| (format!("tyre.{t}.c"), 0.0)).chain([("vehicle.x0".to_string(), 4.8733)]).collect();
+    let undamped: Vec<(&str, f64)> = undamped.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let d = dir.path();
+    let shipped = tatra_pair(d, "shipped", &[], &[]);
+    let shipped_held = tatra_pair(d, "held", &[], &held);
+    let (free, free_held) = (tatra_pair(d, "free", &undamped, &[]), tatra_pair(d, "free-held", &undamped, &held));
+    let e = |what: &str, pair: &(SspSystem, SspSystem), vars: &[String], alg: Algorithm| -> [f64; 2] {
+        let v = [1e-3, 5e-4].map(|h| road_criterion(pair, vars, h, alg, stop));
+        eprintln!(
+            "{what}, {alg:?}: largest RMS difference {:.3} % at 1 ms, {:.3} % at 0.5 ms",
+            100.0 * v[0],
+            100.0 * v[1]
+        );
+        v
+    };
+    let jb = e("body, extrapolated", &shipped, &body, Algorithm::Jacobi);
+    let gb = e("body, held", &shipped_held, &body, Algorithm::GaussSeidel);
+    let jb_off = e("body, held", &shipped_held, &body, Algorithm::Jacobi);
+    let gb_off = e("body, extrapolated", &shipped, &body, Algorithm::GaussSeidel);
+    for (v, off) in [(jb, jb_off), (gb, gb_off)] {
+        assert!(v[0] < 1e-3 && v[1] < 1e-3, "body motion off by {v:?}");
+        assert!(off[0] > 10.0 * v[0], "the other pairing ({off:?}) is not ten times further off than {v:?}");
     }
-    // Gauss–Seidel (Tatra815 steps, then Road.fmu answers at the new positions): the road under
-    // each tyre is the one at its current position, within 5 % at 1 ms. Jacobi hands Tatra815 the
-    // heights at the positions one step old (1 cm behind at 10 m/s and 1 ms): much worse, but it
-    // too improves with the step.
-    for pair in worst_by_step.chunks(2) {
-        let ((h1, alg, e1), (h2, _, e2)) = (pair[0], pair[1]);
-        if alg == Algorithm::GaussSeidel {
-            assert!(e1 < 0.05, "{alg:?} at {h1} s: {:.2} % ≥ 5 %", 100.0 * e1);
-        }
-        assert!(e2 < e1, "{alg:?}: {h2} s ({e2}) is not better than {h1} s ({e1})");
+    let jf = e("forces, no tyre damping, extrapolated", &free, &forces, Algorithm::Jacobi);
+    let gf = e("forces, no tyre damping, held", &free_held, &forces, Algorithm::GaussSeidel);
+    for v in [jf, gf] {
+        assert!(v[0] < 0.05, "tyre forces off by {:.2} % ≥ 5 % at 1 ms", 100.0 * v[0]);
+        assert!(v[1] < v[0], "tyre forces: 0.5 ms ({}) not closer than 1 ms ({})", v[1], v[0]);
     }
+    e("forces (shipped, tyre damping on), extrapolated", &shipped, &forces, Algorithm::Jacobi);
+    e("forces (shipped, tyre damping on), held", &shipped_held, &forces, Algorithm::GaussSeidel);
 }
 
 /// The venv Python with libcosimpy, or None (skipped unless WHEELROAD_REQUIRE_FMPY is set).
@@ -214,7 +248,7 @@ fn the_three_masters_agree_on_both_systems() {
     pt.stop = 4.0;
     let cases = [(write(&pt, dir.path(), "pt.ssp"), pt.stop), {
         let mut tr = systems::tatra_road(&fmus());
-        tr.stop = 2.0;
+        tr.stop = 4.0;
         (write(&tr, dir.path(), "tr.ssp"), tr.stop)
     }];
     for (ssp, stop) in &cases {
@@ -250,15 +284,16 @@ fn the_three_masters_agree_on_both_systems() {
                     &rec,
                 ],
             );
-            let (hd, mut rows) = read_csv(&out);
-            // OPEN: on tatra_road libcosim and ours part at t = 0.358 s (a 4 % jump in the front
-            // right tyre force in libcosim, cause not found yet); compared up to 0.3 s.
-            let keep = if name == "tr.ssp" { 300 } else { rows.len() };
-            rows.truncate(keep);
+            // The whole run. libcosim's step is t_{n+1} − t_n of its integer-nanosecond time points
+            // in double, not h, so Tatra815's position, the sum of its steps, parts from ours in the
+            // last bits (1e-13 of it over 10 s); Road.fmu's outputs are continuous in the position
+            // (the secant rate), so that stays at the rounding level (docs/powertrain.md).
+            let (hd, rows) = read_csv(&out);
+            assert_eq!(rows.len(), ours.rows.len() - 1, "{name}: libcosim's rows");
             assert_tables_agree(
                 &format!("{name}: libcosim vs ours"),
                 (&hd, &rows),
-                (&ours.columns, &ours.rows[1..=keep]),
+                (&ours.columns, &ours.rows[1..]),
                 1e-9,
             );
             eprintln!("{name}: libcosim = ours (1e-9 relative), {} rows", rows.len());

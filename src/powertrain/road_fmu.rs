@@ -283,7 +283,7 @@ impl Model for RoadFmu {
             .arg(k);
             t.boolean(
                 format!("contact[{i}].useSpeed"),
-                format!("Rate of contact point {i} from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step"),
+                format!("Speed of contact point {i} from its input contact[{i}].v; false: the finite difference of x over the last communication step"),
                 |m: &Self, k| m.use_speed[k],
             )
             .parameter(Variability::Fixed)
@@ -305,7 +305,9 @@ impl Model for RoadFmu {
             .input_slot(0.0);
             t.real_slot(
                 format!("contact[{i}].v"),
-                format!("Speed dx/dt of contact point {i} (used when contact[{i}].useSpeed)"),
+                format!(
+                    "Speed dx/dt of contact point {i} (used when contact[{i}].useSpeed; extrapolates x over a step)"
+                ),
                 "m/s",
                 b + NV,
             )
@@ -320,7 +322,7 @@ impl Model for RoadFmu {
                 .depends_on(&[&x]);
             t.real_slot(
                 format!("contact[{i}].zdot"),
-                format!("Rate dz/dt of the road under contact point {i} (slope*v, or the finite difference of x)"),
+                format!("Rate dz/dt of the road under contact point {i}: the mean over the next step, (z(x + v*h) - z(x))/h"),
                 "m/s",
                 b + NZD,
             )
