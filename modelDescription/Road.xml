@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{6ad1b0b9-8867-a525-f991-a437daf38f0e}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{fd9da8b8-240d-8df0-b59a-180f096f88cb}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -232,7 +232,7 @@
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="contact[1].useSpeed" valueReference="34" description="Rate of contact point 1 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[1].useSpeed" valueReference="34" description="Speed of contact point 1 from its input contact[1].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -240,7 +240,7 @@
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="contact[2].useSpeed" valueReference="36" description="Rate of contact point 2 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[2].useSpeed" valueReference="36" description="Speed of contact point 2 from its input contact[2].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 38 -->
@@ -248,7 +248,7 @@
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="contact[3].useSpeed" valueReference="38" description="Rate of contact point 3 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[3].useSpeed" valueReference="38" description="Speed of contact point 3 from its input contact[3].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 40 -->
@@ -256,7 +256,7 @@
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="contact[4].useSpeed" valueReference="40" description="Rate of contact point 4 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[4].useSpeed" valueReference="40" description="Speed of contact point 4 from its input contact[4].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 42 -->
@@ -264,7 +264,7 @@
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="contact[5].useSpeed" valueReference="42" description="Rate of contact point 5 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[5].useSpeed" valueReference="42" description="Speed of contact point 5 from its input contact[5].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 44 -->
@@ -272,7 +272,7 @@
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="contact[6].useSpeed" valueReference="44" description="Rate of contact point 6 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[6].useSpeed" valueReference="44" description="Speed of contact point 6 from its input contact[6].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 46 -->
@@ -280,7 +280,7 @@
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="contact[7].useSpeed" valueReference="46" description="Rate of contact point 7 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[7].useSpeed" valueReference="46" description="Speed of contact point 7 from its input contact[7].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 48 -->
@@ -288,7 +288,7 @@
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="contact[8].useSpeed" valueReference="48" description="Rate of contact point 8 from its speed input (zdot = slope*v); false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[8].useSpeed" valueReference="48" description="Speed of contact point 8 from its input contact[8].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 50 -->
@@ -296,7 +296,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="contact[1].v" valueReference="50" description="Speed dx/dt of contact point 1 (used when contact[1].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[1].v" valueReference="50" description="Speed dx/dt of contact point 1 (used when contact[1].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
@@ -304,7 +304,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="contact[2].v" valueReference="52" description="Speed dx/dt of contact point 2 (used when contact[2].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[2].v" valueReference="52" description="Speed dx/dt of contact point 2 (used when contact[2].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
@@ -312,7 +312,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="contact[3].v" valueReference="54" description="Speed dx/dt of contact point 3 (used when contact[3].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[3].v" valueReference="54" description="Speed dx/dt of contact point 3 (used when contact[3].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
@@ -320,7 +320,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="contact[4].v" valueReference="56" description="Speed dx/dt of contact point 4 (used when contact[4].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[4].v" valueReference="56" description="Speed dx/dt of contact point 4 (used when contact[4].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
@@ -328,7 +328,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="contact[5].v" valueReference="58" description="Speed dx/dt of contact point 5 (used when contact[5].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[5].v" valueReference="58" description="Speed dx/dt of contact point 5 (used when contact[5].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
@@ -336,7 +336,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="contact[6].v" valueReference="60" description="Speed dx/dt of contact point 6 (used when contact[6].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[6].v" valueReference="60" description="Speed dx/dt of contact point 6 (used when contact[6].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
@@ -344,7 +344,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="contact[7].v" valueReference="62" description="Speed dx/dt of contact point 7 (used when contact[7].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[7].v" valueReference="62" description="Speed dx/dt of contact point 7 (used when contact[7].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 64 -->
@@ -352,7 +352,7 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="contact[8].v" valueReference="64" description="Speed dx/dt of contact point 8 (used when contact[8].useSpeed)" causality="input" variability="continuous">
+    <ScalarVariable name="contact[8].v" valueReference="64" description="Speed dx/dt of contact point 8 (used when contact[8].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 66 -->
@@ -360,7 +360,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="contact[1].zdot" valueReference="66" description="Rate dz/dt of the road under contact point 1 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[1].zdot" valueReference="66" description="Rate dz/dt of the road under contact point 1: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 68 -->
@@ -376,7 +376,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="contact[2].zdot" valueReference="70" description="Rate dz/dt of the road under contact point 2 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[2].zdot" valueReference="70" description="Rate dz/dt of the road under contact point 2: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 72 -->
@@ -392,7 +392,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="contact[3].zdot" valueReference="74" description="Rate dz/dt of the road under contact point 3 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[3].zdot" valueReference="74" description="Rate dz/dt of the road under contact point 3: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 76 -->
@@ -408,7 +408,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="contact[4].zdot" valueReference="78" description="Rate dz/dt of the road under contact point 4 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[4].zdot" valueReference="78" description="Rate dz/dt of the road under contact point 4: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 80 -->
@@ -424,7 +424,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="contact[5].zdot" valueReference="82" description="Rate dz/dt of the road under contact point 5 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[5].zdot" valueReference="82" description="Rate dz/dt of the road under contact point 5: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 84 -->
@@ -440,7 +440,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="contact[6].zdot" valueReference="86" description="Rate dz/dt of the road under contact point 6 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].zdot" valueReference="86" description="Rate dz/dt of the road under contact point 6: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 88 -->
@@ -456,7 +456,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="contact[7].zdot" valueReference="90" description="Rate dz/dt of the road under contact point 7 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].zdot" valueReference="90" description="Rate dz/dt of the road under contact point 7: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 92 -->
@@ -472,7 +472,7 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="contact[8].zdot" valueReference="94" description="Rate dz/dt of the road under contact point 8 (slope*v, or the finite difference of x)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[8].zdot" valueReference="94" description="Rate dz/dt of the road under contact point 8: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 96 -->
@@ -482,6 +482,10 @@
     <!-- index 97 -->
     <ScalarVariable name="contact[8].frictionScale" valueReference="96" description="Surface friction factor mu_s under contact point 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="outputs.extrapolate" valueReference="97" description="Outputs at the end of a step at the positions extrapolated with the speed, x + v*h (FMI&apos;s reading of inputs set at the step&apos;s start: a Jacobi master, libcosim&apos;s); false: at the held positions (a Gauss-Seidel master that sets the positions of the step&apos;s end before Road&apos;s step)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
