@@ -127,7 +127,7 @@ fn tatra_pair(dir: &Path, name: &str, tatra: &[(&str, f64)], road: &[(&str, Para
     alone.connections.clear();
     alone.components.retain(|c| c.name == "Tatra815");
     bind(&mut alone, "Tatra815", "road.source", ParamValue::Integer(2));
-    let open = |s: &System, file: String| open_ssp(&write(s, dir, &file)).unwrap();
+    let open = |s: &System, file: String| open_ssp(write(s, dir, &file)).unwrap();
     (open(&sys, format!("{name}.ssp")), open(&alone, format!("{name}-alone.ssp")))
 }
 
