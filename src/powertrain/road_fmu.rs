@@ -157,7 +157,7 @@ impl RoadFmu {
     pub fn set_use_speed(&mut self, i: usize, on: bool) {
         self.use_speed[i - 1] = on;
     }
-    /// (z, ż, ∂z/∂x, μ_s) of contact i (from 1) at the current inputs.
+    /// The outputs (z, ż, ∂z/∂x, μ_s) of contact i (from 1) as they stand (module documentation).
     pub fn contact(&self, i: usize) -> [f64; 4] {
         let b = (i - 1) * PER;
         [self.io[b + NZ], self.io[b + NZD], self.io[b + NS], self.io[b + NMU]]
