@@ -210,6 +210,7 @@ fn bad_input_is_refused_with_the_value() {
         (vec!["braking", "--friction", "sticky"], "--friction \"sticky\""),
         (vec!["braking", "--surface", "uneven", "--unevenness", "1.5"], "--unevenness 1.5"),
         (vec!["braking", "--class", "Q", "--surface", "iso"], "--class 'Q'"),
+        (vec!["braking", "--surface", "uneven", "--path-const", "0.5"], "--path-const 0.5 m must be in [0, 0.2] m"),
         (vec!["braking", "--brake-torque", "-1"], "brake torque -1"),
     ] {
         let (ok, _, err) = wheelroad(&args);

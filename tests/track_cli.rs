@@ -203,6 +203,9 @@ fn bad_input_is_refused_by_name() {
         (&["track", "--track", "c7"][..], "c7"),
         (&["track", "--surface", "gravel"][..], "gravel"),
         (&["track", "--mu-scale", "0"][..], "--mu-scale 0"),
+        (&["track", "--class", "Q", "--surface", "iso"][..], "--class 'Q' is not an ISO 8608 road class"),
+        (&["track", "--surface", "uneven", "--unevenness", "1.5"][..], "--unevenness 1.5 must be a share in [0, 1]"),
+        (&["track", "--surface", "uneven", "--path-const", "0.5"][..], "--path-const 0.5 m must be in [0, 0.2] m"),
         (&["track", "--compare", "--ay-max", "0"][..], "--ay-max 0"),
     ] {
         let (ok, _, err) = wheelroad(args);

@@ -6,11 +6,11 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context as _, Result};
 use clap::Args;
-use wheelroad::road::iso8608::RoadClass;
 use wheelroad::study::braking::{self, CompareRow, Config, RoadKind, Run, TABLE_SPEEDS};
 use wheelroad::tyre::friction::lamm_herring;
 
 use crate::cli::plot;
+use crate::cli::surface_args::SurfaceArgs;
 
 /// `wheelroad braking …`
 #[derive(Args)]
@@ -21,15 +21,9 @@ pub struct BrakingArgs {
     /// Road: flat, uneven (stochastic-uneven: pot-holes and bumps) or iso (an ISO 8608 class)
     #[arg(long, default_value = "flat")]
     pub surface: String,
-    /// Unevenness i of --surface uneven: share of the road covered by defects (0–1)
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
-    pub unevenness: f64,
-    /// path_const of --surface uneven: the largest defect depth/height [m]
-    #[arg(long, default_value_t = 0.03, allow_negative_numbers = true)]
-    pub path_const: f64,
-    /// ISO 8608 class A–H of --surface iso
-    #[arg(long, default_value = "C")]
-    pub class: String,
+    // --unevenness, --path-const and --class (src/cli/surface_args.rs)
+    #[command(flatten)]
+    pub road: SurfaceArgs,
     /// Seed of the road
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -66,26 +60,14 @@ pub struct BrakingArgs {
 }
 
 fn config(a: &BrakingArgs) -> Result<Config> {
-    let class = {
-        let mut ch = a.class.trim().chars();
-        match (ch.next(), ch.next()) {
-            (Some(c), None) => RoadClass::from_letter(c),
-            _ => None,
-        }
-        .ok_or_else(|| anyhow::anyhow!("--class '{}' is not an ISO 8608 road class: give one of A … H", a.class))?
-    };
+    let class = a.road.road_class()?;
     let road = match a.surface.as_str() {
         "flat" => RoadKind::Flat,
-        "uneven" => RoadKind::Uneven { unevenness: a.unevenness, path_const: a.path_const },
+        "uneven" => RoadKind::Uneven { unevenness: a.road.unevenness, path_const: a.road.path_const },
         "iso" => RoadKind::Iso(class),
         s => bail!("--surface '{s}': give flat, uneven or iso"),
     };
-    if !(0.0..=1.0).contains(&a.unevenness) {
-        bail!("--unevenness {} must be a share in [0, 1]", a.unevenness);
-    }
-    if !(a.path_const.is_finite() && (0.0..=0.2).contains(&a.path_const)) {
-        bail!("--path-const {} m must be in [0, 0.2] m", a.path_const);
-    }
+    a.road.check_uneven()?;
     if let Some(t) = &a.tir {
         if !t.is_file() {
             bail!("--tir {}: no such file", t.display());
@@ -143,9 +125,9 @@ fn settings(a: &BrakingArgs, c: &Config) -> Vec<(&'static str, serde_json::Value
     vec![
         ("speed_kmh", json!(c.speed_kmh)),
         ("surface", json!(c.road.name())),
-        ("unevenness", json!(if matches!(c.road, RoadKind::Uneven { .. }) { a.unevenness } else { 0.0 })),
-        ("path_const_m", json!(a.path_const)),
-        ("class", json!(if matches!(c.road, RoadKind::Iso(_)) { Some(a.class.clone()) } else { None })),
+        ("unevenness", json!(if matches!(c.road, RoadKind::Uneven { .. }) { a.road.unevenness } else { 0.0 })),
+        ("path_const_m", json!(a.road.path_const)),
+        ("class", json!(if matches!(c.road, RoadKind::Iso(_)) { Some(a.road.class.clone()) } else { None })),
         ("seed", json!(c.seed)),
         ("mu_scale", json!(c.mu_scale)),
         ("friction", json!(a.friction)),

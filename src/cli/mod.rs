@@ -6,6 +6,8 @@
 //!   (`road generate | stats`), `pavement.rs` (`pavement-load`), `obstacle.rs`,
 //!   `tyre.rs` (`tyre eval | curves | check`), `friction.rs`, `sweep.rs`, `track.rs` (`track plan`):
 //!   one subcommand each, with its `…Args` and `pub fn run(&…Args)`;
+//! - `surface_args.rs`: `--unevenness`, `--path-const` and `--class`, which `track` and `braking`
+//!   flatten into their arguments and check the same way;
 //! - `plot/`: the plots (`mod.rs`: road, pavement and obstacle PNGs and the
 //!   embedded font; `series.rs`: simulate/cosim results, one panel per unit; `track.rs`: the
 //!   road plan's plan view and charts over s under its curvature diagram),
@@ -39,6 +41,7 @@ pub mod pavement;
 pub mod plot;
 pub mod road;
 pub mod simulate;
+pub mod surface_args;
 pub mod sweep;
 pub mod track;
 pub mod tyre;

@@ -14,11 +14,11 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use anyhow::{bail, Context as _, Result};
 use clap::{Args, Subcommand};
 use rayon::prelude::*;
-use wheelroad::road::iso8608::RoadClass;
 use wheelroad::road::track::{load_plan, Plan};
 use wheelroad::vehicle::track_system::{self, Run, Settings, Surface, GEAR, STEP};
 
 use crate::cli::plot::track::{over_s_png, plan_view_png, Panel};
+use crate::cli::surface_args::SurfaceArgs;
 
 /// `wheelroad track …`
 #[derive(Args)]
@@ -39,15 +39,9 @@ pub struct RunArgs {
     /// Surface: smooth, uneven (stochastic-uneven: pot-holes and bumps) or iso (an ISO 8608 class)
     #[arg(long, default_value = "smooth")]
     pub surface: String,
-    /// Unevenness i of --surface uneven: share of the road covered by defects (0–1)
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
-    pub unevenness: f64,
-    /// path_const of --surface uneven: the largest defect depth/height [m]
-    #[arg(long, default_value_t = 0.03, allow_negative_numbers = true)]
-    pub path_const: f64,
-    /// ISO 8608 class A–H of --surface iso
-    #[arg(long, default_value = "C")]
-    pub class: String,
+    // --unevenness, --path-const and --class (src/cli/surface_args.rs)
+    #[command(flatten)]
+    pub road: SurfaceArgs,
     /// Road friction scale μ_s (multiplies the tyres' grip)
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     pub mu_scale: f64,
@@ -105,26 +99,14 @@ pub fn run(a: &TrackArgs) -> Result<()> {
 }
 
 fn settings(a: &RunArgs) -> Result<Settings> {
-    let class = {
-        let mut ch = a.class.trim().chars();
-        match (ch.next(), ch.next()) {
-            (Some(c), None) => RoadClass::from_letter(c),
-            _ => None,
-        }
-        .ok_or_else(|| anyhow::anyhow!("--class '{}' is not an ISO 8608 road class: give one of A … H", a.class))?
-    };
+    let class = a.road.road_class()?;
     let surface = match a.surface.as_str() {
         "smooth" => Surface::Smooth,
-        "uneven" => Surface::Uneven { unevenness: a.unevenness, path_const: a.path_const },
+        "uneven" => Surface::Uneven { unevenness: a.road.unevenness, path_const: a.road.path_const },
         "iso" => Surface::Iso(class),
         s => bail!("--surface '{s}': give smooth, uneven or iso"),
     };
-    if !(0.0..=1.0).contains(&a.unevenness) {
-        bail!("--unevenness {} must be a share in [0, 1]", a.unevenness);
-    }
-    if !(a.path_const.is_finite() && (0.0..=0.2).contains(&a.path_const)) {
-        bail!("--path-const {} m must be in [0, 0.2] m", a.path_const);
-    }
+    a.road.check_uneven()?;
     if !(a.ay_max > 0.0 && a.ay_max.is_finite()) {
         bail!("--ay-max {} m/s2 must be > 0", a.ay_max);
     }
