@@ -80,6 +80,23 @@ impl Stats {
     }
 }
 
+/// The population standard deviation of the samples `v` (any quantity, in its unit), 0 for no
+/// samples; the time histories' σ of `vehicle::track_system` and `study::braking`:
+///
+/// ```text
+/// σ = √( (1/N) Σ (v_i − v̄)² ),   v̄ = (1/N) Σ v_i   (summed in sample order)
+/// ```
+///
+/// It is [`Stats::of`]'s `rq` (the same sums in the same order), without the other moments.
+pub fn std_of(v: &[f64]) -> f64 {
+    if v.is_empty() {
+        return 0.0;
+    }
+    let n = v.len() as f64;
+    let m = v.iter().sum::<f64>() / n;
+    (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt()
+}
+
 /// A one-sided PSD estimate in Ω: `s[i]` [m²/(rad/m)] at `omega[i]` [rad/m].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Psd {
@@ -323,6 +340,16 @@ pub fn cross_correlation(a: &[f64], b: &[f64], circular: bool) -> Result<Correla
 mod tests {
     use super::*;
     use crate::road::iso8608::{expected_kurtosis, generate, RoadSpec};
+
+    #[test]
+    fn std_of_is_the_population_sigma_and_stats_rq() {
+        assert_eq!(std_of(&[]), 0.0);
+        assert_eq!(std_of(&[3.5]), 0.0);
+        // 1, 2, 3, 4: mean 2.5, (2.25 + 0.25 + 0.25 + 2.25)/4 = 1.25.
+        assert!((std_of(&[1.0, 2.0, 3.0, 4.0]) - 1.25f64.sqrt()).abs() < 1e-15);
+        let z: Vec<f64> = (0..1000).map(|k| (0.37 * k as f64).sin() * 0.01 + 0.2).collect();
+        assert_eq!(std_of(&z).to_bits(), Stats::of(&z).unwrap().rq.to_bits());
+    }
 
     #[test]
     fn sine_statistics_are_exact() {

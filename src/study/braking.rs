@@ -28,6 +28,7 @@ use rayon::prelude::*;
 
 use crate::model::Model;
 use crate::road::iso8608::RoadClass;
+use crate::road::stats::std_of;
 use crate::tyre::friction::{fit_inverted_stribeck, lamm_herring, FrictionLaw, LawKind};
 use crate::vehicle::mis2::Mis2;
 
@@ -279,15 +280,6 @@ impl Config {
 /// μ(V)·μ_s of the friction law at `v` [m/s] (the constant law: the tyre's peak grip at the static load).
 fn mu_law(law: &FrictionLaw, mu_s: f64, v: f64, const_mu: f64) -> f64 {
     law.mu(v.abs() * 3.6).map_or(const_mu, |mu| mu * mu_s)
-}
-
-fn std_of(v: &[f64]) -> f64 {
-    if v.is_empty() {
-        return 0.0;
-    }
-    let n = v.len() as f64;
-    let m = v.iter().sum::<f64>() / n;
-    (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt()
 }
 
 /// Runs one braking stop.

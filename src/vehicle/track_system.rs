@@ -39,6 +39,7 @@ use crate::fmu::ssp::{Component, Connection, ConnectorType, ParamValue, System};
 use crate::model::{BaseType, Model};
 use crate::road::iso8608::RoadClass;
 use crate::road::source::{SURFACE_TYPE, UNEVEN_BASE};
+use crate::road::stats::std_of;
 use crate::road::track::load_plan;
 use crate::vehicle::car::Car;
 use crate::vehicle::track_driver_fmu::TrackDriverFmu;
@@ -408,15 +409,6 @@ pub struct Summary {
     /// Standard deviation of the rolling radius and of the wheel load, mean of the four wheels' [m], [N].
     pub re_std_m: f64,
     pub fz_std_N: f64,
-}
-
-fn std_of(v: &[f64]) -> f64 {
-    if v.is_empty() {
-        return 0.0;
-    }
-    let n = v.len() as f64;
-    let m = v.iter().sum::<f64>() / n;
-    (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt()
 }
 
 fn summarize(
