@@ -154,7 +154,9 @@ fn a_mid_run_change_gives_the_same_run_in_the_master_fmpy_and_libcosim() {
         a.extend(args.iter().map(|s| s.as_str()));
         fmpy(py, &a);
         let (h, rows) = read_csv(&out);
-        assert_tables_agree(&format!("fmpy vs master, {what}"), (&h, &rows), (&master.0, &master.1), 1e-9);
+        // steprun writes the values at t = 0 too; the master's rows start after the first step.
+        assert_eq!(rows[0][0], 0.0, "{what}: steprun's first row");
+        assert_tables_agree(&format!("fmpy vs master, {what}"), (&h, &rows[1..]), (&master.0, &master.1), 1e-9);
         let Some(ints) = &ints else { continue };
         let fmu = ints.join(format!("{}.fmu", r.id));
         // The integer-switch FMU has the same interface but its Enumerations: the master on it.

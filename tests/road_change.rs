@@ -341,8 +341,9 @@ fn mis2_class_change_ahead_of_the_wheel() {
 }
 
 /// A mid-run class change C → E at t = 1 s on Tatra815 (iso8608 road): the bundled master (the
-/// class as a tunable input column) and fmpy (an FMU2Slave loop setting it in Step mode) give
-/// the same tyre forces within 1e-9 of their largest magnitude.
+/// class as a tunable input column) and fmpy (`fmpy_tool.py steprun --grid`: an FMU2Slave loop
+/// setting it in Step mode, on the master's grid) give the same tyre forces within 1e-9 of their
+/// largest magnitude.
 #[test]
 fn fmpy_and_the_master_agree_on_a_mid_run_class_change() {
     let fz: Vec<String> = TYRES.iter().map(|t| format!("tyre.{t}.Fz")).collect();
@@ -374,16 +375,18 @@ fn fmpy_and_the_master_agree_on_a_mid_run_class_change() {
     fmpy(
         &py,
         &[
-            "tune",
+            "steprun",
             path.to_str().unwrap(),
             out.path().to_str().unwrap(),
+            "--stop",
             "3",
+            "--step",
             "1e-3",
+            "--grid",
             "--start",
             "road.source=2",
             "--change",
-            "1.0",
-            "road.iso.class=5",
+            "1.0:road.iso.class=5",
             "--record",
             &fz.join(","),
         ],

@@ -37,20 +37,16 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
       FMU2Slave: N communication steps of 1 ms, each setReal of the six road
       heights, doStep, getReal of ten outputs (six Fz, body.z, body.pitch,
       body.roll, body.az), timed with time.perf_counter: ns per step
-  steprun FMU OUT.csv --stop S --step H [--start NAME=VALUE ...]
+  steprun FMU OUT.csv --stop S --step H [--grid] [--start NAME=VALUE ...]
                       [--change T:NAME=VALUE ...] [--record NAME,NAME]
       FMU2Slave driven by this loop, because simulate_fmu cannot set a value mid-run: the
-      --start values before fmi2EnterInitializationMode (by the variable's type), steps
-      doStep(k*H, H) to S, and at the first communication point >= T sets NAME=VALUE (a tunable
-      parameter or an input: setReal / setInteger / setBoolean by its type) before that step;
-      writes the recorded Real variables after every step (time = (k+1)*H), full precision
-  tune FMU OUT.csv STOP STEP [--start NAME=VALUE ...] [--change T NAME=VALUE ...]
-                             [--record NAME,NAME]
-      FMU2Slave loop (simulate_fmu cannot set a parameter mid-run): the start
-      values set after instantiation, then at each communication point t the
-      changes due at t (|T - t| < STEP/2) set in Step mode before fmi2DoStep
-      from t = k*STEP to (k+1)*STEP (simulate_fmu's grid); the recorded variables (Real) written at t = 0 and after every
-      step as `simulate` does
+      --start values after instantiation, before fmi2EnterInitializationMode; steps from
+      t = k*H to S, and at the first communication point t >= T sets NAME=VALUE (a tunable
+      parameter or an input, set in Step mode before that step). Values by the variable's type:
+      setReal / setInteger (Integer, Enumeration) / setBoolean (1 or true) / setString. Each
+      step is doStep(t, H) (libcosim's and a plain loop's step), with --grid
+      doStep(t, (k+1)*H - t) (simulate_fmu's and the bundled master's grid). Writes the recorded
+      Real variables at t = 0 and after every step (time = (k+1)*H), full precision (repr)
 """
 
 import json
@@ -292,71 +288,10 @@ def cmd_steploop(fmu, n):
     print(json.dumps({'steps': n, 'ns_per_step': (t1 - t0) * 1e9 / n, 'checksum': acc}))
 
 
-def cmd_tune(fmu, out, stop, step, args):
-    from fmpy import read_model_description, extract
-    from fmpy.fmi2 import FMU2Slave
-    md = read_model_description(fmu)
-    var = {v.name: v for v in md.modelVariables}
-    starts, changes, record = [], [], []
-    i = 0
-    while i < len(args):
-        if args[i] == '--start':
-            n, v = args[i + 1].split('=', 1)
-            starts.append((n, parse_value(v)))
-            i += 2
-        elif args[i] == '--change':
-            n, v = args[i + 2].split('=', 1)
-            changes.append((float(args[i + 1]), n, parse_value(v)))
-            i += 3
-        elif args[i] == '--record':
-            record = args[i + 1].split(',')
-            i += 2
-        else:
-            raise SystemExit(f'tune: unknown argument {args[i]}')
-
-    def put(s, name, value):
-        v = var[name]
-        if v.type == 'Real':
-            s.setReal([v.valueReference], [float(value)])
-        elif v.type in ('Integer', 'Enumeration'):
-            s.setInteger([v.valueReference], [int(value)])
-        elif v.type == 'Boolean':
-            s.setBoolean([v.valueReference], [bool(value)])
-        else:
-            s.setString([v.valueReference], [str(value)])
-
-    d = extract(fmu)
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=md.coSimulation.modelIdentifier,
-                  instanceName='tune')
-    s.instantiate()
-    for n, v in starts:
-        put(s, n, v)
-    s.setupExperiment(startTime=0.0, stopTime=stop)
-    s.enterInitializationMode()
-    s.exitInitializationMode()
-    vrs = [var[n].valueReference for n in record]
-    rows = [[0.0] + list(s.getReal(vrs))]
-    n = int(round(stop / step))
-    for k in range(n):
-        t = k * step
-        for (tc, name, value) in changes:
-            if abs(tc - t) < 0.5 * step:
-                put(s, name, value)
-        # as simulate_fmu (and the bundled master): to the next grid point (k+1)*STEP
-        s.doStep(currentCommunicationPoint=t, communicationStepSize=(k + 1) * step - t)
-        rows.append([(k + 1) * step] + list(s.getReal(vrs)))
-    s.terminate()
-    s.freeInstance()
-    with open(out, 'w') as f:
-        f.write(','.join(['time'] + record) + '\n')
-        f.write('\n'.join(','.join(repr(float(x)) for x in r) for r in rows))
-    print(json.dumps({'rows': len(rows)}))
-
-
 def cmd_steprun(fmu, out, args):
     from fmpy import read_model_description, extract
     from fmpy.fmi2 import FMU2Slave
-    stop, step, starts, changes, record = None, None, [], [], []
+    stop, step, grid, starts, changes, record = None, None, False, [], [], []
     i = 0
     while i < len(args):
         a = args[i]
@@ -364,6 +299,8 @@ def cmd_steprun(fmu, out, args):
             stop = float(args[i + 1]); i += 2
         elif a == '--step':
             step = float(args[i + 1]); i += 2
+        elif a == '--grid':
+            grid = True; i += 1
         elif a == '--start':
             starts.append(args[i + 1].split('=', 1)); i += 2
         elif a == '--change':
@@ -372,7 +309,9 @@ def cmd_steprun(fmu, out, args):
         elif a == '--record':
             record = args[i + 1].split(','); i += 2
         else:
-            raise SystemExit(f'unknown option {a}')
+            raise SystemExit(f'steprun: unknown option {a}')
+    if stop is None or step is None:
+        raise SystemExit('steprun: --stop S and --step H are required')
     md = read_model_description(fmu)
     var = {v.name: v for v in md.modelVariables}
     d = extract(fmu)
@@ -390,7 +329,7 @@ def cmd_steprun(fmu, out, args):
         elif v.type == 'Boolean':
             s.setBoolean([v.valueReference], [text in ('1', 'true')])
         else:
-            raise SystemExit(f'{name}: type {v.type} is not supported here')
+            s.setString([v.valueReference], [text])
 
     s.instantiate()
     for name, text in starts:
@@ -401,20 +340,23 @@ def cmd_steprun(fmu, out, args):
     vrs = [var[n].valueReference for n in record]
     n = int(round(stop / step))
     pending = sorted(changes)
-    rows = []
+    rows = [[0.0] + list(s.getReal(vrs))]
     for k in range(n):
         t = k * step
         while pending and pending[0][0] <= t + 1e-12:
             _, (name, text) = pending.pop(0)
             put(name, text)
-        s.doStep(currentCommunicationPoint=t, communicationStepSize=step)
+        # --grid: to the next grid point (k+1)*H, as simulate_fmu and the bundled master's
+        # `simulate`; without it the step is H itself, as libcosim and a plain loop over do_step
+        h = (k + 1) * step - t if grid else step
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=h)
         rows.append([(k + 1) * step] + list(s.getReal(vrs)))
     s.terminate()
     s.freeInstance()
     with open(out, 'w') as f:
         f.write(','.join(['time'] + record) + '\n')
         f.write('\n'.join(','.join(repr(float(x)) for x in r) for r in rows))
-    print(json.dumps({'steps': n, 'changes': len(changes)}))
+    print(json.dumps({'steps': n, 'changes': len(changes), 'rows': len(rows)}))
 
 
 def main(argv):
@@ -439,8 +381,6 @@ def main(argv):
         cmd_container(argv[2], argv[3], argv[4])
     elif cmd == 'steploop':
         cmd_steploop(argv[2], int(argv[3]))
-    elif cmd == 'tune':
-        cmd_tune(argv[2], argv[3], float(argv[4]), float(argv[5]), argv[6:])
     elif cmd == 'steprun':
         cmd_steprun(argv[2], argv[3], argv[4:])
     else:
