@@ -9,59 +9,15 @@ mod common;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
+use common::inst::Inst;
 use common::*;
 use wheelroad::fmi2::exports::*;
 use wheelroad::fmi2::types::*;
+use wheelroad::vehicle::tatra815::Tatra815;
 
-struct Inst {
-    c: fmi2Component,
-    cb: Box<Callbacks>,
-}
-
-impl Inst {
-    fn new() -> Inst {
-        Self::with_guid(&tatra_guid())
-    }
-    fn with_guid(guid: &CString) -> Inst {
-        let cb = Callbacks::new();
-        let name = CString::new("abi").unwrap();
-        let res = CString::new("file:///tmp/wheelroad%20res/").unwrap();
-        let c = unsafe {
-            fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &cb.functions, 0, 0)
-        };
-        Inst { c, cb }
-    }
-    fn set_real(&self, name: &str, v: f64) -> fmi2Status {
-        let vr = vr(name);
-        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
-    }
-    fn get_real(&self, name: &str) -> f64 {
-        let vr = vr(name);
-        let mut v = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) }, fmi2OK, "{:?}", self.cb.messages());
-        v
-    }
-    fn get_reals(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut v = vec![0.0; vrs.len()];
-        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, fmi2OK);
-        v
-    }
-    fn init(&self) {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
-            assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK, "{:?}", self.cb.messages());
-        }
-    }
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.c, t, h, 1) }
-    }
-}
-
-impl Drop for Inst {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
+/// A Tatra815 instance named "abi".
+fn tatra() -> Inst {
+    Inst::new::<Tatra815>("abi")
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -78,8 +34,7 @@ const STATES: [S; 6] = [S::Instantiated, S::Init, S::StepComplete, S::StepFailed
 
 /// A fresh instance driven into state `s`.
 fn in_state(s: S) -> Inst {
-    let i = Inst::new();
-    assert!(!i.c.is_null());
+    let i = tatra();
     unsafe {
         match s {
             S::Instantiated => {}
@@ -93,7 +48,7 @@ fn in_state(s: S) -> Inst {
                 assert_eq!(fmi2SetInteger(i.c, &vr, 1, &1), fmi2OK);
                 i.init();
                 // 1 ms needs 2 internal steps of 0.5 ms: more than the limit of 1.
-                assert_eq!(i.step(0.0, 1e-3), fmi2Discard);
+                assert_eq!(i.do_step(0.0, 1e-3), fmi2Discard);
             }
             S::Terminated => {
                 i.init();
@@ -441,12 +396,12 @@ fn bad_values_are_refused_and_change_nothing() {
         assert_eq!(i.set_real("road.rearLeft2.z", 0.01), fmi2OK);
         assert_eq!(i.set_real("road.rearLeft2.z", bad), fmi2Error);
         assert!(i.cb.any("road.rearLeft2.z") && i.cb.any("not a finite number"), "{:?}", i.cb.messages());
-        assert_eq!(i.get_real("road.rearLeft2.z"), 0.01);
+        assert_eq!(i.real("road.rearLeft2.z"), 0.01);
         // Error state: stepping is refused; reset makes the instance usable again.
-        assert_eq!(i.step(0.0, 1e-3), fmi2Error);
+        assert_eq!(i.do_step(0.0, 1e-3), fmi2Error);
         unsafe { assert_eq!(fmi2Reset(i.c), fmi2OK) };
         i.init();
-        assert_eq!(i.step(0.0, 1e-3), fmi2OK);
+        assert_eq!(i.do_step(0.0, 1e-3), fmi2OK);
     }
 
     // Non-physical parameters, each named with its value in the log.
@@ -465,7 +420,7 @@ fn bad_values_are_refused_and_change_nothing() {
                 fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0);
                 fmi2EnterInitializationMode(i.c);
             }
-            i.get_real(name)
+            i.real(name)
         };
         i.cb.clear();
         assert_eq!(i.set_real(name, value), fmi2Error, "{name} = {value}");
@@ -474,7 +429,7 @@ fn bad_values_are_refused_and_change_nothing() {
             msgs.iter().any(|m| m.contains(name) && m.contains(&format!("{value}")) && m.contains(words)),
             "{name} = {value}: {msgs:?}"
         );
-        assert_eq!(i.get_real(name).to_bits(), before.to_bits(), "{name} kept its value");
+        assert_eq!(i.real(name).to_bits(), before.to_bits(), "{name} kept its value");
     }
 
     // A fixed parameter cannot be changed after initialization (body.mass is tunable).
@@ -491,12 +446,12 @@ fn bad_values_are_refused_and_change_nothing() {
     assert!(i.cb.any("is not an item of ContactLaw"));
     // Step size and communication point.
     let i = in_state(S::StepComplete);
-    assert_eq!(i.step(0.0, 0.0), fmi2Error);
+    assert_eq!(i.do_step(0.0, 0.0), fmi2Error);
     assert!(i.cb.any("communicationStepSize must be a positive finite number, got 0"));
     let i = in_state(S::StepComplete);
-    assert_eq!(i.step(0.0, -1e-3), fmi2Error);
+    assert_eq!(i.do_step(0.0, -1e-3), fmi2Error);
     let i = in_state(S::StepComplete);
-    assert_eq!(i.step(0.5, 1e-3), fmi2Error);
+    assert_eq!(i.do_step(0.5, 1e-3), fmi2Error);
     assert!(i.cb.any("expected currentCommunicationPoint = 0 but was 0.5"));
     // A cross-parameter rule, checked at fmi2ExitInitializationMode.
     let i = in_state(S::Instantiated);
@@ -515,7 +470,7 @@ fn a_multi_value_set_is_all_or_nothing() {
     let vrs = [vr("road.frontLeft.z"), vr("road.frontRight.z")];
     let vals = [0.02, f64::NAN];
     unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 2, vals.as_ptr()), fmi2Error) };
-    assert_eq!(i.get_reals(&vrs), vec![0.0, 0.0]);
+    assert_eq!(i.reals(&vrs), vec![0.0, 0.0]);
 }
 
 /// The lists an importer passes every step are resolved once (a "plan",
@@ -531,17 +486,17 @@ fn repeated_value_reference_lists_behave_like_fresh_ones() {
     for round in 0..4 {
         let vals = [0.001 * round as f64, 0.002 * round as f64, -0.003 * round as f64];
         unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, vals.as_ptr()), fmi2OK) };
-        assert_eq!(i.get_reals(&vrs), vals.to_vec(), "round {round}");
+        assert_eq!(i.reals(&vrs), vals.to_vec(), "round {round}");
         for (n, v) in names.iter().zip(vals) {
-            assert_eq!(i.get_real(n), v, "{n} after round {round}");
+            assert_eq!(i.real(n), v, "{n} after round {round}");
         }
     }
     // A refused value in the planned list: error naming it, nothing changed.
-    let before = i.get_reals(&vrs);
+    let before = i.reals(&vrs);
     let bad = [0.5, f64::INFINITY, 0.25];
     unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, bad.as_ptr()), fmi2Error) };
     assert!(i.cb.any("road.frontLeft.z"), "{:?}", i.cb.messages());
-    assert_eq!(i.get_reals(&vrs), before);
+    assert_eq!(i.reals(&vrs), before);
 
     let i = in_state(S::StepComplete);
     unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, [0.1, 0.2, 0.3].as_ptr()), fmi2OK) };
@@ -549,12 +504,12 @@ fn repeated_value_reference_lists_behave_like_fresh_ones() {
     vrs[0] = vr("vehicle.speed");
     vrs[2] = vr("road.rearLeft2.z");
     unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, [12.5, 0.7, 0.9].as_ptr()), fmi2OK) };
-    assert_eq!(i.get_real("vehicle.speed"), 12.5);
-    assert_eq!(i.get_real("road.frontRight.z"), 0.1);
-    assert_eq!(i.get_real("road.frontLeft.z"), 0.7);
-    assert_eq!(i.get_real("road.rearRight1.z"), 0.3);
-    assert_eq!(i.get_real("road.rearLeft2.z"), 0.9);
-    assert_eq!(i.get_reals(&vrs), vec![12.5, 0.7, 0.9]);
+    assert_eq!(i.real("vehicle.speed"), 12.5);
+    assert_eq!(i.real("road.frontRight.z"), 0.1);
+    assert_eq!(i.real("road.frontLeft.z"), 0.7);
+    assert_eq!(i.real("road.rearRight1.z"), 0.3);
+    assert_eq!(i.real("road.rearLeft2.z"), 0.9);
+    assert_eq!(i.reals(&vrs), vec![12.5, 0.7, 0.9]);
     // A speed out of range in a mixed list is refused by name.
     unsafe { assert_eq!(fmi2SetReal(i.c, vrs.as_ptr(), 3, [-1.0, 0.0, 0.0].as_ptr()), fmi2Error) };
     assert!(i.cb.any("vehicle.speed"), "{:?}", i.cb.messages());
@@ -564,14 +519,14 @@ fn repeated_value_reference_lists_behave_like_fresh_ones() {
     let bump = vr("road.frontRight.z");
     for k in 0..5 {
         unsafe { assert_eq!(fmi2SetReal(i.c, &bump, 1, &0.01), fmi2OK) };
-        assert_eq!(i.step(k as f64 * 1e-3, 1e-3), fmi2OK);
-        let planned = i.get_reals(&fz);
-        assert_eq!(planned, vec![i.get_real("tyre.frontRight.Fz"), i.get_real("tyre.rearLeft2.Fz")]);
+        assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), fmi2OK);
+        let planned = i.reals(&fz);
+        assert_eq!(planned, vec![i.real("tyre.frontRight.Fz"), i.real("tyre.rearLeft2.Fz")]);
     }
     // A planned read right after a set sees the new input (the outputs are refreshed).
-    let before = i.get_reals(&fz);
+    let before = i.reals(&fz);
     unsafe { assert_eq!(fmi2SetReal(i.c, &bump, 1, &0.03), fmi2OK) };
-    let after = i.get_reals(&fz);
+    let after = i.reals(&fz);
     assert!(after[0] > before[0] + 1000.0, "{before:?} -> {after:?}");
     assert_eq!(after[1], before[1]);
     // With calls logged, planned calls are logged like any other.
@@ -579,7 +534,7 @@ fn repeated_value_reference_lists_behave_like_fresh_ones() {
     unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 1, 1, &cat.as_ptr()), fmi2OK) };
     i.cb.clear();
     unsafe { assert_eq!(fmi2SetReal(i.c, &bump, 1, &0.0), fmi2OK) };
-    i.get_reals(&fz);
+    i.reals(&fz);
     assert!(i.cb.any("fmi2SetReal") && i.cb.any("fmi2GetReal"), "{:?}", i.cb.messages());
     // A planned list in a state that allows no set: the state machine still answers.
     unsafe { assert_eq!(fmi2Terminate(i.c), fmi2OK) };
@@ -598,10 +553,10 @@ fn logging_categories_and_percent_signs() {
     let i = in_state(S::StepComplete);
     let calls = CString::new("logCalls").unwrap();
     let cats = [calls.as_ptr()];
-    assert_eq!(i.step(0.0, 1e-3), fmi2OK);
+    assert_eq!(i.do_step(0.0, 1e-3), fmi2OK);
     assert!(i.cb.messages().is_empty(), "logging is off by default");
     unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 1, 1, cats.as_ptr()), fmi2OK) };
-    assert_eq!(i.step(1e-3, 1e-3), fmi2OK);
+    assert_eq!(i.do_step(1e-3, 1e-3), fmi2OK);
     assert!(i
         .cb
         .log
@@ -611,7 +566,7 @@ fn logging_categories_and_percent_signs() {
         .any(|(s, c, m)| *s == fmi2OK && c == "logCalls" && m.starts_with("fmi2DoStep")));
     unsafe { assert_eq!(fmi2SetDebugLogging(i.c, 0, 0, null()), fmi2OK) };
     i.cb.clear();
-    assert_eq!(i.step(2e-3, 1e-3), fmi2OK);
+    assert_eq!(i.do_step(2e-3, 1e-3), fmi2OK);
     assert!(i.cb.messages().is_empty());
 }
 
@@ -626,8 +581,8 @@ fn drive(i: &Inst, t0: f64, t1: f64, h: f64) -> Vec<f64> {
         let t = t0 + k as f64 * h;
         let z: Vec<f64> = (0..6).map(|j| 0.03 * ((t * 7.0 + j as f64).sin()).max(0.0)).collect();
         unsafe { assert_eq!(fmi2SetReal(i.c, road.as_ptr(), 6, z.as_ptr()), fmi2OK) };
-        assert_eq!(i.step(t, h), fmi2OK, "{:?}", i.cb.messages());
-        out.extend(i.get_reals(&fz));
+        assert_eq!(i.do_step(t, h), fmi2OK, "{:?}", i.cb.messages());
+        out.extend(i.reals(&fz));
     }
     out
 }
@@ -711,7 +666,7 @@ fn a_saved_state_restores_from_the_error_state() {
     unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut s), fmi2OK) };
     let expect = drive(&i, 0.2, 0.3, 1e-3);
     assert_eq!(i.set_real("road.frontLeft.z", f64::NAN), fmi2Error);
-    assert_eq!(i.step(0.3, 1e-3), fmi2Error, "error state");
+    assert_eq!(i.do_step(0.3, 1e-3), fmi2Error, "error state");
     unsafe { assert_eq!(fmi2SetFMUstate(i.c, s), fmi2OK) };
     assert_eq!(bits(&drive(&i, 0.2, 0.3, 1e-3)), bits(&expect));
     unsafe { fmi2FreeFMUstate(i.c, &mut s) };
@@ -758,21 +713,9 @@ fn mis2_vr(name: &str) -> u32 {
     wheelroad::vehicle::mis2::Mis2::table().vr(name).unwrap_or_else(|| panic!("no Mis2 variable {name}"))
 }
 
+/// A Mis2 instance named "abi".
 fn mis2() -> Inst {
-    use wheelroad::vehicle::mis2::Mis2;
-    let i = Inst::with_guid(&CString::new(wheelroad::model::guid::<Mis2>()).unwrap());
-    assert!(!i.c.is_null());
-    i
-}
-
-fn mis2_set(i: &Inst, name: &str, v: f64) -> fmi2Status {
-    let vr = mis2_vr(name);
-    unsafe { fmi2SetReal(i.c, &vr, 1, &v) }
-}
-
-fn mis2_set_int(i: &Inst, name: &str, v: i32) -> fmi2Status {
-    let vr = mis2_vr(name);
-    unsafe { fmi2SetInteger(i.c, &vr, 1, &v) }
+    Inst::new::<wheelroad::vehicle::mis2::Mis2>("abi")
 }
 
 #[test]
@@ -786,14 +729,14 @@ fn mis2_refuses_non_physical_parameters_by_name() {
         ("body.mass", f64::NAN, "not a finite number"),
     ] {
         let i = mis2();
-        assert_eq!(mis2_set(&i, name, value), fmi2Error, "{name} = {value}");
+        assert_eq!(i.set_real(name, value), fmi2Error, "{name} = {value}");
         assert!(i.cb.any(name) && i.cb.any(words), "{name}: {:?}", i.cb.messages());
     }
     // A step as high as the wheel radius: refused at fmi2ExitInitializationMode.
     let i = mis2();
-    assert_eq!(mis2_set_int(&i, "road.source", 3), fmi2OK);
-    assert_eq!(mis2_set_int(&i, "road.surface.type", 2), fmi2OK);
-    assert_eq!(mis2_set(&i, "road.surface.height", 0.5), fmi2OK);
+    assert_eq!(i.set_int("road.source", 3), fmi2OK);
+    assert_eq!(i.set_int("road.surface.type", 2), fmi2OK);
+    assert_eq!(i.set_real("road.surface.height", 0.5), fmi2OK);
     unsafe {
         assert_eq!(fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
         assert_eq!(fmi2EnterInitializationMode(i.c), fmi2OK);
@@ -812,11 +755,11 @@ fn mis2_state_round_trips_bit_for_bit_with_its_input_road() {
     let drive = |i: &Inst, k0: usize, k1: usize| -> Vec<f64> {
         let mut all = Vec::new();
         for k in k0..k1 {
-            let xp = i.get_reals(&[x])[0];
+            let xp = i.reals(&[x])[0];
             let h = if (1.0..1.3).contains(&xp) { 0.05 } else { 0.0 };
             unsafe { assert_eq!(fmi2SetReal(i.c, &z, 1, &h), fmi2OK) };
-            assert_eq!(i.step(k as f64 * 1e-3, 1e-3), fmi2OK);
-            all.extend(i.get_reals(&outs));
+            assert_eq!(i.do_step(k as f64 * 1e-3, 1e-3), fmi2OK);
+            all.extend(i.reals(&outs));
         }
         all
     };
@@ -890,20 +833,20 @@ fn a_tunable_parameter_in_every_state() {
     drive(&i, 0.0, 0.5, 1e-3);
     let mut before: fmi2FMUstate = null_mut();
     unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut before), fmi2OK) };
-    let f_before = i.get_reals(&fz);
+    let f_before = i.reals(&fz);
     assert_eq!(i.set_real("body.mass", 22_950.0 + payload), fmi2OK, "{:?}", i.cb.messages());
-    assert_eq!(i.get_real("body.mass"), 22_950.0 + payload, "the parameter reads back at once");
-    assert!((i.get_real("vehicle.weight") - w0).abs() < 1e-6, "not before the next step");
-    assert_eq!(bits(&i.get_reals(&fz)), bits(&f_before), "the forces do not move before the next step");
+    assert_eq!(i.real("body.mass"), 22_950.0 + payload, "the parameter reads back at once");
+    assert!((i.real("vehicle.weight") - w0).abs() < 1e-6, "not before the next step");
+    assert_eq!(bits(&i.reals(&fz)), bits(&f_before), "the forces do not move before the next step");
     let mut pending: fmi2FMUstate = null_mut();
     unsafe { assert_eq!(fmi2GetFMUstate(i.c, &mut pending), fmi2OK) };
     let after = drive(&i, 0.5, 1.0, 1e-3);
-    assert!((i.get_real("vehicle.weight") - w0 - 9.81 * payload).abs() < 1e-6, "{}", i.get_real("vehicle.weight"));
+    assert!((i.real("vehicle.weight") - w0 - 9.81 * payload).abs() < 1e-6, "{}", i.real("vehicle.weight"));
     // The old value comes back with a state taken before the change.
     unsafe { assert_eq!(fmi2SetFMUstate(i.c, before), fmi2OK) };
-    assert_eq!(i.get_real("body.mass"), 22_950.0);
+    assert_eq!(i.real("body.mass"), 22_950.0);
     let old = drive(&i, 0.5, 1.0, 1e-3);
-    assert!((i.get_real("vehicle.weight") - w0).abs() < 1e-6);
+    assert!((i.real("vehicle.weight") - w0).abs() < 1e-6);
     assert!(old.iter().zip(&after).any(|(a, b)| (a - b).abs() > 100.0), "the payload must show in the forces");
     // The pending change is part of the state, also serialized into a fresh instance.
     let mut size = 0usize;

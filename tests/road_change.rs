@@ -8,100 +8,16 @@
 
 mod common;
 
-use std::ffi::CString;
-use std::ptr::null_mut;
-
+use common::inst::Inst;
 use common::*;
 use wheelroad::fmi2::exports::*;
 use wheelroad::fmi2::types::*;
 use wheelroad::master::md::Value;
 use wheelroad::master::open_fmu;
 use wheelroad::master::simulate::{simulate, InputTable, SimOptions};
-use wheelroad::model::Model;
 use wheelroad::road::source::{CHANGE_BLEND, CHANGE_MARGIN};
 use wheelroad::vehicle::mis2::Mis2;
 use wheelroad::vehicle::tatra815::Tatra815;
-
-/// One instance of a model through the exported functions.
-struct Inst {
-    c: fmi2Component,
-    cb: Box<Callbacks>,
-    vr: fn(&str) -> u32,
-}
-
-fn tatra_vr(name: &str) -> u32 {
-    Tatra815::table().vr(name).unwrap_or_else(|| panic!("no Tatra815 variable {name}"))
-}
-fn mis2_vr(name: &str) -> u32 {
-    Mis2::table().vr(name).unwrap_or_else(|| panic!("no Mis2 variable {name}"))
-}
-
-impl Inst {
-    fn new<M: Model>(vr: fn(&str) -> u32) -> Inst {
-        let cb = Callbacks::new();
-        let name = CString::new("ahead").unwrap();
-        let guid = CString::new(wheelroad::model::guid::<M>()).unwrap();
-        let res = CString::new("file:///tmp/").unwrap();
-        let c = unsafe {
-            fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), res.as_ptr(), &cb.functions, 0, 0)
-        };
-        assert!(!c.is_null());
-        Inst { c, cb, vr }
-    }
-    fn set_real(&self, name: &str, v: f64) -> fmi2Status {
-        let vr = (self.vr)(name);
-        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
-    }
-    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
-        let vr = (self.vr)(name);
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
-    }
-    fn get(&self, names: &[String]) -> Vec<f64> {
-        let vrs: Vec<u32> = names.iter().map(|n| (self.vr)(n)).collect();
-        let mut v = vec![0.0; vrs.len()];
-        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, fmi2OK);
-        v
-    }
-    fn init(&self) {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK, "{:?}", self.cb.messages());
-            assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK, "{:?}", self.cb.messages());
-        }
-    }
-    fn step(&self, t: f64, h: f64) {
-        assert_eq!(unsafe { fmi2DoStep(self.c, t, h, 1) }, fmi2OK, "t = {t}: {:?}", self.cb.messages());
-    }
-    fn get_state(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(self.c, &mut s) }, fmi2OK);
-        s
-    }
-    fn set_state(&self, s: fmi2FMUstate) {
-        assert_eq!(unsafe { fmi2SetFMUstate(self.c, s) }, fmi2OK, "{:?}", self.cb.messages());
-    }
-    fn serialize(&self, s: fmi2FMUstate) -> Vec<fmi2Byte> {
-        let mut n = 0usize;
-        assert_eq!(unsafe { fmi2SerializedFMUstateSize(self.c, s, &mut n) }, fmi2OK);
-        let mut buf = vec![0 as fmi2Byte; n];
-        assert_eq!(unsafe { fmi2SerializeFMUstate(self.c, s, buf.as_mut_ptr(), n) }, fmi2OK);
-        buf
-    }
-    fn deserialize(&self, buf: &[fmi2Byte]) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = null_mut();
-        assert_eq!(unsafe { fmi2DeSerializeFMUstate(self.c, buf.as_ptr(), buf.len(), &mut s) }, fmi2OK);
-        s
-    }
-    fn free_state(&self, mut s: fmi2FMUstate) {
-        assert_eq!(unsafe { fmi2FreeFMUstate(self.c, &mut s) }, fmi2OK);
-    }
-}
-
-impl Drop for Inst {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
 
 /// Recorded rows: time, then the recorded variables.
 type Rows = Vec<Vec<f64>>;
@@ -139,7 +55,7 @@ fn rms(rows: &[Vec<f64>], c: usize, range: std::ops::Range<usize>) -> f64 {
 const H: f64 = 1e-3;
 
 fn tatra(class: i32) -> Inst {
-    let i = Inst::new::<Tatra815>(tatra_vr);
+    let i = Inst::new::<Tatra815>("ahead");
     assert_eq!(i.set_int("road.source", 2), fmi2OK);
     assert_eq!(i.set_int("road.iso.class", class), fmi2OK);
     i.init();
@@ -212,7 +128,7 @@ fn tatra815_class_change_ahead_of_the_lorry() {
     let again = run(&c, kc + 1000, kend, H, &names, |_, _| {});
     assert_eq!(bits(&again), bits(&changed[kc + 1000..]), "the state after the change restores the splice");
     let buf = c.serialize(s_after);
-    let fresh = Inst::new::<Tatra815>(tatra_vr);
+    let fresh = Inst::new::<Tatra815>("ahead");
     let s2 = fresh.deserialize(&buf);
     fresh.set_state(s2);
     let again = run(&fresh, kc + 1000, kend, H, &names, |_, _| {});
@@ -256,13 +172,13 @@ fn bad_road_changes_in_step_mode_name_the_variable() {
             assert!(i.cb.any(w), "{name}: {w:?} not in {:?}", i.cb.messages());
         }
     }
-    let i = Inst::new::<Tatra815>(tatra_vr);
+    let i = Inst::new::<Tatra815>("ahead");
     i.init();
     i.step(0.0, H);
     assert_eq!(i.set_int("road.iso.class", 5), fmi2Error);
     assert!(i.cb.any("road.iso.class = 5 (E) cannot be changed while stepping") && i.cb.any("inputs"));
 
-    let m = Inst::new::<Mis2>(mis2_vr);
+    let m = Inst::new::<Mis2>("ahead");
     assert_eq!(m.set_int("road.source", 3), fmi2OK);
     assert_eq!(m.set_int("road.surface.type", 5), fmi2OK); // plank
     m.init();
@@ -276,7 +192,7 @@ fn bad_road_changes_in_step_mode_name_the_variable() {
 }
 
 fn mis2(class: i32) -> Inst {
-    let i = Inst::new::<Mis2>(mis2_vr);
+    let i = Inst::new::<Mis2>("ahead");
     assert_eq!(i.set_int("road.source", 2), fmi2OK);
     assert_eq!(i.set_int("road.iso.class", class), fmi2OK);
     assert_eq!(i.set_real("vehicle.speed0", 5.0), fmi2OK);
@@ -331,7 +247,7 @@ fn mis2_class_change_ahead_of_the_wheel() {
     c.set_state(s_before);
     assert_eq!(bits(&run(&c, kc, kend, H, &names, |_, _| {})), bits(&plain[kc..]), "the old road");
     let buf = c.serialize(s_after);
-    let fresh = Inst::new::<Mis2>(mis2_vr);
+    let fresh = Inst::new::<Mis2>("ahead");
     let s2 = fresh.deserialize(&buf);
     fresh.set_state(s2);
     assert_eq!(bits(&run(&fresh, kc + 500, kend, H, &names, |_, _| {})), bits(&changed[kc + 500..]), "the splice");

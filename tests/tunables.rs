@@ -6,83 +6,12 @@
 
 mod common;
 
-use std::ffi::CString;
-use std::ptr::null_mut;
-
+use common::inst::Inst;
 use common::*;
-use wheelroad::fmi2::exports::*;
 use wheelroad::fmi2::types::*;
-use wheelroad::model::{guid, Causality, Kind, Model, Variability};
+use wheelroad::model::{Causality, Kind, Model, Variability};
 use wheelroad::vehicle::mis2::{Mis2, DEFAULT_RATIOS};
 use wheelroad::vehicle::tatra815::Tatra815;
-
-struct Inst {
-    c: fmi2Component,
-    cb: Box<Callbacks>,
-    vr: fn(&str) -> u32,
-}
-
-impl Inst {
-    fn new<M: Model>() -> Inst {
-        let cb = Callbacks::new();
-        let name = CString::new("tunables").unwrap();
-        let res = CString::new("file:///tmp/wheelroad%20res/").unwrap();
-        let g = CString::new(guid::<M>()).unwrap();
-        let c =
-            unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), res.as_ptr(), &cb.functions, 0, 0) };
-        assert!(!c.is_null());
-        Inst { c, cb, vr: |n| M::table().vr(n).unwrap_or_else(|| panic!("no variable {n}")) }
-    }
-    fn set_real(&self, name: &str, v: f64) -> fmi2Status {
-        let vr = (self.vr)(name);
-        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
-    }
-    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
-        let vr = (self.vr)(name);
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
-    }
-    fn real(&self, name: &str) -> f64 {
-        self.reals(&[(self.vr)(name)])[0]
-    }
-    fn int(&self, name: &str) -> i32 {
-        let vr = (self.vr)(name);
-        let mut v = 0;
-        assert_eq!(unsafe { fmi2GetInteger(self.c, &vr, 1, &mut v) }, fmi2OK, "{:?}", self.cb.messages());
-        v
-    }
-    fn reals(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut v = vec![0.0; vrs.len()];
-        assert_eq!(unsafe { fmi2GetReal(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) }, fmi2OK);
-        v
-    }
-    fn init(&self) {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
-            assert_eq!(fmi2ExitInitializationMode(self.c), fmi2OK, "{:?}", self.cb.messages());
-        }
-    }
-    fn step(&self, t: f64, h: f64) {
-        assert_eq!(unsafe { fmi2DoStep(self.c, t, h, 1) }, fmi2OK, "{:?}", self.cb.messages());
-    }
-    fn get_state(&self) -> fmi2FMUstate {
-        let mut s: fmi2FMUstate = null_mut();
-        unsafe { assert_eq!(fmi2GetFMUstate(self.c, &mut s), fmi2OK) };
-        s
-    }
-    fn set_state(&self, s: fmi2FMUstate) {
-        unsafe { assert_eq!(fmi2SetFMUstate(self.c, s), fmi2OK) };
-    }
-    fn free_state(&self, mut s: fmi2FMUstate) {
-        unsafe { assert_eq!(fmi2FreeFMUstate(self.c, &mut s), fmi2OK) };
-    }
-}
-
-impl Drop for Inst {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
-    }
-}
 
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()
@@ -178,7 +107,7 @@ fn every_tunable_shows_at_the_next_step<M: Model>(case: Case, fixed: (&str, f64)
         let name = match p {
             Tunable::Real(n, _) | Tunable::Enum(n, _) => n.as_str(),
         };
-        let i = Inst::new::<M>();
+        let i = Inst::new::<M>("tunables");
         (case.setup)(&i, name);
         i.init();
         let n = 200;
@@ -314,7 +243,7 @@ fn shift_run(i: &Inst, after: f64) -> (Vec<[f64; 10]>, usize) {
 /// the chain). A spike beyond it would be energy put into the drive line by the shift itself.
 #[test]
 fn a_gear_shift_by_the_gear_command_jumps_the_engine_speed_by_the_ratio_and_not_the_wheel() {
-    let i = Inst::new::<Mis2>();
+    let i = Inst::new::<Mis2>("tunables");
     let (rows, s) = shift_run(&i, 1.0);
     let (ia, ib) = (DEFAULT_RATIOS[3], DEFAULT_RATIOS[4]);
     let q = ib / ia;
@@ -366,7 +295,7 @@ fn a_gear_shift_by_the_gear_command_jumps_the_engine_speed_by_the_ratio_and_not_
 /// (φ_M(t_k⁺) = (i'/i) φ_M(t_k) at the shift step); the residual is RK4's (< 1e-6 of the work).
 #[test]
 fn a_gear_shift_by_the_gear_command_keeps_the_energy_bookkeeping() {
-    let i = Inst::new::<Mis2>();
+    let i = Inst::new::<Mis2>("tunables");
     for n in ["suspension.c", "tyre.radial.c", "tyre.tangential.c", "drive.halfAxle.c", "drive.clutch.c"] {
         assert_eq!(i.set_real(n, 0.0), fmi2OK);
     }

@@ -12,6 +12,8 @@ use wheelroad::master::simulate::{interpolate, simulate, InputTable, SimOptions,
 use wheelroad::model::{Kind, Model};
 use wheelroad::vehicle::tatra815::Tatra815;
 
+pub mod inst;
+
 /// Runs the built `wheelroad` executable with `args`: (success, stdout, stderr).
 pub fn wheelroad(args: &[&str]) -> (bool, String, String) {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).output().expect("run wheelroad");
