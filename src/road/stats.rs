@@ -97,6 +97,27 @@ pub fn std_of(v: &[f64]) -> f64 {
     (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / n).sqrt()
 }
 
+/// The `q`-quantile (q in 0–1, clamped) of sorted data, linear between order statistics (numpy's
+/// default "linear" method); NaN for no data:
+///
+/// ```text
+/// h = q (N − 1),   i = ⌊h⌋,   Q(q) = x_(i) + (h − i) (x_(i+1) − x_(i))
+/// ```
+///
+/// The pavement study's 95 % load and the sweep's percentiles.
+pub fn quantile(sorted: &[f64], q: f64) -> f64 {
+    let n = sorted.len();
+    if n == 0 {
+        return f64::NAN;
+    }
+    let h = q.clamp(0.0, 1.0) * (n - 1) as f64;
+    let i = h.floor() as usize;
+    if i + 1 >= n {
+        return sorted[n - 1];
+    }
+    sorted[i] + (h - i as f64) * (sorted[i + 1] - sorted[i])
+}
+
 /// A one-sided PSD estimate in Ω: `s[i]` [m²/(rad/m)] at `omega[i]` [rad/m].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Psd {
@@ -340,6 +361,15 @@ pub fn cross_correlation(a: &[f64], b: &[f64], circular: bool) -> Result<Correla
 mod tests {
     use super::*;
     use crate::road::iso8608::{expected_kurtosis, generate, RoadSpec};
+
+    #[test]
+    fn quantile_is_numpy_linear() {
+        let v = [1.0, 2.0, 3.0, 4.0, 5.0];
+        assert_eq!(quantile(&v, 0.5), 3.0);
+        assert!((quantile(&v, 0.95) - 4.8).abs() < 1e-12);
+        assert_eq!(quantile(&v, 1.0), 5.0);
+        assert!(quantile(&[], 0.5).is_nan());
+    }
 
     #[test]
     fn std_of_is_the_population_sigma_and_stats_rq() {

@@ -40,6 +40,7 @@
 use crate::model::{Kind, Model};
 use crate::road::iso8608::{generate, RoadClass, RoadSpec};
 use crate::road::source;
+use crate::road::stats::quantile;
 use crate::road::{Profile, Track};
 use crate::solver::MIN_SOLVER_STEP;
 use crate::vehicle::tatra815::{Tatra815, TYRES};
@@ -231,18 +232,16 @@ fn set_real(m: &mut Tatra815, name: &str, v: f64) -> Result<(), String> {
     }
 }
 
-/// `p`-quantile (0–1) of sorted data, linear between order statistics.
-pub fn quantile(sorted: &[f64], p: f64) -> f64 {
-    let n = sorted.len();
-    if n == 0 {
-        return f64::NAN;
-    }
-    let h = p.clamp(0.0, 1.0) * (n - 1) as f64;
-    let i = h.floor() as usize;
-    if i + 1 >= n {
-        return sorted[n - 1];
-    }
-    sorted[i] + (h - i as f64) * (sorted[i + 1] - sorted[i])
+/// [`tyre_stats`] of each of the six tyres from the run's histories: `force[k][j]` and
+/// `lift[k][j]` of tyre j ([`TYRES`] order) after step k, `fz0[j]` its static load.
+pub fn tyres_stats(fz0: &[f64; 6], force: &[[f64; 6]], lift: &[[bool; 6]]) -> Vec<TyreStats> {
+    (0..6)
+        .map(|j| {
+            let f: Vec<f64> = force.iter().map(|r| r[j]).collect();
+            let l: Vec<bool> = lift.iter().map(|r| r[j]).collect();
+            tyre_stats(TYRES[j], fz0[j], &f, &l)
+        })
+        .collect()
 }
 
 /// Statistics of one tyre's load samples `f` with lift-off flags.
@@ -333,13 +332,7 @@ pub fn run_class(cfg: &Config, class: RoadClass, progress: &mut dyn FnMut(u64, u
         hh.force = force.clone();
         hh.lift = lift.clone();
     }
-    let tyres = (0..6)
-        .map(|j| {
-            let f: Vec<f64> = force.iter().map(|r| r[j]).collect();
-            let l: Vec<bool> = lift.iter().map(|r| r[j]).collect();
-            tyre_stats(TYRES[j], fz0[j], &f, &l)
-        })
-        .collect();
+    let tyres = tyres_stats(&fz0, &force, &lift);
     let range = |z: &[f64]| {
         let (a, b) = z.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| (a.min(*v), b.max(*v)));
         b - a
@@ -431,14 +424,6 @@ mod tests {
         assert!(parse_classes("E-A").is_err());
         assert!(parse_classes("Z").is_err());
         assert!(parse_classes("A,,B").is_err());
-    }
-
-    #[test]
-    fn quantile_is_numpy_linear() {
-        let v = [1.0, 2.0, 3.0, 4.0, 5.0];
-        assert_eq!(quantile(&v, 0.5), 3.0);
-        assert!((quantile(&v, 0.95) - 4.8).abs() < 1e-12);
-        assert_eq!(quantile(&v, 1.0), 5.0);
     }
 
     #[test]

@@ -26,7 +26,7 @@
 
 use rayon::prelude::*;
 
-use super::pavement::{self, tyre_stats, Config, TyreStats};
+use super::pavement::{self, Config, TyreStats};
 use crate::model::{Kind, Model};
 use crate::road::iso8608::RoadClass;
 use crate::vehicle::tatra815::{Tatra815, TYRES};
@@ -205,13 +205,7 @@ pub fn run_section(cfg: &Config, path: &std::path::Path) -> Result<(Vec<TyreStat
         force.push(m.tyre_forces());
         lift.push(m.lift_off());
     }
-    let tyres = (0..6)
-        .map(|j| {
-            let f: Vec<f64> = force.iter().map(|r| r[j]).collect();
-            let l: Vec<bool> = lift.iter().map(|r| r[j]).collect();
-            tyre_stats(TYRES[j], fz0[j], &f, &l)
-        })
-        .collect();
+    let tyres = pavement::tyres_stats(&fz0, &force, &lift);
     Ok((tyres, n as f64 * cfg.dx))
 }
 

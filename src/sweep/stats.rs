@@ -15,7 +15,10 @@
 //!   s_⌊h⌋ + (h − ⌊h⌋)·(s_⌊h⌋+1 − s_⌊h⌋).
 //!
 //! With no sample every statistic is NaN. The Python twin
-//! (`python/wheelroad_dask/stats.py`) computes the same sums in the same order.
+//! (`python/wheelroad_dask/stats.py`) computes the same sums in the same order. The percentile is
+//! `road::stats::quantile`.
+
+use crate::road::stats::quantile;
 
 /// One statistic of a signal.
 #[derive(Debug, Clone, PartialEq)]
@@ -74,20 +77,6 @@ impl Statistic {
             Statistic::Percentile(_, s) => s,
         }
     }
-}
-
-/// The `q`-quantile (0–1) of sorted data, linear between order statistics.
-pub fn quantile(sorted: &[f64], q: f64) -> f64 {
-    let n = sorted.len();
-    if n == 0 {
-        return f64::NAN;
-    }
-    let h = q.clamp(0.0, 1.0) * (n - 1) as f64;
-    let i = h.floor() as usize;
-    if i + 1 >= n {
-        return sorted[n - 1];
-    }
-    sorted[i] + (h - i as f64) * (sorted[i + 1] - sorted[i])
 }
 
 /// The statistics `which` of the samples `x`, in that order.
