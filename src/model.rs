@@ -952,17 +952,21 @@ pub struct SubSteps {
 impl SubSteps {
     /// Plans the step; refuses an h that needs 1e15 internal steps or more.
     ///
-    /// The ceiling is taken by [`ceil_at_least_1`] (an integer truncation, inlined), not
+    /// This and the other small methods are `#[inline]` (the messages out of line, `#[cold]`):
+    /// they sit on every model's per-step path. The ceiling is taken by [`ceil_at_least_1`] (an integer truncation, inlined), not
     /// `f64::ceil`, which the baseline x86-64 target calls in libm once per communication step.
     #[inline]
     pub fn new(h: f64, step: f64, limit: i32) -> Result<SubSteps, String> {
         let Some(n) = ceil_at_least_1(h / step - 1e-9) else {
-            return Err(format!(
-                "communication step h = {h} s needs too many internal steps of solver.step = {step} s"
-            ));
+            return Err(Self::too_many(h, step));
         };
         let taken = if limit > 0 && n > limit as u64 { limit as u64 } else { n };
         Ok(SubSteps { h, step, n, taken, limit, dt: h / n as f64 })
+    }
+
+    #[cold]
+    fn too_many(h: f64, step: f64) -> String {
+        format!("communication step h = {h} s needs too many internal steps of solver.step = {step} s")
     }
 
     /// True when the limit cut the step short.
@@ -986,14 +990,14 @@ impl SubSteps {
     #[inline]
     pub fn outcome(&self, end: f64) -> StepOutcome {
         if self.limited() {
-            self.discarded(end)
+            self.discard(end)
         } else {
             StepOutcome::Done
         }
     }
 
     #[cold]
-    fn discarded(&self, end: f64) -> StepOutcome {
+    fn discard(&self, end: f64) -> StepOutcome {
         let (limit, h, n, step) = (self.limit, self.h, self.n, self.step);
         StepOutcome::Discard {
             last_time: end,
