@@ -169,10 +169,13 @@ fn road_criterion((sys, alone): &(SspSystem, SspSystem), vars: &[String], h: f64
 ///
 /// - The body's motion (heave, pitch, roll) within 0.1 % of its dynamic RMS at 1 ms and 0.5 ms;
 ///   the other pairing (the road one step behind, or ahead) is ten times further off.
-/// - The tyre forces within 5 % at 1 ms and closer at 0.5 ms, with the tyre dampers off and the
-///   tyres off the road's 1 cm samples at the communication points. With the dampers on (the
-///   shipped system), a force read at a communication point holds c_t·ż, and ż changes at every
-///   sample (each 1 ms step at 10 m/s crosses one): the figures are printed, not bounded.
+/// - The tyre forces of the shipped system (tyre dampers on, the road filtered over the tyre's
+///   contact length) within 5 % at 1 ms and closer at 0.5 ms.
+/// - With a point contact the same holds with the tyre dampers off and the tyres off the road's
+///   1 cm samples at the communication points. With the dampers on, a force read at a
+///   communication point holds c_t·ż, and ż jumps at every sample (each 1 ms step at 10 m/s
+///   crosses one): those figures are printed, not bounded (point-contact damped forces do not
+///   converge in the grid either).
 #[test]
 fn road_fmu_and_tatra815_reproduce_the_internal_road_better_with_a_smaller_step() {
     let dir = tempfile::tempdir().unwrap();
@@ -180,17 +183,29 @@ fn road_fmu_and_tatra815_reproduce_the_internal_road_better_with_a_smaller_step(
     let stop = 3.0;
     let body: Vec<String> = ["body.z", "body.pitch", "body.roll"].iter().map(|s| s.to_string()).collect();
     let forces: Vec<String> = TYRES.iter().map(|t| format!("tyre.{t}.Fz")).collect();
-    let undamped: Vec<(String, f64)> =
-        TYRES.iter().map(|t| (format!("tyre.{t}.c"), 0.0)).chain([("vehicle.x0".to_string(), 4.8733)]).collect();
+    let point = ("road.iso.contactLength", 0.0);
+    let point_road = (point.0, ParamValue::Real(point.1));
+    let undamped: Vec<(String, f64)> = TYRES
+        .iter()
+        .map(|t| (format!("tyre.{t}.c"), 0.0))
+        .chain([("vehicle.x0".to_string(), 4.8733), (point.0.to_string(), point.1)])
+        .collect();
     let undamped: Vec<(&str, f64)> = undamped.iter().map(|(n, v)| (n.as_str(), *v)).collect();
     let d = dir.path();
     let shipped = tatra_pair(d, "shipped", &[], &[]);
     let shipped_held = tatra_pair(d, "held", &[], &held);
-    let (free, free_held) = (tatra_pair(d, "free", &undamped, &[]), tatra_pair(d, "free-held", &undamped, &held));
+    let (free, free_held) = (
+        tatra_pair(d, "free", &undamped, std::slice::from_ref(&point_road)),
+        tatra_pair(d, "free-held", &undamped, &[held[0].clone(), point_road.clone()]),
+    );
+    let (pc, pc_held) = (
+        tatra_pair(d, "point", &[point], std::slice::from_ref(&point_road)),
+        tatra_pair(d, "point-held", &[point], &[held[0].clone(), point_road.clone()]),
+    );
     let e = |what: &str, pair: &(SspSystem, SspSystem), vars: &[String], alg: Algorithm| -> [f64; 2] {
         let v = [1e-3, 5e-4].map(|h| road_criterion(pair, vars, h, alg, stop));
         eprintln!(
-            "{what}, {alg:?}: largest RMS difference {:.3} % at 1 ms, {:.3} % at 0.5 ms",
+            "{what}, {alg:?}: largest RMS difference {:.4} % at 1 ms, {:.4} % at 0.5 ms",
             100.0 * v[0],
             100.0 * v[1]
         );
@@ -204,17 +219,18 @@ fn road_fmu_and_tatra815_reproduce_the_internal_road_better_with_a_smaller_step(
         assert!(v[0] < 1e-3 && v[1] < 1e-3, "body motion off by {v:?}");
         assert!(off[0] > 10.0 * v[0], "the other pairing ({off:?}) is not ten times further off than {v:?}");
     }
-    let jf = e("forces, no tyre damping, extrapolated", &free, &forces, Algorithm::Jacobi);
-    let gf = e("forces, no tyre damping, held", &free_held, &forces, Algorithm::GaussSeidel);
-    for v in [jf, gf] {
+    let js = e("forces (shipped), extrapolated", &shipped, &forces, Algorithm::Jacobi);
+    let gs = e("forces (shipped), held", &shipped_held, &forces, Algorithm::GaussSeidel);
+    let jf = e("forces, point contact, no tyre damping, extrapolated", &free, &forces, Algorithm::Jacobi);
+    let gf = e("forces, point contact, no tyre damping, held", &free_held, &forces, Algorithm::GaussSeidel);
+    for v in [js, gs, jf, gf] {
         assert!(v[0] < 0.05, "tyre forces off by {:.2} % ≥ 5 % at 1 ms", 100.0 * v[0]);
         assert!(v[1] < v[0], "tyre forces: 0.5 ms ({}) not closer than 1 ms ({})", v[1], v[0]);
     }
-    e("forces (shipped, tyre damping on), extrapolated", &shipped, &forces, Algorithm::Jacobi);
-    e("forces (shipped, tyre damping on), held", &shipped_held, &forces, Algorithm::GaussSeidel);
+    e("forces, point contact, tyre damping on, extrapolated", &pc, &forces, Algorithm::Jacobi);
+    e("forces, point contact, tyre damping on, held", &pc_held, &forces, Algorithm::GaussSeidel);
 }
 
-/// The venv Python with libcosimpy, or None (skipped unless WHEELROAD_REQUIRE_FMPY is set).
 fn cosim_python() -> Option<PathBuf> {
     let py = python()?;
     let ok =

@@ -7,7 +7,8 @@
 //! - `tatra_road.ssp`: Road.fmu + Tatra815 with `road.source = inputs`. Road.fmu gives the
 //!   heights and rates (`road.<tyre>.z`, `road.<tyre>.zdot`) at the six tyre positions
 //!   (`tyre.<tyre>.x`), with the road settings of Tatra815's internal `iso8608` source, so that
-//!   the system reproduces Tatra815 on its own road.
+//!   the system reproduces Tatra815 on its own road; both filter the road over the tyre's contact
+//!   length ([`TATRA_CONTACT_LENGTH`]).
 //!
 //! Every system embeds the integer-switch FMUs (`wheelroad fmu --enumerations-as-integers`):
 //! libcosim ignores FMI Enumerations, and an Enumeration bound by its number with `ssv:Integer`
@@ -36,6 +37,15 @@ pub const POWERTRAIN_STOP: f64 = 45.0;
 /// Tatra815's constant speed in `tatra_road.ssp` [m/s] and its stop time [s].
 pub const TATRA_SPEED: f64 = 10.0;
 pub const TATRA_STOP: f64 = 10.0;
+/// The tyre contact length of `tatra_road.ssp`'s road [m]: `road.iso.contactLength`, bound in
+/// Road.fmu and in Tatra815's own road settings. A point contact on an ISO 8608 profile (w = 2,
+/// a flat slope spectrum up to the grid's wave-number limit) gives damped tyre forces that grow
+/// without bound as the grid is refined (docs/road-commands.md, the pavement-load convergence);
+/// the moving average over 0.25 m, the IRI's (Sayers, 1995), filters out what a tyre's contact
+/// patch does not feel (2√(2Rδ) ≈ 0.35 m front, 0.30 m rear on the Tatra 815 at its static
+/// loads, R ≈ 0.6 m), and the forces
+/// converge in the grid and in the communication step (docs/powertrain.md, "Jacobi and the road").
+pub const TATRA_CONTACT_LENGTH: f64 = 0.25;
 
 /// The shared road: ISO 8608 class C, seed 1, a periodic profile of 409.6 m (longer than any run
 /// of the shipped systems).
@@ -171,6 +181,7 @@ pub fn tatra_road(f: &FmuDir) -> System {
     let r = ConnectorType::Real;
     let mut road = vec![int("road.source", item(&ROAD_SOURCE, "iso8608"))];
     road.extend(road_parameters());
+    road.push(real("road.iso.contactLength", TATRA_CONTACT_LENGTH));
     let mut connections = Vec::new();
     for (j, (tyre, track)) in TYRES.iter().zip(TYRE_TRACK).enumerate() {
         let c = j + 1;
@@ -186,6 +197,7 @@ pub fn tatra_road(f: &FmuDir) -> System {
     }
     let mut tatra = vec![int("road.source", item(&ROAD_SOURCE, "inputs")), real("vehicle.speed", TATRA_SPEED)];
     tatra.extend(road_parameters());
+    tatra.push(real("road.iso.contactLength", TATRA_CONTACT_LENGTH));
     System {
         name: "tatra_road".into(),
         components: vec![

@@ -429,6 +429,7 @@ pub fn generate(spec: &RoadSpec) -> Result<Profile> {
         left,
         right,
         periodic: true,
+        smooth: spec.contact_length.is_some_and(|l| l > 0.0),
         s0: Some(spec.s0),
         waviness: Some(spec.waviness),
         seed: Some(spec.seed),

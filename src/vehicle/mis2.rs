@@ -350,7 +350,17 @@ pub struct Nearest {
 impl Grid {
     /// A grid from samples (at least one).
     pub fn new(x0: f64, dx: f64, z: Vec<f64>) -> Grid {
-        let prof = Profile { dx, x0, left: z, right: None, periodic: false, s0: None, waviness: None, seed: None };
+        let prof = Profile {
+            dx,
+            x0,
+            left: z,
+            right: None,
+            periodic: false,
+            smooth: false,
+            s0: None,
+            waviness: None,
+            seed: None,
+        };
         let mut g = Grid { prof, bmax: Vec::new(), smax: Vec::new() };
         g.rebuild_blocks(0);
         g
