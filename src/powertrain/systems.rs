@@ -43,8 +43,9 @@ pub const TATRA_STOP: f64 = 10.0;
 /// without bound as the grid is refined (docs/road-commands.md, the pavement-load convergence);
 /// the moving average over 0.25 m, the IRI's (Sayers, 1995), filters out what a tyre's contact
 /// patch does not feel (2√(2Rδ) ≈ 0.35 m front, 0.30 m rear on the Tatra 815 at its static
-/// loads, R ≈ 0.6 m), and the forces
-/// converge in the grid and in the communication step (docs/powertrain.md, "Jacobi and the road").
+/// loads, R ≈ 0.6 m). The filtered road is interpolated C¹ ([`crate::road::Profile::smooth`]),
+/// and the damped forces converge in the grid and in the communication step
+/// (docs/powertrain.md, "Jacobi and the road").
 pub const TATRA_CONTACT_LENGTH: f64 = 0.25;
 
 /// The shared road: ISO 8608 class C, seed 1, a periodic profile of 409.6 m (longer than any run

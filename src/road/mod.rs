@@ -90,8 +90,8 @@ pub struct Profile {
     /// True for C¹ (cubic Hermite, Catmull–Rom) interpolation between samples,
     /// false for linear. The ISO 8608 generator sets it when the tyre
     /// contact-length filter is on (docs/roads.md, "Band limits and
-    /// contact-length filter"): the filtered road is smooth, and its point-
-    /// contact damper force c·v·∂z/∂x should not jump at every sample.
+    /// contact-length filter"): the filtered road is smooth, and a point
+    /// contact's damper force c·v·∂z/∂x on it should not jump at every sample.
     pub smooth: bool,
     /// S(Ω0) at Ω0 = 1 rad/m [m²/(rad/m)] the profile was generated with.
     pub s0: Option<f64>,
