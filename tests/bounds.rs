@@ -8,43 +8,28 @@
 
 mod common;
 
-use std::ffi::CString;
 use std::process::Command;
-use std::ptr::null;
 
-use common::{fmu_path, Callbacks};
+use common::fmu_path;
+use common::inst::Inst;
 use wheelroad::fmi2::exports::*;
 use wheelroad::fmi2::types::*;
 use wheelroad::master::md::{self, Causality, Initial, ScalarVariable, VarType, Variability};
 
-/// An in-process instance of a registered model, with a capturing logger.
-struct Inst {
-    c: fmi2Component,
-    cb: Box<Callbacks>,
-    md: md::ModelDescription,
+/// An in-process instance of a registered model (`common::inst::Inst`, value references from
+/// its modelDescription.xml) with the calls these tests add.
+struct Bounded(Inst);
+
+impl std::ops::Deref for Bounded {
+    type Target = Inst;
+    fn deref(&self) -> &Inst {
+        &self.0
+    }
 }
 
-impl Inst {
-    fn new(identifier: &str) -> Inst {
-        let reg = wheelroad::registry::by_identifier(identifier).expect("registered model");
-        let md = md::parse(&(reg.model_description)()).expect("our XML parses");
-        let cb = Callbacks::new();
-        let name = CString::new("bounds").unwrap();
-        let guid = CString::new(md.guid.clone()).unwrap();
-        let c = unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &cb.functions, 0, 0) };
-        assert!(!c.is_null(), "{:?}", cb.messages());
-        Inst { c, cb, md }
-    }
-    fn var(&self, name: &str) -> &ScalarVariable {
-        self.md.variable_by_name(name).unwrap_or_else(|| panic!("no variable {name}"))
-    }
-    fn set_real(&self, name: &str, v: f64) -> fmi2Status {
-        let vr = self.var(name).value_reference;
-        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
-    }
-    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
-        let vr = self.var(name).value_reference;
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
+impl Bounded {
+    fn new(identifier: &str) -> Bounded {
+        Bounded(Inst::of_registered(identifier, "bounds"))
     }
     fn enter_init(&self) {
         unsafe {
@@ -55,9 +40,6 @@ impl Inst {
     fn exit_init(&self) -> fmi2Status {
         unsafe { fmi2ExitInitializationMode(self.c) }
     }
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.c, t, h, 1) }
-    }
     fn last_successful_time(&self) -> f64 {
         let mut t = f64::NAN;
         assert_eq!(unsafe { fmi2GetRealStatus(self.c, fmi2LastSuccessfulTime, &mut t) }, fmi2OK);
@@ -66,12 +48,6 @@ impl Inst {
     /// The log names the variable and says `words`.
     fn logged(&self, name: &str, words: &str) -> bool {
         self.cb.messages().iter().any(|m| m.contains(name) && m.contains(words))
-    }
-}
-
-impl Drop for Inst {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) };
     }
 }
 
@@ -98,7 +74,7 @@ fn the_xml_range_is_exactly_what_the_fmu_accepts() {
                 VarType::Real => {
                     for (bound, outside) in [(v.min, v.min.map(f64::next_down)), (v.max, v.max.map(f64::next_up))] {
                         let (Some(b), Some(o)) = (bound, outside) else { continue };
-                        let i = Inst::new(id);
+                        let i = Bounded::new(id);
                         assert_eq!(
                             i.set_real(name, b),
                             fmi2OK,
@@ -116,7 +92,7 @@ fn the_xml_range_is_exactly_what_the_fmu_accepts() {
                         if o < i32::MIN as f64 || o > i32::MAX as f64 {
                             continue;
                         }
-                        let i = Inst::new(id);
+                        let i = Bounded::new(id);
                         assert_eq!(i.set_int(name, b as i32), fmi2OK, "{id}: {name} = {b}: {:?}", i.cb.messages());
                         assert_eq!(i.set_int(name, o as i32), fmi2Error, "{id}: {name} = {o}");
                         assert!(i.logged(name, &format!("{b}")), "{id}: {name} = {o}: {:?}", i.cb.messages());
@@ -174,12 +150,12 @@ fn refused_values_are_named_through_the_c_abi() {
         ("Mis2", "wheel.radius", 0.0, "must be >= 0.05 m"),
     ];
     for (id, name, value, words) in reals {
-        let i = Inst::new(id);
+        let i = Bounded::new(id);
         assert_eq!(i.set_real(name, value), fmi2Error, "{id}: {name} = {value}");
         assert!(i.logged(name, words), "{id}: {name} = {value}: {:?}", i.cb.messages());
     }
     for (id, value) in [("Mis2", 0), ("Mis2", 100_000_000), ("Tatra815", 0), ("Tatra815", -1)] {
-        let i = Inst::new(id);
+        let i = Bounded::new(id);
         assert_eq!(i.set_int("solver.maxSubSteps", value), fmi2Error, "{id}: {value}");
         assert!(i.logged("solver.maxSubSteps", "[1, 10000000]"), "{id}: {:?}", i.cb.messages());
     }
@@ -190,7 +166,7 @@ fn refused_values_are_named_through_the_c_abi() {
 #[test]
 fn sample_counts_are_bounded_at_initialization() {
     // Mis2's road grid: 1e5 m at 0.1 mm would be 1e9 samples.
-    let i = Inst::new("Mis2");
+    let i = Bounded::new("Mis2");
     i.enter_init();
     assert_eq!(i.set_int("road.source", 3), fmi2OK);
     assert_eq!(i.set_real("road.grid.length", 100_000.0), fmi2OK);
@@ -199,7 +175,7 @@ fn sample_counts_are_bounded_at_initialization() {
     assert!(i.logged("road.grid.length", "more than 2e7"), "{:?}", i.cb.messages());
     assert!(i.logged("road.grid.dx", "GB"), "{:?}", i.cb.messages());
     // An ISO 8608 road of 1e5 m at 0.1 mm: 1e9 samples.
-    let i = Inst::new("Tatra815");
+    let i = Bounded::new("Tatra815");
     i.enter_init();
     assert_eq!(i.set_int("road.source", 2), fmi2OK);
     assert_eq!(i.set_real("road.iso.length", 100_000.0), fmi2OK);
@@ -216,21 +192,21 @@ fn sample_counts_are_bounded_at_initialization() {
 fn max_sub_steps_discards_with_the_last_successful_time() {
     for (id, solver_step) in [("Mis2", 1e-4), ("Tatra815", 5e-4)] {
         // The default (1e6) is never reached by a normal step…
-        let i = Inst::new(id);
+        let i = Bounded::new(id);
         i.enter_init();
         assert_eq!(i.exit_init(), fmi2OK, "{:?}", i.cb.messages());
-        assert_eq!(i.step(0.0, 0.01), fmi2OK, "{id}: {:?}", i.cb.messages());
+        assert_eq!(i.do_step(0.0, 0.01), fmi2OK, "{id}: {:?}", i.cb.messages());
         // …and a limit of 10 internal steps discards a step that needs 20.
-        let i = Inst::new(id);
+        let i = Bounded::new(id);
         i.enter_init();
         assert_eq!(i.set_int("solver.maxSubSteps", 10), fmi2OK);
         assert_eq!(i.exit_init(), fmi2OK, "{:?}", i.cb.messages());
-        assert_eq!(i.step(0.0, 10.0 * solver_step), fmi2OK, "{id}: exactly the limit is fine");
+        assert_eq!(i.do_step(0.0, 10.0 * solver_step), fmi2OK, "{id}: exactly the limit is fine");
         let t0 = 10.0 * solver_step;
         // A discard is logged in its category (logStatusDiscard): logging on.
-        assert_eq!(unsafe { fmi2SetDebugLogging(i.c, 1, 0, null()) }, fmi2OK);
+        assert_eq!(unsafe { fmi2SetDebugLogging(i.c, 1, 0, std::ptr::null()) }, fmi2OK);
         i.cb.clear();
-        assert_eq!(i.step(t0, 20.0 * solver_step), fmi2Discard, "{id}");
+        assert_eq!(i.do_step(t0, 20.0 * solver_step), fmi2Discard, "{id}");
         assert!(i.logged("solver.maxSubSteps = 10", "needs 20 internal steps"), "{id}: {:?}", i.cb.messages());
         let last = i.last_successful_time();
         let want = t0 + 10.0 * solver_step;

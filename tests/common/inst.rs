@@ -1,13 +1,14 @@
 //! One FMU instance through the exported C functions, called in-process (no library loaded):
 //! `fmi2Instantiate` of a model's GUID, value references from its variable table, the calls the
-//! ABI tests make, `fmi2FreeInstance` on drop. Shared by `fmi2_abi.rs`, `tunables.rs` and
-//! `road_change.rs`.
+//! ABI tests make, `fmi2FreeInstance` on drop. Shared by `fmi2_abi.rs`, `tunables.rs`,
+//! `road_change.rs` and `bounds.rs`.
 
 use std::ffi::CString;
 use std::ptr::null_mut;
 
 use wheelroad::fmi2::exports::*;
 use wheelroad::fmi2::types::*;
+use wheelroad::master::md;
 use wheelroad::model::{guid, Model};
 
 use super::Callbacks;
@@ -16,21 +17,35 @@ pub struct Inst {
     pub c: fmi2Component,
     pub cb: Box<Callbacks>,
     /// The model's value reference of a variable name (panics on an unknown name).
-    pub vr: fn(&str) -> u32,
+    pub vr: Box<dyn Fn(&str) -> u32>,
 }
 
 impl Inst {
     /// An instance of `M` named `name` (Co-Simulation, resources at
     /// `file:///tmp/wheelroad%20res/`, not visible, no logging); asserts that it is not null.
     pub fn new<M: Model>(name: &str) -> Inst {
+        let vr = |n: &str| M::table().vr(n).unwrap_or_else(|| panic!("no variable {n}"));
+        Inst::instantiate(name, &guid::<M>(), Box::new(vr))
+    }
+    /// An instance of the registered model `identifier` (as [`Inst::new`]); value references
+    /// from its modelDescription.xml.
+    pub fn of_registered(identifier: &str, name: &str) -> Inst {
+        let reg = wheelroad::registry::by_identifier(identifier).unwrap_or_else(|| panic!("no model {identifier}"));
+        let md = md::parse(&(reg.model_description)()).expect("our XML parses");
+        let vrs: std::collections::HashMap<String, u32> =
+            md.model_variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
+        let vr = move |n: &str| *vrs.get(n).unwrap_or_else(|| panic!("no variable {n}"));
+        Inst::instantiate(name, &md.guid, Box::new(vr))
+    }
+    fn instantiate(name: &str, guid: &str, vr: Box<dyn Fn(&str) -> u32>) -> Inst {
         let cb = Callbacks::new();
         let name = CString::new(name).unwrap();
         let res = CString::new("file:///tmp/wheelroad%20res/").unwrap();
-        let g = CString::new(guid::<M>()).unwrap();
+        let g = CString::new(guid).unwrap();
         let c =
             unsafe { fmi2Instantiate(name.as_ptr(), fmi2CoSimulation, g.as_ptr(), res.as_ptr(), &cb.functions, 0, 0) };
         assert!(!c.is_null(), "fmi2Instantiate: {:?}", cb.messages());
-        Inst { c, cb, vr: |n| M::table().vr(n).unwrap_or_else(|| panic!("no variable {n}")) }
+        Inst { c, cb, vr }
     }
     pub fn set_real(&self, name: &str, v: f64) -> fmi2Status {
         let vr = (self.vr)(name);
