@@ -2,8 +2,9 @@
 # The whole test suite, from a fresh clone: creates .venv with the pinned
 # fmpy (tests/python/requirements.txt) when it is missing or out of date,
 # then checks formatting (cargo fmt --check) and lints (clippy, every target,
-# any warning an error), then runs every Rust test (unit, integration, fmpy
-# cross-checks) in release mode. Extra arguments go to `cargo test`.
+# any warning an error), then builds and runs every Rust test (unit,
+# integration, fmpy cross-checks) in release mode. Extra arguments go to
+# `cargo test`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 req=tests/python/requirements.txt
@@ -26,8 +27,28 @@ for c in fmt clippy; do
     exit 1
   fi
 done
+# cargo_retry ARGS...: cargo ARGS; when that fails while the target folder's
+# .rustc_info.json holds a failed rustc probe, drops that cache and runs it once
+# more. (Seen with cargo 1.95 on fresh clones, 2026-12-24: the target-information
+# probe `rustc - --print=...` failed on input that was a stray rustc message, and
+# cargo caches a failed probe, so every later cargo call fails the same way;
+# deleting the cache file clears it. The cause is outside this project.)
+cargo_retry() {
+  if cargo "$@"; then
+    return 0
+  fi
+  local info="${CARGO_TARGET_DIR:-target}/.rustc_info.json"
+  if grep -q '"success":false' "$info" 2>/dev/null; then
+    echo "scripts/test.sh: cargo cached a failed rustc probe in $info; removing it and running 'cargo $1' once more" >&2
+    rm -f "$info"
+    cargo "$@"
+  else
+    return 1
+  fi
+}
 cargo fmt --check
-cargo clippy --release --locked --all-targets -- -D warnings
+cargo_retry clippy --release --locked --all-targets -- -D warnings
 export WHEELROAD_PYTHON="$PWD/.venv/bin/python"
 export WHEELROAD_REQUIRE_FMPY=1
+cargo_retry test --release --locked --no-run
 cargo test --release --locked "$@"
