@@ -12,18 +12,14 @@
 use std::path::{Path, PathBuf};
 
 use plotters::prelude::*;
-use wheelroad::fmu::ssp::{ParamValue, System};
+use wheelroad::fmu::ssp::System;
 use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions};
 use wheelroad::master::SimResult;
 use wheelroad::powertrain::systems::{self, FmuDir};
+use wheelroad::road::stats::std_of;
 
 const FONT: &[u8] = include_bytes!(concat!(env!("CARGO_MANIFEST_DIR"), "/assets/fonts/DejaVuSans.ttf"));
 const TYRES: [(&str, &str); 2] = [("frontRight", "front right"), ("rearLeft2", "rear left 2")];
-
-fn col(r: &SimResult, name: &str) -> Vec<f64> {
-    let i = r.columns.iter().position(|c| c == name).unwrap_or_else(|| panic!("no column {name}"));
-    r.rows.iter().map(|row| row[i]).collect()
-}
 
 fn run(sys: &System, dir: &Path, file: &str, stop: f64, record: &[String]) -> SimResult {
     let path = dir.join(file);
@@ -51,26 +47,18 @@ fn main() {
         wheelroad::fmu::package::write_fmu_as(m, &lib, tmp.path(), true).expect("the FMU packages");
     }
     let coupled = systems::tatra_road(&FmuDir(tmp.path().to_owned()));
-    let mut alone = coupled.clone();
-    alone.connections.clear();
-    alone.components.retain(|c| c.name == "Tatra815");
-    let iso = wheelroad::road::source::ROAD_SOURCE.value_of("iso8608").expect("the iso8608 source");
-    for (n, v) in alone.components[0].parameters.iter_mut() {
-        if n == "road.source" {
-            *v = ParamValue::Integer(iso);
-        }
-    }
+    let alone = systems::tatra_alone(&coupled);
     let record: Vec<String> = TYRES.iter().map(|(t, _)| format!("Tatra815.tyre.{t}.Fz")).collect();
     let a = run(&coupled, tmp.path(), "coupled.ssp", stop, &record);
     let b = run(&alone, tmp.path(), "alone.ssp", stop, &record);
     let t: Vec<f64> = a.rows.iter().map(|r| r[0]).collect();
-    let kn = |v: Vec<f64>| v.into_iter().map(|x| 1e-3 * x).collect::<Vec<f64>>();
-    let series: Vec<(Vec<f64>, Vec<f64>)> = record.iter().map(|c| (kn(col(&a, c)), kn(col(&b, c)))).collect();
+    let kn = |r: &SimResult, c: &str| -> Vec<f64> {
+        r.column(c).unwrap_or_else(|| panic!("no column {c}")).into_iter().map(|x| 1e-3 * x).collect()
+    };
+    let series: Vec<(Vec<f64>, Vec<f64>)> = record.iter().map(|c| (kn(&a, c), kn(&b, c))).collect();
     for ((_, name), (fa, fb)) in TYRES.iter().zip(&series) {
-        let n = fb.len() as f64;
-        let mean = fb.iter().sum::<f64>() / n;
-        let dyn_rms = (fb.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n).sqrt();
-        let diff = (fa.iter().zip(fb).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / n).sqrt();
+        let dyn_rms = std_of(fb);
+        let diff = (fa.iter().zip(fb).map(|(x, y)| (x - y).powi(2)).sum::<f64>() / fb.len() as f64).sqrt();
         println!(
             "{name} tyre: RMS difference {:.3} kN = {:.2} % of the internal road's dynamic RMS {:.2} kN",
             diff,

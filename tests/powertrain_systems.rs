@@ -123,10 +123,7 @@ fn tatra_pair(dir: &Path, name: &str, tatra: &[(&str, f64)], road: &[(&str, Para
     for (n, v) in road {
         bind(&mut sys, "Road", n, v.clone());
     }
-    let mut alone = sys.clone();
-    alone.connections.clear();
-    alone.components.retain(|c| c.name == "Tatra815");
-    bind(&mut alone, "Tatra815", "road.source", ParamValue::Integer(2));
+    let alone = systems::tatra_alone(&sys);
     let open = |s: &System, file: String| open_ssp(write(s, dir, &file)).unwrap();
     (open(&sys, format!("{name}.ssp")), open(&alone, format!("{name}-alone.ssp")))
 }

@@ -217,6 +217,21 @@ pub fn tatra_road(f: &FmuDir) -> System {
     }
 }
 
+/// Tatra815 of `tatra_road` (or of a variant of it, its bindings changed) alone on its internal
+/// road: Road.fmu and the connections dropped, `road.source = iso8608` with the same `road.iso.*`
+/// bindings, so it drives the road Road.fmu gave it (the reference of docs/powertrain.md,
+/// "Jacobi and the road").
+pub fn tatra_alone(coupled: &System) -> System {
+    let mut alone = coupled.clone();
+    alone.connections.clear();
+    alone.components.retain(|c| c.name == "Tatra815");
+    for c in &mut alone.components {
+        c.parameters.retain(|(n, _)| n != "road.source");
+        c.parameters.push(int("road.source", item(&ROAD_SOURCE, "iso8608")));
+    }
+    alone
+}
+
 /// The shipped systems: (file name, system).
 pub fn shipped(f: &FmuDir) -> Vec<(&'static str, System)> {
     vec![("powertrain_mis2.ssp", powertrain_mis2(f)), ("tatra_road.ssp", tatra_road(f))]

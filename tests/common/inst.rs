@@ -32,10 +32,9 @@ impl Inst {
     pub fn of_registered(identifier: &str, name: &str) -> Inst {
         let reg = wheelroad::registry::by_identifier(identifier).unwrap_or_else(|| panic!("no model {identifier}"));
         let md = md::parse(&(reg.model_description)()).expect("our XML parses");
-        let vrs: std::collections::HashMap<String, u32> =
-            md.model_variables.iter().map(|v| (v.name.clone(), v.value_reference)).collect();
-        let vr = move |n: &str| *vrs.get(n).unwrap_or_else(|| panic!("no variable {n}"));
-        Inst::instantiate(name, &md.guid, Box::new(vr))
+        let guid = md.guid.clone();
+        let vr = move |n: &str| md.variable_by_name(n).unwrap_or_else(|| panic!("no variable {n}")).value_reference;
+        Inst::instantiate(name, &guid, Box::new(vr))
     }
     fn instantiate(name: &str, guid: &str, vr: Box<dyn Fn(&str) -> u32>) -> Inst {
         let cb = Callbacks::new();
