@@ -881,6 +881,20 @@ pub trait Model: Clone + Send + 'static {
     }
 }
 
+/// The two slot methods of [`Model`] ([`Model::slots`], [`Model::slots_mut`]) over the model's
+/// `[f64; N]` field `$field`: `crate::model::slots_in!(io);` in the `impl Model` block.
+macro_rules! slots_in {
+    ($field:ident) => {
+        fn slots(&self) -> &[f64] {
+            &self.$field
+        }
+        fn slots_mut(&mut self) -> &mut [f64] {
+            &mut self.$field
+        }
+    };
+}
+pub(crate) use slots_in;
+
 /// Writes the tag that opens every model's FMU state: "<modelIdentifier> <version>".
 pub fn write_state_tag<M: Model>(w: &mut StateWriter) {
     w.str(&format!("{} {}", M::IDENTIFIER, M::VERSION));

@@ -843,12 +843,7 @@ impl Model for Car {
         Ok(())
     }
 
-    fn slots(&self) -> &[f64] {
-        &self.io
-    }
-    fn slots_mut(&mut self) -> &mut [f64] {
-        &mut self.io
-    }
+    crate::model::slots_in!(io);
 }
 
 #[cfg(test)]

@@ -305,6 +305,20 @@ const PI_DEFAULT: [i32; NPI] = [1, 1, 1, DEFAULT_MAX_SUB_STEPS];
 
 /// Number of states.
 const NS: usize = 11;
+
+// The slots (`Mis2::io`, [`Model::slots`]): the inputs an importer sets every step and the
+// outputs it reads, which fmi2SetReal and fmi2GetReal move without a call per value.
+/// `drive.engine.torque` [N·m].
+const IN_ENGINE: usize = 0;
+/// `brake.torque` [N·m].
+const IN_BRAKE: usize = 1;
+/// `road.z` [m].
+const IN_ROAD_Z: usize = 2;
+/// The first output slot: [`OUTPUTS`] in order, then `tyre.gripInUse`.
+const OUT0: usize = 3;
+/// The slot of `tyre.gripInUse`.
+const OUT_GRIP: usize = OUT0 + OUTPUTS.len();
+const NIO: usize = OUT_GRIP + 1;
 const X: usize = 0;
 const VX: usize = 1;
 const Y0: usize = 2;
@@ -932,6 +946,94 @@ struct Derived {
     gear_cmd: i32,
 }
 
+/// An output's value at the current state ([`Mis2::compute_outputs`]).
+type Get = fn(&Mis2, usize) -> f64;
+
+/// The Real outputs but `tyre.gripInUse`: name, unit, description and value, in the order of
+/// their slots from [`OUT0`] (and of their value references).
+const OUTPUTS: [(&str, &str, &str, Get); 32] = [
+        ("vehicle.x", "m", "Forward position x of the wheel centre and body", |m, _| m.y[X]),
+        ("vehicle.speed", "m/s", "Forward speed dx/dt", |m, _| m.y[VX]),
+        ("vehicle.ax", "m/s2", "Forward acceleration", |m, _| m.out.e.dy[VX]),
+        (
+            "body.y",
+            "m",
+            "Body vertical position y0 (= wheel centre height in the static equilibrium at the start)",
+            |m, _| m.y[Y0],
+        ),
+        ("body.ay", "m/s2", "Body vertical acceleration", |m, _| m.out.e.dy[VY0]),
+        ("wheel.y", "m", "Wheel centre height yK", |m, _| m.y[YK]),
+        ("wheel.angle", "rad", "Wheel rotation phiK (positive rolling forward)", |m, _| m.y[PK]),
+        ("wheel.speed", "rad/s", "Wheel angular speed", |m, _| m.y[WK]),
+        ("drive.engine.angle", "rad", "Engine rotation phiM", |m, _| m.y[PM]),
+        ("drive.engine.speed", "rad/s", "Engine angular speed", |m, _| m.y[WM]),
+        ("road.height", "m", "Road height y(x) under the wheel centre", |m, _| m.out.road_height),
+        (
+            "road.envelope",
+            "m",
+            "Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)",
+            |m, _| m.out.env.ye,
+        ),
+        ("road.contactArm", "m", "Contact arm R_y = xi* - x of the envelope (positive ahead)", |m, _| {
+            m.out.env.arm
+        }),
+        ("road.contactAngle", "rad", "Contact angle alpha = atan2(R_y, R_x) of the envelope", |m, _| {
+            m.out.env.angle
+        }),
+        ("road.previewX", "m", "Where road.z is read (source inputs): the wheel's leading edge x + R", |m, _| {
+            m.y[X] + m.d.ph.r
+        }),
+        ("tyre.contactX", "m", "x of the contact point C: the road point nearest to the wheel centre", |m, _| {
+            m.out.e.cx
+        }),
+        ("tyre.contactY", "m", "Height of the contact point C", |m, _| m.out.e.cy),
+        ("tyre.Fx", "N", "Horizontal force of the road on the wheel", |m, _| m.out.e.fx),
+        ("tyre.Fy", "N", "Vertical force of the road on the wheel", |m, _| m.out.e.fy),
+        ("tyre.FR", "N", "Radial tyre force F_R (>= 0)", |m, _| m.out.e.fr),
+        ("tyre.FT", "N", "Tangential tyre force F_T (positive: the road pushes the wheel backwards)", |m, _| {
+            m.out.e.ft
+        }),
+        ("tyre.contactMoment", "N.m", "Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)", |m, _| {
+            match m.out.e.mf {
+                Some(f) => f.re * m.out.e.ft,
+                None => m.d.ph.r * m.out.e.ft,
+            }
+        }),
+        ("tyre.deflection", "m", "Radial deflection rho = R - |S - C|", |m, _| m.out.e.rho),
+        ("tyre.tangentialDeflection", "m", "Tangential deflection u", |m, _| m.y[U]),
+        ("tyre.slipVelocity", "m/s", "Slip velocity v_t of the rim point at C", |m, _| m.out.e.vt),
+        ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)", |m, _| {
+            match m.out.e.mf {
+                Some(f) => f.kappa,
+                None => -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps),
+            }
+        }),
+        (
+            "tyre.frictionInUse",
+            "1",
+            "Friction coefficient in use: tyre.friction x the surface's friction scale mu_s (the MF's peak |F_x|/F_z under the Magic Formula)",
+            |m, _| match m.out.e.mf {
+                Some(f) => f.grip_available,
+                None => m.d.ph.mu,
+            },
+        ),
+        ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF's R_e under the Magic Formula)", |m, _| {
+            if let Some(f) = m.out.e.mf {
+                f.re
+            } else if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
+                m.y[VX] / m.y[WK]
+            } else {
+                m.d.ph.r - m.out.e.rho.max(0.0)
+            }
+        }),
+        ("drive.halfAxle.torque", "N.m", "Half-axle torque M_D (on the wheel; negative brakes it)", |m, _| {
+            m.out.e.md
+        }),
+        ("drive.clutch.torque", "N.m", "Clutch-shaft torque M_S = M_D / i", |m, _| m.out.e.md / m.d.ph.i),
+        ("drive.clutch.torqueRatio", "1", "Drive stress M_S / M_ref", |m, _| m.out.e.md / m.d.ph.i / m.d.p[MREF]),
+        ("energy.total", "J", "Total mechanical energy (kinetic, gravity, all springs)", |m, _| m.out.energy),
+    ];
+
 /// The MIS-2 model. See the module documentation for the equations.
 #[derive(Clone, Debug)]
 pub struct Mis2 {
@@ -941,10 +1043,10 @@ pub struct Mis2 {
     cfg: RoadConfig,
     /// The FMU's resources folder (for a relative `road.file`).
     resource_dir: Option<std::path::PathBuf>,
-    // inputs
-    engine_torque: f64,
-    brake_torque: f64,
-    road_z: f64,
+    /// The slots: inputs `drive.engine.torque`, `brake.torque`, `road.z` at [`IN_ENGINE`],
+    /// [`IN_BRAKE`], [`IN_ROAD_Z`]; the Real outputs from [`OUT0`] on, written by
+    /// [`Mis2::compute_outputs`] (the one place the outputs are computed).
+    io: [f64; NIO],
     /// `drive.gearCommand` (0 = the `drive.gear` parameter, n = gear n of `drive.ratios`).
     gear_cmd: i32,
     // state
@@ -1020,13 +1122,13 @@ impl Mis2 {
 
     /// Sets the inputs: engine torque [N·m], brake torque [N·m] (≥ 0).
     pub fn set_torques(&mut self, engine: f64, brake: f64) {
-        self.engine_torque = engine;
-        self.brake_torque = brake;
+        self.io[IN_ENGINE] = engine;
+        self.io[IN_BRAKE] = brake;
     }
 
     /// Sets the input road.z [m] (source `inputs`: the height at road.previewX).
     pub fn set_road_z(&mut self, z: f64) {
-        self.road_z = z;
+        self.io[IN_ROAD_Z] = z;
     }
 
     /// The outputs at the current state.
@@ -1174,7 +1276,7 @@ impl Mis2 {
             return Ok((c.clone(), 1.0));
         }
         match cfg.build(self.resource_dir.as_deref())? {
-            None => Ok((Arc::new(RoadTable::inputs(xs, r, dx, self.road_z)), 1.0)),
+            None => Ok((Arc::new(RoadTable::inputs(xs, r, dx, self.io[IN_ROAD_Z])), 1.0)),
             Some(b) => {
                 let start = xs - r - 0.5;
                 let t = RoadTable::sampled(|x| b.z(Track::Left, x), start, self.p[GRID_LEN] + r + 0.5, dx, r)?;
@@ -1224,7 +1326,8 @@ impl Mis2 {
     fn compute_outputs(&mut self) -> Result<(), String> {
         let shape = self.current_shape();
         let mf = self.d.mf.as_deref().zip(shape.as_ref());
-        let e = eval(&self.d.ph, &self.road, self.guess_x, &self.y, self.engine_torque, self.brake_torque, mf);
+        let (te, tb) = (self.io[IN_ENGINE], self.io[IN_BRAKE]);
+        let e = eval(&self.d.ph, &self.road, self.guess_x, &self.y, te, tb, mf);
         let env = self.road.envelope_at(self.y[X]);
         self.guess_x = env.contact_x;
         self.out = Outputs {
@@ -1237,6 +1340,10 @@ impl Mis2 {
             // Under the Magic Formula u is the transient slip's deflection, not a spring.
             self.out.energy -= 0.5 * self.d.ph.kt * self.y[U] * self.y[U];
         }
+        for (k, (_, _, _, get)) in OUTPUTS.iter().enumerate() {
+            self.io[OUT0 + k] = get(self, 0);
+        }
+        self.io[OUT_GRIP] = self.grip_in_use();
         Ok(())
     }
 
@@ -1391,9 +1498,9 @@ impl Mis2 {
         self.cfg.load(r)?;
         let mut built_cfg = RoadConfig::default();
         built_cfg.load(r)?;
-        self.engine_torque = r.f64()?;
-        self.brake_torque = r.f64()?;
-        self.road_z = r.f64()?;
+        for i in [IN_ENGINE, IN_BRAKE, IN_ROAD_Z] {
+            self.io[i] = r.f64()?;
+        }
         self.time = r.f64()?;
         r.f64s_into(&mut self.y)?;
         self.dirty = r.bool()?;
@@ -1502,9 +1609,7 @@ impl Model for Mis2 {
             pi,
             cfg: RoadConfig::default(),
             resource_dir: ctx.resource_dir.clone(),
-            engine_torque: 0.0,
-            brake_torque: 0.0,
-            road_z: 0.0,
+            io: [0.0; NIO],
             gear_cmd: 0,
             time: 0.0,
             y: [0.0; NS],
@@ -1639,25 +1744,23 @@ impl Model for Mis2 {
             m.dirty = true;
         });
         // Inputs.
-        t.real("drive.engine.torque", "Engine torque M_engine on the engine inertia", "N.m", |m: &Self, _| {
-            m.engine_torque
-        })
-        .input(0.0, |m, _, v| m.engine_torque = v);
-        t.real(
+        t.real_slot("drive.engine.torque", "Engine torque M_engine on the engine inertia", "N.m", IN_ENGINE)
+            .input_slot(0.0);
+        t.real_slot(
             "brake.torque",
             "Brake torque on the wheel (>= 0; opposes the rotation, fades out at standstill)",
             "N.m",
-            |m: &Self, _| m.brake_torque,
+            IN_BRAKE,
         )
-        .input(0.0, |m, _, v| m.brake_torque = v)
+        .input_slot(0.0)
         .non_negative();
-        t.real(
+        t.real_slot(
             "road.z",
             "Road height at road.previewX (source inputs): the profile at the wheel's leading edge x + R",
             "m",
-            |m: &Self, _| m.road_z,
+            IN_ROAD_Z,
         )
-        .input(0.0, |m, _, v| m.road_z = v);
+        .input_slot(0.0);
         // The gear input of a transmission controller (docs/mis2.md, "Gear shift"): a change is
         // a shift at the next step (Mis2::apply_tunables); an unchanged value costs nothing.
         t.integer(
@@ -1673,93 +1776,11 @@ impl Model for Mis2 {
         })
         .int_range(0, NGEARS as i32);
         // Outputs (none depends directly on an input: road.z is the height
-        // at the leading edge, which the contact reaches only later).
-        type Get = fn(&Mis2, usize) -> f64;
-        let outs: [(&str, &str, &str, Get); 32] = [
-            ("vehicle.x", "m", "Forward position x of the wheel centre and body", |m, _| m.y[X]),
-            ("vehicle.speed", "m/s", "Forward speed dx/dt", |m, _| m.y[VX]),
-            ("vehicle.ax", "m/s2", "Forward acceleration", |m, _| m.out.e.dy[VX]),
-            (
-                "body.y",
-                "m",
-                "Body vertical position y0 (= wheel centre height in the static equilibrium at the start)",
-                |m, _| m.y[Y0],
-            ),
-            ("body.ay", "m/s2", "Body vertical acceleration", |m, _| m.out.e.dy[VY0]),
-            ("wheel.y", "m", "Wheel centre height yK", |m, _| m.y[YK]),
-            ("wheel.angle", "rad", "Wheel rotation phiK (positive rolling forward)", |m, _| m.y[PK]),
-            ("wheel.speed", "rad/s", "Wheel angular speed", |m, _| m.y[WK]),
-            ("drive.engine.angle", "rad", "Engine rotation phiM", |m, _| m.y[PM]),
-            ("drive.engine.speed", "rad/s", "Engine angular speed", |m, _| m.y[WM]),
-            ("road.height", "m", "Road height y(x) under the wheel centre", |m, _| m.out.road_height),
-            (
-                "road.envelope",
-                "m",
-                "Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)",
-                |m, _| m.out.env.ye,
-            ),
-            ("road.contactArm", "m", "Contact arm R_y = xi* - x of the envelope (positive ahead)", |m, _| {
-                m.out.env.arm
-            }),
-            ("road.contactAngle", "rad", "Contact angle alpha = atan2(R_y, R_x) of the envelope", |m, _| {
-                m.out.env.angle
-            }),
-            ("road.previewX", "m", "Where road.z is read (source inputs): the wheel's leading edge x + R", |m, _| {
-                m.y[X] + m.d.ph.r
-            }),
-            ("tyre.contactX", "m", "x of the contact point C: the road point nearest to the wheel centre", |m, _| {
-                m.out.e.cx
-            }),
-            ("tyre.contactY", "m", "Height of the contact point C", |m, _| m.out.e.cy),
-            ("tyre.Fx", "N", "Horizontal force of the road on the wheel", |m, _| m.out.e.fx),
-            ("tyre.Fy", "N", "Vertical force of the road on the wheel", |m, _| m.out.e.fy),
-            ("tyre.FR", "N", "Radial tyre force F_R (>= 0)", |m, _| m.out.e.fr),
-            ("tyre.FT", "N", "Tangential tyre force F_T (positive: the road pushes the wheel backwards)", |m, _| {
-                m.out.e.ft
-            }),
-            ("tyre.contactMoment", "N.m", "Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)", |m, _| {
-                match m.out.e.mf {
-                    Some(f) => f.re * m.out.e.ft,
-                    None => m.d.ph.r * m.out.e.ft,
-                }
-            }),
-            ("tyre.deflection", "m", "Radial deflection rho = R - |S - C|", |m, _| m.out.e.rho),
-            ("tyre.tangentialDeflection", "m", "Tangential deflection u", |m, _| m.y[U]),
-            ("tyre.slipVelocity", "m/s", "Slip velocity v_t of the rim point at C", |m, _| m.out.e.vt),
-            ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)", |m, _| {
-                match m.out.e.mf {
-                    Some(f) => f.kappa,
-                    None => -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps),
-                }
-            }),
-            (
-                "tyre.frictionInUse",
-                "1",
-                "Friction coefficient in use: tyre.friction x the surface's friction scale mu_s (the MF's peak |F_x|/F_z under the Magic Formula)",
-                |m, _| match m.out.e.mf {
-                    Some(f) => f.grip_available,
-                    None => m.d.ph.mu,
-                },
-            ),
-            ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF's R_e under the Magic Formula)", |m, _| {
-                if let Some(f) = m.out.e.mf {
-                    f.re
-                } else if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
-                    m.y[VX] / m.y[WK]
-                } else {
-                    m.d.ph.r - m.out.e.rho.max(0.0)
-                }
-            }),
-            ("drive.halfAxle.torque", "N.m", "Half-axle torque M_D (on the wheel; negative brakes it)", |m, _| {
-                m.out.e.md
-            }),
-            ("drive.clutch.torque", "N.m", "Clutch-shaft torque M_S = M_D / i", |m, _| m.out.e.md / m.d.ph.i),
-            ("drive.clutch.torqueRatio", "1", "Drive stress M_S / M_ref", |m, _| m.out.e.md / m.d.ph.i / m.d.p[MREF]),
-            ("energy.total", "J", "Total mechanical energy (kinetic, gravity, all springs)", |m, _| m.out.energy),
-        ];
-        for (name, unit, text, get) in outs {
-            let b = t.real(name, text, unit, get).depends_on(&[]);
-            if unit == "m/s" && name == "vehicle.speed" {
+        // at the leading edge, which the contact reaches only later), kept in
+        // their slots by Mis2::compute_outputs.
+        for (k, (name, unit, text, _)) in OUTPUTS.iter().enumerate() {
+            let b = t.real_slot(*name, *text, unit, OUT0 + k).depends_on(&[]);
+            if *name == "vehicle.speed" {
                 b.display_unit("km/h");
             }
         }
@@ -1774,8 +1795,7 @@ impl Model for Mis2 {
         t.boolean("tyre.sliding", "The tangential force is at the friction limit", |m: &Self, _| m.out.e.sliding)
             .depends_on(&[]);
         // Braking outputs (both laws).
-        t.real("tyre.gripInUse", "Engaged grip |F_T|/F_R (0 off the road)", "1", |m: &Self, _| m.grip_in_use())
-            .depends_on(&[]);
+        t.real_slot("tyre.gripInUse", "Engaged grip |F_T|/F_R (0 off the road)", "1", OUT_GRIP).depends_on(&[]);
         t.boolean(
             "wheel.locked",
             "Wheel locked: omega*R_e < 0.05*dx/dt while dx/dt > 1 m/s (R_e: the MF's, or R - rho)",
@@ -1900,16 +1920,17 @@ impl Model for Mis2 {
         if self.road_retune {
             self.apply_road_change(h)?;
         }
-        if !self.road_z.is_finite() {
-            return Err(format!("road.z = {} m is not finite", self.road_z));
+        let road_z = self.io[IN_ROAD_Z];
+        if !road_z.is_finite() {
+            return Err(format!("road.z = {road_z} m is not finite"));
         }
         let sub = crate::model::SubSteps::new(h, self.d.p[STEP], self.d.pi[MAXSUB])?;
         if self.road.received.is_some() {
             let xp = self.preview_x();
-            Arc::make_mut(&mut self.road).ingest(xp, self.road_z);
+            Arc::make_mut(&mut self.road).ingest(xp, road_z);
         }
         let dt = sub.dt;
-        let (te, tb) = (self.engine_torque, self.brake_torque);
+        let (te, tb) = (self.io[IN_ENGINE], self.io[IN_BRAKE]);
         let ph = self.d.ph;
         let shape = self.current_shape();
         self.mf_shape = shape;
@@ -1959,9 +1980,9 @@ impl Model for Mis2 {
         crate::model::save_params(w, &self.p, &self.d.p, &self.pi, &self.d.pi);
         self.cfg.save(w);
         self.d.cfg.save(w);
-        w.f64(self.engine_torque);
-        w.f64(self.brake_torque);
-        w.f64(self.road_z);
+        for i in [IN_ENGINE, IN_BRAKE, IN_ROAD_Z] {
+            w.f64(self.io[i]);
+        }
         w.f64(self.time);
         w.f64s(&self.y);
         w.bool(self.dirty);
@@ -1998,6 +2019,8 @@ impl Model for Mis2 {
         *self = m;
         Ok(())
     }
+
+    crate::model::slots_in!(io);
 }
 
 pub mod mf_contact;

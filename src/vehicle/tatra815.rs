@@ -1510,12 +1510,7 @@ impl Model for Tatra815 {
         Ok(outcome)
     }
 
-    fn slots(&self) -> &[f64] {
-        &self.io
-    }
-    fn slots_mut(&mut self) -> &mut [f64] {
-        &mut self.io
-    }
+    crate::model::slots_in!(io);
 
     fn save_state(&self, w: &mut StateWriter) {
         crate::model::write_state_tag::<Self>(w);

@@ -625,10 +625,5 @@ impl Model for TyreFmu {
         Ok(())
     }
 
-    fn slots(&self) -> &[f64] {
-        &self.io
-    }
-    fn slots_mut(&mut self) -> &mut [f64] {
-        &mut self.io
-    }
+    crate::model::slots_in!(io);
 }

@@ -280,6 +280,48 @@ fn save_load_continues_bit_identically() {
     }
 }
 
+/// The output slots hold what the outputs' formulas give at the state, after
+/// initialization, after every step (a brake and the Magic Formula law too) and after an
+/// FMU state is restored; the input slots are the torques and road.z in use.
+#[test]
+fn slots_hold_the_outputs_at_every_point() {
+    let check = |m: &Mis2, when: &str| {
+        for (k, (name, _, _, get)) in OUTPUTS.iter().enumerate() {
+            assert_eq!(m.io[OUT0 + k].to_bits(), get(m, 0).to_bits(), "{name} {when}");
+        }
+        assert_eq!(m.io[OUT_GRIP].to_bits(), m.grip_in_use().to_bits(), "tyre.gripInUse {when}");
+        let t = Mis2::table();
+        for (name, slot) in [("drive.engine.torque", IN_ENGINE), ("brake.torque", IN_BRAKE), ("road.z", IN_ROAD_Z)] {
+            let (_, v) = t.by_name(name).unwrap();
+            assert_eq!(v.arg, slot, "{name}");
+        }
+    };
+    for law in ["tangentialSpring", "magicFormula"] {
+        let mut m = on_surface("plank", 0.05, 0.3, 20.0);
+        m.set_choice("tyre.law", law).unwrap();
+        m.initialize(0.0).unwrap();
+        check(&m, "after initialization");
+        let mut saved = None;
+        for k in 0..400 {
+            m.set_torques(if k < 200 { 800.0 } else { 0.0 }, if k < 200 { 0.0 } else { 3000.0 });
+            m.do_step(k as f64 * 1e-3, 1e-3).unwrap();
+            check(&m, &format!("{law}, step {k}"));
+            if k == 250 {
+                let mut w = StateWriter::default();
+                m.save_state(&mut w);
+                saved = Some((w, m.io));
+            }
+        }
+        let fx = OUTPUTS.iter().position(|o| o.0 == "tyre.Fx").unwrap();
+        assert!(m.grip_in_use() > 0.0 && m.io[OUT0 + fx] != 0.0, "{law}: a force in use");
+        let (w, io) = saved.unwrap();
+        m.load_state(&mut StateReader::new(&w.buf)).unwrap();
+        check(&m, "after fmi2SetFMUstate");
+        assert_eq!(m.io.map(f64::to_bits), io.map(f64::to_bits), "{law}: the slots of the saved state");
+        assert_eq!((m.io[IN_ENGINE], m.io[IN_BRAKE]), (0.0, 3000.0));
+    }
+}
+
 #[test]
 fn bad_parameters_are_named() {
     let mut m = Mis2::default();
@@ -356,7 +398,7 @@ fn table_is_consistent() {
     match &v.kind {
         Kind::Real { display_unit, get, .. } => {
             assert_eq!(*display_unit, Some("km/h"));
-            assert_eq!(get(&m, 0), 10.0 / 3.6);
+            assert_eq!(get(&m, v.arg), 10.0 / 3.6);
         }
         _ => panic!(),
     }
