@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The end-to-end run of benches/tatra815_c.rs timed from the shell for several builds at once:
+#   bash benches/e2e_ab.sh RUNS WHEELROAD:FMU [WHEELROAD:FMU ...]
+# runs `WHEELROAD simulate FMU --stop 1000 --step 0.001 --set solver.step=0.0005
+# --record tyre.frontRight.Fz --output F` RUNS times for each pair, interleaved (this host drifts
+# by 10 % from one minute to the next, so separate series are not comparable), and prints the
+# minimum, median and maximum wall time of each pair [ms]. docs/benchmarks.md quotes it.
+set -euo pipefail
+runs=${1:?usage: e2e_ab.sh RUNS WHEELROAD:FMU [WHEELROAD:FMU ...]}
+shift
+[ $# -ge 1 ] || { echo "usage: e2e_ab.sh RUNS WHEELROAD:FMU [WHEELROAD:FMU ...]" >&2; exit 2; }
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+for _ in $(seq "$runs"); do
+  j=0
+  for pair in "$@"; do
+    bin=${pair%%:*} fmu=${pair#*:}
+    s=$(date +%s%N)
+    "$bin" simulate "$fmu" --stop 1000 --step 0.001 --set solver.step=0.0005 \
+      --record tyre.frontRight.Fz --output "$dir/out$j.csv" > /dev/null
+    e=$(date +%s%N)
+    echo $(( (e - s) / 1000 )) >> "$dir/t$j"
+    j=$((j + 1))
+  done
+done
+j=0
+for pair in "$@"; do
+  sort -n "$dir/t$j" | awk -v n="$pair" '{a[NR] = $1 / 1000} END {printf "%s: min %.1f, median %.1f, max %.1f ms\n", n, a[1], a[int((NR + 1) / 2)], a[NR]}'
+  j=$((j + 1))
+done
