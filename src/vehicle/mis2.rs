@@ -511,6 +511,27 @@ impl Grid {
     }
 }
 
+/// The index of the table entry nearest to t = (x − x0)/dx, clamped to 0..=`last`: what
+/// `t.round().clamp(0.0, last as f64) as usize` gives (round half away from zero; 0 for a
+/// negative t or NaN), without a call of `round` (a libm call on the baseline x86-64 target,
+/// made at every right-hand side by [`RoadTable::guess`]). For 0 < t < last ≤ 2⁵³ the
+/// truncation k = ⌊t⌋ and t − k are exact, so round(t) = k + (t − k ≥ ½).
+#[inline]
+fn nearest_index(t: f64, last: usize) -> usize {
+    if !(t > 0.0) {
+        return 0;
+    }
+    if t >= last as f64 {
+        return last;
+    }
+    let k = t as usize;
+    if t - k as f64 >= 0.5 {
+        k + 1
+    } else {
+        k
+    }
+}
+
 /// The envelope quantities at one position (docs/roads.md, "Circular wheel envelope").
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct EnvelopePoint {
@@ -665,7 +686,7 @@ impl RoadTable {
     fn guess(&self, x: f64, fallback: f64) -> f64 {
         match &self.env {
             Some(e) => {
-                let k = ((x - e.x0) / e.dx).round().clamp(0.0, (e.ye.len() - 1) as f64) as usize;
+                let k = nearest_index((x - e.x0) / e.dx, e.ye.len() - 1);
                 e.contact_x[k]
             }
             None => fallback,
@@ -679,7 +700,7 @@ impl RoadTable {
     pub fn envelope_at(&self, x: f64) -> EnvelopePoint {
         match &self.env {
             Some(e) => {
-                let k = ((x - e.x0) / e.dx).round().clamp(0.0, (e.ye.len() - 1) as f64) as usize;
+                let k = nearest_index((x - e.x0) / e.dx, e.ye.len() - 1);
                 EnvelopePoint { ye: e.height_at(x), contact_x: e.contact_x[k], arm: e.ry[k], angle: e.alpha[k] }
             }
             None => {

@@ -322,6 +322,24 @@ fn slots_hold_the_outputs_at_every_point() {
     }
 }
 
+/// nearest_index is `round().clamp() as usize` at halves, just below and above them, at the
+/// ends, beyond them, for negative numbers, NaN and infinities.
+#[test]
+fn nearest_index_is_round_then_clamp() {
+    let old = |t: f64, last: usize| t.round().clamp(0.0, last as f64) as usize;
+    let mut ts = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0, 1e300, -1e300, 5e-324];
+    for k in 0..2_000 {
+        let h = k as f64 * 0.5;
+        ts.extend([h, -h, f64::from_bits(h.to_bits() + 1), f64::from_bits(h.to_bits().saturating_sub(1)), h + 0.25]);
+    }
+    ts.extend([0.49999999999999994, 0.5000000000000001, 2.0f64.powi(52) - 0.5, 2.0f64.powi(53)]);
+    for last in [0, 1, 7, 999, 1000, 1 << 40] {
+        for &t in &ts {
+            assert_eq!(nearest_index(t, last), old(t, last), "t = {t:e}, last = {last}");
+        }
+    }
+}
+
 #[test]
 fn bad_parameters_are_named() {
     let mut m = Mis2::default();
