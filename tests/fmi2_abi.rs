@@ -453,6 +453,18 @@ fn bad_values_are_refused_and_change_nothing() {
     let i = in_state(S::StepComplete);
     assert_eq!(i.do_step(0.5, 1e-3), fmi2Error);
     assert!(i.cb.any("expected currentCommunicationPoint = 0 but was 0.5"));
+    // Non-finite times and step sizes, each named.
+    for (t, h, says) in [
+        (f64::NAN, 1e-3, "currentCommunicationPoint must be a finite number, got NaN"),
+        (f64::INFINITY, 1e-3, "currentCommunicationPoint must be a finite number, got inf"),
+        (0.0, f64::NAN, "communicationStepSize must be a positive finite number, got NaN"),
+        (0.0, f64::INFINITY, "communicationStepSize must be a positive finite number, got inf"),
+        (0.0, f64::NEG_INFINITY, "communicationStepSize must be a positive finite number, got -inf"),
+    ] {
+        let i = in_state(S::StepComplete);
+        assert_eq!(i.do_step(t, h), fmi2Error, "t = {t}, h = {h}");
+        assert!(i.cb.any(says), "t = {t}, h = {h}");
+    }
     // A cross-parameter rule, checked at fmi2ExitInitializationMode.
     let i = in_state(S::Instantiated);
     assert_eq!(i.set_real("geometry.c", 5.0), fmi2OK);

@@ -540,7 +540,9 @@ impl Instance {
     #[inline]
     pub fn do_step(&mut self, t: f64, h: f64) -> Res {
         let tol = 1e-9 * self.time.abs().max(1.0);
-        if !(t.is_finite() && h.is_finite() && h > 0.0 && (t - self.time).abs() <= tol) {
+        // h finite and positive; t within tol of the instance's time (self.time is finite, so a
+        // NaN or infinite t fails that test too): the same as is_finite on both, fewer operations.
+        if !(h > 0.0 && h < f64::INFINITY && (t - self.time).abs() <= tol) {
             return Err(self.bad_step(t, h));
         }
         self.outputs_dirty = false;
@@ -570,10 +572,12 @@ impl Instance {
 
     #[cold]
     fn bad_step(&self, t: f64, h: f64) -> Fail {
-        if !t.is_finite() || !h.is_finite() || h <= 0.0 {
+        if !(h > 0.0 && h < f64::INFINITY) {
             Fail::error(format!(
                 "fmi2DoStep: communicationStepSize must be a positive finite number, got {h} (at t = {t})"
             ))
+        } else if !t.is_finite() {
+            Fail::error(format!("fmi2DoStep: currentCommunicationPoint must be a finite number, got {t}"))
         } else {
             Fail::error(format!("fmi2DoStep: expected currentCommunicationPoint = {} but was {t}", self.time))
         }
