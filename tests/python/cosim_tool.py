@@ -25,6 +25,8 @@ libcosim's own log lines, level warning and above, come before it on stdout):
 import json
 import sys
 
+import run_options
+
 
 def load(fmu, step):
     from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
@@ -40,11 +42,6 @@ def load(fmu, step):
     return execution, slave, index, variables
 
 
-def parse(text):
-    name, value = text.split('=', 1)
-    return name, value
-
-
 def main(argv):
     cmd = argv[1]
     if cmd == 'variables':
@@ -57,23 +54,8 @@ def main(argv):
     if cmd != 'simulate':
         sys.exit('unknown command %s' % cmd)
     fmu, out = argv[2], argv[3]
-    stop, step, starts, changes, record = None, None, [], [], []
-    i = 4
-    while i < len(argv):
-        a = argv[i]
-        if a == '--stop':
-            stop = float(argv[i + 1]); i += 2
-        elif a == '--step':
-            step = float(argv[i + 1]); i += 2
-        elif a == '--start':
-            starts.append(parse(argv[i + 1])); i += 2
-        elif a == '--change':
-            t, nv = argv[i + 1].split(':', 1)
-            changes.append((float(t), parse(nv))); i += 2
-        elif a == '--record':
-            record = argv[i + 1].split(','); i += 2
-        else:
-            sys.exit('unknown option %s' % a)
+    o = run_options.with_starts_and_changes(run_options.parser('cosim_tool.py simulate', record=[])).parse_args(argv[4:])
+    stop, step, starts, changes, record = o.stop, o.step, o.start, o.change, o.record
     from libcosimpy.CosimManipulator import CosimManipulator
     from libcosimpy.CosimObserver import CosimObserver
     execution, slave, index, variables = load(fmu, step)
@@ -127,18 +109,8 @@ def ssp(args):
     from libcosimpy.CosimExecution import CosimExecution
     from libcosimpy.CosimObserver import CosimObserver
     path, out = args[0], args[1]
-    stop, step, record = None, None, []
-    i = 2
-    while i < len(args):
-        if args[i] == '--stop':
-            stop = float(args[i + 1])
-        elif args[i] == '--step':
-            step = float(args[i + 1])
-        elif args[i] == '--record':
-            record = args[i + 1].split(',')
-        else:
-            sys.exit('unknown option %s' % args[i])
-        i += 2
+    o = run_options.parser('cosim_tool.py ssp', record=[]).parse_args(args[2:])
+    stop, step, record = o.stop, o.step, o.record
     execution = CosimExecution.from_ssp_file(ssp_path=path, step_size=None if step is None else int(round(step * 1e9)))
     if step is None:
         sys.exit('give --step: the libcosimpy binding does not report the SSD step')

@@ -52,6 +52,8 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
 import json
 import sys
 
+import run_options
+
 
 def read_csv_table(path):
     import numpy as np
@@ -102,25 +104,13 @@ def cmd_validate(fmu):
 
 def cmd_simulate(fmu, out, args):
     from fmpy import simulate_fmu
-    stop, step, inp, start, record = 5.0, 1e-3, None, {}, None
-    i = 0
-    while i < len(args):
-        a = args[i]
-        if a == '--stop':
-            stop = float(args[i + 1]); i += 2
-        elif a == '--step':
-            step = float(args[i + 1]); i += 2
-        elif a == '--input':
-            inp = read_csv_table(args[i + 1]); i += 2
-        elif a == '--start':
-            k, v = args[i + 1].split('=', 1)
-            start[k] = parse_value(v); i += 2
-        elif a == '--record':
-            record = args[i + 1].split(','); i += 2
-        else:
-            raise SystemExit(f'unknown option {a}')
-    result = simulate_fmu(fmu, fmi_type='CoSimulation', stop_time=stop, output_interval=step,
-                          input=inp, start_values=start, output=record)
+    p = run_options.parser('fmpy_tool.py simulate', stop=5.0, step=1e-3)
+    p.add_argument('--input', type=read_csv_table, help='an input table (CSV)')
+    p.add_argument('--start', type=run_options.name_value, action='append', default=[], help='a start value')
+    o = p.parse_args(args)
+    start = {k: parse_value(v) for k, v in o.start}
+    result = simulate_fmu(fmu, fmi_type='CoSimulation', stop_time=o.stop, output_interval=o.step,
+                          input=o.input, start_values=start, output=o.record)
     write_result(result, out)
     print(json.dumps({'rows': len(result), 'columns': list(result.dtype.names)}))
 
@@ -291,25 +281,10 @@ def cmd_steploop(fmu, n):
 def cmd_steprun(fmu, out, args):
     from fmpy import read_model_description, extract
     from fmpy.fmi2 import FMU2Slave
-    stop, step, grid, starts, changes, record = None, None, False, [], [], []
-    i = 0
-    while i < len(args):
-        a = args[i]
-        if a == '--stop':
-            stop = float(args[i + 1]); i += 2
-        elif a == '--step':
-            step = float(args[i + 1]); i += 2
-        elif a == '--grid':
-            grid = True; i += 1
-        elif a == '--start':
-            starts.append(args[i + 1].split('=', 1)); i += 2
-        elif a == '--change':
-            t, nv = args[i + 1].split(':', 1)
-            changes.append((float(t), nv.split('=', 1))); i += 2
-        elif a == '--record':
-            record = args[i + 1].split(','); i += 2
-        else:
-            raise SystemExit(f'steprun: unknown option {a}')
+    p = run_options.with_starts_and_changes(run_options.parser('fmpy_tool.py steprun'))
+    p.add_argument('--grid', action='store_true', help='step on the master grid start + k*step')
+    o = p.parse_args(args)
+    stop, step, grid, starts, changes, record = o.stop, o.step, o.grid, o.start, o.change, o.record
     if stop is None or step is None:
         raise SystemExit('steprun: --stop S and --step H are required')
     md = read_model_description(fmu)
