@@ -2,7 +2,7 @@
 # The end-to-end run of benches/tatra815_c.rs timed from the shell for several builds at once:
 #   bash benches/e2e_ab.sh RUNS WHEELROAD:FMU [WHEELROAD:FMU ...]
 # runs `WHEELROAD simulate FMU --stop 1000 --step 0.001 --set solver.step=0.0005
-# --record tyre.frontRight.Fz --output F` RUNS times for each pair, interleaved (this host drifts
+# --record tyre.frontRight.Fz --output F` (F new) RUNS times for each pair, interleaved (this host drifts
 # by 10 % from one minute to the next, so separate series are not comparable), and prints the
 # minimum, median and maximum wall time of each pair [ms]. docs/benchmarks.md quotes it.
 set -euo pipefail
@@ -15,6 +15,7 @@ for _ in $(seq "$runs"); do
   j=0
   for pair in "$@"; do
     bin=${pair%%:*} fmu=${pair#*:}
+    rm -f "$dir/out$j.csv" # into a new file, as benches/tatra815_c.rs times it
     s=$(date +%s%N)
     "$bin" simulate "$fmu" --stop 1000 --step 0.001 --set solver.step=0.0005 \
       --record tyre.frontRight.Fz --output "$dir/out$j.csv" > /dev/null

@@ -11,7 +11,10 @@
 //! - `tatra815_end_to_end`: (a) the C loop over 1000 s (2·10⁶ RK4 steps, the
 //!   road inputs at 0), (b) the whole process
 //!   `wheelroad simulate Tatra815.fmu --stop 1000 --step 0.001 --set solver.step=0.0005
-//!   --record tyre.frontRight.Fz --output FILE` (start, unzip, 10⁶ steps, 10⁶ CSV rows).
+//!   --record tyre.frontRight.Fz --output FILE` (start, unzip, 10⁶ steps, 10⁶ CSV rows) into a
+//!   new file (the previous iteration's is removed before the timing starts), and (b2) the same
+//!   process over the previous iteration's file: the kernel then also frees that file's 27 MB of
+//!   page cache, work that is not the run's (≈ 7 ms on the 2-core VM, docs/benchmarks.md).
 //!
 //! Each group also times the C loop compiled with `-ffp-contract=off`
 //! (`a2_c_loop_no_fma*`): GCC contracts `a*b + c` into fused multiply-adds by
@@ -29,7 +32,7 @@ use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Duration;
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use wheelroad::master::{open_fmu, Instance};
 use wheelroad::model::{Context, Model};
 use wheelroad::vehicle::tatra815::{Tatra815, TYRES};
@@ -183,19 +186,28 @@ fn side_by_side(c: &mut Criterion) {
     });
     let out = tmp.path().join("fz.csv");
     let exe = env!("CARGO_BIN_EXE_wheelroad");
+    let simulate = || {
+        let o = std::process::Command::new(exe)
+            .arg("simulate")
+            .arg(&fmu_path)
+            .args(["--stop", "1000", "--step", "0.001", "--set", "solver.step=0.0005"])
+            .args(["--record", "tyre.frontRight.Fz", "--output"])
+            .arg(&out)
+            .output()
+            .expect("wheelroad runs");
+        assert!(o.status.success(), "wheelroad simulate failed: {}", String::from_utf8_lossy(&o.stderr));
+    };
     g.bench_function("b_wheelroad_simulate_process", |b| {
-        b.iter(|| {
-            let o = std::process::Command::new(exe)
-                .arg("simulate")
-                .arg(&fmu_path)
-                .args(["--stop", "1000", "--step", "0.001", "--set", "solver.step=0.0005"])
-                .args(["--record", "tyre.frontRight.Fz", "--output"])
-                .arg(&out)
-                .output()
-                .expect("wheelroad runs");
-            assert!(o.status.success(), "wheelroad simulate failed: {}", String::from_utf8_lossy(&o.stderr));
-        })
+        b.iter_batched(
+            || {
+                // Not timed: the previous iteration's output goes.
+                let _ = std::fs::remove_file(&out);
+            },
+            |()| simulate(),
+            BatchSize::PerIteration,
+        )
     });
+    g.bench_function("b2_wheelroad_simulate_process_over_the_last_file", |b| b.iter(simulate));
     g.finish();
 
     // Only a real `cargo bench` run writes fresh estimates (not `cargo test --benches`).
@@ -207,6 +219,12 @@ fn side_by_side(c: &mut Criterion) {
         ("the Rust model alone", "tatra815_vs_c_10s", "a_c_loop", "b_rust_model"),
         ("the Rust model through the C ABI", "tatra815_vs_c_10s", "a_c_loop", "c_rust_fmu_through_c_abi"),
         ("end to end (wheelroad simulate)", "tatra815_end_to_end", "a_c_loop_1000s", "b_wheelroad_simulate_process"),
+        (
+            "end to end (wheelroad simulate) over the last file",
+            "tatra815_end_to_end",
+            "a_c_loop_1000s",
+            "b2_wheelroad_simulate_process_over_the_last_file",
+        ),
         ("the Rust model alone, C without FMA", "tatra815_vs_c_10s", "a2_c_loop_no_fma", "b_rust_model"),
         (
             "the Rust model through the C ABI, C without FMA",
