@@ -10,6 +10,7 @@ use wheelroad::study::braking::{self, CompareRow, Config, RoadKind, Run, TABLE_S
 use wheelroad::tyre::friction::lamm_herring;
 
 use crate::cli::plot;
+use crate::cli::progress;
 use crate::cli::surface_args::SurfaceArgs;
 
 /// `wheelroad braking …`
@@ -215,17 +216,10 @@ fn write_run(r: &Run, dir: &Path) -> Result<Vec<PathBuf>> {
 /// `wheelroad braking --compare`.
 fn compare(a: &BrakingArgs, c: &Config) -> Result<()> {
     let total_runs = 6 + 18 * a.seeds.max(1);
-    let bar = indicatif::ProgressBar::new(total_runs as u64);
-    if a.json {
-        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    }
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} braking runs, {elapsed} (eta {eta})")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    let rows = braking::compare(c, a.seeds, &|d, _| bar.set_position(d as u64))
+    let bar = progress::bar(total_runs as u64, "{bar:40} {pos}/{len} braking runs, {elapsed} (eta {eta})", !a.json);
+    let rows = braking::compare(c, a.seeds, &|d, _| progress::set(&bar, d as u64))
         .map_err(|e| anyhow::anyhow!("braking --compare: {e}"))?;
-    bar.finish_and_clear();
+    progress::clear(bar);
     if a.json {
         println!(
             "{}",

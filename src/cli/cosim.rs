@@ -12,6 +12,7 @@ use wheelroad::master::{MasterError, Value};
 
 use super::plot::{self, series};
 use super::simulate::{start_value, unit_of, unknown, write_atomically};
+use crate::cli::progress;
 
 #[derive(Args)]
 pub struct CosimArgs {
@@ -176,16 +177,12 @@ fn convergence(a: &CosimArgs, sys: &SspSystem, sets: &[(String, String, Value)])
     let png_path = a.plot.clone().unwrap_or_else(|| a.out.join("convergence.png"));
     std::fs::create_dir_all(&a.out).with_context(|| format!("cannot create {}", a.out.display()))?;
     let runs = 2 * a.convergence.len() + 1;
-    let bar = indicatif::ProgressBar::new(runs as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} cosim runs, {elapsed} (eta {eta})")
-            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
+    let bar = progress::bar(runs as u64, "{bar:40} {pos}/{len} cosim runs, {elapsed} (eta {eta})", true);
     let ssp = a.ssp.as_path();
     let t0 = std::time::Instant::now();
-    let c = conv::convergence(&|| open(ssp, sets), &o, &|k| bar.set_position(k as u64))
+    let c = conv::convergence(&|| open(ssp, sets), &o, &|k| progress::set(&bar, k as u64))
         .with_context(|| format!("convergence study of {} failed", ssp.display()))?;
-    bar.finish_and_clear();
+    progress::clear(bar);
     let wall = t0.elapsed().as_secs_f64();
     let units: Vec<String> = c.variables.iter().map(|v| unit(sys, v)).collect();
     write_atomically(&csv_path, |tmp| Ok(std::fs::write(tmp, csv(&c, &units))?))?;

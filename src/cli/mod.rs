@@ -40,6 +40,7 @@ pub mod modal;
 pub mod obstacle;
 pub mod pavement;
 pub mod plot;
+pub mod progress;
 pub mod road;
 pub mod simulate;
 pub mod surface_args;

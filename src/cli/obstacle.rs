@@ -2,7 +2,7 @@
 //! checking and output; the runs are in the library
 //! (`wheelroad::study::obstacle`, the MIS-2 model code).
 
-use std::io::{IsTerminal as _, Write as _};
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context as _, Result};
@@ -10,6 +10,7 @@ use clap::Args;
 use wheelroad::study::obstacle::{self, Config, Gear, Obstacle, Run};
 
 use crate::cli::plot;
+use crate::cli::progress;
 
 /// `wheelroad obstacle …`
 #[derive(Args)]
@@ -106,27 +107,15 @@ pub fn run(a: &ObstacleArgs) -> Result<()> {
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
-    let tty = std::io::stderr().is_terminal();
     let mut runs = Vec::new();
     for cfg in &configs {
-        let bar = tty.then(|| {
-            let b = indicatif::ProgressBar::new(1000);
-            b.set_style(
-                indicatif::ProgressStyle::with_template("{msg} [{bar:40}] {percent}% of the distance")
-                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-            );
+        let bar = progress::bar(1000, "{msg} [{bar:40}] {percent}% of the distance", true);
+        if let Some(b) = &bar {
             b.set_message(cfg.label());
-            b
-        });
-        let r = obstacle::run(cfg, &mut |x, end| {
-            if let Some(b) = &bar {
-                b.set_position((1000.0 * (x / end).clamp(0.0, 1.0)) as u64);
-            }
-        })
-        .map_err(|e| anyhow::anyhow!("{}: {e}", cfg.label()))?;
-        if let Some(b) = bar {
-            b.finish_and_clear();
         }
+        let r = obstacle::run(cfg, &mut |x, end| progress::set(&bar, (1000.0 * (x / end).clamp(0.0, 1.0)) as u64))
+            .map_err(|e| anyhow::anyhow!("{}: {e}", cfg.label()))?;
+        progress::clear(bar);
         if let Some(dir) = &a.out {
             write_csv(&r, &dir.join(format!("obstacle_{}.csv", r.config.label())))?;
             plot::obstacle_pngs(&r, dir)?;

@@ -1,7 +1,7 @@
 //! `wheelroad pavement-load`: argument parsing, checking and output; the work
 //! is in the library (`wheelroad::study::pavement`).
 
-use std::io::{IsTerminal as _, Write as _};
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Context as _, Result};
@@ -9,6 +9,7 @@ use clap::Args;
 use wheelroad::study::pavement::{self, ClassResult, Config};
 
 use crate::cli::plot;
+use crate::cli::progress;
 
 #[derive(Args)]
 pub struct PavementArgs {
@@ -73,29 +74,14 @@ pub fn run(a: &PavementArgs) -> Result<()> {
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
     }
-    let tty = std::io::stderr().is_terminal();
     let mut results = Vec::new();
     for &c in &cfg.classes {
-        let bar = if tty {
-            let b = indicatif::ProgressBar::new(2 * cfg.samples as u64);
-            b.set_style(
-                indicatif::ProgressStyle::with_template("class {msg} [{bar:40}] {pos}/{len} steps")
-                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-            );
+        let bar = progress::bar(2 * cfg.samples as u64, "class {msg} [{bar:40}] {pos}/{len} steps", true);
+        if let Some(b) = &bar {
             b.set_message(format!("{c:?}"));
-            Some(b)
-        } else {
-            None
-        };
-        let r = pavement::run_class(&cfg, c, &mut |done, _| {
-            if let Some(b) = &bar {
-                b.set_position(done);
-            }
-        })
-        .map_err(anyhow::Error::msg)?;
-        if let Some(b) = bar {
-            b.finish_and_clear();
         }
+        let r = pavement::run_class(&cfg, c, &mut |done, _| progress::set(&bar, done)).map_err(anyhow::Error::msg)?;
+        progress::clear(bar);
         if let Some(dir) = &a.out {
             write_history(&r, dir)?;
             plot::forces_png(&r, &dir.join(format!("pavement_{:?}.png", r.class)))?;
@@ -205,14 +191,7 @@ fn run_seeds(a: &PavementArgs, cfg: &Config) -> Result<()> {
     if a.seeds == 0 {
         bail!("--seeds 0: give at least 1 seed");
     }
-    let bar = std::io::stderr().is_terminal().then(|| {
-        let b = indicatif::ProgressBar::new(0);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        b
-    });
+    let bar = progress::bar(0, "{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}", true);
     let progress = |done: usize, total: usize| {
         if let Some(b) = &bar {
             b.set_length(total as u64);
@@ -223,9 +202,7 @@ fn run_seeds(a: &PavementArgs, cfg: &Config) -> Result<()> {
         Some(dir) => vec![seeds::run_profiles(cfg, dir, &progress).map_err(anyhow::Error::msg)?],
         None => seeds::run_seeds(cfg, a.seeds, &progress).map_err(anyhow::Error::msg)?,
     };
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    progress::clear(bar);
     if a.json {
         println!("{}", serde_json::to_string_pretty(&seeds::to_json(&results))?);
         return Ok(());

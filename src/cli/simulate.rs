@@ -182,11 +182,7 @@ fn progress_bar(start: f64, stop: f64, step: f64, debug_logging: bool) -> Option
     if debug_logging || !std::io::stderr().is_terminal() || (stop - start) / step < 1000.0 {
         return None;
     }
-    let bar = indicatif::ProgressBar::new(1000);
-    if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {percent:>3}% {elapsed} (eta {eta})") {
-        bar.set_style(style);
-    }
-    Some(bar)
+    super::progress::bar(1000, "{bar:40} {percent:>3}% {elapsed} (eta {eta})", true)
 }
 
 /// An fmi2 call that failed: its name and status, and the log lines it

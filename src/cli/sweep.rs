@@ -2,9 +2,9 @@
 //! cores with a progress bar, writes the table; the work is in the library
 //! (`wheelroad::sweep`).
 
-use std::io::IsTerminal as _;
 use std::path::PathBuf;
 
+use crate::cli::progress;
 use anyhow::{bail, Context as _, Result};
 use clap::Args;
 use wheelroad::sweep::{self, Spec};
@@ -30,25 +30,10 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let n = spec.run_count();
-    let bar = if std::io::stderr().is_terminal() {
-        let b = indicatif::ProgressBar::new(n as u64);
-        b.set_style(
-            indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-        );
-        Some(b)
-    } else {
-        None
-    };
-    let table = sweep::run(&spec, jobs, &|done| {
-        if let Some(b) = &bar {
-            b.set_position(done as u64);
-        }
-    })
-    .map_err(|e| anyhow::anyhow!("{}: {e}", a.spec.display()))?;
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    let bar = progress::bar(n as u64, "{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}", true);
+    let table = sweep::run(&spec, jobs, &|done| progress::set(&bar, done as u64))
+        .map_err(|e| anyhow::anyhow!("{}: {e}", a.spec.display()))?;
+    progress::clear(bar);
     let csv = table.to_csv_string();
     match &a.out {
         Some(p) => {

@@ -18,6 +18,7 @@ use wheelroad::road::track::{load_plan, Plan};
 use wheelroad::vehicle::track_system::{self, Run, Settings, Surface, GEAR, STEP};
 
 use crate::cli::plot::track::{over_s_png, plan_view_png, Panel};
+use crate::cli::progress;
 use crate::cli::surface_args::SurfaceArgs;
 
 /// `wheelroad track …`
@@ -172,18 +173,9 @@ fn run_json(r: &Run) -> Result<serde_json::Value> {
     Ok(v)
 }
 
-fn bar(len: f64, json: bool, what: &str) -> indicatif::ProgressBar {
-    let b = indicatif::ProgressBar::new(len.round().max(1.0) as u64);
-    if json {
-        b.set_draw_target(indicatif::ProgressDrawTarget::hidden());
-    }
-    b.set_style(
-        indicatif::ProgressStyle::with_template(&format!(
-            "{{bar:40}} {{pos}}/{{len}} m {what}, {{elapsed}} (eta {{eta}})"
-        ))
-        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
-    b
+fn bar(len: f64, json: bool, what: &str) -> Option<indicatif::ProgressBar> {
+    let template = format!("{{bar:40}} {{pos}}/{{len}} m {what}, {{elapsed}} (eta {{eta}})");
+    progress::bar(len.round().max(1.0) as u64, &template, !json)
 }
 
 fn run_cmd(a: &RunArgs) -> Result<()> {
@@ -194,9 +186,9 @@ fn run_cmd(a: &RunArgs) -> Result<()> {
     }
     let b = bar(plan.length(), a.json, "driven");
     let t0 = std::time::Instant::now();
-    let r = track_system::run(&s, a.stop.is_none(), &|x| b.set_position(x.max(0.0) as u64))
+    let r = track_system::run(&s, a.stop.is_none(), &|x| progress::set(&b, x.max(0.0) as u64))
         .map_err(|e| anyhow::anyhow!("track run: {e}"))?;
-    b.finish_and_clear();
+    progress::clear(b);
     let wall = t0.elapsed().as_secs_f64();
     let mut written = Vec::new();
     if let Some(dir) = &a.out {
@@ -423,12 +415,12 @@ fn compare_cmd(a: &RunArgs) -> Result<()> {
         .map(|(k, (name, s))| {
             track_system::run(s, until_end, &|x| {
                 done[k].store(x.max(0.0) as u64, Ordering::Relaxed);
-                b.set_position(done.iter().map(|d| d.load(Ordering::Relaxed)).sum());
+                progress::set(&b, done.iter().map(|d| d.load(Ordering::Relaxed)).sum());
             })
             .map_err(|e| format!("case {name}: {e}"))
         })
         .collect();
-    b.finish_and_clear();
+    progress::clear(b);
     let wall = t0.elapsed().as_secs_f64();
     let runs: Vec<Run> = runs.into_iter().collect::<Result<_, String>>().map_err(anyhow::Error::msg)?;
     let mut written = Vec::new();
