@@ -361,22 +361,37 @@ pub fn stacked_png(path: &Path, title: &str, x: &[f64], charts: &[Chart<'_>]) ->
     root.fill(&WHITE).map_err(e(path))?;
     let root = root.titled(title, ("sans-serif", 24)).map_err(e(path))?;
     let areas = root.split_evenly((charts.len(), 1));
-    let (x0, x1) = (x.first().copied().unwrap_or(0.0), x.last().copied().unwrap_or(1.0));
+    let xr = (x.first().copied().unwrap_or(0.0), x.last().copied().unwrap_or(1.0));
     for (area, (ylabel, series)) in areas.iter().zip(charts) {
-        let (lo, hi) = bounds(series.iter().flat_map(|(_, v)| v.iter().copied()));
-        let mut ch = ChartBuilder::on(area)
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1.max(x0 + 1e-9), lo..hi)
-            .map_err(e(path))?;
-        ch.configure_mesh().x_desc("x [m]").y_desc(*ylabel).draw().map_err(e(path))?;
-        for (k, (name, v)) in series.iter().enumerate() {
-            line(&mut ch, x, v, name, COLORS[k % COLORS.len()], 2, path)?;
-        }
-        ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
+        let series: Vec<(&str, &[f64])> = series.iter().map(|(name, v)| (*name, &v[..])).collect();
+        panel(area, xr, ("x [m]", ylabel), x, &series, path)?;
     }
     root.present().map_err(e(path))?;
+    Ok(())
+}
+
+/// One chart of a stack: the named series over `x` in the x range `xr`, the axes described by
+/// `desc` (x, y), the y range fitted to the values, a line each in [`COLORS`] order and a legend.
+fn panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    xr: (f64, f64),
+    desc: (&str, &str),
+    x: &[f64],
+    series: &[(&str, &[f64])],
+    path: &Path,
+) -> Result<()> {
+    let (lo, hi) = bounds(series.iter().flat_map(|(_, v)| v.iter().copied()));
+    let mut ch = ChartBuilder::on(area)
+        .margin(10)
+        .x_label_area_size(40)
+        .y_label_area_size(80)
+        .build_cartesian_2d(xr.0..xr.1.max(xr.0 + 1e-9), lo..hi)
+        .map_err(e(path))?;
+    ch.configure_mesh().x_desc(desc.0).y_desc(desc.1).draw().map_err(e(path))?;
+    for (k, (name, v)) in series.iter().enumerate() {
+        line(&mut ch, x, v, name, COLORS[k % COLORS.len()], 2, path)?;
+    }
+    ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
     Ok(())
 }
 

@@ -9,7 +9,7 @@ use anyhow::Result;
 use plotters::prelude::*;
 use wheelroad::road::track::Plan;
 
-use super::{bounds, e, init_font, line, COLORS};
+use super::{bounds, e, init_font, panel, COLORS};
 
 /// One panel: y label and its named series.
 pub type Panel<'a> = (&'a str, Vec<(&'a str, Vec<f64>)>);
@@ -34,18 +34,7 @@ pub fn over_s_png(path: &Path, title: &str, plan: &Plan, s: &[f64], panels: &[Pa
         all.push((label, s, series.iter().map(|(nm, v)| (*nm, &v[..])).collect()));
     }
     for (area, (ylabel, x, series)) in areas.iter().zip(all) {
-        let (lo, hi) = bounds(series.iter().flat_map(|(_, v)| v.iter().copied()));
-        let mut ch = ChartBuilder::on(area)
-            .margin(10)
-            .x_label_area_size(40)
-            .y_label_area_size(80)
-            .build_cartesian_2d(x0..x1.max(x0 + 1e-9), lo..hi)
-            .map_err(e(path))?;
-        ch.configure_mesh().x_desc("s [m]").y_desc(ylabel).draw().map_err(e(path))?;
-        for (k, (name, v)) in series.iter().enumerate() {
-            line(&mut ch, x, v, name, COLORS[k % COLORS.len()], 2, path)?;
-        }
-        ch.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(e(path))?;
+        panel(area, (x0, x1), ("s [m]", ylabel), x, &series, path)?;
     }
     root.present().map_err(e(path))?;
     Ok(())
