@@ -528,13 +528,24 @@ impl RowSink for SimResult {
 
 /// Rows per chunk that [`CsvFile`] hands to its writer thread.
 const CSV_CHUNK_ROWS: usize = 4096;
+/// Chunks queued for the writer thread at most (the run waits when they are all full).
+const CSV_QUEUE: usize = 4;
+/// How long the writer thread sleeps when it finds no chunk: from the first to the last
+/// value, doubling while the queue stays empty.
+const CSV_POLL: (std::time::Duration, std::time::Duration) =
+    (std::time::Duration::from_micros(500), std::time::Duration::from_millis(8));
 
 /// Streams the rows into a CSV file as they are recorded, with the text of
 /// [`SimResult::to_csv`] and nothing kept in memory: the run copies each row
 /// into a chunk of [`CSV_CHUNK_ROWS`] rows, and a writer thread formats the
 /// chunks ([`CsvWriter`]) and writes them while the run goes on (at most
-/// four chunks exist at a time: the one being filled, two queued, one being
+/// [`CSV_QUEUE`] + 2 chunks exist at a time: the one being filled, those queued, one being
 /// written; they are reused, so no allocation per row or per chunk).
+///
+/// The writer thread looks for chunks and sleeps a little ([`CSV_POLL`]) when there is
+/// none, instead of waiting to be woken: handing a chunk on is then a store, not a system
+/// call that wakes the other CPU (on the 2-core VM each wake-up cost the run ≈ 15 µs, ≈ 4 ms
+/// over 10⁶ rows; docs/benchmarks.md). The end of the run wakes it ([`CsvFile::finish`]).
 pub struct CsvFile {
     path: std::path::PathBuf,
     file: Option<std::fs::File>,
@@ -569,6 +580,8 @@ impl CsvFile {
     fn join(&mut self) -> Result<(u64, usize), MasterError> {
         self.to_writer = None;
         let writer = self.writer.take().ok_or_else(|| MasterError::Simulation("no columns were recorded".into()))?;
+        // It may be asleep between looks at the queue: the queue is closed now.
+        writer.thread().unpark();
         match writer.join() {
             Ok(r) => r.map_err(|e| self.io(e)),
             Err(_) => Err(MasterError::Simulation(format!("the thread writing {} stopped", self.path.display()))),
@@ -604,6 +617,7 @@ impl Drop for CsvFile {
     fn drop(&mut self) {
         self.to_writer = None;
         if let Some(w) = self.writer.take() {
+            w.thread().unpark();
             let _ = w.join();
         }
     }
@@ -615,12 +629,23 @@ impl RowSink for CsvFile {
             self.file.take().ok_or_else(|| MasterError::Simulation("the CSV header was written twice".into()))?;
         let mut w = CsvWriter::new(file, columns, kinds).map_err(|e| self.io(e))?;
         let width = kinds.len();
-        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(2);
+        let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(CSV_QUEUE);
         let (back, recycled) = std::sync::mpsc::channel::<Vec<f64>>();
         let writer = std::thread::Builder::new()
             .name("wheelroad-csv".into())
             .spawn(move || {
-                for mut chunk in rx {
+                let mut nap = CSV_POLL.0;
+                loop {
+                    let mut chunk = match rx.try_recv() {
+                        Ok(chunk) => chunk,
+                        Err(std::sync::mpsc::TryRecvError::Empty) => {
+                            std::thread::park_timeout(nap);
+                            nap = (2 * nap).min(CSV_POLL.1);
+                            continue;
+                        }
+                        Err(std::sync::mpsc::TryRecvError::Disconnected) => break,
+                    };
+                    nap = CSV_POLL.0;
                     for row in chunk.chunks_exact(width) {
                         w.row(row)?;
                     }
@@ -945,6 +970,43 @@ pub fn simulate_with(fmu: &Fmu, o: &SimOptions, sink: &mut dyn RowSink) -> Resul
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The streamed CSV is the text of `SimResult::to_csv` whether the rows come faster than
+    /// the writer thread takes them (it never sleeps) or slower (it sleeps between looks and
+    /// is woken at the end), and a sink dropped mid-run ends its thread at once.
+    #[test]
+    fn csv_file_streams_every_row_at_any_pace() {
+        let dir = tempfile::tempdir().unwrap();
+        let columns = ["time".to_string(), "x".to_string(), "n".to_string()];
+        let kinds = [ColumnKind::Real, ColumnKind::Real, ColumnKind::Integer];
+        for (case, rows, pause_every) in [("fast", 3 * CSV_CHUNK_ROWS + 17, 0), ("slow", CSV_CHUNK_ROWS + 5, 600)] {
+            let path = dir.path().join(format!("{case}.csv"));
+            let mut f = CsvFile::create(&path).unwrap();
+            f.columns(&columns, &kinds).unwrap();
+            let mut all = SimResult { columns: columns.to_vec(), kinds: kinds.to_vec(), rows: vec![] };
+            for k in 0..rows {
+                let row = [k as f64 * 1e-3, (k as f64).sin(), (k % 7) as f64];
+                f.row(&row).unwrap();
+                all.rows.push(row.to_vec());
+                if pause_every > 0 && k % pause_every == 0 {
+                    std::thread::sleep(std::time::Duration::from_millis(3));
+                }
+            }
+            let t0 = std::time::Instant::now();
+            assert_eq!(f.finish().unwrap(), (rows as u64, 3), "{case}");
+            assert!(t0.elapsed() < std::time::Duration::from_secs(1), "{case}: the end waited {:?}", t0.elapsed());
+            let want = dir.path().join(format!("{case}_want.csv"));
+            all.to_csv(&want).unwrap();
+            assert_eq!(std::fs::read(&path).unwrap(), std::fs::read(&want).unwrap(), "{case}");
+        }
+        let mut f = CsvFile::create(dir.path().join("dropped.csv")).unwrap();
+        f.columns(&columns, &kinds).unwrap();
+        f.row(&[0.0, 1.0, 2.0]).unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(30)); // the writer at its longest nap
+        let t0 = std::time::Instant::now();
+        drop(f);
+        assert!(t0.elapsed() < std::time::Duration::from_millis(500), "the drop waited {:?}", t0.elapsed());
+    }
 
     #[test]
     fn isclose_matches_python() {
