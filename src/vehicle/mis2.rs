@@ -973,87 +973,87 @@ type Get = fn(&Mis2, usize) -> f64;
 /// The Real outputs but `tyre.gripInUse`: name, unit, description and value, in the order of
 /// their slots from [`OUT0`] (and of their value references).
 const OUTPUTS: [(&str, &str, &str, Get); 32] = [
-        ("vehicle.x", "m", "Forward position x of the wheel centre and body", |m, _| m.y[X]),
-        ("vehicle.speed", "m/s", "Forward speed dx/dt", |m, _| m.y[VX]),
-        ("vehicle.ax", "m/s2", "Forward acceleration", |m, _| m.out.e.dy[VX]),
-        (
-            "body.y",
-            "m",
-            "Body vertical position y0 (= wheel centre height in the static equilibrium at the start)",
-            |m, _| m.y[Y0],
-        ),
-        ("body.ay", "m/s2", "Body vertical acceleration", |m, _| m.out.e.dy[VY0]),
-        ("wheel.y", "m", "Wheel centre height yK", |m, _| m.y[YK]),
-        ("wheel.angle", "rad", "Wheel rotation phiK (positive rolling forward)", |m, _| m.y[PK]),
-        ("wheel.speed", "rad/s", "Wheel angular speed", |m, _| m.y[WK]),
-        ("drive.engine.angle", "rad", "Engine rotation phiM", |m, _| m.y[PM]),
-        ("drive.engine.speed", "rad/s", "Engine angular speed", |m, _| m.y[WM]),
-        ("road.height", "m", "Road height y(x) under the wheel centre", |m, _| m.out.road_height),
-        (
-            "road.envelope",
-            "m",
-            "Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)",
-            |m, _| m.out.env.ye,
-        ),
-        ("road.contactArm", "m", "Contact arm R_y = xi* - x of the envelope (positive ahead)", |m, _| {
-            m.out.env.arm
-        }),
-        ("road.contactAngle", "rad", "Contact angle alpha = atan2(R_y, R_x) of the envelope", |m, _| {
-            m.out.env.angle
-        }),
-        ("road.previewX", "m", "Where road.z is read (source inputs): the wheel's leading edge x + R", |m, _| {
-            m.y[X] + m.d.ph.r
-        }),
-        ("tyre.contactX", "m", "x of the contact point C: the road point nearest to the wheel centre", |m, _| {
-            m.out.e.cx
-        }),
-        ("tyre.contactY", "m", "Height of the contact point C", |m, _| m.out.e.cy),
-        ("tyre.Fx", "N", "Horizontal force of the road on the wheel", |m, _| m.out.e.fx),
-        ("tyre.Fy", "N", "Vertical force of the road on the wheel", |m, _| m.out.e.fy),
-        ("tyre.FR", "N", "Radial tyre force F_R (>= 0)", |m, _| m.out.e.fr),
-        ("tyre.FT", "N", "Tangential tyre force F_T (positive: the road pushes the wheel backwards)", |m, _| {
-            m.out.e.ft
-        }),
-        ("tyre.contactMoment", "N.m", "Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)", |m, _| {
-            match m.out.e.mf {
-                Some(f) => f.re * m.out.e.ft,
-                None => m.d.ph.r * m.out.e.ft,
-            }
-        }),
-        ("tyre.deflection", "m", "Radial deflection rho = R - |S - C|", |m, _| m.out.e.rho),
-        ("tyre.tangentialDeflection", "m", "Tangential deflection u", |m, _| m.y[U]),
-        ("tyre.slipVelocity", "m/s", "Slip velocity v_t of the rim point at C", |m, _| m.out.e.vt),
-        ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)", |m, _| {
-            match m.out.e.mf {
-                Some(f) => f.kappa,
-                None => -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps),
-            }
-        }),
-        (
-            "tyre.frictionInUse",
-            "1",
-            "Friction coefficient in use: tyre.friction x the surface's friction scale mu_s (the MF's peak |F_x|/F_z under the Magic Formula)",
-            |m, _| match m.out.e.mf {
-                Some(f) => f.grip_available,
-                None => m.d.ph.mu,
-            },
-        ),
-        ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF's R_e under the Magic Formula)", |m, _| {
-            if let Some(f) = m.out.e.mf {
-                f.re
-            } else if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
-                m.y[VX] / m.y[WK]
-            } else {
-                m.d.ph.r - m.out.e.rho.max(0.0)
-            }
-        }),
-        ("drive.halfAxle.torque", "N.m", "Half-axle torque M_D (on the wheel; negative brakes it)", |m, _| {
-            m.out.e.md
-        }),
-        ("drive.clutch.torque", "N.m", "Clutch-shaft torque M_S = M_D / i", |m, _| m.out.e.md / m.d.ph.i),
-        ("drive.clutch.torqueRatio", "1", "Drive stress M_S / M_ref", |m, _| m.out.e.md / m.d.ph.i / m.d.p[MREF]),
-        ("energy.total", "J", "Total mechanical energy (kinetic, gravity, all springs)", |m, _| m.out.energy),
-    ];
+    ("vehicle.x", "m", "Forward position x of the wheel centre and body", |m, _| m.y[X]),
+    ("vehicle.speed", "m/s", "Forward speed dx/dt", |m, _| m.y[VX]),
+    ("vehicle.ax", "m/s2", "Forward acceleration", |m, _| m.out.e.dy[VX]),
+    (
+        "body.y",
+        "m",
+        "Body vertical position y0 (= wheel centre height in the static equilibrium at the start)",
+        |m, _| m.y[Y0],
+    ),
+    ("body.ay", "m/s2", "Body vertical acceleration", |m, _| m.out.e.dy[VY0]),
+    ("wheel.y", "m", "Wheel centre height yK", |m, _| m.y[YK]),
+    ("wheel.angle", "rad", "Wheel rotation phiK (positive rolling forward)", |m, _| m.y[PK]),
+    ("wheel.speed", "rad/s", "Wheel angular speed", |m, _| m.y[WK]),
+    ("drive.engine.angle", "rad", "Engine rotation phiM", |m, _| m.y[PM]),
+    ("drive.engine.speed", "rad/s", "Engine angular speed", |m, _| m.y[WM]),
+    ("road.height", "m", "Road height y(x) under the wheel centre", |m, _| m.out.road_height),
+    (
+        "road.envelope",
+        "m",
+        "Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)",
+        |m, _| m.out.env.ye,
+    ),
+    ("road.contactArm", "m", "Contact arm R_y = xi* - x of the envelope (positive ahead)", |m, _| {
+        m.out.env.arm
+    }),
+    ("road.contactAngle", "rad", "Contact angle alpha = atan2(R_y, R_x) of the envelope", |m, _| {
+        m.out.env.angle
+    }),
+    ("road.previewX", "m", "Where road.z is read (source inputs): the wheel's leading edge x + R", |m, _| {
+        m.y[X] + m.d.ph.r
+    }),
+    ("tyre.contactX", "m", "x of the contact point C: the road point nearest to the wheel centre", |m, _| {
+        m.out.e.cx
+    }),
+    ("tyre.contactY", "m", "Height of the contact point C", |m, _| m.out.e.cy),
+    ("tyre.Fx", "N", "Horizontal force of the road on the wheel", |m, _| m.out.e.fx),
+    ("tyre.Fy", "N", "Vertical force of the road on the wheel", |m, _| m.out.e.fy),
+    ("tyre.FR", "N", "Radial tyre force F_R (>= 0)", |m, _| m.out.e.fr),
+    ("tyre.FT", "N", "Tangential tyre force F_T (positive: the road pushes the wheel backwards)", |m, _| {
+        m.out.e.ft
+    }),
+    ("tyre.contactMoment", "N.m", "Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)", |m, _| {
+        match m.out.e.mf {
+            Some(f) => f.re * m.out.e.ft,
+            None => m.d.ph.r * m.out.e.ft,
+        }
+    }),
+    ("tyre.deflection", "m", "Radial deflection rho = R - |S - C|", |m, _| m.out.e.rho),
+    ("tyre.tangentialDeflection", "m", "Tangential deflection u", |m, _| m.y[U]),
+    ("tyre.slipVelocity", "m/s", "Slip velocity v_t of the rim point at C", |m, _| m.out.e.vt),
+    ("tyre.slip", "1", "Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)", |m, _| {
+        match m.out.e.mf {
+            Some(f) => f.kappa,
+            None => -m.out.e.vt / m.y[VX].abs().max(m.d.ph.veps),
+        }
+    }),
+    (
+        "tyre.frictionInUse",
+        "1",
+        "Friction coefficient in use: tyre.friction x the surface's friction scale mu_s (the MF's peak |F_x|/F_z under the Magic Formula)",
+        |m, _| match m.out.e.mf {
+            Some(f) => f.grip_available,
+            None => m.d.ph.mu,
+        },
+    ),
+    ("tyre.rollingRadius", "m", "Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF's R_e under the Magic Formula)", |m, _| {
+        if let Some(f) = m.out.e.mf {
+            f.re
+        } else if (m.y[WK] * m.d.ph.r).abs() > m.d.ph.veps {
+            m.y[VX] / m.y[WK]
+        } else {
+            m.d.ph.r - m.out.e.rho.max(0.0)
+        }
+    }),
+    ("drive.halfAxle.torque", "N.m", "Half-axle torque M_D (on the wheel; negative brakes it)", |m, _| {
+        m.out.e.md
+    }),
+    ("drive.clutch.torque", "N.m", "Clutch-shaft torque M_S = M_D / i", |m, _| m.out.e.md / m.d.ph.i),
+    ("drive.clutch.torqueRatio", "1", "Drive stress M_S / M_ref", |m, _| m.out.e.md / m.d.ph.i / m.d.p[MREF]),
+    ("energy.total", "J", "Total mechanical energy (kinetic, gravity, all springs)", |m, _| m.out.energy),
+];
 
 /// The MIS-2 model. See the module documentation for the equations.
 #[derive(Clone, Debug)]
