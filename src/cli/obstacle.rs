@@ -109,10 +109,8 @@ pub fn run(a: &ObstacleArgs) -> Result<()> {
     }
     let mut runs = Vec::new();
     for cfg in &configs {
-        let bar = progress::bar(1000, "{msg} [{bar:40}] {percent}% of the distance", true);
-        if let Some(b) = &bar {
-            b.set_message(cfg.label());
-        }
+        let bar = progress::bar(1000, "{msg} [{bar:40}] {percent}% of the distance", true)
+            .inspect(|b| b.set_message(cfg.label()));
         let r = obstacle::run(cfg, &mut |x, end| progress::set(&bar, (1000.0 * (x / end).clamp(0.0, 1.0)) as u64))
             .map_err(|e| anyhow::anyhow!("{}: {e}", cfg.label()))?;
         progress::clear(bar);

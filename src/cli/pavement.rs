@@ -76,10 +76,8 @@ pub fn run(a: &PavementArgs) -> Result<()> {
     }
     let mut results = Vec::new();
     for &c in &cfg.classes {
-        let bar = progress::bar(2 * cfg.samples as u64, "class {msg} [{bar:40}] {pos}/{len} steps", true);
-        if let Some(b) = &bar {
-            b.set_message(format!("{c:?}"));
-        }
+        let bar = progress::bar(2 * cfg.samples as u64, "class {msg} [{bar:40}] {pos}/{len} steps", true)
+            .inspect(|b| b.set_message(format!("{c:?}")));
         let r = pavement::run_class(&cfg, c, &mut |done, _| progress::set(&bar, done)).map_err(anyhow::Error::msg)?;
         progress::clear(bar);
         if let Some(dir) = &a.out {
