@@ -79,6 +79,34 @@ fn the_library_exports_all_34_functions_and_reports_its_glibc() {
     assert!(v.0 == 2 && v.1 >= 2, "unexpected glibc version {v:?}");
 }
 
+/// The names of an ELF64 little-endian file's sections (from its section header table).
+fn elf_section_names(bytes: &[u8]) -> Vec<String> {
+    let u16_at = |o: usize| u16::from_le_bytes([bytes[o], bytes[o + 1]]) as usize;
+    let u64_at = |o: usize| u64::from_le_bytes(bytes[o..o + 8].try_into().unwrap()) as usize;
+    assert_eq!(&bytes[..5], b"\x7fELF\x02", "an ELF64 file");
+    let (shoff, shentsize, shnum, shstrndx) = (u64_at(0x28), u16_at(0x3a), u16_at(0x3c), u16_at(0x3e));
+    let names_at = u64_at(shoff + shstrndx * shentsize + 0x18);
+    (0..shnum)
+        .map(|i| {
+            let start = names_at + u32::from_le_bytes(bytes[shoff + i * shentsize..][..4].try_into().unwrap()) as usize;
+            let end = start + bytes[start..].iter().position(|&b| b == 0).unwrap();
+            String::from_utf8_lossy(&bytes[start..end]).into_owned()
+        })
+        .collect()
+}
+
+/// build.rs links the FMU library without its symbol table (the .so in every .fmu is
+/// ≈ 18 % smaller) unless WHEELROAD_FMU_SYMBOLS asks to keep it; the dynamic symbol table,
+/// where importers look up the fmi2 functions, is there either way.
+#[test]
+fn the_library_has_no_symbol_table_unless_asked() {
+    let names = elf_section_names(&std::fs::read(common::library()).unwrap());
+    assert!(names.iter().any(|n| n == ".dynsym"), "no .dynsym in {names:?}");
+    assert!(names.iter().any(|n| n == ".text"), "no .text in {names:?}");
+    let keep = std::env::var_os("WHEELROAD_FMU_SYMBOLS").is_some_and(|v| !v.is_empty() && v != "0");
+    assert_eq!(names.iter().any(|n| n == ".symtab"), keep, "sections: {names:?}");
+}
+
 #[test]
 fn packaging_refuses_bad_input() {
     let dir = tempfile::tempdir().unwrap();
