@@ -26,11 +26,15 @@
 //! Before timing, the C loop and the Rust model must give the same tyre loads
 //! to rounding (the bench stops otherwise; bit for bit for the loop without
 //! contraction), so the comparison is of the same work. At the end the ratios
-//! C time / Rust time (1 = as fast as C) are printed from criterion's medians.
+//! C time / Rust time (1 = as fast as C) are printed twice: from criterion's medians, and
+//! from interleaved rounds (every workload once a round, 100 rounds of the 10 s runs, each
+//! timed right after an untimed run of itself, and 15 of the end-to-end ones) as the median
+//! and range of the per-round ratios — the figure to quote on a host whose speed drifts
+//! between criterion's groups.
 
 use std::hint::black_box;
 use std::path::PathBuf;
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use wheelroad::master::{open_fmu, Instance};
@@ -83,6 +87,52 @@ fn median_ns(group: &str, id: &str) -> Option<f64> {
     v["median"]["point_estimate"].as_f64()
 }
 
+/// Times each workload once per round, `rounds` times, the order rotated from round to
+/// round (round r starts with workload r mod n), and returns each workload's times [s].
+/// A workload times itself (so that set-up such as removing the last output is not timed).
+/// This host's speed drifts by 10–100 % from one minute to the next; criterion times one
+/// workload after the other, so the ratio of two of its medians carries that drift, while
+/// the ratio within a round compares runs made seconds apart.
+fn paired(rounds: usize, work: &mut [&mut dyn FnMut() -> Duration]) -> Vec<Vec<f64>> {
+    let n = work.len();
+    let mut t = vec![Vec::with_capacity(rounds); n];
+    for r in 0..rounds {
+        for k in 0..n {
+            let i = (r + k) % n;
+            t[i].push(work[i]().as_secs_f64());
+        }
+    }
+    t
+}
+
+/// `f` as a workload of [`paired`] that times the whole call.
+fn timed(mut f: impl FnMut()) -> impl FnMut() -> Duration {
+    move || {
+        let s = Instant::now();
+        f();
+        s.elapsed()
+    }
+}
+
+/// `f` as a workload of [`paired`] that runs once untimed and then times the second call:
+/// a run of a few milliseconds right after the other workloads starts with their code and
+/// data in the caches and branch predictors, which criterion's back-to-back iterations do not.
+fn timed_warm(mut f: impl FnMut()) -> impl FnMut() -> Duration {
+    move || {
+        f();
+        let s = Instant::now();
+        f();
+        s.elapsed()
+    }
+}
+
+/// The median, minimum and maximum over the rounds of `num[r] / den[r]`.
+fn ratio_stats(num: &[f64], den: &[f64]) -> (f64, f64, f64) {
+    let mut r: Vec<f64> = num.iter().zip(den).map(|(a, b)| a / b).collect();
+    r.sort_by(f64::total_cmp);
+    (r[r.len() / 2], r[0], r[r.len() - 1])
+}
+
 fn side_by_side(c: &mut Criterion) {
     let tmp = tempfile::tempdir().expect("a temporary folder");
     let native = CLoop::build(tmp.path(), "t815_native", &["-march=native"]).unwrap_or_else(|e| panic!("{e}"));
@@ -103,36 +153,30 @@ fn side_by_side(c: &mut Criterion) {
     m0.initialize(0.0).expect("default Tatra815 initializes");
     let p = CParams::of(&m0);
 
-    let mut g = c.benchmark_group("tatra815_vs_c_10s");
-    g.measurement_time(Duration::from_secs(8)).sample_size(20);
-    let mut fz: Vec<[f64; 6]> = Vec::with_capacity(STEPS);
-    g.bench_function("a_c_loop", |b| {
-        b.iter(|| {
-            let mut y = [0.0; 18];
-            native.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz);
-            black_box(fz[STEPS - 1][0])
-        })
-    });
-    g.bench_function("a2_c_loop_no_fma", |b| {
-        b.iter(|| {
-            let mut y = [0.0; 18];
-            no_fma.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz);
-            black_box(fz[STEPS - 1][0])
-        })
-    });
-    g.bench_function("b_rust_model", |b| {
-        b.iter(|| {
-            let mut m = Tatra815::new(&Context::default());
-            m.initialize(0.0).expect("default Tatra815 initializes");
-            fz.clear();
-            for (k, z) in roads.iter().enumerate() {
-                m.set_road(*z);
-                m.do_step(k as f64 * H, H).expect("a step on the bench road");
-                fz.push(m.tyre_forces());
-            }
-            black_box(fz[STEPS - 1][0])
-        })
-    });
+    // Each workload is one closure with its own buffers, timed by criterion and then again
+    // in interleaved rounds (`paired`).
+    let (mut fz_a, mut fz_a2, mut fz_b, mut fz_c) = (Vec::with_capacity(STEPS), Vec::new(), Vec::new(), Vec::new());
+    let mut c_loop = || {
+        let mut y = [0.0; 18];
+        native.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz_a);
+        black_box(fz_a[STEPS - 1][0]);
+    };
+    let mut c_loop_no_fma = || {
+        let mut y = [0.0; 18];
+        no_fma.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz_a2);
+        black_box(fz_a2[STEPS - 1][0]);
+    };
+    let mut rust_model = || {
+        let mut m = Tatra815::new(&Context::default());
+        m.initialize(0.0).expect("default Tatra815 initializes");
+        fz_b.clear();
+        for (k, z) in roads.iter().enumerate() {
+            m.set_road(*z);
+            m.do_step(k as f64 * H, H).expect("a step on the bench road");
+            fz_b.push(m.tyre_forces());
+        }
+        black_box(fz_b[STEPS - 1][0]);
+    };
     let (_dir, fmu_path) = common::packaged_fmu("Tatra815");
     let fmu = open_fmu(&fmu_path).expect("the packaged Tatra815.fmu opens");
     let table = Tatra815::table();
@@ -141,49 +185,47 @@ fn side_by_side(c: &mut Criterion) {
     };
     let (road_vr, fz_vr) = (vrs("road.TYRE.z"), vrs("tyre.TYRE.Fz"));
     let inst = Instance::new(&fmu, "bench", false).expect("an instance of Tatra815.fmu");
-    g.bench_function("c_rust_fmu_through_c_abi", |b| {
-        b.iter(|| {
-            inst.reset().unwrap();
-            inst.setup_experiment(0.0, None).unwrap();
-            inst.enter_initialization_mode().unwrap();
-            inst.exit_initialization_mode().unwrap();
-            let (f, comp) = (inst.functions(), inst.component());
-            fz.clear();
-            for (k, z) in roads.iter().enumerate() {
-                let mut out = [0.0f64; 6];
-                // SAFETY: a valid instance, arrays of 6 value references and values.
-                unsafe {
-                    assert_eq!((f.fmi2SetReal)(comp, road_vr.as_ptr(), 6, z.as_ptr()), 0);
-                    assert_eq!((f.fmi2DoStep)(comp, k as f64 * H, H, 1), 0);
-                    assert_eq!((f.fmi2GetReal)(comp, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
-                }
-                fz.push(out);
+    let mut through_c_abi = || {
+        inst.reset().unwrap();
+        inst.setup_experiment(0.0, None).unwrap();
+        inst.enter_initialization_mode().unwrap();
+        inst.exit_initialization_mode().unwrap();
+        let (f, comp) = (inst.functions(), inst.component());
+        fz_c.clear();
+        for (k, z) in roads.iter().enumerate() {
+            let mut out = [0.0f64; 6];
+            // SAFETY: a valid instance, arrays of 6 value references and values.
+            unsafe {
+                assert_eq!((f.fmi2SetReal)(comp, road_vr.as_ptr(), 6, z.as_ptr()), 0);
+                assert_eq!((f.fmi2DoStep)(comp, k as f64 * H, H, 1), 0);
+                assert_eq!((f.fmi2GetReal)(comp, fz_vr.as_ptr(), 6, out.as_mut_ptr()), 0);
             }
-            black_box(fz[STEPS - 1][0])
-        })
-    });
+            fz_c.push(out);
+        }
+        black_box(fz_c[STEPS - 1][0]);
+    };
+    let mut g = c.benchmark_group("tatra815_vs_c_10s");
+    g.measurement_time(Duration::from_secs(8)).sample_size(20);
+    g.bench_function("a_c_loop", |b| b.iter(&mut c_loop));
+    g.bench_function("a2_c_loop_no_fma", |b| b.iter(&mut c_loop_no_fma));
+    g.bench_function("b_rust_model", |b| b.iter(&mut rust_model));
+    g.bench_function("c_rust_fmu_through_c_abi", |b| b.iter(&mut through_c_abi));
     g.finish();
 
     // End to end: the whole `wheelroad simulate` process against the C loop's 2·10⁶ RK4 steps.
-    let mut g = c.benchmark_group("tatra815_end_to_end");
-    g.measurement_time(Duration::from_secs(10)).sample_size(10);
     let n_comm = 1_000_000;
     let flat = [[0.0; 6]];
-    let mut fz_long: Vec<[f64; 6]> = Vec::with_capacity(n_comm);
-    g.bench_function("a_c_loop_1000s", |b| {
-        b.iter(|| {
-            let mut y = [0.0; 18];
-            native.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long);
-            black_box(fz_long[n_comm - 1][0])
-        })
-    });
-    g.bench_function("a2_c_loop_no_fma_1000s", |b| {
-        b.iter(|| {
-            let mut y = [0.0; 18];
-            no_fma.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long);
-            black_box(fz_long[n_comm - 1][0])
-        })
-    });
+    let (mut fz_long, mut fz_long2) = (Vec::with_capacity(n_comm), Vec::with_capacity(n_comm));
+    let mut c_loop_1000s = || {
+        let mut y = [0.0; 18];
+        native.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long);
+        black_box(fz_long[n_comm - 1][0]);
+    };
+    let mut c_loop_no_fma_1000s = || {
+        let mut y = [0.0; 18];
+        no_fma.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long2);
+        black_box(fz_long2[n_comm - 1][0]);
+    };
     let out = tmp.path().join("fz.csv");
     let exe = env!("CARGO_BIN_EXE_wheelroad");
     let simulate = || {
@@ -197,15 +239,16 @@ fn side_by_side(c: &mut Criterion) {
             .expect("wheelroad runs");
         assert!(o.status.success(), "wheelroad simulate failed: {}", String::from_utf8_lossy(&o.stderr));
     };
+    // Not timed: the previous iteration's output goes.
+    let remove_output = || {
+        let _ = std::fs::remove_file(&out);
+    };
+    let mut g = c.benchmark_group("tatra815_end_to_end");
+    g.measurement_time(Duration::from_secs(10)).sample_size(10);
+    g.bench_function("a_c_loop_1000s", |b| b.iter(&mut c_loop_1000s));
+    g.bench_function("a2_c_loop_no_fma_1000s", |b| b.iter(&mut c_loop_no_fma_1000s));
     g.bench_function("b_wheelroad_simulate_process", |b| {
-        b.iter_batched(
-            || {
-                // Not timed: the previous iteration's output goes.
-                let _ = std::fs::remove_file(&out);
-            },
-            |()| simulate(),
-            BatchSize::PerIteration,
-        )
+        b.iter_batched(remove_output, |()| simulate(), BatchSize::PerIteration)
     });
     g.bench_function("b2_wheelroad_simulate_process_over_the_last_file", |b| b.iter(simulate));
     g.finish();
@@ -242,6 +285,40 @@ fn side_by_side(c: &mut Criterion) {
         if let Some(r) = ratio(g, c_id, r_id) {
             println!("speed of {what} relative to the C loop (C time / Rust time, medians): {r:.3}");
         }
+    }
+
+    // The same ratios from interleaved rounds (each round runs every workload once).
+    let rounds = 100;
+    let t = paired(
+        rounds,
+        &mut [
+            &mut timed_warm(&mut c_loop),
+            &mut timed_warm(&mut c_loop_no_fma),
+            &mut timed_warm(&mut rust_model),
+            &mut timed_warm(&mut through_c_abi),
+        ],
+    );
+    let mut e2e = || {
+        remove_output();
+        let s = Instant::now();
+        simulate();
+        s.elapsed()
+    };
+    let e2e_rounds = 15;
+    let u = paired(e2e_rounds, &mut [&mut timed(&mut c_loop_1000s), &mut timed(&mut c_loop_no_fma_1000s), &mut e2e]);
+    for (what, c_times, r_times, n) in [
+        ("the Rust model alone", &t[0], &t[2], rounds),
+        ("the Rust model through the C ABI", &t[0], &t[3], rounds),
+        ("end to end (wheelroad simulate)", &u[0], &u[2], e2e_rounds),
+        ("the Rust model alone, C without FMA", &t[1], &t[2], rounds),
+        ("the Rust model through the C ABI, C without FMA", &t[1], &t[3], rounds),
+        ("end to end (wheelroad simulate), C without FMA", &u[1], &u[2], e2e_rounds),
+    ] {
+        let (med, lo, hi) = ratio_stats(c_times, r_times);
+        println!(
+            "speed of {what} relative to the C loop, in {n} interleaved rounds (C time / Rust time): \
+             median {med:.3}, range {lo:.3}–{hi:.3}"
+        );
     }
 }
 
