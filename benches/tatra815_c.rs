@@ -105,6 +105,22 @@ fn paired(rounds: usize, work: &mut [&mut dyn FnMut() -> Duration]) -> Vec<Vec<f
     t
 }
 
+/// A workload: `n` communication steps of the C loop `c` (from rest, over `roads` repeated),
+/// the tyre loads into `fz`.
+fn c_workload<'a>(
+    c: &'a CLoop,
+    p: &'a CParams,
+    roads: &'a [[f64; 6]],
+    n: usize,
+    fz: &'a mut Vec<[f64; 6]>,
+) -> impl FnMut() + 'a {
+    move || {
+        let mut y = [0.0; 18];
+        c.run(p, &mut y, roads, n, SUB, DT, fz);
+        black_box(fz[n - 1][0]);
+    }
+}
+
 /// `f` as a workload of [`paired`] that times the whole call.
 fn timed(mut f: impl FnMut()) -> impl FnMut() -> Duration {
     move || {
@@ -156,16 +172,8 @@ fn side_by_side(c: &mut Criterion) {
     // Each workload is one closure with its own buffers, timed by criterion and then again
     // in interleaved rounds (`paired`).
     let (mut fz_a, mut fz_a2, mut fz_b, mut fz_c) = (Vec::with_capacity(STEPS), Vec::new(), Vec::new(), Vec::new());
-    let mut c_loop = || {
-        let mut y = [0.0; 18];
-        native.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz_a);
-        black_box(fz_a[STEPS - 1][0]);
-    };
-    let mut c_loop_no_fma = || {
-        let mut y = [0.0; 18];
-        no_fma.run(&p, &mut y, &roads, STEPS, SUB, DT, &mut fz_a2);
-        black_box(fz_a2[STEPS - 1][0]);
-    };
+    let mut c_loop = c_workload(&native, &p, &roads, STEPS, &mut fz_a);
+    let mut c_loop_no_fma = c_workload(&no_fma, &p, &roads, STEPS, &mut fz_a2);
     let mut rust_model = || {
         let mut m = Tatra815::new(&Context::default());
         m.initialize(0.0).expect("default Tatra815 initializes");
@@ -216,16 +224,8 @@ fn side_by_side(c: &mut Criterion) {
     let n_comm = 1_000_000;
     let flat = [[0.0; 6]];
     let (mut fz_long, mut fz_long2) = (Vec::with_capacity(n_comm), Vec::with_capacity(n_comm));
-    let mut c_loop_1000s = || {
-        let mut y = [0.0; 18];
-        native.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long);
-        black_box(fz_long[n_comm - 1][0]);
-    };
-    let mut c_loop_no_fma_1000s = || {
-        let mut y = [0.0; 18];
-        no_fma.run(&p, &mut y, &flat, n_comm, SUB, DT, &mut fz_long2);
-        black_box(fz_long2[n_comm - 1][0]);
-    };
+    let mut c_loop_1000s = c_workload(&native, &p, &flat, n_comm, &mut fz_long);
+    let mut c_loop_no_fma_1000s = c_workload(&no_fma, &p, &flat, n_comm, &mut fz_long2);
     let out = tmp.path().join("fz.csv");
     let exe = env!("CARGO_BIN_EXE_wheelroad");
     let simulate = || {
