@@ -258,3 +258,20 @@ fn progress_callback_sees_every_step_and_changes_nothing() {
     let times: Vec<f64> = with.rows[1..].iter().map(|r| r[0]).collect();
     assert_eq!(*seen.lock().unwrap(), times);
 }
+
+/// An FMU that cannot be opened is named with its cause, and the cause is said once (the
+/// error's message carries it; it is not also the error's `source()`, which the CLI's chain
+/// printing would add again).
+#[test]
+fn an_fmu_that_cannot_be_opened_names_its_cause_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let not_zip = write(dir.path(), "text.fmu", "not a zip file\n");
+    let missing = dir.path().join("missing.fmu");
+    for (fmu, cause) in [(&missing, "No such file or directory"), (&not_zip, "not a zip archive")] {
+        let o = Command::new(env!("CARGO_BIN_EXE_wheelroad")).arg("simulate").arg(fmu).output().unwrap();
+        assert!(!o.status.success());
+        let err = text(&o.stderr);
+        assert!(err.contains(&format!("cannot open {}", fmu.display())), "{err}");
+        assert_eq!(err.matches(cause).count(), 1, "{err}");
+    }
+}

@@ -37,12 +37,13 @@ build it with `cargo build --release` in the source tree, or give its path with 
     LibraryNotFound { exe: PathBuf },
     #[error("building the FMU library with `{command}` failed: {why}")]
     BuildFailed { command: String, why: String },
-    #[error("cannot create the output folder {path}: {source}")]
-    OutputDir { path: PathBuf, source: std::io::Error },
-    #[error("cannot write {path}: {source}")]
-    Write { path: PathBuf, source: std::io::Error },
-    #[error("cannot write the archive {path}: {source}")]
-    Zip { path: PathBuf, source: zip::result::ZipError },
+    // The causes are in the messages, not also `source()`s (anyhow's `{:#}` would print them twice).
+    #[error("cannot create the output folder {path}: {error}")]
+    OutputDir { path: PathBuf, error: std::io::Error },
+    #[error("cannot write {path}: {error}")]
+    Write { path: PathBuf, error: std::io::Error },
+    #[error("cannot write the archive {path}: {error}")]
+    Zip { path: PathBuf, error: zip::result::ZipError },
 }
 
 /// The profile folder ("debug" or "release") this program was built with.
@@ -165,17 +166,17 @@ pub fn write_fmu_as(
     integer_switches: bool,
 ) -> Result<PathBuf, PackageError> {
     check_library(lib)?;
-    std::fs::create_dir_all(out_dir).map_err(|e| PackageError::OutputDir { path: out_dir.into(), source: e })?;
+    std::fs::create_dir_all(out_dir).map_err(|e| PackageError::OutputDir { path: out_dir.into(), error: e })?;
     let id = model.fmi.identifier;
     let path = out_dir.join(format!("{id}.fmu"));
-    let lib_bytes = std::fs::read(lib).map_err(|e| PackageError::Write { path: lib.into(), source: e })?;
+    let lib_bytes = std::fs::read(lib).map_err(|e| PackageError::Write { path: lib.into(), error: e })?;
     let tmp = tempfile::Builder::new()
         .prefix(&format!(".{id}"))
         .suffix(".fmu.part")
         .tempfile_in(out_dir)
-        .map_err(|e| PackageError::OutputDir { path: out_dir.into(), source: e })?;
-    let zerr = |e| PackageError::Zip { path: path.clone(), source: e };
-    let werr = |e| PackageError::Write { path: path.clone(), source: e };
+        .map_err(|e| PackageError::OutputDir { path: out_dir.into(), error: e })?;
+    let zerr = |e| PackageError::Zip { path: path.clone(), error: e };
+    let werr = |e| PackageError::Write { path: path.clone(), error: e };
     {
         let mut z = zip::ZipWriter::new(tmp.as_file());
         let opt = SimpleFileOptions::default()
@@ -204,9 +205,9 @@ pub fn write_fmu_as(
     {
         use std::os::unix::fs::PermissionsExt;
         std::fs::set_permissions(tmp.path(), std::fs::Permissions::from_mode(0o644))
-            .map_err(|e| PackageError::Write { path: path.clone(), source: e })?;
+            .map_err(|e| PackageError::Write { path: path.clone(), error: e })?;
     }
-    tmp.persist(&path).map_err(|e| PackageError::Write { path: path.clone(), source: e.error })?;
+    tmp.persist(&path).map_err(|e| PackageError::Write { path: path.clone(), error: e.error })?;
     Ok(path)
 }
 

@@ -66,7 +66,7 @@ impl Fmu {
     /// As [`Fmu::open_with`], unpacking under `temp_parent` (default: the
     /// system temporary directory).
     pub fn open_in(path: &Path, limits: ArchiveLimits, temp_parent: Option<&Path>) -> Result<Fmu, MasterError> {
-        let meta = fs::metadata(path).map_err(|source| MasterError::Io { path: path.to_owned(), source })?;
+        let meta = fs::metadata(path).map_err(|error| MasterError::Io { path: path.to_owned(), error })?;
         let dir = if meta.is_dir() {
             FmuDir { root: path.to_owned(), _temp: None }
         } else {
@@ -77,7 +77,7 @@ impl Fmu {
             let temp = tempfile::Builder::new()
                 .prefix("wheelroad-fmu-")
                 .tempdir_in(&parent)
-                .map_err(|source| MasterError::Io { path: parent.clone(), source })?;
+                .map_err(|error| MasterError::Io { path: parent.clone(), error })?;
             // On error `temp` is dropped here and the directory removed.
             unpack(path, temp.path(), limits)?;
             FmuDir { root: temp.path().to_owned(), _temp: Some(temp) }
@@ -86,7 +86,7 @@ impl Fmu {
         if !md_path.is_file() {
             return Err(MasterError::MissingModelDescription { path: path.to_owned() });
         }
-        let bytes = fs::read(&md_path).map_err(|source| MasterError::Io { path: md_path.clone(), source })?;
+        let bytes = fs::read(&md_path).map_err(|error| MasterError::Io { path: md_path.clone(), error })?;
         let text = String::from_utf8(bytes).map_err(|e| md::ParseError::Xml {
             pos: md::Pos { line: 0, column: 0, byte: e.utf8_error().valid_up_to() },
             message: "the file is not valid UTF-8".into(),
@@ -213,7 +213,7 @@ pub(crate) fn safe_entry_path(name: &str) -> Result<PathBuf, &'static str> {
 pub(crate) fn unpack(path: &Path, dest: &Path, limits: ArchiveLimits) -> Result<(), MasterError> {
     let io = |p: &Path| {
         let p = p.to_owned();
-        move |source| MasterError::Io { path: p, source }
+        move |error| MasterError::Io { path: p, error }
     };
     let file = fs::File::open(path).map_err(io(path))?;
     let mut zip =

@@ -335,7 +335,7 @@ impl SspSystem {
 pub fn open_ssp(path: impl AsRef<Path>) -> Result<SspSystem, MasterError> {
     let path = path.as_ref();
     let err = |message: String| MasterError::Ssp { path: path.to_owned(), message };
-    let meta = std::fs::metadata(path).map_err(|source| MasterError::Io { path: path.to_owned(), source })?;
+    let meta = std::fs::metadata(path).map_err(|error| MasterError::Io { path: path.to_owned(), error })?;
     if meta.len() == 0 || meta.is_dir() {
         return Err(err("not an .ssp archive (an empty file or a directory)".into()));
     }
@@ -343,7 +343,7 @@ pub fn open_ssp(path: impl AsRef<Path>) -> Result<SspSystem, MasterError> {
     let dir = tempfile::Builder::new()
         .prefix("wheelroad-ssp-")
         .tempdir_in(&parent)
-        .map_err(|source| MasterError::Io { path: parent, source })?;
+        .map_err(|error| MasterError::Io { path: parent, error })?;
     archive::unpack(path, dir.path(), ArchiveLimits::default())?;
     let root = dir.path().to_owned();
     let ssd_path = root.join("SystemStructure.ssd");

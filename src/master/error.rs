@@ -8,12 +8,9 @@ pub use crate::fmi2::types::status_name;
 /// Everything that can go wrong while reading, loading or running an FMU.
 #[derive(Debug, thiserror::Error)]
 pub enum MasterError {
-    #[error("{path}: {source}")]
-    Io {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
+    // The cause is in the message, not also a `source()`: `{:#}` (anyhow's chain) would print it twice.
+    #[error("{path}: {error}")]
+    Io { path: PathBuf, error: std::io::Error },
     #[error("{path}: the file is empty (0 bytes), not an FMU")]
     EmptyFile { path: PathBuf },
     #[error("{path}: not a zip archive (an .fmu is a zip file): {reason}")]
@@ -25,7 +22,7 @@ pub enum MasterError {
     #[error("{path}: no modelDescription.xml at the top level of the FMU")]
     MissingModelDescription { path: PathBuf },
     #[error("modelDescription.xml: {0}")]
-    ModelDescription(#[from] super::md::ParseError),
+    ModelDescription(super::md::ParseError),
     #[error("{path}: the FMU has no binary for this platform: {expected} is missing")]
     MissingBinary { path: PathBuf, expected: String },
     #[error("cannot load {path}: {reason}")]
@@ -48,6 +45,12 @@ pub enum MasterError {
     Ssp { path: PathBuf, message: String },
     #[error("invalid argument: {0}")]
     Argument(String),
+}
+
+impl From<super::md::ParseError> for MasterError {
+    fn from(e: super::md::ParseError) -> Self {
+        MasterError::ModelDescription(e)
+    }
 }
 
 fn fmt_log(log: &[LogRecord]) -> String {

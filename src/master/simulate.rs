@@ -497,7 +497,7 @@ impl SimResult {
 
     pub fn to_csv(&self, path: impl AsRef<Path>) -> Result<(), MasterError> {
         let path = path.as_ref();
-        let io = |source| MasterError::Io { path: path.to_owned(), source };
+        let io = |error| MasterError::Io { path: path.to_owned(), error };
         let file = std::fs::File::create(path).map_err(io)?;
         self.write_csv(file).map(drop).map_err(io)
     }
@@ -560,7 +560,7 @@ impl CsvFile {
     /// Creates (truncates) `path`.
     pub fn create(path: impl AsRef<Path>) -> Result<CsvFile, MasterError> {
         let path = path.as_ref().to_owned();
-        let file = std::fs::File::create(&path).map_err(|source| MasterError::Io { path: path.clone(), source })?;
+        let file = std::fs::File::create(&path).map_err(|error| MasterError::Io { path: path.clone(), error })?;
         Ok(CsvFile {
             path,
             file: Some(file),
@@ -572,8 +572,8 @@ impl CsvFile {
         })
     }
 
-    fn io(&self, source: std::io::Error) -> MasterError {
-        MasterError::Io { path: self.path.clone(), source }
+    fn io(&self, error: std::io::Error) -> MasterError {
+        MasterError::Io { path: self.path.clone(), error }
     }
 
     /// Ends the writer thread (after the chunks it has) and returns its result.

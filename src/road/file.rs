@@ -95,7 +95,7 @@ fn perr(file: &str, line: usize, msg: impl Into<String>) -> RoadError {
 }
 
 fn read(path: &Path) -> Result<(String, String)> {
-    let text = std::fs::read(path).map_err(|e| RoadError::Io { path: path.display().to_string(), source: e })?;
+    let text = std::fs::read(path).map_err(|e| RoadError::Io { path: path.display().to_string(), error: e })?;
     // OpenCRG is ISO-8859-1: map bytes to chars so any file reads.
     let text = match String::from_utf8(text) {
         Ok(s) => s,

@@ -46,12 +46,12 @@ pub enum RoadError {
         msg: String,
     },
     /// Reading a file failed.
-    #[error("cannot read {path}: {source}")]
+    #[error("cannot read {path}: {error}")]
     Io {
         /// The path that failed.
         path: String,
-        /// The OS error.
-        source: std::io::Error,
+        /// The OS error (in the message, not also a `source()`, which `{:#}` would print twice).
+        error: std::io::Error,
     },
 }
 

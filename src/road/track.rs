@@ -823,7 +823,7 @@ pub fn load_plan(spec: &str, resource_dir: Option<&Path>) -> Result<Plan, RoadEr
                 path.display()
             ))
         } else {
-            RoadError::Io { path: path.display().to_string(), source }
+            RoadError::Io { path: path.display().to_string(), error: source }
         }
     })?;
     let name = p.file_stem().and_then(|s| s.to_str()).unwrap_or(spec);
