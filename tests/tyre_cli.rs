@@ -132,6 +132,9 @@ fn eval_refuses_bad_input_clearly() {
     assert!(!ok && err.contains("--alpha 1.6 rad: the slip angle must lie in [-π/2, π/2] rad"), "{err}");
     let (ok, _, err) = wheelroad(&["tyre", "eval", "--fz", "1000", "--alpha", "0"]);
     assert!(!ok && err.contains("--kappa"), "{err}");
+    // A quantity of unit 1 is shown without a unit (no stray space).
+    let (ok, _, err) = wheelroad(&["tyre", "eval", "--fz", "1000", "--kappa", "NaN", "--alpha", "0"]);
+    assert!(!ok && err.contains("--kappa NaN: not a finite number"), "{err}");
     // A broken file: the file and line are named.
     let dir = tempfile::tempdir().expect("tempdir");
     let text = std::fs::read_to_string(shared_tyre(TRUCK)).expect("truck file");

@@ -139,7 +139,8 @@ pub fn run(a: &TyreArgs) -> Result<()> {
 
 fn finite(name: &str, v: f64, unit: &str) -> Result<()> {
     if !v.is_finite() {
-        bail!("{name} {v} {unit}: not a finite number");
+        let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        bail!("{name} {v}{unit}: not a finite number");
     }
     Ok(())
 }
