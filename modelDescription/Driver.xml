@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Driver" guid="{319ec1d8-f39a-bac8-cf9e-298ef4a31e79}" description="Longitudinal driver: PI speed control with anti-windup to throttle and brake torque, gear-shift schedule on engine speed" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Driver" guid="{cf4372c3-73c5-0c72-5de1-bb139bc93d3f}" description="Longitudinal driver: PI speed control with anti-windup to throttle and brake torque, gear-shift schedule on engine speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Driver" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -82,76 +82,86 @@
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="driver.gears" valueReference="10" description="Number of gears N (gears 1 to N)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="12" min="1" max="32"/>
+    <ScalarVariable name="driver.shift.duration" valueReference="10" description="Torque interruption T_s of a shift: the throttle is 0 and the integrator held for T_s after each shift (0: no interruption; at most driver.shift.minInterval)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="driver.gear0" valueReference="11" description="Gear at the start (1 to driver.gears)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="1" max="32"/>
+    <ScalarVariable name="driver.gears" valueReference="11" description="Number of gears N (gears 1 to N)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="12" min="1" max="32"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="driver.schedule" valueReference="12" description="CSV target-speed schedule (header time_s or distance_m, then speed_kmh or speed_mps), absolute or relative to the FMU&apos;s resources folder; empty: driver.targetSpeed" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
+    <ScalarVariable name="driver.gear0" valueReference="12" description="Gear at the start (1 to driver.gears)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="1" max="32"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="vehicle.speed" valueReference="13" description="Vehicle speed v" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="10.0"/>
+    <ScalarVariable name="driver.schedule" valueReference="13" description="CSV target-speed schedule (header time_s or distance_m, then speed_kmh or speed_mps), absolute or relative to the FMU&apos;s resources folder; empty: driver.targetSpeed" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="vehicle.x" valueReference="14" description="Distance travelled (for a schedule over distance)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="vehicle.speed" valueReference="14" description="Vehicle speed v" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="10.0"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="engine.speed" valueReference="15" description="Engine speed omega (for the shift schedule)" causality="input" variability="continuous">
-      <Real unit="rad/s" displayUnit="rpm" start="125.66370614359172"/>
+    <ScalarVariable name="vehicle.x" valueReference="15" description="Distance travelled (for a schedule over distance)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="engine.throttle" valueReference="16" description="Throttle u = max(c, 0)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="engine.speed" valueReference="16" description="Engine speed omega (for the shift schedule)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="rpm" start="125.66370614359172"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="brake.torque" valueReference="17" description="Brake torque M_b = max(-c, 0)*M_b,max" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="engine.throttle" valueReference="17" description="Throttle u = max(c, 0); 0 in a shift&apos;s torque interruption (driver.shifting)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="driver.target" valueReference="18" description="Target speed v_t in use" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="brake.torque" valueReference="18" description="Brake torque M_b = max(-c, 0)*M_b,max" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="driver.speedError" valueReference="19" description="Speed error e = v_t - v" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="driver.target" valueReference="19" description="Target speed v_t in use" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="driver.integral" valueReference="20" description="Integrated speed error I (the controller&apos;s state)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="driver.speedError" valueReference="20" description="Speed error e = v_t - v" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="drive.gearCommand" valueReference="21" description="Gear commanded, 1 to driver.gears (for the vehicle&apos;s gear input)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="driver.integral" valueReference="21" description="Integrated speed error I (the controller&apos;s state)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="driver.shiftCount" valueReference="22" description="Number of shifts so far" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="drive.gearCommand" valueReference="22" description="Gear commanded, 1 to driver.gears (for the vehicle&apos;s gear input)" causality="output" variability="discrete" initial="calculated">
       <Integer/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="driver.shiftCount" valueReference="23" description="Number of shifts so far" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="driver.shifting" valueReference="24" description="In a shift&apos;s torque interruption (driver.shift.duration after a shift): throttle 0, integrator held" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="17" dependencies="14 15" dependenciesKind="dependent dependent"/>
-      <Unknown index="18" dependencies="14 15" dependenciesKind="dependent dependent"/>
-      <Unknown index="19" dependencies="15" dependenciesKind="dependent"/>
-      <Unknown index="20" dependencies="14 15" dependenciesKind="dependent dependent"/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="18" dependencies="15 16" dependenciesKind="dependent dependent"/>
+      <Unknown index="19" dependencies="15 16" dependenciesKind="dependent dependent"/>
+      <Unknown index="20" dependencies="16" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="15 16" dependenciesKind="dependent dependent"/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="17"/>
       <Unknown index="18"/>
       <Unknown index="19"/>
       <Unknown index="20"/>
       <Unknown index="21"/>
       <Unknown index="22"/>
       <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -88,6 +88,40 @@ fn driver_fmpy_and_master_agree() {
     assert!(r.column("brake.torque").unwrap().iter().any(|&b| b > 0.0), "it brakes above the target");
 }
 
+/// `driver.shift.duration` through the C ABI, in fmpy and the master alike: the throttle is 0
+/// at exactly the 200 communication points (1 ms) after each shift, where `driver.shifting` is
+/// true, and on elsewhere while the speed is below the target.
+#[test]
+fn a_shift_interrupts_the_torque_in_fmpy_and_the_master() {
+    let inputs = InputTable::new(
+        vec!["time".into(), "vehicle.speed".into(), "engine.speed".into()],
+        vec![vec![0.0, 8.0, 1000.0 * RPM], vec![2.0, 8.0, 1600.0 * RPM], vec![4.0, 8.0, 1600.0 * RPM]],
+    )
+    .unwrap();
+    let rec = ["engine.throttle", "driver.shifting", "drive.gearCommand"];
+    let r = master_and_fmpy_agree(
+        "Driver",
+        4.0,
+        inputs,
+        &[("driver.shift.duration", Value::Real(0.2), "0.2"), ("driver.gears", Value::Integer(3), "3")],
+        &rec,
+    );
+    let (u, on, g) = (
+        r.column("engine.throttle").unwrap(),
+        r.column("driver.shifting").unwrap(),
+        r.column("drive.gearCommand").unwrap(),
+    );
+    let shifts = g.windows(2).filter(|w| w[1] != w[0]).count();
+    assert_eq!(shifts, 2, "gears 1 to 3 as the engine speed passes 1500 rpm, one dwell apart: {shifts}");
+    assert_eq!(on.iter().filter(|&&b| b == 1.0).count(), 200 * shifts, "200 points of interruption a shift");
+    for k in 0..u.len() {
+        assert_eq!(u[k] == 0.0, on[k] == 1.0, "throttle {} with driver.shifting = {} at row {k}", u[k], on[k]);
+        if k > 0 && g[k] != g[k - 1] {
+            assert_eq!(on[k], 1.0, "the interruption starts with the new gear (row {k})");
+        }
+    }
+}
+
 #[test]
 fn road_fmpy_and_master_agree() {
     let inputs = InputTable::new(

@@ -33,6 +33,12 @@
 //! one shift per `driver.shift.minInterval` (the hysteresis is the band ω_down < ω < ω_up and the
 //! dwell time). Output `drive.gearCommand` g ∈ 1 … N. An upshift speed not above the downshift speed
 //! is refused at initialization.
+//!
+//! Torque interruption of a shift (`driver.shift.duration` T_s, 0 by default: none), as in an
+//! automated manual gearbox whose clutch opens for the shift: a shift decided at t_s cuts the
+//! throttle to 0 at the communication points t_s < t ≤ t_s + T_s (output `driver.shifting`), and
+//! I is held over the steps that end there (the speed lost with the clutch open does not wind it
+//! up). T_s ≤ `driver.shift.minInterval`, so one interruption ends before the next shift.
 
 // `!(a > b)` is deliberate throughout: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -58,7 +64,8 @@ const DOWN: usize = 6;
 const DWELL: usize = 7;
 const STEP_TIME: usize = 8;
 const STEP_HEIGHT: usize = 9;
-const NP: usize = 10;
+const SHIFT_TIME: usize = 10;
+const NP: usize = 11;
 
 const PARAMS: [RealParam; NP] = [
     RealParam {
@@ -110,6 +117,13 @@ const PARAMS: [RealParam; NP] = [
         display: Some("km/h"),
         ..pd("driver.step.height", "m/s", 0.0, Any, "Target-speed step dv added from driver.step.time on (0: no step)")
     },
+    pd(
+        "driver.shift.duration",
+        "s",
+        0.0,
+        Min(0.0),
+        "Torque interruption T_s of a shift: the throttle is 0 and the integrator held for T_s after each shift (0: no interruption; at most driver.shift.minInterval)",
+    ),
 ];
 
 const GEARS: usize = 0;
@@ -235,14 +249,24 @@ impl Driver {
         self.p[KP] * e + self.p[KI] * integral
     }
 
+    /// Whether the outputs at the current time fall in a shift's torque interruption: a shift
+    /// decided at the communication point t_s (its gear command shows from the next point on)
+    /// cuts the throttle at the points t with t_s < t ≤ t_s + T_s (+ 1 ns, as the target step:
+    /// a master that adds up its steps reaches t_s + T_s a few ulps early). Never for T_s = 0.
+    fn shifting(&self) -> bool {
+        let ts = self.p[SHIFT_TIME];
+        ts > 0.0 && self.time > self.last_shift && self.time <= self.last_shift + ts + 1e-9
+    }
+
     fn compute_outputs(&mut self) {
         let vt = self.target();
         let e = vt - self.io[V];
         let c = self.pedal(e, self.integral).clamp(-1.0, 1.0);
+        let cut = self.shifting();
         let io = &mut self.io;
         io[V_T] = vt;
         io[ERR] = e;
-        io[THROTTLE] = c.max(0.0);
+        io[THROTTLE] = if cut { 0.0 } else { c.max(0.0) };
         io[BRAKE] = (-c).max(0.0) * self.p[BRAKE_MAX];
     }
 
@@ -265,6 +289,12 @@ impl Driver {
         if !(1..=n).contains(&g0) {
             return Err(format!("driver.gear0 = {g0} must be in [1, driver.gears = {n}]"));
         }
+        if self.p[SHIFT_TIME] > self.p[DWELL] {
+            return Err(format!(
+                "driver.shift.duration = {} s must not exceed driver.shift.minInterval = {} s: a shift would start while the last one still interrupts the torque",
+                self.p[SHIFT_TIME], self.p[DWELL]
+            ));
+        }
         if self.p[KI] == 0.0 && self.p[C0] != 0.0 {
             return Err(format!(
                 "driver.throttle0 = {} needs an integral gain: driver.ki = 0 (the pedal at zero error is K_i*I)",
@@ -278,7 +308,7 @@ impl Driver {
 impl Model for Driver {
     const IDENTIFIER: &'static str = "Driver";
     const DESCRIPTION: &'static str = "Longitudinal driver: PI speed control with anti-windup to throttle and brake torque, gear-shift schedule on engine speed";
-    const VERSION: &'static str = "1.0";
+    const VERSION: &'static str = "1.1";
 
     fn new(ctx: &Context) -> Self {
         let mut m = Driver {
@@ -340,7 +370,13 @@ impl Model for Driver {
             .input_slot(1200.0 * RPM)
             .display_unit("rpm");
         let ins = ["vehicle.speed", "vehicle.x"];
-        t.real_slot("engine.throttle", "Throttle u = max(c, 0)", "1", THROTTLE).depends_on(&ins);
+        t.real_slot(
+            "engine.throttle",
+            "Throttle u = max(c, 0); 0 in a shift's torque interruption (driver.shifting)",
+            "1",
+            THROTTLE,
+        )
+        .depends_on(&ins);
         t.real_slot("brake.torque", "Brake torque M_b = max(-c, 0)*M_b,max", "N.m", BRAKE).depends_on(&ins);
         t.real_slot("driver.target", "Target speed v_t in use", "m/s", V_T).depends_on(&ins[1..]).display_unit("km/h");
         t.real_slot("driver.speedError", "Speed error e = v_t - v", "m/s", ERR).depends_on(&ins).display_unit("km/h");
@@ -353,6 +389,12 @@ impl Model for Driver {
         )
         .depends_on(&[]);
         t.integer("driver.shiftCount", "Number of shifts so far", |m: &Self, _| m.shifts).depends_on(&[]);
+        t.boolean(
+            "driver.shifting",
+            "In a shift's torque interruption (driver.shift.duration after a shift): throttle 0, integrator held",
+            |m: &Self, _| m.shifting(),
+        )
+        .depends_on(&[]);
         t
     }
 
@@ -364,7 +406,8 @@ impl Model for Driver {
         "A longitudinal driver: a PI speed controller with conditional-integration anti-windup turns the speed error \
          against a target (driver.targetSpeed or a CSV schedule over time or distance) into a throttle (0 to 1) and \
          a brake torque; a shift schedule on the engine speed (up- and downshift speeds with hysteresis and a least \
-         time between shifts) commands gears 1 to driver.gears. See docs/powertrain.md."
+         time between shifts) commands gears 1 to driver.gears, with an optional torque interruption (throttle 0) \
+         of driver.shift.duration after each shift. See docs/powertrain.md."
     }
 
     fn initialize(&mut self, start_time: f64) -> Result<(), String> {
@@ -407,14 +450,16 @@ impl Model for Driver {
                 self.last_shift = t;
             }
         }
-        // Conditional integration of e held over the step.
+        // Conditional integration of e held over the step, held during a torque interruption
+        // (the steps whose end falls in it): the speed lost while the clutch is open must not
+        // wind the integrator up.
         let e = self.target() - self.io[V];
         let next = self.integral + e * h;
         let c = self.pedal(e, next);
-        if !((c > 1.0 && e > 0.0) || (c < -1.0 && e < 0.0)) {
+        self.time = t + h;
+        if !((c > 1.0 && e > 0.0) || (c < -1.0 && e < 0.0) || self.shifting()) {
             self.integral = next;
         }
-        self.time = t + h;
         self.compute_outputs();
         Ok(StepOutcome::Done)
     }
@@ -534,6 +579,59 @@ mod tests {
         assert_eq!(d.gear(), 3, "never above driver.gears");
         run(&mut d, 900.0, 10.0);
         assert_eq!((d.gear(), d.shifts), (1, 4));
+    }
+
+    /// A shift decided at t_s (engine speed above ω_up) with T_s = 0.2 s and 1 ms steps: the
+    /// throttle is 0 and the integrator held at exactly the communication points t_s + h …
+    /// t_s + T_s (the gear command shows from t_s + h on), and `driver.shifting` says so; with
+    /// T_s = 0 the same run never cuts and its outputs are the run without the parameter's use.
+    /// A duration above the dwell is refused naming both.
+    #[test]
+    fn a_shift_interrupts_the_torque_for_its_duration() {
+        let run = |ts: f64| {
+            let mut d = Driver::default();
+            d.set_real("driver.shift.duration", ts).unwrap();
+            d.initialize(0.0).unwrap();
+            // 2 m/s below the target: the PI asks for throttle all the time.
+            d.set_real("vehicle.speed", 8.0).unwrap();
+            let h = 1e-3;
+            let mut rows = Vec::new();
+            for k in 0..600 {
+                let t = k as f64 * h;
+                // Above the upshift speed from 0.1 s on: the shift is decided at t_s = 0.1 s.
+                d.set_real("engine.speed", if t >= 0.1 - 1e-12 { 1600.0 } else { 1200.0 } * RPM).unwrap();
+                d.do_step(t, h).unwrap();
+                let shifting = d.shifting();
+                rows.push((t + h, d.pedals().0, d.integral, d.gear(), shifting));
+            }
+            rows
+        };
+        let cut = run(0.2);
+        let plain = run(0.0);
+        for (k, (&(t, u, i, g, shifting), &(_, u0, i0, g0, s0))) in cut.iter().zip(&plain).enumerate() {
+            assert_eq!(g, g0, "the same shift at t = {t}");
+            assert!(!s0 && u0 > 0.0, "no interruption with driver.shift.duration = 0 (t = {t})");
+            // Outputs at t = (k + 1) ms; the shift at t_s = 0.1 s (k = 100) shows from k = 100 on.
+            let inside = (100..=299).contains(&k);
+            assert_eq!(shifting, inside, "driver.shifting at t = {t}");
+            if inside {
+                assert_eq!(u, 0.0, "throttle cut at t = {t}");
+                assert_eq!(i.to_bits(), cut[99].2.to_bits(), "integrator held at t = {t}");
+            } else {
+                assert!(u > 0.0, "throttle on at t = {t}");
+            }
+            if k < 100 {
+                assert_eq!((u.to_bits(), i.to_bits()), (u0.to_bits(), i0.to_bits()), "identical before the shift");
+            }
+        }
+        assert_eq!((cut[100].3, cut[99].3), (2, 1), "the gear command changes at t_s + h");
+        // After the interruption the integral lags the plain run's by exactly the held 0.2 s of e = 2 m/s.
+        let (i, i0) = (cut[599].2, plain[599].2);
+        assert!((i0 - i - 0.2 * 2.0).abs() < 1e-9, "{i0} - {i}");
+        let mut d = Driver::default();
+        d.set_real("driver.shift.duration", 1.5).unwrap();
+        let e = d.initialize(0.0).unwrap_err();
+        assert!(e.contains("driver.shift.duration = 1.5 s") && e.contains("driver.shift.minInterval = 1 s"), "{e}");
     }
 
     #[test]
