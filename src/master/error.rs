@@ -21,6 +21,7 @@ pub enum MasterError {
     ArchiveTooLarge { path: PathBuf, reason: String },
     #[error("{path}: no modelDescription.xml at the top level of the FMU")]
     MissingModelDescription { path: PathBuf },
+    // Converted by the `From` impl below, not `#[from]`, which would make it the `source()` too.
     #[error("modelDescription.xml: {0}")]
     ModelDescription(super::md::ParseError),
     #[error("{path}: the FMU has no binary for this platform: {expected} is missing")]
