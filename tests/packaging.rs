@@ -127,3 +127,49 @@ fn packaging_refuses_bad_input() {
     // Nothing half-written is left behind.
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
 }
+
+/// The test processes' FMU folders: a folder left by a process that is no longer running (a
+/// pid above Linux's largest, 2²²) is removed when the next process asks for its own, and
+/// that one is named after this process.
+#[test]
+fn a_dead_test_process_folder_is_removed() {
+    let stale = common::profile_dir().join("test-prune-4294967294");
+    std::fs::create_dir_all(stale.join("inner")).unwrap();
+    std::fs::write(stale.join("inner/Tatra815.fmu"), b"left over").unwrap();
+    let mine = common::process_dir("test-prune");
+    assert!(!stale.exists(), "{} is still there", stale.display());
+    assert_eq!(mine, common::profile_dir().join(format!("test-prune-{}", std::process::id())));
+}
+
+/// ... and a process's own folder is removed when it exits: this test runs the test binary
+/// again with only [`writes_into_its_process_folder`], which writes a file there.
+#[test]
+fn a_test_process_folder_is_removed_at_exit() {
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "writes_into_its_process_folder", "--nocapture", "--test-threads", "1"])
+        .env("WHEELROAD_TEST_CHILD", "1")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text
+        .lines()
+        .find_map(|l| l.split_once("process folder: ").map(|(_, p)| p))
+        .expect("the child names its folder");
+    let dir = std::path::PathBuf::from(line);
+    assert!(
+        dir.starts_with(common::profile_dir()) && dir.file_name().unwrap().to_string_lossy().starts_with("test-exit-")
+    );
+    assert!(!dir.exists(), "{} outlived its process", dir.display());
+}
+
+#[test]
+fn writes_into_its_process_folder() {
+    if std::env::var_os("WHEELROAD_TEST_CHILD").is_none() {
+        return; // run only as the child of the test above
+    }
+    let dir = common::process_dir("test-exit");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("x.fmu"), b"x").unwrap();
+    println!("process folder: {}", dir.display());
+}

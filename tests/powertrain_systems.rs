@@ -21,7 +21,7 @@ use wheelroad::vehicle::tatra815::TYRES;
 fn fmus() -> FmuDir {
     static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
     let d = DIR.get_or_init(|| {
-        let dir = profile_dir().join(format!("test-ssp-fmu-{}", std::process::id()));
+        let dir = process_dir("test-ssp-fmu");
         let lib = library();
         for id in systems::EMBEDDED {
             let m = wheelroad::registry::by_identifier(id).unwrap();

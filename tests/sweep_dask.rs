@@ -85,8 +85,11 @@ fn local_cluster_equals_wheelroad_sweep() {
     let spec = spec(dir.path(), &common::fmu_path("Tatra815"), 1.0);
     let rust = wheelroad_sweep(&spec);
     let out = dir.path().join("dask.csv");
+    let tmp = dir.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
     let o = Command::new(&py)
         .env("PYTHONPATH", repo().join("python"))
+        .env("TMPDIR", &tmp)
         .args(["-m", "wheelroad_dask"])
         .arg(&spec)
         .args(["--scheduler", "local", "--workers", "2", "--out"])
@@ -95,6 +98,23 @@ fn local_cluster_equals_wheelroad_sweep() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_same_table(&rust, &std::fs::read_to_string(&out).unwrap());
+    // The workers unpacked the FMU into their own scratch folders, removed when they closed.
+    let left = unpacked_left(&tmp);
+    assert!(left.is_empty(), "unpacked FMUs left behind: {left:?}");
+}
+
+/// The folders named wheelroad-dask-* anywhere under `dir`.
+fn unpacked_left(dir: &Path) -> Vec<PathBuf> {
+    let mut left = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap().flatten() {
+        let p = e.path();
+        if e.file_name().to_string_lossy().starts_with("wheelroad-dask-") {
+            left.push(p);
+        } else if p.is_dir() {
+            left.extend(unpacked_left(&p));
+        }
+    }
+    left
 }
 
 #[test]

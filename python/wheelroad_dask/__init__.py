@@ -21,12 +21,14 @@ reschedules its tasks on the other workers (`distributed.scheduler.allowed-failu
 3 by default); a run whose workers died more often than that is an error row.
 """
 
+import atexit
 import csv
 import hashlib
 import io
 import json
 import math
 import os
+import shutil
 import tempfile
 import zipfile
 
@@ -358,6 +360,22 @@ def check_fmu(spec, md):
 _UNPACKED = {}
 
 
+def _scratch_dir(prefix):
+    """A new folder for an unpacked FMU: inside the Dask worker's own local directory, which
+    the worker removes when it closes (and the next worker on that host removes if this one
+    was killed); outside a worker, a temporary folder removed when the process exits."""
+    try:
+        from distributed import get_worker
+
+        base = get_worker().local_directory
+    except (ImportError, ValueError):  # not in a Dask worker
+        base = None
+    d = tempfile.mkdtemp(prefix=prefix, dir=base)
+    if base is None:
+        atexit.register(shutil.rmtree, d, ignore_errors=True)
+    return d
+
+
 def _unpacked(fmu_bytes):
     """The FMU unpacked once per worker process (by SHA-256), with its model description."""
     key = hashlib.sha256(fmu_bytes).hexdigest()
@@ -365,7 +383,7 @@ def _unpacked(fmu_bytes):
     if hit is None:
         from fmpy import read_model_description
 
-        d = tempfile.mkdtemp(prefix=f"wheelroad-dask-{key[:12]}-")
+        d = _scratch_dir(f"wheelroad-dask-{key[:12]}-")
         with zipfile.ZipFile(io.BytesIO(fmu_bytes)) as z:
             z.extractall(d)
         hit = (d, read_model_description(d, validate=False))

@@ -46,11 +46,12 @@ pub fn library() -> PathBuf {
 }
 
 /// Every registered model packaged once per test process into
-/// target/<profile>/test-fmu/ (from the library built with the tests).
+/// target/<profile>/test-fmu-<pid>/ (from the library built with the tests; see
+/// [`process_dir`]).
 pub fn fmu_path(identifier: &str) -> PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     let dir = DIR.get_or_init(|| {
-        let dir = profile_dir().join(format!("test-fmu-{}", std::process::id()));
+        let dir = process_dir("test-fmu");
         let lib = library();
         for m in wheelroad::registry::MODELS {
             wheelroad::fmu::package::write_fmu(m, &lib, &dir).expect("package FMU");
@@ -58,6 +59,44 @@ pub fn fmu_path(identifier: &str) -> PathBuf {
         dir
     });
     dir.join(format!("{identifier}.fmu"))
+}
+
+/// target/<profile>/<prefix>-<pid>/ for this test process's files, removed when the process
+/// exits (a C `atexit` handler: libtest ends with `exit`, passed or failed). The folders of
+/// earlier test processes that are no longer running (killed, or aborted by a panic across
+/// the C boundary) are removed first, so a folder of 30 MB of FMUs per test binary does not
+/// pile up under target/ run after run.
+pub fn process_dir(prefix: &str) -> PathBuf {
+    static DIRS: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+    extern "C" fn remove_all() {
+        if let Ok(dirs) = DIRS.lock() {
+            for d in dirs.iter() {
+                let _ = std::fs::remove_dir_all(d);
+            }
+        }
+    }
+    extern "C" {
+        fn atexit(f: extern "C" fn()) -> c_int;
+    }
+    let profile = profile_dir();
+    let tag = format!("{prefix}-");
+    for e in std::fs::read_dir(&profile).into_iter().flatten().flatten() {
+        let name = e.file_name();
+        let Some(pid) = name.to_str().and_then(|n| n.strip_prefix(&tag)).and_then(|p| p.parse::<u32>().ok()) else {
+            continue;
+        };
+        if pid != std::process::id() && !Path::new("/proc").join(pid.to_string()).exists() {
+            let _ = std::fs::remove_dir_all(e.path());
+        }
+    }
+    let dir = profile.join(format!("{tag}{}", std::process::id()));
+    let mut dirs = DIRS.lock().unwrap();
+    if dirs.is_empty() {
+        // SAFETY: registers a function that takes nothing, touches only DIRS and cannot unwind.
+        assert_eq!(unsafe { atexit(remove_all) }, 0, "atexit");
+    }
+    dirs.push(dir.clone());
+    dir
 }
 
 /// The Python of the venv that scripts/test.sh sets up, or None (then the
