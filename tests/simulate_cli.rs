@@ -259,9 +259,9 @@ fn progress_callback_sees_every_step_and_changes_nothing() {
     assert_eq!(*seen.lock().unwrap(), times);
 }
 
-/// An FMU that cannot be opened is named with its cause, and the cause is said once (the
-/// error's message carries it; it is not also the error's `source()`, which the CLI's chain
-/// printing would add again).
+/// An FMU that cannot be opened is named with its cause, and the path and the cause are each
+/// said once (the error's message carries them; the cause is not also the error's `source()`,
+/// which the CLI's chain printing would add again).
 #[test]
 fn an_fmu_that_cannot_be_opened_names_its_cause_once() {
     let dir = tempfile::tempdir().unwrap();
@@ -271,7 +271,40 @@ fn an_fmu_that_cannot_be_opened_names_its_cause_once() {
         let o = Command::new(env!("CARGO_BIN_EXE_wheelroad")).arg("simulate").arg(fmu).output().unwrap();
         assert!(!o.status.success());
         let err = text(&o.stderr);
-        assert!(err.contains(&format!("cannot open {}", fmu.display())), "{err}");
+        assert!(err.contains(&format!("cannot open the FMU: {}", fmu.display())), "{err}");
         assert_eq!(err.matches(cause).count(), 1, "{err}");
+        assert_eq!(err.matches(&*fmu.display().to_string()).count(), 1, "{err}");
     }
+}
+
+/// The same for `wheelroad cosim` (an .ssp missing, not a zip file, empty) and for a sweep
+/// SPEC's `fmu`: the file is named once, with what is wrong.
+#[test]
+fn a_system_or_a_sweep_fmu_that_cannot_be_opened_is_named_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let not_zip = write(dir.path(), "text.ssp", "not a zip file\n");
+    let empty = write(dir.path(), "empty.ssp", "");
+    let missing = dir.path().join("missing.ssp");
+    for (ssp, cause) in [
+        (&missing, "No such file or directory"),
+        (&not_zip, "not a zip archive (an .fmu or .ssp is a zip file)"),
+        (&empty, "not an .ssp archive"),
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_wheelroad")).arg("cosim").arg(ssp).output().unwrap();
+        assert!(!o.status.success());
+        let err = text(&o.stderr);
+        assert!(err.contains(&format!("cannot open the system: {}: {cause}", ssp.display())), "{err}");
+        assert_eq!(err.matches(&*ssp.display().to_string()).count(), 1, "{err}");
+    }
+    let fmu = dir.path().join("missing.fmu");
+    let spec = write(
+        dir.path(),
+        "spec.json",
+        &format!(r#"{{"fmu": {:?}, "stop": 1, "outputs": ["x"]}}"#, fmu.display().to_string()),
+    );
+    let o = Command::new(env!("CARGO_BIN_EXE_wheelroad")).arg("sweep").arg(&spec).output().unwrap();
+    assert!(!o.status.success());
+    let err = text(&o.stderr);
+    assert!(err.contains(&format!("$.fmu: {}: No such file or directory", fmu.display())), "{err}");
+    assert_eq!(err.matches(&*fmu.display().to_string()).count(), 1, "{err}");
 }

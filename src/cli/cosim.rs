@@ -109,7 +109,7 @@ pub fn run(a: &CosimArgs) -> Result<()> {
         "gauss-seidel" | "gauss_seidel" | "gaussseidel" => Algorithm::GaussSeidel,
         other => bail!("unknown --algorithm {other:?}: give jacobi or gauss-seidel"),
     };
-    let mut sys = open_ssp(ssp).with_context(|| format!("cannot open {}", ssp.display()))?;
+    let mut sys = open_ssp(ssp).context("cannot open the system")?; // its error names the file
     let sets = a.set.iter().map(|s| binding(&sys, s)).collect::<Result<Vec<_>>>()?;
     for (c, v, x) in &sets {
         sys.bind(c, v, x.clone())?;

@@ -41,7 +41,7 @@ fn demo(out: &Path, height: f64, speed_kmh: f64) -> Result<()> {
 
     super::fmu::package_all(out, None, None)?;
     let path = out.join("Tatra815.fmu");
-    let fmu = wheelroad::master::open_fmu(&path).with_context(|| format!("cannot open {}", path.display()))?;
+    let fmu = wheelroad::master::open_fmu(&path).context("cannot open the FMU")?; // its error names the file
 
     // The road: a cosine bump of `height` over 0.5 m starting at x_b = 10 m.
     let (xb, len) = (10.0, 0.5);

@@ -67,7 +67,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         crate::cli::plot::series::check_extension(p)?;
     }
-    let fmu = open_fmu(&a.fmu).with_context(|| format!("cannot open {}", a.fmu.display()))?;
+    let fmu = open_fmu(&a.fmu).context("cannot open the FMU")?; // its error names the file
     let md = fmu.model_description();
 
     let mut start_values: Vec<(String, Value)> = Vec::new();

@@ -13,7 +13,7 @@ pub enum MasterError {
     Io { path: PathBuf, error: std::io::Error },
     #[error("{path}: the file is empty (0 bytes), not an FMU")]
     EmptyFile { path: PathBuf },
-    #[error("{path}: not a zip archive (an .fmu is a zip file): {reason}")]
+    #[error("{path}: not a zip archive (an .fmu or .ssp is a zip file): {reason}")]
     NotZip { path: PathBuf, reason: String },
     #[error("{path}: unsafe archive entry {entry:?}: {reason}")]
     UnsafeEntry { path: PathBuf, entry: String, reason: &'static str },

@@ -272,7 +272,7 @@ fn one_line(e: String) -> String {
 pub fn run(spec: &Spec, jobs: usize, on_done: &(dyn Fn(usize) + Sync)) -> Result<Table, String> {
     let pool_fmus: Mutex<Vec<Fmu>> = Mutex::new(Vec::new());
     if let Target::Fmu(path) = &spec.target {
-        let fmu = open_fmu(path).map_err(|e| format!("$.fmu: {}: {e}", path.display()))?;
+        let fmu = open_fmu(path).map_err(|e| format!("$.fmu: {e}"))?; // the error names the file
         check_fmu(spec, &fmu)?;
         if let Ok(mut p) = pool_fmus.lock() {
             p.push(fmu);

@@ -49,10 +49,20 @@ Commands (all print JSON on stdout, or exit non-zero with a message):
       Real variables at t = 0 and after every step (time = (k+1)*H), full precision (repr)
 """
 
+import atexit
 import json
+import shutil
 import sys
 
 import run_options
+
+
+def extract(fmu):
+    """fmpy.extract, the folder removed when this script exits (fmpy leaves it to the caller)."""
+    from fmpy import extract as fmpy_extract
+    d = fmpy_extract(fmu)
+    atexit.register(shutil.rmtree, d, ignore_errors=True)
+    return d
 
 
 def read_csv_table(path):
@@ -124,7 +134,7 @@ def rss_kib():
 
 
 def cmd_cycles(fmu, n):
-    from fmpy import read_model_description, extract
+    from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
     md = read_model_description(fmu)
     d = extract(fmu)
@@ -248,7 +258,7 @@ def cmd_container(fmu, out, step):
 
 def cmd_steploop(fmu, n):
     import time
-    from fmpy import read_model_description, extract
+    from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
     md = read_model_description(fmu)
     vr = {v.name: v.valueReference for v in md.modelVariables}
@@ -279,7 +289,7 @@ def cmd_steploop(fmu, n):
 
 
 def cmd_steprun(fmu, out, args):
-    from fmpy import read_model_description, extract
+    from fmpy import read_model_description
     from fmpy.fmi2 import FMU2Slave
     p = run_options.with_starts_and_changes(run_options.parser('fmpy_tool.py steprun'))
     p.add_argument('--grid', action='store_true', help='step on the master grid start + k*step')
