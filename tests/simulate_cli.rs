@@ -308,3 +308,29 @@ fn a_system_or_a_sweep_fmu_that_cannot_be_opened_is_named_once() {
     assert!(err.contains(&format!("$.fmu: {}: No such file or directory", fmu.display())), "{err}");
     assert_eq!(err.matches(&*fmu.display().to_string()).count(), 1, "{err}");
 }
+
+/// An output file that cannot be written is refused before the run, not after it: `simulate`,
+/// `cosim` and `sweep` with an output into a folder that does not exist stop before they open
+/// the FMU or the system (a missing one here, which would be the error otherwise), naming the
+/// option and the folder; nothing is written.
+#[test]
+fn an_output_into_a_missing_folder_is_refused_before_the_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let missing = dir.path().join("no such folder");
+    let spec = write(dir.path(), "spec.json", r#"{"fmu": "missing.fmu", "stop": 1, "outputs": ["x"]}"#);
+    let runs: [(&[&str], &str); 4] = [
+        (&["simulate", "missing.fmu", "--output"], "--output"),
+        (&["simulate", "missing.fmu", "--plot"], "--plot"),
+        (&["cosim", "missing.ssp", "--output"], "--output"),
+        (&["sweep", spec.to_str().unwrap(), "--out"], "--out"),
+    ];
+    for (args, flag) in runs {
+        let file = missing.join(if flag == "--plot" { "p.png" } else { "r.csv" });
+        let o = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(args).arg(&file).output().unwrap();
+        assert!(!o.status.success(), "{args:?}");
+        let err = text(&o.stderr);
+        let want = format!("error: {flag} {}: {} does not exist", file.display(), missing.display());
+        assert_eq!(err.trim_end(), want, "{args:?}");
+    }
+    assert!(!missing.exists());
+}

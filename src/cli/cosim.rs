@@ -11,7 +11,7 @@ use wheelroad::master::cosim::{cosimulate, open_ssp, Algorithm, CosimOptions, Ss
 use wheelroad::master::{MasterError, Value};
 
 use super::plot::{self, series};
-use super::simulate::{start_value, unit_of, unknown, write_atomically};
+use super::simulate::{check_output_file, start_value, unit_of, unknown, write_atomically};
 use crate::cli::progress;
 
 #[derive(Args)]
@@ -103,6 +103,10 @@ pub fn run(a: &CosimArgs) -> Result<()> {
     let (output, plot_path) = (a.output.as_deref(), a.plot.as_deref());
     if let Some(p) = plot_path {
         series::check_extension(p)?;
+        check_output_file("--plot", p)?;
+    }
+    if let Some(p) = output {
+        check_output_file("--output", p)?;
     }
     let algorithm = match a.algorithm.as_str() {
         "jacobi" => Algorithm::Jacobi,

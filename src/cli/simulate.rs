@@ -66,6 +66,10 @@ pub struct SimulateArgs {
 pub fn run(a: &SimulateArgs) -> Result<()> {
     if let Some(p) = &a.plot {
         crate::cli::plot::series::check_extension(p)?;
+        check_output_file("--plot", p)?;
+    }
+    if let Some(p) = &a.output {
+        check_output_file("--output", p)?;
     }
     let fmu = open_fmu(&a.fmu).context("cannot open the FMU")?; // its error names the file
     let md = fmu.model_description();
@@ -212,13 +216,44 @@ fn fmu_error(e: MasterError, echo: i32) -> anyhow::Error {
     }
 }
 
+/// The folder `path` is written into ("." for a bare file name).
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
+/// Refuses an output file before any work is done, rather than after a long run: its folder
+/// must exist (the commands that write one file do not create folders) and the path must not
+/// be a folder. `flag` is the option that named it.
+pub(crate) fn check_output_file(flag: &str, path: &Path) -> Result<()> {
+    let dir = folder_of(path);
+    if !dir.is_dir() {
+        let what = if dir.exists() { "is not a folder" } else { "does not exist" };
+        bail!("{flag} {}: {} {what}", path.display(), dir.display());
+    }
+    if path.is_dir() {
+        bail!("{flag} {}: is a folder; give a file name", path.display());
+    }
+    Ok(())
+}
+
+/// An I/O error's own text, without the ` at path "…"` that `tempfile` appends to it (the
+/// temporary file's name: the message names the file being written already). `tempfile`
+/// keeps the operating system's error only inside its text, so the suffix is cut off there.
+fn io_cause(e: &std::io::Error) -> String {
+    let text = e.to_string();
+    match text.rfind(" at path \"") {
+        Some(i) => text[..i].to_owned(),
+        None => text,
+    }
+}
+
 /// Writes `path` through a temporary file in the same folder (same
 /// extension) and renames it, so a failed run leaves no partial file.
 pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
+    let dir = folder_of(path);
     let ext = path.extension().map(|e| format!(".{}", e.to_string_lossy())).unwrap_or_default();
     let mut builder = tempfile::Builder::new();
     builder.prefix(".wheelroad-").suffix(&ext);
@@ -228,7 +263,7 @@ pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<
         use std::os::unix::fs::PermissionsExt as _;
         builder.permissions(std::fs::Permissions::from_mode(0o666));
     }
-    let tmp = builder.tempfile_in(dir).with_context(|| format!("cannot create a file in {}", dir.display()))?;
+    let tmp = builder.tempfile_in(dir).map_err(|e| anyhow!("cannot write {}: {}", path.display(), io_cause(&e)))?;
     write(tmp.path()).with_context(|| format!("cannot write {}", path.display()))?;
     tmp.persist(path).with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
@@ -352,5 +387,37 @@ fn print_summary(md: &ModelDescription, r: &SimResult) {
         let last = r.rows.last().map_or(f64::NAN, |row| row[i]);
         let f = |x: f64| if r.kinds[i] == ColumnKind::Real { num(x) } else { format!("{}", x as i64) };
         println!("{name:<w$} {:>13} {:>13} {:>13}  {}", f(mn), f(mx), f(last), unit_of(md, name));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// tempfile's error for a missing folder ends in "at path …/.wheelroad-XXXX"; the message
+    /// keeps the operating system's words only.
+    #[test]
+    fn io_cause_drops_the_temporary_name() {
+        let e = tempfile::Builder::new().prefix(".wheelroad-").tempfile_in("/nonexistent-wheelroad-dir").unwrap_err();
+        assert!(e.to_string().contains("at path"), "{e}");
+        assert_eq!(io_cause(&e), std::io::Error::from_raw_os_error(2).to_string());
+    }
+
+    #[test]
+    fn output_files_are_checked_before_the_run() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("a.csv");
+        std::fs::write(&file, "x").unwrap();
+        assert!(check_output_file("--output", &file).is_ok(), "an existing file is overwritten");
+        assert!(check_output_file("--output", &dir.path().join("new.csv")).is_ok());
+        assert!(check_output_file("--output", Path::new("bare.csv")).is_ok(), "in the current folder");
+        for (path, want) in [
+            (dir.path().join("no/b.csv"), format!("{} does not exist", dir.path().join("no").display())),
+            (file.join("b.csv"), format!("{} is not a folder", file.display())),
+            (dir.path().to_path_buf(), "is a folder; give a file name".to_string()),
+        ] {
+            let e = check_output_file("--output", &path).unwrap_err().to_string();
+            assert!(e.starts_with(&format!("--output {}: ", path.display())) && e.ends_with(&want), "{e}");
+        }
     }
 }

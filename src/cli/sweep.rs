@@ -5,7 +5,8 @@
 use std::path::PathBuf;
 
 use crate::cli::progress;
-use anyhow::{bail, Context as _, Result};
+use crate::cli::simulate::{check_output_file, write_atomically};
+use anyhow::{bail, Result};
 use clap::Args;
 use wheelroad::sweep::{self, Spec};
 
@@ -24,6 +25,9 @@ pub struct SweepArgs {
 /// `wheelroad sweep`.
 pub fn run(a: &SweepArgs) -> Result<()> {
     let spec = Spec::read(&a.spec).map_err(anyhow::Error::msg)?;
+    if let Some(p) = &a.out {
+        check_output_file("--out", p)?;
+    }
     let jobs = match a.jobs {
         Some(0) => bail!("--jobs 0: give at least 1 worker thread"),
         Some(n) => n,
@@ -37,7 +41,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let csv = table.to_csv_string();
     match &a.out {
         Some(p) => {
-            std::fs::write(p, csv).with_context(|| format!("cannot write {}", p.display()))?;
+            write_atomically(p, |tmp| Ok(std::fs::write(tmp, csv)?))?;
             eprintln!("{n} runs on {jobs} threads, {} failed: {}", table.errors(), p.display());
         }
         None => print!("{csv}"),
