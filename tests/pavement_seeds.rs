@@ -108,3 +108,60 @@ fn measured_sections_from_a_folder() {
     let (ok, _, e) = wheelroad(&["pavement-load", "--profiles", empty.path().to_str().unwrap()]);
     assert!(!ok && e.contains("no .csv profile"), "{e}");
 }
+
+/// `--plot`: the DLC and road-stress-factor figure of the classes (PNG or SVG), one legend
+/// entry per class in each of the two panels, every tyre on the axis; with `--json` the JSON
+/// stays alone on standard output. Refused for a single run and for other file types.
+#[test]
+fn the_seeds_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let svg = dir.path().join("seeds.svg");
+    let (ok, out, e) = wheelroad(&[
+        "pavement-load",
+        "--classes",
+        "B,D",
+        "--seeds",
+        "3",
+        "--samples",
+        "1024",
+        "--json",
+        "--plot",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(ok, "{e}");
+    serde_json::from_str::<serde_json::Value>(&out).expect("JSON alone on stdout");
+    assert!(e.contains(&format!("plot: {}", svg.display())), "{e}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.starts_with("<svg width=\"1100\" height=\"860\""), "{}", &text[..80]);
+    for label in ["class B (3 seeds)", "class D (3 seeds)"] {
+        assert_eq!(text.matches(label).count(), 2, "{label}");
+    }
+    for t in wheelroad::vehicle::tatra815::TYRES {
+        assert_eq!(text.matches(&format!("\n{t}\n")).count(), 2, "{t}: one label per panel");
+    }
+    assert!(text.contains("DLC = σ(F)/F_static") && text.contains("road stress factor"));
+    let png = dir.path().join("seeds.png");
+    let (ok, out, e) = wheelroad(&[
+        "pavement-load",
+        "--classes",
+        "C",
+        "--seeds",
+        "2",
+        "--samples",
+        "1024",
+        "--plot",
+        png.to_str().unwrap(),
+    ]);
+    assert!(ok, "{e}");
+    assert!(out.contains(&format!("plot: {}", png.display())), "{out}");
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    assert_eq!(
+        (u32::from_be_bytes(bytes[16..20].try_into().unwrap()), u32::from_be_bytes(bytes[20..24].try_into().unwrap())),
+        (1100, 860)
+    );
+    let (ok, _, e) = wheelroad(&["pavement-load", "--classes", "C", "--plot", png.to_str().unwrap()]);
+    assert!(!ok && e.contains("--plot draws the study over several roads"), "{e}");
+    let (ok, _, e) = wheelroad(&["pavement-load", "--seeds", "2", "--plot", "x.jpg"]);
+    assert!(!ok && e.contains("must end in .png or .svg"), "{e}");
+}

@@ -10,6 +10,7 @@ use wheelroad::study::pavement::{self, ClassResult, Config};
 
 use crate::cli::plot;
 use crate::cli::progress;
+use crate::cli::simulate::{check_output_file, write_atomically};
 
 #[derive(Args)]
 pub struct PavementArgs {
@@ -46,6 +47,9 @@ pub struct PavementArgs {
     /// A folder of measured profile sections (CSV x,z or x,z_left,z_right), one run each, instead of the ISO 8608 classes
     #[arg(long, conflicts_with = "seeds")]
     pub profiles: Option<PathBuf>,
+    /// With --seeds or --profiles: plot each tyre's DLC and road stress factor, mean and 95 % confidence interval, one marker per class (.png or .svg)
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
 }
 
 /// `wheelroad pavement-load`.
@@ -65,6 +69,13 @@ pub fn run(a: &PavementArgs) -> Result<()> {
         samples: a.samples,
         ..Default::default()
     };
+    if let Some(p) = &a.plot {
+        if a.seeds < 2 && a.profiles.is_none() {
+            bail!("--plot draws the study over several roads: give --seeds N (N ≥ 2) or --profiles DIR (--out plots one run's forces)");
+        }
+        crate::cli::plot::series::check_extension(p)?;
+        check_output_file("--plot", p)?;
+    }
     if a.seeds != 1 || a.profiles.is_some() {
         if a.out.is_some() {
             bail!("--out writes the time histories of one run: not with --seeds or --profiles");
@@ -201,23 +212,37 @@ fn run_seeds(a: &PavementArgs, cfg: &Config) -> Result<()> {
         None => seeds::run_seeds(cfg, a.seeds, &progress).map_err(anyhow::Error::msg)?,
     };
     progress::clear(bar);
+    let over = match &a.profiles {
+        Some(d) => format!("the measured sections of {}", d.display()),
+        None => format!(
+            "{} seeds per class ({} … {}), N = {} samples per track",
+            a.seeds,
+            cfg.seed,
+            cfg.seed + a.seeds as u64 - 1,
+            cfg.samples
+        ),
+    };
+    if let Some(p) = &a.plot {
+        let title = format!("Tatra 815 at {} km/h over {over}: mean and 95 % confidence interval", cfg.speed_kmh);
+        let legend: Vec<String> = results
+            .iter()
+            .map(|r| match a.profiles {
+                Some(_) => format!("{} measured sections", r.runs.len()),
+                None => format!("class {} ({} seeds)", r.label, r.runs.len()),
+            })
+            .collect();
+        write_atomically(p, |tmp| plot::seeds::plot(&results, &title, &legend, tmp))?;
+    }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&seeds::to_json(&results))?);
+        if let Some(p) = &a.plot {
+            eprintln!("plot: {}", p.display());
+        }
         return Ok(());
     }
     println!(
-        "Tatra 815 pavement load over {}: {} km/h, {} tyre law, Δx = {} m, {}; mean ± 95 % confidence half-width \
+        "Tatra 815 pavement load over {over}: {} km/h, {} tyre law, Δx = {} m, {}; mean ± 95 % confidence half-width \
          (Student t over the runs)",
-        match &a.profiles {
-            Some(d) => format!("the measured sections of {}", d.display()),
-            None => format!(
-                "{} seeds per class ({} … {}), N = {} samples per track",
-                a.seeds,
-                cfg.seed,
-                cfg.seed + a.seeds as u64 - 1,
-                cfg.samples
-            ),
-        },
         cfg.speed_kmh,
         if cfg.bilateral { "bilateral (linear)" } else { "unilateral (lift-off)" },
         cfg.dx,
@@ -260,5 +285,8 @@ fn run_seeds(a: &PavementArgs, cfg: &Config) -> Result<()> {
         "stress4 = mean((F/F_static)^4); damage D = Σ (F/F_static)^4·Δx over all runs: the road length the static load \
          would damage as much (D/L = mean stress4)"
     );
+    if let Some(p) = &a.plot {
+        println!("plot: {}", p.display());
+    }
     Ok(())
 }

@@ -15,6 +15,7 @@ use wheelroad::study::pavement::ClassResult;
 use wheelroad::vehicle::tatra815::TYRES;
 
 pub mod convergence;
+pub mod seeds;
 pub mod series;
 pub mod track;
 
