@@ -73,7 +73,7 @@ pub fn run(a: &PavementArgs) -> Result<()> {
         if a.seeds < 2 && a.profiles.is_none() {
             bail!("--plot draws the study over several roads: give --seeds N (N ≥ 2) or --profiles DIR (--out plots one run's forces)");
         }
-        crate::cli::plot::series::check_extension(p)?;
+        plot::series::check_extension(p)?;
         check_output_file("--plot", p)?;
     }
     if a.seeds != 1 || a.profiles.is_some() {

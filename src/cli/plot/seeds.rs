@@ -38,7 +38,8 @@ pub fn plot(results: &[SeedsResult], title: &str, legend: &[String], path: &Path
 }
 
 /// The lowest and highest end of the error bars of a panel, widened by 8 % of their span
-/// (and to a span of at least 0.01, for a single class of equal values).
+/// (and to a span of at least 0.01, for a single class of equal values), never below 0: DLC
+/// and the stress factor are not negative, so a bar reaching below is cut at the axis.
 fn range(results: &[SeedsResult], of: fn(&TyreEstimate) -> Estimate) -> (f64, f64) {
     let ends = results.iter().flat_map(|r| r.tyres.iter()).map(of).filter(|e| e.mean.is_finite()).map(|e| {
         let h = if e.half_width.is_finite() { e.half_width } else { 0.0 };
