@@ -149,3 +149,73 @@ fn study_specs_run_and_match_the_commands() {
     assert!(lines[1].starts_with("0,plank,10.0,,") && lines[1].ends_with(','), "{}", lines[1]);
     assert!(lines[3].starts_with("2,wall,,,,,,,") && lines[3].contains("unknown surface"), "{}", lines[3]);
 }
+
+/// `--plot`: statistics over a parameter. The 3 × 3 grid with two seeds and a failed run
+/// (a negative mass): one legend entry per stiffness (with its unit) in each panel, the axes
+/// with their units (DLC is 1), the failed run counted in the title, the CSV unchanged on
+/// stdout; names checked before any run; a sweep where nothing varies has nothing to plot.
+#[test]
+fn the_sweep_plot() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu_path("Tatra815");
+    let mut spec = grid_spec(&fmu);
+    spec["stop"] = serde_json::json!(1.0);
+    spec["grid"]["body.mass"] = serde_json::json!([10000.0, -5.0, 15000.0]);
+    spec["seeds"] = serde_json::json!({"name": "road.iso.seed", "first": 1, "count": 2});
+    let spec = write_spec(dir.path(), "grid.json", &spec);
+    let svg = dir.path().join("sweep.svg");
+    let (ok, t, e) =
+        wheelroad(&["sweep", &spec, "--plot", svg.to_str().unwrap(), "--plot-y", "tyre.frontRight.Fz.dlc,body.z.max"]);
+    assert!(ok, "{e}");
+    assert!(e.contains(&format!("plot: {}", svg.display())), "{e}");
+    let (ok, plain, _) = wheelroad(&["sweep", &spec]);
+    assert!(ok);
+    assert_eq!(t, plain, "the table on stdout is the same with --plot");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for k in ["700000", "1000000.0", "1300000.0"] {
+        assert_eq!(text.matches(&format!("tyre.frontRight.k = {k} N/m")).count(), 2, "{k}: one entry per panel");
+    }
+    assert_eq!(text.matches("body.mass [kg]").count(), 2);
+    assert!(text.contains("tyre.frontRight.Fz.dlc [1]") && text.contains("body.z.max [m]"));
+    assert!(text.contains("18 runs, 6 failed; the mean over 2 seeds (road.iso.seed)"), "the title");
+
+    // The defaults: the first parameter that varies, each output's first statistic (min).
+    let (ok, _, e) = wheelroad(&["sweep", &spec, "--plot", svg.to_str().unwrap()]);
+    assert!(ok, "{e}");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("tyre.frontRight.Fz.min [N]") && text.contains("body.z.min [m]"));
+
+    // Names are checked before the runs: the SPEC's FMU is missing here, which would be the
+    // error of the first run.
+    let mut missing = grid_spec(&dir.path().join("missing.fmu"));
+    missing["seeds"] = serde_json::json!({"name": "road.iso.seed", "first": 1, "count": 2});
+    let missing = write_spec(dir.path(), "missing.json", &missing);
+    let (ok, _, e) = wheelroad(&["sweep", &missing, "--plot", "p.png", "--plot-x", "body.mas"]);
+    assert!(!ok && e.contains("--plot-x body.mas: not a parameter column of the sweep (they are: body.mass, tyre.frontRight.k, road.iso.seed)"), "{e}");
+    let (ok, _, e) = wheelroad(&["sweep", &missing, "--plot", "p.png", "--plot-y", "body.z.p50"]);
+    assert!(!ok && e.contains("--plot-y body.z.p50: not a statistic column"), "{e}");
+    let (ok, _, e) = wheelroad(&["sweep", &missing, "--plot-y", "body.z.max"]);
+    assert!(!ok && e.contains("--plot"), "{e}");
+
+    let mut one = grid_spec(&fmu);
+    one["stop"] = serde_json::json!(0.1);
+    one.as_object_mut().unwrap().remove("grid");
+    let one = write_spec(dir.path(), "one.json", &one);
+    let (ok, _, e) = wheelroad(&["sweep", &one, "--plot", svg.to_str().unwrap()]);
+    assert!(!ok && e.contains("nothing to plot over"), "{e}");
+}
+
+/// The SPECs in examples/ read (the docs run them), and the pavement-load one runs without a
+/// failed row: 5 classes × 2 speeds × 8 seeds.
+#[test]
+fn the_example_specs() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
+    for name in ["sweep_tatra815.json", "sweep_pavement.json"] {
+        wheelroad::sweep::Spec::read(&root.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    let (ok, t, e) = wheelroad(&["sweep", root.join("sweep_pavement.json").to_str().unwrap()]);
+    assert!(ok, "{e}");
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(lines.len(), 81);
+    assert!(lines[1..].iter().all(|l| l.ends_with(',')), "no error column filled");
+}

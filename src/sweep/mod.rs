@@ -6,8 +6,10 @@
 //! - [`spec`]: the SPEC, its checks (errors name the JSON path) and the cases;
 //! - [`stats`]: the per-run statistics (min, max, mean, RMS, σ, DLC, final,
 //!   percentiles);
-//! - [`run`]: the runs on a rayon pool, the table and its CSV.
+//! - [`run`]: the runs on a rayon pool, the table and its CSV;
+//! - [`figure`]: a statistic over a parameter, as lines for `wheelroad sweep --plot`.
 
+pub mod figure;
 pub mod run;
 pub mod spec;
 pub mod stats;

@@ -174,6 +174,36 @@ impl Study {
         }
     }
 
+    /// The unit of a parameter ("" for a name, a count, a seed or a switch), as the
+    /// command's flags take it.
+    pub fn parameter_unit(self, name: &str) -> &'static str {
+        match (self, name) {
+            (_, "speed") => "km/h",
+            (Study::PavementLoad, "contactLength" | "dx") | (Study::Obstacle, "height" | "length") => "m",
+            (Study::PavementLoad, "solverStep") => "s",
+            (Study::Obstacle, "mass") => "kg",
+            (Study::Obstacle, "torque") => "N·m",
+            _ => "",
+        }
+    }
+
+    /// The unit of an output: the tyre loads in N; the obstacle histories by their names'
+    /// suffixes (`_m`, `_kmh`, `_N`, `_Nm`, `_rad`; `in_contact` is 0/1).
+    pub fn output_unit(self, name: &str) -> &'static str {
+        match self {
+            Study::PavementLoad => "N",
+            Study::Obstacle => match name.rsplit_once('_').map_or("", |(_, u)| u) {
+                "s" => "s",
+                "m" => "m",
+                "kmh" => "km/h",
+                "N" => "N",
+                "Nm" => "N·m",
+                "rad" => "rad",
+                _ => "1",
+            },
+        }
+    }
+
     /// The signals a run records.
     pub fn outputs(self) -> Vec<String> {
         match self {
@@ -647,5 +677,17 @@ mod tests {
             let e = parse(text).unwrap_err();
             assert!(e.contains(want), "{text}: {e}");
         }
+    }
+
+    /// Every study output and parameter has its unit: the obstacle history's by the column
+    /// name's suffix (t_s, x_m, v_kmh, F_R_N, M_S_Nm, contact_angle_rad; in_contact 0/1).
+    #[test]
+    fn study_units() {
+        let units: Vec<&str> = Study::Obstacle.outputs().iter().map(|o| Study::Obstacle.output_unit(o)).collect();
+        assert_eq!(units, ["m", "km/h", "m", "m", "m", "m", "N", "N", "N", "N", "N·m", "N·m", "N·m", "rad", "1"]);
+        assert!(Study::PavementLoad.outputs().iter().all(|o| Study::PavementLoad.output_unit(o) == "N"));
+        let p = |s: Study| s.parameters().iter().map(|n| s.parameter_unit(n)).collect::<Vec<_>>();
+        assert_eq!(p(Study::PavementLoad), ["", "km/h", "", "", "m", "m", "", "s"]);
+        assert_eq!(p(Study::Obstacle), ["", "m", "m", "km/h", "", "kg", "N·m"]);
     }
 }

@@ -17,6 +17,7 @@ use wheelroad::vehicle::tatra815::TYRES;
 pub mod convergence;
 pub mod seeds;
 pub mod series;
+pub mod sweep;
 pub mod track;
 
 /// Per-track results of `road stats`.
