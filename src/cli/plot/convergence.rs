@@ -154,14 +154,7 @@ where
                 .label("slope 1 (first order)")
                 .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], BLACK.mix(0.6)));
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(e)?;
+        super::draw_legend(&mut chart, SeriesLabelPosition::LowerRight).map_err(e)?;
     }
     root.present().map_err(e)?;
     Ok(())

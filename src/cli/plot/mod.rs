@@ -31,6 +31,21 @@ pub struct TrackReport {
 static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 static INIT: Once = Once::new();
 
+/// The legend box of every figure with several lines: 14 px text on white, 85 % opaque, a
+/// black border, at `position`.
+pub fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .label_font(("sans-serif", 14))
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .draw()
+}
+
 /// Registers the embedded font with plotters (once per process); every plot
 /// of the CLI calls it first.
 pub fn init_font() {

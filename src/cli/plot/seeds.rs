@@ -116,14 +116,7 @@ where
                 .legend(move |(x, y)| Circle::new((x + 10, y), 4, colour.filled()));
             chart.draw_series(points.iter().map(|&(x, v)| Circle::new((x, v.mean), 4, colour.filled()))).map_err(e)?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperLeft)
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(e)?;
+        super::draw_legend(&mut chart, SeriesLabelPosition::UpperLeft).map_err(e)?;
     }
     root.present().map_err(e)?;
     Ok(())

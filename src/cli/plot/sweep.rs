@@ -164,14 +164,7 @@ where
                 .map_err(e)?;
             chart.draw_series(pts.iter().map(|&(x, y, _)| Circle::new((x, y), 4, colour.filled()))).map_err(e)?;
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .label_font(("sans-serif", 14))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(e)?;
+        super::draw_legend(&mut chart, SeriesLabelPosition::UpperRight).map_err(e)?;
     }
     root.present().map_err(e)?;
     Ok(())
