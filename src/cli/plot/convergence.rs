@@ -61,14 +61,7 @@ where
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("plot: {e}");
     root.fill(&WHITE).map_err(e)?;
-    let breaks: Vec<u32> = groups
-        .iter()
-        .scan(0, |y, (_, v)| {
-            *y += panel_height(2 * v.len() + 1);
-            Some(*y)
-        })
-        .collect();
-    let areas = root.split_by_breakpoints([] as [u32; 0], &breaks[..breaks.len() - 1]);
+    let areas = super::stack(&root, groups.iter().map(|(_, v)| panel_height(2 * v.len() + 1)));
     let (hmin, hmax) = (c.steps[0], c.steps[c.steps.len() - 1]);
     let (x0, x1) = (hmin / 1.5, hmax * 1.5);
     for (k, (area, (unit, vars))) in areas.iter().zip(groups).enumerate() {

@@ -31,6 +31,23 @@ pub struct TrackReport {
 static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 static INIT: Once = Once::new();
 
+/// `root` cut into panels of `heights` px, top to bottom (the last takes what is left).
+pub fn stack<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    heights: impl IntoIterator<Item = u32>,
+) -> Vec<DrawingArea<DB, plotters::coord::Shift>> {
+    let mut y = 0;
+    let mut breaks: Vec<u32> = heights
+        .into_iter()
+        .map(|h| {
+            y += h;
+            y
+        })
+        .collect();
+    breaks.pop();
+    root.split_by_breakpoints([] as [u32; 0], &breaks)
+}
+
 /// The legend box of every figure with several lines: 14 px text on white, 85 % opaque, a
 /// black border, at `position`.
 pub fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(

@@ -60,14 +60,7 @@ where
     let time: Vec<f64> = r.rows.iter().map(|row| row[0]).collect();
     let (t0, t1) = (time.first().copied().unwrap_or(0.0), time.last().copied().unwrap_or(1.0));
     let t1 = if t1 > t0 { t1 } else { t0 + 1.0 };
-    let breaks: Vec<u32> = groups
-        .iter()
-        .scan(0, |y, (_, c)| {
-            *y += panel_height(c.len());
-            Some(*y)
-        })
-        .collect();
-    let areas = root.split_by_breakpoints([] as [u32; 0], &breaks[..breaks.len() - 1]);
+    let areas = super::stack(&root, groups.iter().map(|(_, c)| panel_height(c.len())));
     for (panel, (unit, cols)) in areas.iter().zip(groups) {
         let (area, legend) = panel.split_horizontally(WIDTH - LEGEND_WIDTH);
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);

@@ -77,14 +77,7 @@ where
 {
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("plot: {e}");
     root.fill(&WHITE).map_err(e)?;
-    let breaks: Vec<u32> = panels
-        .iter()
-        .scan(0, |y, p| {
-            *y += panel_height(p.lines.len());
-            Some(*y)
-        })
-        .collect();
-    let areas = root.split_by_breakpoints([] as [u32; 0], &breaks[..breaks.len() - 1]);
+    let areas = super::stack(&root, panels.iter().map(|p| panel_height(p.lines.len())));
     for (k, ((area, p), unit)) in areas.iter().zip(panels).zip(y_units).enumerate() {
         let xs: Vec<f64> = (0..p.xs.len()).map(|i| x_of(p, i)).collect();
         let (x0, x1) = if p.numeric {
