@@ -41,7 +41,7 @@ fn benches(c: &mut Criterion) {
     for jobs in [1usize, 2] {
         g.bench_function(format!("jobs_{jobs}"), |b| {
             b.iter(|| {
-                let t = sweep::run(black_box(&spec), jobs, &|_| {}).unwrap();
+                let t = sweep::run(black_box(&spec), jobs, None, &|_| {}).unwrap();
                 assert_eq!(t.errors(), 0);
                 t
             })

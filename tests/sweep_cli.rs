@@ -210,7 +210,7 @@ fn the_sweep_plot() {
 #[test]
 fn the_example_specs() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples");
-    for name in ["sweep_tatra815.json", "sweep_pavement.json"] {
+    for name in ["sweep_tatra815.json", "sweep_pavement.json", "sweep_braking.json"] {
         wheelroad::sweep::Spec::read(&root.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
     }
     let (ok, t, e) = wheelroad(&["sweep", root.join("sweep_pavement.json").to_str().unwrap()]);
@@ -218,4 +218,144 @@ fn the_example_specs() {
     let lines: Vec<&str> = t.lines().collect();
     assert_eq!(lines.len(), 81);
     assert!(lines[1..].iter().all(|l| l.ends_with(',')), "no error column filled");
+}
+
+/// The braking study as a SPEC: a run's figures are those of `wheelroad braking --json` and
+/// its histories those of `wheelroad braking --out` (the same library run); a road parameter of
+/// another surface, an unknown friction law and a missing tyre file are error rows.
+#[test]
+fn the_braking_study_runs_and_matches_the_command() {
+    let dir = tempfile::tempdir().unwrap();
+    let spec = serde_json::json!({
+        "study": "braking",
+        "parameters": {"speed": 40.0},
+        "cases": [
+            {"surface": "uneven", "unevenness": 0.1, "seed": 2},
+            {"surface": "flat", "abs": true},
+            {"surface": "flat", "unevenness": 0.1},
+            {"friction": "wet"},
+            {"tir": "missing.tir"}
+        ],
+        "outputs": ["stopping_distance_m", "wheel_locked", "Fz_N"],
+        "statistics": ["final", "max"]
+    });
+    let spec = write_spec(dir.path(), "b.json", &spec);
+    let hist = dir.path().join("h");
+    let (ok, t, e) = wheelroad(&["sweep", &spec, "--jobs", "2", "--histories", hist.to_str().unwrap()]);
+    assert!(ok, "{e}");
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(
+        lines[0],
+        "run,seed,surface,unevenness,abs,friction,tir,stopping_distance_m.final,stopping_distance_m.max,\
+         wheel_locked.final,wheel_locked.max,Fz_N.final,Fz_N.max,error"
+    );
+    let field = |l: &str, c: usize| l.split(',').nth(c).unwrap().parse::<f64>().unwrap();
+    let figures = |args: &[&str]| -> serde_json::Value {
+        let (ok, j, e) = wheelroad(&[&["braking", "--speed", "40", "--json"], args].concat());
+        assert!(ok, "{e}");
+        serde_json::from_str(&j).unwrap()
+    };
+    let uneven = figures(&["--surface", "uneven", "--unevenness", "0.1", "--seed", "2"]);
+    assert_eq!(field(lines[1], 7), uneven["stopping_distance_m"].as_f64().unwrap(), "{}", lines[1]);
+    assert_eq!(field(lines[1], 8), field(lines[1], 7), "a figure is one value: every statistic gives it");
+    assert_eq!(field(lines[1], 9), 1.0, "1.5 × T_lock locks the wheel");
+    assert_eq!(field(lines[1], 12), uneven["fz_max_N"].as_f64().unwrap(), "the largest load over v > 1 m/s");
+    let abs = figures(&["--abs"]);
+    assert_eq!(field(lines[2], 7), abs["stopping_distance_m"].as_f64().unwrap());
+    assert_eq!(field(lines[2], 9), f64::from(u8::from(abs["wheel_locked"].as_bool().unwrap())), "a Boolean as 0/1");
+    assert!(field(lines[2], 7) < field(lines[1], 7), "the ABS stops shorter: {} vs {}", lines[2], lines[1]);
+    assert!(lines[3].contains("parameter unevenness does not apply to the surface flat"), "{}", lines[3]);
+    assert!(lines[4].contains("parameter friction: wet is not constant, lamm-herring or stribeck-simplified"));
+    assert!(lines[5].contains("parameter tir:") && lines[5].contains("missing.tir: no such file"), "{}", lines[5]);
+
+    // The history of run 0 holds the load column of `wheelroad braking --out`, sample by sample.
+    let mut files: Vec<String> =
+        std::fs::read_dir(&hist).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    files.sort();
+    assert_eq!(files, ["run-0.csv", "run-1.csv"], "the failed runs write no history");
+    let h = std::fs::read_to_string(hist.join("run-0.csv")).unwrap();
+    let out = dir.path().join("b");
+    let (ok, _, e) = wheelroad(&[
+        "braking",
+        "--speed",
+        "40",
+        "--surface",
+        "uneven",
+        "--unevenness",
+        "0.1",
+        "--seed",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(ok, "{e}");
+    let b = std::fs::read_to_string(out.join("braking_uneven10_seed2.csv")).unwrap();
+    let (h, b): (Vec<&str>, Vec<&str>) = (h.lines().collect(), b.lines().collect());
+    assert_eq!(h[0], "time,Fz_N", "the figures are not histories");
+    assert_eq!(h.len(), b.len());
+    for (hl, bl) in h[1..].iter().zip(&b[1..]) {
+        let (hv, bv) = (field(hl, 0), field(bl, 0));
+        assert_eq!(hv, bv, "time {hl} / {bl}");
+        assert_eq!(field(hl, 1), field(bl, 6), "F_z at t = {hv} s");
+    }
+    assert_eq!(field(h[h.len() - 1], 1), field(lines[1], 11), "the last sample is the final statistic");
+}
+
+/// `--histories DIR`: each run's time history as `wheelroad simulate --output` writes it (byte
+/// for byte), the table unchanged; a folder with another sweep's histories and a SPEC whose
+/// outputs are all figures are refused before any run.
+#[test]
+fn histories_are_written_per_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu_path("Tatra815");
+    let mut spec = grid_spec(&fmu);
+    spec["stop"] = serde_json::json!(0.5);
+    spec["grid"] =
+        serde_json::json!({"body.mass": [10000.0, 12000.0, -5.0, 14000.0], "tyre.frontRight.k": [9.0e5, 1.1e6, 1.3e6]});
+    let spec_path = write_spec(dir.path(), "g.json", &spec);
+    let (ok, plain, e) = wheelroad(&["sweep", &spec_path, "--jobs", "2"]);
+    assert!(ok, "{e}");
+    let hist = dir.path().join("new").join("histories");
+    let (ok, t, e) = wheelroad(&["sweep", &spec_path, "--jobs", "2", "--histories", hist.to_str().unwrap()]);
+    assert!(ok, "{e}");
+    assert_eq!(t, plain, "the histories change nothing in the table");
+    let mut files: Vec<String> =
+        std::fs::read_dir(&hist).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    files.sort();
+    let want: Vec<String> = (0..12).filter(|i| !(6..9).contains(i)).map(|i| format!("run-{i:02}.csv")).collect();
+    assert_eq!(files, want, "zero-padded run numbers; the three failed runs (mass −5 kg) write none");
+    // run 4 = body.mass 12000, tyre.frontRight.k 1.1e6
+    let sim = dir.path().join("sim.csv");
+    let (ok, _, e) = wheelroad(&[
+        "simulate",
+        fmu.to_str().unwrap(),
+        "--stop",
+        "0.5",
+        "--step",
+        "0.002",
+        "--set",
+        "road.source=iso8608",
+        "--set",
+        "road.iso.class=C",
+        "--set",
+        "vehicle.speed=10",
+        "--set",
+        "body.mass=12000",
+        "--set",
+        "tyre.frontRight.k=1100000",
+        "--record",
+        "tyre.frontRight.Fz,body.z",
+        "--output",
+        sim.to_str().unwrap(),
+    ]);
+    assert!(ok, "{e}");
+    assert_eq!(std::fs::read_to_string(hist.join("run-04.csv")).unwrap(), std::fs::read_to_string(&sim).unwrap());
+
+    let (ok, _, e) = wheelroad(&["sweep", &spec_path, "--histories", hist.to_str().unwrap()]);
+    assert!(!ok && e.contains("already holds run histories (run-"), "{e}");
+    let figures = serde_json::json!({"study": "braking", "outputs": ["stopping_distance_m"]});
+    let fig_path = write_spec(dir.path(), "f.json", &figures);
+    let empty = dir.path().join("empty");
+    let (ok, _, e) = wheelroad(&["sweep", &fig_path, "--histories", empty.to_str().unwrap()]);
+    assert!(!ok && e.contains("are all figures of a run") && e.contains("no time history"), "{e}");
 }

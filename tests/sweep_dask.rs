@@ -44,8 +44,8 @@ fn spec(dir: &Path, fmu: &Path, stop: f64) -> PathBuf {
     p
 }
 
-fn wheelroad_sweep(spec: &Path) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(["sweep"]).arg(spec).output().unwrap();
+fn wheelroad_sweep(spec: &Path, args: &[&std::ffi::OsStr]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_wheelroad")).args(["sweep"]).arg(spec).args(args).output().unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     String::from_utf8(out.stdout).unwrap()
 }
@@ -78,12 +78,41 @@ fn assert_same_table(rust: &str, dask: &str) {
     assert_eq!(errors, 6, "body.mass = -1 is refused in 6 runs");
 }
 
+/// `--histories`: the same files (12 of 18 runs; the 6 failed ones write none), the same
+/// header and sample times, the values within 1e-9, each written as Rust writes it.
+fn assert_same_histories(rust: &Path, dask: &Path) {
+    let names = |d: &Path| {
+        let mut v: Vec<String> =
+            std::fs::read_dir(d).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+        v.sort();
+        v
+    };
+    let files = names(rust);
+    assert_eq!(files.len(), 12, "{files:?}");
+    assert_eq!(files, names(dask));
+    for f in &files {
+        let (r, d) = (std::fs::read_to_string(rust.join(f)).unwrap(), std::fs::read_to_string(dask.join(f)).unwrap());
+        let (r, d): (Vec<&str>, Vec<&str>) = (r.lines().collect(), d.lines().collect());
+        assert_eq!(r[0], "time,tyre.frontRight.Fz,body.z");
+        assert_eq!((r[0], r.len()), (d[0], d.len()), "{f}");
+        assert_eq!(r.len(), 502, "{f}: 0 … 1 s at 2 ms and the header");
+        for (lr, ld) in r[1..].iter().zip(&d[1..]) {
+            for (a, b) in lr.split(',').zip(ld.split(',')) {
+                let (x, y): (f64, f64) = (a.parse().unwrap(), b.parse().unwrap());
+                assert!((x - y).abs() <= 1e-9 * x.abs().max(1.0), "{f}: {lr} vs {ld}");
+                assert_eq!(format!("{y:?}"), b, "Rust's number format");
+            }
+        }
+    }
+}
+
 #[test]
 fn local_cluster_equals_wheelroad_sweep() {
     let Some(py) = dask_python() else { return };
     let dir = tempfile::tempdir().unwrap();
     let spec = spec(dir.path(), &common::fmu_path("Tatra815"), 1.0);
-    let rust = wheelroad_sweep(&spec);
+    let (rust_h, dask_h) = (dir.path().join("rust-h"), dir.path().join("dask-h"));
+    let rust = wheelroad_sweep(&spec, &["--histories".as_ref(), rust_h.as_os_str()]);
     let out = dir.path().join("dask.csv");
     let tmp = dir.path().join("tmp");
     std::fs::create_dir(&tmp).unwrap();
@@ -94,10 +123,13 @@ fn local_cluster_equals_wheelroad_sweep() {
         .arg(&spec)
         .args(["--scheduler", "local", "--workers", "2", "--out"])
         .arg(&out)
+        .arg("--histories")
+        .arg(&dask_h)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_same_table(&rust, &std::fs::read_to_string(&out).unwrap());
+    assert_same_histories(&rust_h, &dask_h);
     // The workers unpacked the FMU into their own scratch folders, removed when they closed.
     let left = unpacked_left(&tmp);
     assert!(left.is_empty(), "unpacked FMUs left behind: {left:?}");
@@ -122,7 +154,7 @@ fn a_killed_worker_loses_no_run() {
     let Some(py) = dask_python() else { return };
     let dir = tempfile::tempdir().unwrap();
     let spec = spec(dir.path(), &common::fmu_path("Tatra815"), 2.0);
-    let rust = wheelroad_sweep(&spec);
+    let rust = wheelroad_sweep(&spec, &[]);
     let out = dir.path().join("dask.csv");
     let o = Command::new(&py).arg(repo().join("tests/python/dask_kill.py")).arg(&spec).arg(&out).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -151,6 +183,7 @@ fn study_specs_are_refused() {
     assert_eq!(o.status.code(), Some(2));
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("$.study") && e.contains("`wheelroad sweep`-only"), "{e}");
+    assert!(e.contains("(pavement-load, obstacle, braking)"), "{e}");
     std::fs::write(&p, r#"{"fmu": "x.fmu", "grid": {}, "outputs": ["a"]}"#).unwrap();
     let o = Command::new(&py)
         .env("PYTHONPATH", repo().join("python"))

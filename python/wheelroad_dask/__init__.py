@@ -11,9 +11,13 @@ worker once (`client.scatter(..., broadcast=True)`), each worker process
 unpacks them once (cached by SHA-256) and instantiates the FMU afresh for
 every run. No shared file system is needed.
 
-Only FMU SPECs: the study SPECs (`"study": "pavement-load" | "obstacle"`) run
-the Rust library and are `wheelroad sweep`-only; they are refused with a
-message saying so.
+Only FMU SPECs: the study SPECs (`"study": "pavement-load" | "obstacle" |
+"braking"`) run the Rust library and are `wheelroad sweep`-only; they are
+refused with a message saying so.
+
+With `histories` (a folder), each run's time history is written there as
+`wheelroad sweep --histories` writes it: `run-<N>.csv` (N zero-padded to the
+width of the last run number), `time` and the SPEC's outputs at every sample.
 
 A failed run (an exception in fmpy: a refused parameter, fmi2Error) is a row
 with its error. A worker that dies mid-run loses no run: the scheduler
@@ -34,10 +38,11 @@ import zipfile
 
 from . import stats as _stats
 
-__all__ = ["SpecError", "Spec", "read_spec", "parse_spec", "fmt_float", "sweep", "table_csv", "run_case"]
+__all__ = ["SpecError", "Spec", "read_spec", "parse_spec", "fmt_float", "sweep", "table_csv", "run_case",
+           "history_file", "prepare_histories"]
 
 KEYS = ("fmu", "study", "start", "stop", "step", "from", "parameters", "grid", "cases", "seeds", "outputs", "statistics")
-STUDIES = ("pavement-load", "obstacle")
+STUDIES = ("pavement-load", "obstacle", "braking")
 MAX_RUNS = 1_000_000
 
 
@@ -405,8 +410,10 @@ def _start_values(md, assignments):
     return out
 
 
-def run_case(fmu_bytes, spec_fields, index, values):
-    """One run on a worker: (index, [statistics] or None, error or "")."""
+def run_case(fmu_bytes, spec_fields, index, values, history=False):
+    """One run on a worker: (index, [statistics] or None, error or "", history), the history
+    (with `history`) the rows [time, outputs...] of every sample and which outputs are written
+    as integers (Integer, Enumeration and Boolean variables), else None."""
     try:
         from fmpy import simulate_fmu
 
@@ -431,13 +438,52 @@ def run_case(fmu_bytes, spec_fields, index, values):
         for o in outputs:
             x = [float(v) for v in r[o][first:]]
             row += _stats.compute(x, which)
-        return (index, row, "")
+        hist = None
+        if history:
+            kinds = {v.name: v.type for v in md.modelVariables}
+            ints = [kinds.get(o) in ("Integer", "Enumeration", "Boolean") for o in outputs]
+            cols = [[float(v) for v in r[o]] for o in outputs]
+            hist = (ints, [[t] + [c[i] for c in cols] for i, t in enumerate(time)])
+        return (index, row, "", hist)
     except Exception as e:  # a failed run is a row with its error
         msg = "; ".join(line.strip() for line in str(e).splitlines() if line.strip()) or type(e).__name__
-        return (index, None, msg)
+        return (index, None, msg, None)
 
 
 # ---------------------------------------------------------------- the client side
+
+
+def history_file(folder, index, runs):
+    """`run-<index>.csv` in `folder`, the number zero-padded to the width of the last one."""
+    width = len(str(max(runs - 1, 0)))
+    return os.path.join(folder, f"run-{index:0{width}d}.csv")
+
+
+def prepare_histories(folder):
+    """Creates `folder` when missing; refuses one that already holds run histories (another
+    sweep's), as `wheelroad sweep --histories` does."""
+    try:
+        os.makedirs(folder, exist_ok=True)
+        names = os.listdir(folder)
+    except OSError as e:
+        raise SpecError(f"--histories {folder}: cannot create the folder: {e}") from None
+    for n in sorted(names):
+        if n.startswith("run-") and (n.endswith(".csv") or n.endswith(".csv.part")):
+            raise SpecError(f"--histories {folder}: the folder already holds run histories ({n}, of another sweep?): "
+                            "give a new or an empty folder")
+
+
+def _write_history(path, outputs, hist):
+    """The history CSV (`time,<outputs>`; Reals as Rust writes them, integers as integers),
+    through a temporary file renamed into place."""
+    ints, rows = hist
+    fmt = [fmt_float] + [(lambda x: str(int(x))) if i else fmt_float for i in ints]
+    tmp = path[: -len(".csv")] + ".csv.part"
+    with open(tmp, "w", encoding="utf-8", newline="") as f:
+        f.write(",".join(["time"] + list(outputs)) + "\n")
+        for r in rows:
+            f.write(",".join(g(x) for g, x in zip(fmt, r)) + "\n")
+    os.replace(tmp, path)
 
 
 def table_csv(spec, rows):
@@ -454,10 +500,12 @@ def table_csv(spec, rows):
     return "\n".join(out) + "\n"
 
 
-def sweep(spec, client, on_result=None):
+def sweep(spec, client, on_result=None, histories=None):
     """Runs `spec` (a Spec or a SPEC path) on `client` (a dask.distributed.Client);
     returns (spec, rows) with rows as `table_csv` takes them, in run order.
-    `on_result(done, total)` is called after each finished run."""
+    `on_result(done, total)` is called after each finished run. With `histories` (a folder),
+    each run that succeeds also has its time history written there ([`history_file`]), by
+    this process as the runs come in; one that cannot be written makes the run an error row."""
     from dask.distributed import as_completed
     from fmpy import read_model_description
 
@@ -473,22 +521,31 @@ def sweep(spec, client, on_result=None):
     except Exception as e:
         raise SpecError(f"$.fmu: {spec.fmu}: {e}") from None
     check_fmu(spec, md)
+    if histories is not None:
+        prepare_histories(histories)
     shipped = client.scatter(fmu_bytes, broadcast=True)
     cases = spec.expand()
     futures = {}
     for index, values in cases:
         fields = (spec.start, spec.stop, spec.step, spec.from_, tuple(spec.outputs), tuple(spec.statistics),
                   tuple(spec.assignments(values)))
-        fut = client.submit(run_case, shipped, fields, index, values, key=f"wheelroad-run-{index}-{id(spec)}", pure=False)
+        fut = client.submit(run_case, shipped, fields, index, values, histories is not None,
+                            key=f"wheelroad-run-{index}-{id(spec)}", pure=False)
         futures[fut] = (index, values)
     results = {}
     done = 0
     for fut in as_completed(list(futures)):
         index, values = futures[fut]
         try:
-            _, st, err = fut.result()
+            _, st, err, hist = fut.result()
         except Exception as e:  # e.g. KilledWorker after allowed-failures
-            st, err = None, f"{type(e).__name__}: {e}"
+            st, err, hist = None, f"{type(e).__name__}: {e}", None
+        if hist is not None and not err:
+            path = history_file(histories, index, len(cases))
+            try:
+                _write_history(path, spec.outputs, hist)
+            except OSError as e:
+                st, err = None, f"cannot write the run's history {path}: {e}"
         results[index] = (index, values, st, err)
         done += 1
         if on_result is not None:

@@ -1,4 +1,4 @@
-"""python -m wheelroad_dask SPEC.json --scheduler ADDRESS|local --workers N --out results.csv"""
+"""python -m wheelroad_dask SPEC.json --scheduler ADDRESS|local --workers N --out results.csv [--histories DIR]"""
 
 import argparse
 import sys
@@ -13,9 +13,11 @@ def main(argv=None):
     p.add_argument("--scheduler", default="local", help="a scheduler address (tcp://host:8786) or 'local' (a LocalCluster)")
     p.add_argument("--workers", type=int, default=None, help="LocalCluster: worker processes (default: one per core)")
     p.add_argument("--out", default=None, help="write the table (CSV) here instead of standard output")
+    p.add_argument("--histories", default=None,
+                   help="also write each run's time history (time and the outputs, CSV) into this folder: run-<N>.csv")
     a = p.parse_args(argv)
 
-    from . import SpecError, read_spec, sweep, table_csv
+    from . import SpecError, prepare_histories, read_spec, sweep, table_csv
 
     try:
         spec = read_spec(a.spec)
@@ -25,6 +27,12 @@ def main(argv=None):
     if a.workers is not None and a.workers < 1:
         print(f"error: --workers {a.workers}: give at least 1 worker process", file=sys.stderr)
         return 2
+    if a.histories is not None:
+        try:
+            prepare_histories(a.histories)  # before the cluster starts
+        except SpecError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
     from dask.distributed import Client, LocalCluster
 
     def progress(done, total):
@@ -35,10 +43,10 @@ def main(argv=None):
         if a.scheduler == "local":
             with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
                     Client(cluster) as client:
-                spec, rows = sweep(spec, client, on_result=progress)
+                spec, rows = sweep(spec, client, on_result=progress, histories=a.histories)
         else:
             with Client(a.scheduler) as client:
-                spec, rows = sweep(spec, client, on_result=progress)
+                spec, rows = sweep(spec, client, on_result=progress, histories=a.histories)
     except SpecError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

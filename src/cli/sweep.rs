@@ -21,6 +21,9 @@ pub struct SweepArgs {
     /// Write the table (CSV) here instead of standard output
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Also write each run's time history (time and the SPEC's outputs at every sample, CSV) into this folder: run-<N>.csv for run N of the table
+    #[arg(long)]
+    pub histories: Option<PathBuf>,
     /// Plot statistics over a parameter into this .png or .svg: one panel per --plot-y column, one line per combination of the other parameters, the mean over the seeds with its 95 % confidence interval
     #[arg(long)]
     pub plot: Option<PathBuf>,
@@ -46,6 +49,9 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         }
         None => Vec::new(),
     };
+    if let Some(d) = &a.histories {
+        sweep::run::prepare_histories(&spec, d).map_err(anyhow::Error::msg)?;
+    }
     let jobs = match a.jobs {
         Some(0) => bail!("--jobs 0: give at least 1 worker thread"),
         Some(n) => n,
@@ -53,7 +59,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     };
     let n = spec.run_count();
     let bar = progress::bar(n as u64, "{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}", true);
-    let table = sweep::run(&spec, jobs, &|done| progress::set(&bar, done as u64))
+    let table = sweep::run(&spec, jobs, a.histories.as_deref(), &|done| progress::set(&bar, done as u64))
         .map_err(|e| anyhow::anyhow!("{}: {e}", a.spec.display()))?;
     progress::clear(bar);
     let csv = table.to_csv_string();
@@ -61,6 +67,9 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         Some(p) => {
             write_atomically(p, |tmp| Ok(std::fs::write(tmp, csv)?))?;
             eprintln!("{n} runs on {jobs} threads, {} failed: {}", table.errors(), p.display());
+            if let Some(d) = &a.histories {
+                eprintln!("time histories: {}", d.display());
+            }
         }
         None => print!("{csv}"),
     }

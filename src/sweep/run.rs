@@ -9,12 +9,15 @@
 //!   with global state or `canBeInstantiatedOnlyOncePerProcess` runs too), and
 //!   every run instantiates it afresh;
 //! - studies: the library's `study::pavement::run_class` (one class and seed
-//!   a run) and `study::obstacle::run` (one obstacle a run).
+//!   a run), `study::obstacle::run` (one obstacle a run) and
+//!   `study::braking::run` (one stop a run).
 //!
 //! A failed run (a refused parameter, fmi2Error, a panic in a study) is a
-//! row with its error and no statistics; the sweep goes on.
+//! row with its error and no statistics; the sweep goes on. With a histories
+//! folder every successful run also writes its time history there.
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
@@ -22,6 +25,7 @@ use rayon::prelude::*;
 
 use super::spec::{Case, Param, Spec, Study, Target};
 use super::stats;
+use crate::master::csv::{ColumnKind, CsvWriter};
 use crate::master::md::{VarType, Variability};
 use crate::master::{open_fmu, simulate, Fmu, SimOptions, Value};
 
@@ -117,14 +121,76 @@ fn value(p: &Param) -> Value {
     }
 }
 
-/// The statistics of each output, from samples at t >= from.
-fn reduce(spec: &Spec, time: &[f64], columns: &[Vec<f64>]) -> Vec<f64> {
-    let from = spec.from.unwrap_or(f64::NEG_INFINITY);
-    let first = time.partition_point(|&t| t < from);
-    columns.iter().flat_map(|c| stats::compute(&c[first.min(c.len())..], &spec.statistics)).collect()
+/// One output of a run: its samples at the run's sample times, or one figure of the run
+/// (the braking study's stopping distance, …).
+enum Series {
+    History(Vec<f64>),
+    Figure(f64),
 }
 
-fn run_fmu(spec: &Spec, case: &Case, fmu: &Fmu) -> Result<Vec<f64>, String> {
+/// What a run gives: the sample times and one [`Series`] per SPEC output (in
+/// `spec.outputs`' order), with the CSV kind of each output.
+struct Signals {
+    /// The sample times [s].
+    time: Vec<f64>,
+    outputs: Vec<Series>,
+    /// How each output is written into a history file (an FMU's Integers and Booleans as integers).
+    kinds: Vec<ColumnKind>,
+}
+
+impl Signals {
+    /// Signals whose outputs are all histories written as Reals (a study's).
+    fn real(time: Vec<f64>, columns: Vec<Vec<f64>>) -> Signals {
+        let kinds = vec![ColumnKind::Real; columns.len()];
+        Signals { time, outputs: columns.into_iter().map(Series::History).collect(), kinds }
+    }
+
+    /// The statistics of each output: of a history over its samples at t >= from, of a figure
+    /// over that one value.
+    fn reduce(&self, spec: &Spec) -> Vec<f64> {
+        let from = spec.from.unwrap_or(f64::NEG_INFINITY);
+        let first = self.time.partition_point(|&t| t < from);
+        self.outputs
+            .iter()
+            .flat_map(|o| match o {
+                Series::History(c) => stats::compute(&c[first.min(c.len())..], &spec.statistics),
+                Series::Figure(x) => stats::compute(&[*x], &spec.statistics),
+            })
+            .collect()
+    }
+
+    /// The time-history file of the run (docs/sweep.md, "--histories"): `time` and every
+    /// history output at every sample, as `wheelroad simulate --output` writes them; written
+    /// to a temporary file beside `path` and renamed, so a file that is there is whole.
+    fn write(&self, spec: &Spec, path: &Path) -> Result<(), String> {
+        let mut names = vec!["time".to_owned()];
+        let mut kinds = vec![ColumnKind::Real];
+        let mut cols = Vec::new();
+        for ((name, o), k) in spec.outputs.iter().zip(&self.outputs).zip(&self.kinds) {
+            if let Series::History(c) = o {
+                names.push(name.clone());
+                kinds.push(*k);
+                cols.push(c);
+            }
+        }
+        let tmp = path.with_extension("csv.part");
+        let err = |e: std::io::Error| format!("cannot write the run's history {}: {e}", path.display());
+        let file = std::fs::File::create(&tmp).map_err(err)?;
+        let mut w = CsvWriter::new(file, &names, &kinds).map_err(err)?;
+        let mut row = vec![0.0; names.len()];
+        for (i, &t) in self.time.iter().enumerate() {
+            row[0] = t;
+            for (r, c) in row[1..].iter_mut().zip(&cols) {
+                *r = c.get(i).copied().unwrap_or(f64::NAN);
+            }
+            w.row(&row).map_err(err)?;
+        }
+        w.finish().map_err(err)?;
+        std::fs::rename(&tmp, path).map_err(err)
+    }
+}
+
+fn run_fmu(spec: &Spec, case: &Case, fmu: &Fmu) -> Result<Signals, String> {
     let o = SimOptions {
         start: spec.start,
         stop: spec.stop,
@@ -136,12 +202,13 @@ fn run_fmu(spec: &Spec, case: &Case, fmu: &Fmu) -> Result<Vec<f64>, String> {
     };
     let r = simulate(fmu, &o).map_err(|e| e.to_string())?;
     let time = r.column("time").ok_or("no time column")?;
-    let cols = spec
-        .outputs
-        .iter()
-        .map(|n| r.column(n).ok_or_else(|| format!("{n} was not recorded")))
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(reduce(spec, &time, &cols))
+    let (mut outputs, mut kinds) = (Vec::new(), Vec::new());
+    for n in &spec.outputs {
+        let j = r.columns.iter().position(|c| c == n).ok_or_else(|| format!("{n} was not recorded"))?;
+        outputs.push(Series::History(r.rows.iter().map(|row| row[j]).collect()));
+        kinds.push(r.kinds[j]);
+    }
+    Ok(Signals { time, outputs, kinds })
 }
 
 fn number(name: &str, p: &Param, unit: &str) -> Result<f64, String> {
@@ -170,7 +237,7 @@ fn text<'a>(name: &str, p: &'a Param) -> Result<&'a str, String> {
     }
 }
 
-fn run_pavement(spec: &Spec, case: &Case) -> Result<Vec<f64>, String> {
+fn run_pavement(spec: &Spec, case: &Case) -> Result<Signals, String> {
     use crate::study::pavement::{run_class, Config};
     let mut cfg = Config { record: true, ..Default::default() };
     let mut class = None;
@@ -211,10 +278,10 @@ fn run_pavement(spec: &Spec, case: &Case) -> Result<Vec<f64>, String> {
             Ok(h.force.iter().map(|f| f[j]).collect())
         })
         .collect::<Result<Vec<Vec<f64>>, String>>()?;
-    Ok(reduce(spec, &h.time, &cols))
+    Ok(Signals::real(h.time, cols))
 }
 
-fn run_obstacle(spec: &Spec, case: &Case) -> Result<Vec<f64>, String> {
+fn run_obstacle(spec: &Spec, case: &Case) -> Result<Signals, String> {
     use crate::study::obstacle::{run, Config, Gear, Obstacle, COLUMNS};
     let a = spec.assignments(case);
     let name = a.iter().find(|(n, _)| *n == "obstacle").ok_or("parameter obstacle (ramp-up, step, …) is not given")?;
@@ -250,14 +317,135 @@ fn run_obstacle(spec: &Spec, case: &Case) -> Result<Vec<f64>, String> {
             Ok(r.history.rows.iter().map(|row| row[j]).collect())
         })
         .collect::<Result<Vec<Vec<f64>>, String>>()?;
-    Ok(reduce(spec, &time, &cols))
+    Ok(Signals::real(time, cols))
+}
+
+/// One stop of the braking study (`study::braking::run`; `wheelroad braking`'s flags as
+/// parameters): the columns of `wheelroad braking --out` as histories over the time from brake
+/// onset, the figures of `wheelroad braking --json` as one value each.
+fn run_braking(spec: &Spec, case: &Case) -> Result<Signals, String> {
+    use super::spec::{BRAKING_FIGURES, BRAKING_HISTORY};
+    use crate::road::iso8608::RoadClass;
+    use crate::study::braking::{law_of_name, run, Config, RoadKind, Sample};
+    let mut c = Config::default();
+    let (mut surface, mut unevenness, mut path_const, mut class) = (None, None, None, None);
+    for (n, p) in spec.assignments(case) {
+        match n {
+            "speed" => c.speed_kmh = number(n, p, "km/h")?,
+            "surface" => surface = Some(text(n, p)?),
+            "unevenness" => unevenness = Some((n, number(n, p, "share 0–1")?)),
+            "pathConst" => path_const = Some((n, number(n, p, "m")?)),
+            "class" => {
+                let mut ch = text(n, p)?.trim().chars();
+                let letter = match (ch.next(), ch.next()) {
+                    (Some(l), None) => RoadClass::from_letter(l),
+                    _ => None,
+                };
+                class =
+                    Some((n, letter.ok_or_else(|| format!("parameter class: {p} is not an ISO 8608 class A … H"))?));
+            }
+            "seed" => {
+                c.seed = u64::try_from(integer(n, p)?).map_err(|_| format!("parameter seed: {p} must be >= 0"))?
+            }
+            "muScale" => c.mu_scale = number(n, p, "1")?,
+            "friction" => {
+                c.friction = law_of_name(text(n, p)?).map_err(|_| {
+                    format!("parameter friction: {p} is not constant, lamm-herring or stribeck-simplified")
+                })?
+            }
+            "brakeTorque" => c.brake_torque = Some(number(n, p, "N·m")?),
+            "brakeRise" => c.brake_rise = number(n, p, "s")?,
+            "abs" => c.abs = boolean(n, p)?,
+            "tir" => {
+                let f = spec.base.join(text(n, p)?);
+                if !f.is_file() {
+                    return Err(format!("parameter tir: {}: no such file", f.display()));
+                }
+                c.tir = Some(f);
+            }
+            _ => return Err(format!("the study braking has no parameter {n:?}")),
+        }
+    }
+    let surface = surface.unwrap_or("flat");
+    // A road parameter of another surface is refused, not ignored.
+    let unused = |given: &[Option<&str>]| match given.iter().flatten().next() {
+        Some(n) => Err(format!("parameter {n} does not apply to the surface {surface}")),
+        None => Ok(()),
+    };
+    let (u, pc, cl) = (unevenness.map(|x| x.0), path_const.map(|x| x.0), class.map(|x| x.0));
+    let defaults = crate::road::source::UnevenConfig::default();
+    c.road = match surface {
+        "flat" => unused(&[u, pc, cl]).map(|_| RoadKind::Flat)?,
+        "uneven" => unused(&[cl]).map(|_| RoadKind::Uneven {
+            unevenness: unevenness.map_or(defaults.unevenness, |x| x.1),
+            path_const: path_const.map_or(defaults.defect_depth, |x| x.1),
+        })?,
+        "iso" => unused(&[u, pc]).map(|_| RoadKind::Iso(class.map_or(RoadClass::C, |x| x.1)))?,
+        s => return Err(format!("parameter surface: {s:?} is not flat, uneven or iso")),
+    };
+    let r = run(&c)?;
+    let col = |f: fn(&Sample) -> f64| -> Vec<f64> { r.samples.iter().map(f).collect() };
+    let history = |name: &str| -> Option<Vec<f64>> {
+        Some(match name {
+            "x_m" => col(|s| s.x),
+            "v_ms" => col(|s| s.v),
+            "omega_rads" => col(|s| s.omega),
+            "kappa" => col(|s| s.kappa),
+            "Fx_N" => col(|s| s.fx),
+            "Fz_N" => col(|s| s.fz),
+            "Re_m" => col(|s| s.re),
+            "grip" => col(|s| s.grip),
+            "road_y_m" => col(|s| s.road_y),
+            "brake_Nm" => col(|s| s.brake),
+            "mu_law" => col(|s| s.mu_law),
+            _ => return None,
+        })
+    };
+    let m = &r.summary;
+    let figure = |name: &str| -> Option<f64> {
+        Some(match name {
+            "stopping_distance_m" => m.stopping_distance_m,
+            "stopping_time_s" => m.stopping_time_s,
+            "mean_decel_ms2" => m.mean_decel_ms2,
+            "grip_mean" => m.grip_mean,
+            "grip_max" => m.grip_max,
+            "kappa_min" => m.kappa_min,
+            "wheel_locked" => f64::from(u8::from(m.wheel_locked)),
+            "re_min_m" => m.re_min_m,
+            "re_max_m" => m.re_max_m,
+            "re_std_m" => m.re_std_m,
+            "fz_static_N" => m.fz_static_n,
+            "fz_min_N" => m.fz_min_n,
+            "fz_max_N" => m.fz_max_n,
+            "fz_std_N" => m.fz_std_n,
+            "lift_off_share" => m.lift_off_share,
+            "brake_torque_Nm" => m.brake_torque_nm,
+            "stopped" => f64::from(u8::from(m.stopped)),
+            _ => return None,
+        })
+    };
+    debug_assert!(BRAKING_HISTORY.iter().all(|n| history(n).is_some()));
+    debug_assert!(BRAKING_FIGURES.iter().all(|n| figure(n).is_some()));
+    let outputs = spec
+        .outputs
+        .iter()
+        .map(|o| {
+            history(o)
+                .map(Series::History)
+                .or_else(|| figure(o).map(Series::Figure))
+                .ok_or_else(|| format!("no output {o}"))
+        })
+        .collect::<Result<Vec<_>, String>>()?;
+    let kinds = vec![ColumnKind::Real; outputs.len()];
+    Ok(Signals { time: col(|s| s.t), outputs, kinds })
 }
 
 /// One run of a study SPEC (one arm per [`Study`]).
-fn run_study(study: Study, spec: &Spec, case: &Case) -> Result<Vec<f64>, String> {
+fn run_study(study: Study, spec: &Spec, case: &Case) -> Result<Signals, String> {
     match study {
         Study::PavementLoad => run_pavement(spec, case),
         Study::Obstacle => run_obstacle(spec, case),
+        Study::Braking => run_braking(spec, case),
     }
 }
 
@@ -265,11 +453,56 @@ fn one_line(e: String) -> String {
     e.lines().map(str::trim).filter(|l| !l.is_empty()).collect::<Vec<_>>().join("; ")
 }
 
+/// The history file of run `index` of a sweep of `runs` runs in `dir`: `run-<index>.csv`, the
+/// number zero-padded to the width of the last one (`run-007.csv` of 100 runs), so that the
+/// files sort in run order.
+pub fn history_file(dir: &Path, index: usize, runs: usize) -> PathBuf {
+    let width = runs.saturating_sub(1).to_string().len();
+    dir.join(format!("run-{index:0width$}.csv"))
+}
+
+/// Checks that `spec` has a time history to write (an output that is not a figure of the
+/// run), and makes `dir` (created when missing) ready for the histories of a sweep: a folder
+/// that already holds `run-*.csv` files (another sweep's) is refused, so that no file of this
+/// sweep can be mistaken for one of another.
+pub fn prepare_histories(spec: &Spec, dir: &Path) -> Result<(), String> {
+    if let Target::Study(Study::Braking) = spec.target {
+        if spec.outputs.iter().all(|o| super::spec::BRAKING_FIGURES.contains(&o.as_str())) {
+            return Err(format!(
+                "--histories {}: the outputs ({}) are all figures of a run, one value each: there is no time history to write",
+                dir.display(),
+                spec.outputs.join(", ")
+            ));
+        }
+    }
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("--histories {}: cannot create the folder: {e}", dir.display()))?;
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("--histories {}: {e}", dir.display()))?;
+    for e in entries.flatten() {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if name.starts_with("run-") && (name.ends_with(".csv") || name.ends_with(".csv.part")) {
+            return Err(format!(
+                "--histories {}: the folder already holds run histories ({name}, of another sweep?): give a new or an empty folder",
+                dir.display()
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Runs every case of `spec` on `jobs` threads (0: one per core);
 /// `on_done(n)` is called with the number of finished runs after each run.
+/// With `histories`, every run that succeeds also writes its time history there
+/// ([`history_file`]; call [`prepare_histories`] first); a history that cannot be written
+/// makes the run an error row.
 /// Errors: the SPEC does not fit its target (an unknown variable, an .fmu
 /// that does not open); a failed run is a row, not an error.
-pub fn run(spec: &Spec, jobs: usize, on_done: &(dyn Fn(usize) + Sync)) -> Result<Table, String> {
+pub fn run(
+    spec: &Spec,
+    jobs: usize,
+    histories: Option<&Path>,
+    on_done: &(dyn Fn(usize) + Sync),
+) -> Result<Table, String> {
     let pool_fmus: Mutex<Vec<Fmu>> = Mutex::new(Vec::new());
     if let Target::Fmu(path) = &spec.target {
         let fmu = open_fmu(path).map_err(|e| format!("$.fmu: {e}"))?; // the error names the file
@@ -284,7 +517,8 @@ pub fn run(spec: &Spec, jobs: usize, on_done: &(dyn Fn(usize) + Sync)) -> Result
         .map_err(|e| format!("cannot start {jobs} worker threads: {e}"))?;
     let done = AtomicUsize::new(0);
     let cases = spec.cases();
-    let one = |case: &Case| -> Result<Vec<f64>, String> {
+    let runs = cases.len();
+    let signals = |case: &Case| -> Result<Signals, String> {
         match &spec.target {
             Target::Study(s) => run_study(*s, spec, case),
             Target::Fmu(path) => {
@@ -300,6 +534,13 @@ pub fn run(spec: &Spec, jobs: usize, on_done: &(dyn Fn(usize) + Sync)) -> Result
                 r
             }
         }
+    };
+    let one = |case: &Case| -> Result<Vec<f64>, String> {
+        let s = signals(case)?;
+        if let Some(dir) = histories {
+            s.write(spec, &history_file(dir, case.index, runs))?;
+        }
+        Ok(s.reduce(spec))
     };
     let rows: Vec<Row> = threads.install(|| {
         cases

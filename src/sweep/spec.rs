@@ -139,24 +139,54 @@ impl std::fmt::Display for Param {
 
 /// The study of a study SPEC (`"study": …`).
 ///
-/// Adding a study (e.g. `braking`) takes a variant here, its name in
-/// [`Study::parse`], its parameter names and outputs in [`Study::parameters`]
-/// and [`Study::outputs`], and one arm in `super::run::run_study`.
+/// Adding a study takes a variant here, its name in [`Study::name`], its parameter
+/// names and outputs in [`Study::parameters`] and [`Study::outputs`], their units, and
+/// one arm in `super::run::run_study`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Study {
     /// `wheelroad pavement-load` for one class and seed a run (docs/road-commands.md).
     PavementLoad,
     /// `wheelroad obstacle` for one obstacle a run (docs/obstacle.md).
     Obstacle,
+    /// `wheelroad braking` for one stop a run (docs/braking.md).
+    Braking,
 }
 
+/// The braking study's time-history outputs: the columns of `wheelroad braking --out` after
+/// `t_s` (docs/braking.md).
+pub const BRAKING_HISTORY: [&str; 11] =
+    ["x_m", "v_ms", "omega_rads", "kappa", "Fx_N", "Fz_N", "Re_m", "grip", "road_y_m", "brake_Nm", "mu_law"];
+
+/// The braking study's figures of a run (one value a run: the JSON keys of `wheelroad braking
+/// --json`; `wheel_locked` and `stopped` as 0/1).
+pub const BRAKING_FIGURES: [&str; 17] = [
+    "stopping_distance_m",
+    "stopping_time_s",
+    "mean_decel_ms2",
+    "grip_mean",
+    "grip_max",
+    "kappa_min",
+    "wheel_locked",
+    "re_min_m",
+    "re_max_m",
+    "re_std_m",
+    "fz_static_N",
+    "fz_min_N",
+    "fz_max_N",
+    "fz_std_N",
+    "lift_off_share",
+    "brake_torque_Nm",
+    "stopped",
+];
+
 impl Study {
-    pub const ALL: [Study; 2] = [Study::PavementLoad, Study::Obstacle];
+    pub const ALL: [Study; 3] = [Study::PavementLoad, Study::Obstacle, Study::Braking];
 
     pub fn name(self) -> &'static str {
         match self {
             Study::PavementLoad => "pavement-load",
             Study::Obstacle => "obstacle",
+            Study::Braking => "braking",
         }
     }
 
@@ -171,6 +201,20 @@ impl Study {
                 &["class", "speed", "seed", "bilateral", "contactLength", "dx", "samples", "solverStep"]
             }
             Study::Obstacle => &["obstacle", "height", "length", "speed", "gear", "mass", "torque"],
+            Study::Braking => &[
+                "speed",
+                "surface",
+                "unevenness",
+                "pathConst",
+                "class",
+                "seed",
+                "muScale",
+                "friction",
+                "brakeTorque",
+                "brakeRise",
+                "abs",
+                "tir",
+            ],
         }
     }
 
@@ -182,20 +226,27 @@ impl Study {
             (Study::PavementLoad, "contactLength" | "dx") | (Study::Obstacle, "height" | "length") => "m",
             (Study::PavementLoad, "solverStep") => "s",
             (Study::Obstacle, "mass") => "kg",
-            (Study::Obstacle, "torque") => "N·m",
+            (Study::Obstacle, "torque") | (Study::Braking, "brakeTorque") => "N·m",
+            (Study::Braking, "pathConst") => "m",
+            (Study::Braking, "brakeRise") => "s",
+            (Study::Braking, "unevenness" | "muScale") => "1",
             _ => "",
         }
     }
 
-    /// The unit of an output: the tyre loads in N; the obstacle histories by their names'
-    /// suffixes (`_m`, `_kmh`, `_N`, `_Nm`, `_rad`; `in_contact` is 0/1).
+    /// The unit of an output: the tyre loads in N; the obstacle's and the braking study's
+    /// outputs by their names' suffixes (`_s`, `_m`, `_kmh`, `_ms` m/s, `_ms2` m/s², `_rads`
+    /// rad/s, `_N`, `_Nm`, `_rad`; the rest, e.g. `in_contact`, `grip`, `kappa`, is 1).
     pub fn output_unit(self, name: &str) -> &'static str {
         match self {
             Study::PavementLoad => "N",
-            Study::Obstacle => match name.rsplit_once('_').map_or("", |(_, u)| u) {
+            Study::Obstacle | Study::Braking => match name.rsplit_once('_').map_or("", |(_, u)| u) {
                 "s" => "s",
                 "m" => "m",
                 "kmh" => "km/h",
+                "ms" => "m/s",
+                "ms2" => "m/s²",
+                "rads" => "rad/s",
                 "N" => "N",
                 "Nm" => "N·m",
                 "rad" => "rad",
@@ -209,6 +260,7 @@ impl Study {
         match self {
             Study::PavementLoad => crate::vehicle::tatra815::TYRES.iter().map(|t| format!("{t}.Fz")).collect(),
             Study::Obstacle => crate::study::obstacle::COLUMNS[1..].iter().map(|c| c.to_string()).collect(),
+            Study::Braking => BRAKING_HISTORY.iter().chain(&BRAKING_FIGURES).map(|c| c.to_string()).collect(),
         }
     }
 }
@@ -256,6 +308,9 @@ pub struct Spec {
     pub statistics: Vec<Statistic>,
     /// The parameter columns: case keys (first-seen order), grid keys, the seed.
     pub columns: Vec<Column>,
+    /// The SPEC's folder: a relative path in it (`fmu`, the braking study's `tir`) is
+    /// resolved against it.
+    pub base: PathBuf,
 }
 
 /// One run: its number and a value per parameter column (None: not set in
@@ -338,7 +393,10 @@ impl Spec {
         }
         let target = match (get("fmu"), get("study")) {
             (Some(_), Some(_)) => return Err("$: give either \"fmu\" or \"study\", not both".into()),
-            (None, None) => return Err("$: give \"fmu\" (an .fmu file) or \"study\" (pavement-load, obstacle)".into()),
+            (None, None) => {
+                let names: Vec<&str> = Study::ALL.iter().map(|s| s.name()).collect();
+                return Err(format!("$: give \"fmu\" (an .fmu file) or \"study\" ({})", names.join(", ")));
+            }
             (Some(Json::Str(f)), None) => {
                 if f.is_empty() {
                     return Err("$.fmu: an empty path".into());
@@ -514,8 +572,22 @@ impl Spec {
                 out
             }
         };
-        let spec =
-            Spec { target, start, stop, step, from, parameters, cases, grid, seeds, outputs, statistics, columns };
+        let base = base.to_path_buf();
+        let spec = Spec {
+            target,
+            start,
+            stop,
+            step,
+            from,
+            parameters,
+            cases,
+            grid,
+            seeds,
+            outputs,
+            statistics,
+            columns,
+            base,
+        };
         let n = spec.run_count();
         if n > MAX_RUNS {
             return Err(format!("$: the SPEC expands to {n} runs, more than {MAX_RUNS}"));
@@ -689,5 +761,10 @@ mod tests {
         let p = |s: Study| s.parameters().iter().map(|n| s.parameter_unit(n)).collect::<Vec<_>>();
         assert_eq!(p(Study::PavementLoad), ["", "km/h", "", "", "m", "m", "", "s"]);
         assert_eq!(p(Study::Obstacle), ["", "m", "m", "km/h", "", "kg", "N·m"]);
+        assert_eq!(p(Study::Braking), ["km/h", "", "1", "m", "", "", "1", "", "N·m", "s", "", ""]);
+        let b: Vec<&str> = Study::Braking.outputs().iter().map(|o| Study::Braking.output_unit(o)).collect();
+        assert_eq!(b[..11], ["m", "m/s", "rad/s", "1", "N", "N", "m", "1", "m", "N·m", "1"]);
+        assert_eq!(b[11..14], ["m", "s", "m/s²"]);
+        assert_eq!(b[14..], ["1", "1", "1", "1", "m", "m", "m", "N", "N", "N", "N", "1", "N·m", "1"]);
     }
 }
