@@ -185,14 +185,10 @@ fn write_run(r: &Run, dir: &Path) -> Result<Vec<PathBuf>> {
     let f = std::fs::File::create(&csv).with_context(|| format!("cannot write {}", csv.display()))?;
     let mut w = std::io::BufWriter::new(f);
     let err = || format!("cannot write {}", csv.display());
-    writeln!(w, "t_s,x_m,v_ms,omega_rads,kappa,Fx_N,Fz_N,Re_m,grip,road_y_m,brake_Nm,mu_law").with_context(err)?;
+    writeln!(w, "{}", braking::COLUMNS.join(",")).with_context(err)?;
     for s in &r.samples {
-        writeln!(
-            w,
-            "{},{},{},{},{},{},{},{},{},{},{},{}",
-            s.t, s.x, s.v, s.omega, s.kappa, s.fx, s.fz, s.re, s.grip, s.road_y, s.brake, s.mu_law
-        )
-        .with_context(err)?;
+        let v = s.values().map(|x| x.to_string());
+        writeln!(w, "{}", v.join(",")).with_context(err)?;
     }
     w.flush().with_context(err)?;
     let col = |f: fn(&braking::Sample) -> f64| -> Vec<f64> { r.samples.iter().map(f).collect() };

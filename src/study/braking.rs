@@ -148,6 +148,19 @@ pub struct Sample {
     pub locked: bool,
 }
 
+/// The columns of a run's time history (`wheelroad braking --out`, the sweep's histories):
+/// [`Sample::values`] in this order.
+pub const COLUMNS: [&str; 12] =
+    ["t_s", "x_m", "v_ms", "omega_rads", "kappa", "Fx_N", "Fz_N", "Re_m", "grip", "road_y_m", "brake_Nm", "mu_law"];
+
+impl Sample {
+    /// The sample as the row of [`COLUMNS`].
+    pub fn values(&self) -> [f64; 12] {
+        let s = self;
+        [s.t, s.x, s.v, s.omega, s.kappa, s.fx, s.fz, s.re, s.grip, s.road_y, s.brake, s.mu_law]
+    }
+}
+
 /// The figures of a run (the JSON keys of `wheelroad braking`).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Summary {

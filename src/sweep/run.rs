@@ -324,9 +324,9 @@ fn run_obstacle(spec: &Spec, case: &Case) -> Result<Signals, String> {
 /// parameters): the columns of `wheelroad braking --out` as histories over the time from brake
 /// onset, the figures of `wheelroad braking --json` as one value each.
 fn run_braking(spec: &Spec, case: &Case) -> Result<Signals, String> {
-    use super::spec::{BRAKING_FIGURES, BRAKING_HISTORY};
+    use super::spec::BRAKING_FIGURES;
     use crate::road::iso8608::RoadClass;
-    use crate::study::braking::{law_of_name, run, Config, RoadKind, Sample};
+    use crate::study::braking::{law_of_name, run, Config, RoadKind, COLUMNS};
     let mut c = Config::default();
     let (mut surface, mut unevenness, mut path_const, mut class) = (None, None, None, None);
     for (n, p) in spec.assignments(case) {
@@ -384,60 +384,23 @@ fn run_braking(spec: &Spec, case: &Case) -> Result<Signals, String> {
         s => return Err(format!("parameter surface: {s:?} is not flat, uneven or iso")),
     };
     let r = run(&c)?;
-    let col = |f: fn(&Sample) -> f64| -> Vec<f64> { r.samples.iter().map(f).collect() };
-    let history = |name: &str| -> Option<Vec<f64>> {
-        Some(match name {
-            "x_m" => col(|s| s.x),
-            "v_ms" => col(|s| s.v),
-            "omega_rads" => col(|s| s.omega),
-            "kappa" => col(|s| s.kappa),
-            "Fx_N" => col(|s| s.fx),
-            "Fz_N" => col(|s| s.fz),
-            "Re_m" => col(|s| s.re),
-            "grip" => col(|s| s.grip),
-            "road_y_m" => col(|s| s.road_y),
-            "brake_Nm" => col(|s| s.brake),
-            "mu_law" => col(|s| s.mu_law),
-            _ => return None,
-        })
+    // A history: a column of `wheelroad braking --out`; a figure: a key of its `--json`.
+    let figures = serde_json::to_value(r.summary).map_err(|e| e.to_string())?;
+    let figure = |name: &str| {
+        let v = figures.get(name).filter(|_| BRAKING_FIGURES.contains(&name))?;
+        v.as_f64().or_else(|| v.as_bool().map(|b| f64::from(u8::from(b))))
     };
-    let m = &r.summary;
-    let figure = |name: &str| -> Option<f64> {
-        Some(match name {
-            "stopping_distance_m" => m.stopping_distance_m,
-            "stopping_time_s" => m.stopping_time_s,
-            "mean_decel_ms2" => m.mean_decel_ms2,
-            "grip_mean" => m.grip_mean,
-            "grip_max" => m.grip_max,
-            "kappa_min" => m.kappa_min,
-            "wheel_locked" => f64::from(u8::from(m.wheel_locked)),
-            "re_min_m" => m.re_min_m,
-            "re_max_m" => m.re_max_m,
-            "re_std_m" => m.re_std_m,
-            "fz_static_N" => m.fz_static_n,
-            "fz_min_N" => m.fz_min_n,
-            "fz_max_N" => m.fz_max_n,
-            "fz_std_N" => m.fz_std_n,
-            "lift_off_share" => m.lift_off_share,
-            "brake_torque_Nm" => m.brake_torque_nm,
-            "stopped" => f64::from(u8::from(m.stopped)),
-            _ => return None,
-        })
-    };
-    debug_assert!(BRAKING_HISTORY.iter().all(|n| history(n).is_some()));
-    debug_assert!(BRAKING_FIGURES.iter().all(|n| figure(n).is_some()));
+    let col = |j: usize| -> Vec<f64> { r.samples.iter().map(|s| s.values()[j]).collect() };
     let outputs = spec
         .outputs
         .iter()
-        .map(|o| {
-            history(o)
-                .map(Series::History)
-                .or_else(|| figure(o).map(Series::Figure))
-                .ok_or_else(|| format!("no output {o}"))
+        .map(|o| match COLUMNS[1..].iter().position(|c| c == o) {
+            Some(j) => Ok(Series::History(col(j + 1))),
+            None => figure(o).map(Series::Figure).ok_or_else(|| format!("no output {o}")),
         })
         .collect::<Result<Vec<_>, String>>()?;
     let kinds = vec![ColumnKind::Real; outputs.len()];
-    Ok(Signals { time: col(|s| s.t), outputs, kinds })
+    Ok(Signals { time: col(0), outputs, kinds })
 }
 
 /// One run of a study SPEC (one arm per [`Study`]).
@@ -564,4 +527,32 @@ pub fn run(
             .collect()
     });
     Ok(Table { params: spec.columns.iter().map(|c| c.name.clone()).collect(), stats: spec.stat_columns(), rows })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The braking study's figures are the keys of its summary (as `wheelroad braking --json`
+    /// writes them), each a number or a Boolean.
+    #[test]
+    fn braking_figures_are_the_summary_keys() {
+        let v = serde_json::to_value(crate::study::braking::Summary::default()).unwrap();
+        let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+        let mut want = super::super::spec::BRAKING_FIGURES.to_vec();
+        let mut got = keys.clone();
+        want.sort_unstable();
+        got.sort_unstable();
+        assert_eq!(got, want);
+        assert!(v.as_object().unwrap().values().all(|x| x.is_number() || x.is_boolean()));
+    }
+
+    #[test]
+    fn history_file_names_sort_in_run_order() {
+        let d = Path::new("/h");
+        assert_eq!(history_file(d, 0, 1), Path::new("/h/run-0.csv"));
+        assert_eq!(history_file(d, 7, 10), Path::new("/h/run-7.csv"));
+        assert_eq!(history_file(d, 7, 11), Path::new("/h/run-07.csv"));
+        assert_eq!(history_file(d, 42, 1000), Path::new("/h/run-042.csv"));
+    }
 }

@@ -152,13 +152,10 @@ pub enum Study {
     Braking,
 }
 
-/// The braking study's time-history outputs: the columns of `wheelroad braking --out` after
-/// `t_s` (docs/braking.md).
-pub const BRAKING_HISTORY: [&str; 11] =
-    ["x_m", "v_ms", "omega_rads", "kappa", "Fx_N", "Fz_N", "Re_m", "grip", "road_y_m", "brake_Nm", "mu_law"];
-
-/// The braking study's figures of a run (one value a run: the JSON keys of `wheelroad braking
-/// --json`; `wheel_locked` and `stopped` as 0/1).
+/// The braking study's figures of a run (one value a run: the keys of
+/// `study::braking::Summary` as `wheelroad braking --json` writes them, a test checks it;
+/// `wheel_locked` and `stopped` as 0/1). Its time-history outputs are
+/// `study::braking::COLUMNS` after `t_s`.
 pub const BRAKING_FIGURES: [&str; 17] = [
     "stopping_distance_m",
     "stopping_time_s",
@@ -260,7 +257,9 @@ impl Study {
         match self {
             Study::PavementLoad => crate::vehicle::tatra815::TYRES.iter().map(|t| format!("{t}.Fz")).collect(),
             Study::Obstacle => crate::study::obstacle::COLUMNS[1..].iter().map(|c| c.to_string()).collect(),
-            Study::Braking => BRAKING_HISTORY.iter().chain(&BRAKING_FIGURES).map(|c| c.to_string()).collect(),
+            Study::Braking => {
+                crate::study::braking::COLUMNS[1..].iter().chain(&BRAKING_FIGURES).map(|c| c.to_string()).collect()
+            }
         }
     }
 }
