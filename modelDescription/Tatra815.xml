@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{63a9e8c5-1f00-211b-8f41-3f154a565766}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.2" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{23b297bf-e4f4-2e76-4f79-5c6d000c8d12}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.3" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tatra815" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -113,6 +113,7 @@
     <SimpleType name="Integrator" description="Fixed-step integration method">
       <Enumeration>
         <Item name="rk4" value="1" description="Classical fourth-order Runge-Kutta with fixed internal step solver.step"/>
+        <Item name="newmark" value="2" description="Newmark average acceleration (gamma = 1/2, beta = 1/4) with fixed internal step solver.step: implicit, unconditionally stable, second order; tyre lift-off by an active-set iteration"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>

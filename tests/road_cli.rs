@@ -203,6 +203,10 @@ fn bad_inputs_fail_with_clear_messages() {
         (vec!["pavement-load".into(), "--classes".into(), "A-Z".into()], "not an ISO 8608 road class"),
         (vec!["pavement-load".into(), "--speed".into(), "-3".into()], "--speed -3 km/h is out of range"),
         (
+            vec!["pavement-load".into(), "--integrator".into(), "euler".into()],
+            "--integrator euler: give rk4 or newmark",
+        ),
+        (
             vec![
                 "road".into(),
                 "generate".into(),
@@ -418,4 +422,41 @@ fn generate_stochastic_uneven() {
         let (ok, _, err) = wheelroad(&args);
         assert!(!ok && err.contains(what), "{err}");
     }
+}
+
+/// `--integrator newmark`: Newmark's method gives the class table of RK4 within 0.5 % in DLC
+/// and 3 % in the largest load on a short profile (N = 2048; a single extreme, where the two
+/// methods see the raw profile's kinks at different points: 1.9 % for class E's leading rear
+/// tyres), and it is a different
+/// computation (not the same numbers); `--solver-step` reaches the model.
+#[test]
+fn pavement_load_with_newmark_agrees_with_rk4() {
+    let run = |method: &str, step: &str| {
+        ok_json(&[
+            "pavement-load",
+            "--classes",
+            "C,E",
+            "--samples",
+            "2048",
+            "--integrator",
+            method,
+            "--solver-step",
+            step,
+            "--json",
+        ])
+    };
+    let (rk4, nm) = (run("rk4", "5e-4"), run("newmark", "5e-4"));
+    let mut differs = false;
+    for (cr, cn) in rk4["classes"].as_array().unwrap().iter().zip(nm["classes"].as_array().unwrap()) {
+        for (tr, tn) in tyres(cr).iter().zip(tyres(cn)) {
+            for (k, tol) in [("dlc", 5e-3), ("max_kN", 3e-2)] {
+                let (a, b) = (tr[k].as_f64().unwrap(), tn[k].as_f64().unwrap());
+                assert!((a - b).abs() <= tol * a, "class {} {} {k}: RK4 {a}, Newmark {b}", cr["class"], tr["name"]);
+                differs |= a != b;
+            }
+        }
+    }
+    assert!(differs, "Newmark must not be RK4 under another name");
+    let fine = run("newmark", "2.5e-4");
+    assert_ne!(fine["classes"][0]["tyres"][3]["dlc"], nm["classes"][0]["tyres"][3]["dlc"], "--solver-step is used");
 }

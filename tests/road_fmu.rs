@@ -329,6 +329,13 @@ fn fmpy_simulates_internal_roads() {
         ],
         triangle_as_surface(),
         vec![("road.source".into(), Value::Integer(4)), ("road.file".into(), s("bump.csv"))],
+        // Newmark's method (solver.integrator = newmark) on the class C road
+        vec![
+            ("road.source".into(), Value::Integer(2)),
+            ("road.iso.class".into(), Value::Integer(3)),
+            ("road.iso.length".into(), Value::Real(51.2)),
+            ("solver.integrator".into(), Value::Integer(2)),
+        ],
     ];
     for start_values in cases {
         let opts = SimOptions {

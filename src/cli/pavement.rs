@@ -35,6 +35,12 @@ pub struct PavementArgs {
     /// Samples per track N (the profile length is N·dx)
     #[arg(long, default_value_t = 10_240)]
     pub samples: usize,
+    /// The model's integration method: rk4, or newmark (average acceleration: implicit, unconditionally stable, second order)
+    #[arg(long, default_value = "rk4")]
+    pub integrator: String,
+    /// The model's internal step [s]
+    #[arg(long, default_value_t = 5e-4, allow_negative_numbers = true)]
+    pub solver_step: f64,
     /// Print JSON instead of tables
     #[arg(long)]
     pub json: bool,
@@ -67,8 +73,12 @@ pub fn run(a: &PavementArgs) -> Result<()> {
         contact_length: a.contact_length,
         dx: a.dx,
         samples: a.samples,
-        ..Default::default()
+        integrator: a.integrator.clone(),
+        solver_step: a.solver_step,
     };
+    if !["rk4", "newmark"].contains(&a.integrator.as_str()) {
+        bail!("--integrator {}: give rk4 or newmark", a.integrator);
+    }
     if let Some(p) = &a.plot {
         if a.seeds < 2 && a.profiles.is_none() {
             bail!("--plot draws the study over several roads: give --seeds N (N ≥ 2) or --profiles DIR (--out plots one run's forces)");
@@ -148,9 +158,11 @@ fn print_tables(cfg: &Config, results: &[ClassResult]) {
         }
     );
     println!(
-        "communication step Δx/v = {} ms (the road inside the model, at every RK4 stage), RK4 internal step {} ms; \
+        "communication step Δx/v = {} ms (the road inside the model, at every {}), {} internal step {} ms; \
          settled on the road at t = 0, one profile length of lead-in discarded, statistics over the next",
         cfg.step() * 1e3,
+        if cfg.integrator == "newmark" { "Newmark step's end" } else { "RK4 stage" },
+        if cfg.integrator == "newmark" { "Newmark" } else { "RK4" },
         cfg.solver_step * 1e3
     );
     for r in results {

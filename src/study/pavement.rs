@@ -67,8 +67,11 @@ pub struct Config {
     pub samples: usize,
     /// Sample spacing Δx [m].
     pub dx: f64,
-    /// The model's internal RK4 step [s].
+    /// The model's internal step [s].
     pub solver_step: f64,
+    /// The model's integration method, an item of `solver.integrator`: `rk4` (default) or
+    /// `newmark` (average acceleration, docs/tatra815.md "Newmark integration").
+    pub integrator: String,
     /// Tyre contact-length filter [m] (`road.iso.contactLength`; 0 = point contact).
     pub contact_length: f64,
     /// Keep the time histories of the evaluated profile length.
@@ -85,6 +88,7 @@ impl Default for Config {
             samples: 10_240,
             dx: 0.01,
             solver_step: 5e-4,
+            integrator: "rk4".into(),
             contact_length: 0.0,
             record: false,
         }
@@ -284,6 +288,7 @@ pub fn model(cfg: &Config, class: RoadClass) -> Result<Tatra815, String> {
     let mut m = Tatra815::default();
     set_enum(&mut m, "tyre.contactLaw", if cfg.bilateral { 2 } else { 1 })?;
     set_real(&mut m, "solver.step", cfg.solver_step)?;
+    Tatra815::table().set_choice(&mut m, "solver.integrator", &cfg.integrator)?;
     // The road inside the model (road.source = iso8608), as the FMU builds it.
     set_enum(&mut m, "road.source", source::ROAD_SOURCE.value_of("iso8608").unwrap_or(2))?;
     set_enum(&mut m, "road.iso.class", class as i32 + 1)?;

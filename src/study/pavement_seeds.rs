@@ -174,6 +174,7 @@ pub fn run_section(cfg: &Config, path: &std::path::Path) -> Result<(Vec<TyreStat
         let law = if cfg.bilateral { "bilateral" } else { "unilateral" };
         table.set_choice(&mut m, "tyre.contactLaw", law)?;
         table.set_real(&mut m, "solver.step", cfg.solver_step)?;
+        table.set_choice(&mut m, "solver.integrator", &cfg.integrator)?;
         table.set_choice(&mut m, "road.source", "file")?;
         match table.by_name("road.file").map(|(_, v)| (&v.kind, v.arg)) {
             Some((Kind::Str { set: Some(set), .. }, arg)) => set(&mut m, arg, &file.display().to_string()),

@@ -262,6 +262,7 @@ fn run_pavement(spec: &Spec, case: &Case) -> Result<Signals, String> {
                     usize::try_from(integer(n, p)?).map_err(|_| format!("parameter samples: {p} must be >= 0"))?
             }
             "solverStep" => cfg.solver_step = number(n, p, "s")?,
+            "integrator" => cfg.integrator = text(n, p)?.to_owned(),
             _ => return Err(format!("the study pavement-load has no parameter {n:?}")),
         }
     }

@@ -195,7 +195,7 @@ impl Study {
     pub fn parameters(self) -> &'static [&'static str] {
         match self {
             Study::PavementLoad => {
-                &["class", "speed", "seed", "bilateral", "contactLength", "dx", "samples", "solverStep"]
+                &["class", "speed", "seed", "bilateral", "contactLength", "dx", "samples", "solverStep", "integrator"]
             }
             Study::Obstacle => &["obstacle", "height", "length", "speed", "gear", "mass", "torque"],
             Study::Braking => &[
@@ -758,7 +758,7 @@ mod tests {
         assert_eq!(units, ["m", "km/h", "m", "m", "m", "m", "N", "N", "N", "N", "N·m", "N·m", "N·m", "rad", "1"]);
         assert!(Study::PavementLoad.outputs().iter().all(|o| Study::PavementLoad.output_unit(o) == "N"));
         let p = |s: Study| s.parameters().iter().map(|n| s.parameter_unit(n)).collect::<Vec<_>>();
-        assert_eq!(p(Study::PavementLoad), ["", "km/h", "", "", "m", "m", "", "s"]);
+        assert_eq!(p(Study::PavementLoad), ["", "km/h", "", "", "m", "m", "", "s", ""]);
         assert_eq!(p(Study::Obstacle), ["", "m", "m", "km/h", "", "kg", "N·m"]);
         assert_eq!(p(Study::Braking), ["km/h", "", "1", "m", "", "", "1", "", "N·m", "s", "", ""]);
         let b: Vec<&str> = Study::Braking.outputs().iter().map(|o| Study::Braking.output_unit(o)).collect();

@@ -110,7 +110,11 @@ use crate::model::{
 use crate::road::source::{add_parameters, blend_weight, HasRoad, RoadChange, RoadConfig, CHANGE_BLEND, CHANGE_MARGIN};
 use crate::road::{envelope, Envelope, Profile, Track};
 use crate::solver::{rk4_step, DEFAULT_MAX_SUB_STEPS, MIN_SOLVER_STEP};
-use crate::vehicle::tatra815::{G, INTEGRATOR};
+use crate::vehicle::tatra815::{G, RK4_ITEM};
+
+/// Integration method (parameter `solver.integrator`): RK4 only.
+static INTEGRATOR: EnumType =
+    EnumType { name: "Integrator", description: "Fixed-step integration method", items: &[RK4_ITEM] };
 use mf_contact::{law_of, mf_defaults, MfForce, MfTyre, MF_PARAMS, NMF};
 
 /// Gear (parameter `drive.gear`): Mišún's 3rd and 5th gear, or any ratio.

@@ -116,12 +116,24 @@ pub static CONTACT_LAW: EnumType = EnumType {
 /// the shared enumeration of [`crate::road::source`]).
 pub use crate::road::source::ROAD_SOURCE;
 
-/// Integration method (parameter `solver.integrator`).
+/// The `rk4` item of a `solver.integrator` enumeration (Tatra815's and Mis2's).
+pub const RK4_ITEM: (&str, &str) = ("rk4", "Classical fourth-order Runge-Kutta with fixed internal step solver.step");
+
+/// Integration method (parameter `solver.integrator`): RK4 or Newmark's method.
 pub static INTEGRATOR: EnumType = EnumType {
     name: "Integrator",
     description: "Fixed-step integration method",
-    items: &[("rk4", "Classical fourth-order Runge-Kutta with fixed internal step solver.step")],
+    items: &[
+        RK4_ITEM,
+        (
+            "newmark",
+            "Newmark average acceleration (gamma = 1/2, beta = 1/4) with fixed internal step solver.step: implicit, unconditionally stable, second order; tyre lift-off by an active-set iteration",
+        ),
+    ],
 };
+
+/// `solver.integrator` item of Newmark's method ([`newmark`]).
+const NEWMARK: i32 = 2;
 
 /// Tyre names, index 0..5 = spring rows 5..10 of docs/tatra815.md, "Springs".
 pub const TYRES: [&str; 6] = ["frontRight", "frontLeft", "rearRight1", "rearRight2", "rearLeft1", "rearLeft2"];
@@ -630,6 +642,8 @@ pub struct Tatra815 {
     retune: u8,
     // --- derived
     d: Derived,
+    /// Newmark's matrices per tyre contact set (`solver.integrator = newmark`).
+    newmark: newmark::Newmark,
     // --- outputs at the current state (and the forces in `io`)
     lift: [bool; 6],
     /// The time [s] since the road inputs were set at which the outputs were evaluated (the
@@ -841,6 +855,32 @@ impl Tatra815 {
         let (mut dy, mut s, mut lift) = ([0.0; NS], [0.0; 10], [false; 6]);
         rhs(&self.d, &u, &ud, self.contact_law == 2, &self.y, &mut dy, &mut s, &mut lift);
         std::array::from_fn(|i| dy[9 + i])
+    }
+
+    /// `n` steps of Newmark's method ([`newmark`]) of length `dt` from `t`: r̈ at t from the
+    /// right-hand side with the road at t (the inputs as set for this step, or the internal
+    /// road at the tyres' positions), then at the end of each step the road there (the inputs'
+    /// ramp [`road_ramp`] at that time; the internal road at X + v·dt).
+    #[inline(never)]
+    fn newmark_steps(&mut self, t: f64, n: u64, dt: f64) -> Result<(), String> {
+        let (bilateral, v) = (self.contact_law == 2, self.speed);
+        let road_at = |m: &Self, x_front: f64, since: f64| match &m.built {
+            Some((_, road)) => tyre_road(road, &m.d.offset, x_front, v),
+            None => (road_ramp(m.road_inputs(), m.rate_inputs(), since), *m.rate_inputs()),
+        };
+        let (u, ud) = road_at(self, self.x_front, 0.0);
+        let (mut dy, mut s, mut lift) = ([0.0; NS], [0.0; 10], [false; 6]);
+        rhs(&self.d, &u, &ud, bilateral, &self.y, &mut dy, &mut s, &mut lift);
+        let mut acc: [f64; 9] = std::array::from_fn(|i| dy[9 + i]);
+        for i in 0..n {
+            let x1 = self.x_front + v * dt;
+            let (u, ud) = road_at(self, x1, (i + 1) as f64 * dt);
+            self.newmark
+                .step(&self.d, dt, &mut self.y, &mut acc, (&u, &ud), bilateral)
+                .map_err(|e| format!("{e} (the step from t = {} s)", t + i as f64 * dt))?;
+            self.x_front = x1;
+        }
+        Ok(())
     }
 
     /// [`Tatra815::compute_outputs_at`] right after the inputs were set.
@@ -1144,7 +1184,7 @@ impl Model for Tatra815 {
     const IDENTIFIER: &'static str = "Tatra815";
     const DESCRIPTION: &'static str =
         "Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre";
-    const VERSION: &'static str = "1.2";
+    const VERSION: &'static str = "1.3";
 
     fn new(ctx: &Context) -> Self {
         let p = Params::default();
@@ -1171,6 +1211,7 @@ impl Model for Tatra815 {
             lift: [false; 6],
             out_since: 0.0,
             d,
+            newmark: newmark::Newmark::default(),
         };
         m.compute_outputs();
         m
@@ -1473,7 +1514,9 @@ impl Model for Tatra815 {
         let d = &self.d;
         let v = self.speed;
         let dx = v * dt;
-        if let Some((_, built)) = &self.built {
+        if self.integrator == NEWMARK {
+            self.newmark_steps(t, n_do, dt)?;
+        } else if let Some((_, built)) = &self.built {
             // The road inside the model: every RK4 stage sees the road under
             // each tyre at the tyre's position at the stage time.
             for i in 0..n_do {
@@ -1550,5 +1593,6 @@ impl Model for Tatra815 {
     }
 }
 
+mod newmark;
 #[cfg(test)]
 mod tests;

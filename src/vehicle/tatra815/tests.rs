@@ -813,3 +813,133 @@ fn pending_retunes_survive_an_fmu_state() {
     }
     assert_ne!(fa, fp, "the pending changes must show after the next step");
 }
+
+/// A model with `solver.integrator = newmark` and the internal step `step`.
+fn newmark(step: f64) -> Tatra815 {
+    Tatra815 { step, integrator: NEWMARK, ..Default::default() }
+}
+
+/// ½ṙᵀMṙ + ½rᵀKr of the state.
+fn energy(m: &Tatra815) -> f64 {
+    let r = SVector::<f64, 9>::from_fn(|i, _| m.y[i]);
+    let v = SVector::<f64, 9>::from_fn(|i, _| m.y[9 + i]);
+    0.5 * (v.transpose() * m.p.mass_matrix() * v)[0] + 0.5 * (r.transpose() * m.p.stiffness() * r)[0]
+}
+
+/// Newmark's average acceleration conserves the energy of the linear undamped system at any
+/// step (the trapezoidal rule), where RK4 at the same step loses it: bilateral tyres, every
+/// damper 0, the body and a wheel displaced, 20 s at a 10 ms step (≈ 0.5 of the fastest period).
+#[test]
+fn newmark_conserves_the_energy_of_the_undamped_linear_system() {
+    let mut drift = Vec::new();
+    for integrator in [NEWMARK, 1] {
+        let mut m = Tatra815 { step: 1e-2, integrator, contact_law: 2, ..Default::default() };
+        m.p.c = [0.0; 10];
+        init(&mut m);
+        m.y[0] = 0.05;
+        m.y[3] = -0.02;
+        m.y[10] = 0.3;
+        let e0 = energy(&m);
+        for i in 0..2000 {
+            m.do_step(i as f64 * 1e-2, 1e-2).unwrap();
+        }
+        drift.push((energy(&m) - e0).abs() / e0);
+    }
+    println!("relative energy drift over 20 s at 10 ms: Newmark {:e}, RK4 {:e}", drift[0], drift[1]);
+    assert!(drift[0] < 1e-11, "Newmark: {}", drift[0]);
+    assert!(drift[1] > 1e-4, "RK4 at this step is dissipative: {}", drift[1]);
+}
+
+/// The peak front tyre force over the bump with Newmark: second order (halving the step
+/// quarters the error against RK4 at 0.1 ms, within 3.4–4.6), and within 0.1 % of RK4 at the
+/// default 0.5 ms. Lift-off happens here (a 5 cm bump at 36 km/h): the active-set iteration
+/// settles every step.
+#[test]
+fn newmark_converges_at_second_order_to_the_rk4_solution() {
+    let peak = |mut m: Tatra815| -> f64 {
+        init(&mut m);
+        let bump = |x: f64| {
+            let u = x - 10.0;
+            if (0.0..0.5).contains(&u) {
+                0.025 * (1.0 - (2.0 * std::f64::consts::PI * u / 0.5).cos())
+            } else {
+                0.0
+            }
+        };
+        let out = run(&mut m, 0.0, 2.0, 1e-3, |_, x| std::array::from_fn(|j| bump(x[j])));
+        assert!(out.iter().any(|(_, l)| l[0]), "the front tyre lifts off");
+        // the front right tyre's largest load: a smooth function of the step
+        out.iter().map(|(f, _)| f[0]).fold(0.0, f64::max)
+    };
+    let rk4 = peak(Tatra815 { step: 1e-4, ..Default::default() });
+    let errs: Vec<f64> = [1e-3, 5e-4, 2.5e-4].iter().map(|&h| (peak(newmark(h)) - rk4).abs()).collect();
+    println!("Newmark peak errors against RK4 at 0.1 ms ({rk4} N): {errs:?} N");
+    for w in errs.windows(2) {
+        let ratio = w[0] / w[1];
+        assert!((3.4..4.6).contains(&ratio), "error ratio {ratio} on halving the step: {errs:?}");
+    }
+    assert!(errs[1] / rk4 < 1e-3, "at 0.5 ms: {} of {rk4} N", errs[1]);
+}
+
+/// Unconditionally stable: at an 80 ms internal step (h·ω ≈ 4.2–5.4 for the wheel-hop modes,
+/// ω ≈ 53–68 rad/s, beyond RK4's stability limit h·ω < 2.8) RK4 blows up on a class C road and
+/// Newmark stays near the static loads.
+#[test]
+fn newmark_is_stable_where_rk4_is_not() {
+    let table = Tatra815::table();
+    let run_with = |integrator: i32| -> Result<f64, String> {
+        let mut m = Tatra815 { step: 0.08, integrator, ..Default::default() };
+        table.set_choice(&mut m, "road.source", "iso8608").unwrap();
+        init(&mut m);
+        let mut peak: f64 = 0.0;
+        for i in 0..250 {
+            m.do_step(i as f64 * 0.08, 0.08)?;
+            peak = peak.max(m.tyre_forces().iter().copied().fold(0.0, f64::max));
+        }
+        Ok(peak)
+    };
+    let nm = run_with(NEWMARK).unwrap();
+    let fz0 = Tatra815::default().static_loads().iter().copied().fold(0.0, f64::max);
+    println!("class C, 20 s at 80 ms steps: Newmark peak load {nm} N (static {fz0} N); RK4 {:?}", run_with(1));
+    assert!(nm.is_finite() && nm < 2.0 * fz0, "Newmark: {nm} N");
+    match run_with(1) {
+        Err(e) => assert!(e.contains("non-finite"), "{e}"),
+        Ok(p) => assert!(p > 1e3 * fz0, "RK4 must blow up: {p} N"),
+    }
+}
+
+/// The two methods on the pavement-load run (class C at 10 m/s, 0.5 ms internal step): the
+/// tyre loads agree to 0.5 % of the static load at every sample (measured 0.24 %), and Newmark
+/// keeps its FMU state like RK4 (a saved state continues bit for bit).
+#[test]
+fn newmark_agrees_with_rk4_on_a_random_road_and_keeps_its_state() {
+    let table = Tatra815::table();
+    let mut runs = Vec::new();
+    for integrator in [1, NEWMARK] {
+        let mut m = Tatra815 { integrator, ..Default::default() };
+        table.set_choice(&mut m, "road.source", "iso8608").unwrap();
+        init(&mut m);
+        let mut out = Vec::new();
+        for i in 0..3000 {
+            m.do_step(i as f64 * 1e-3, 1e-3).unwrap();
+            out.push(m.tyre_forces());
+        }
+        runs.push(out);
+        if integrator == NEWMARK {
+            let mut w = StateWriter::default();
+            m.save_state(&mut w);
+            let mut copy = Tatra815::default(); // RK4 until the state says otherwise
+            m.do_step(3.0, 1e-3).unwrap();
+            copy.load_state(&mut StateReader::new(&w.buf)).unwrap();
+            copy.do_step(3.0, 1e-3).unwrap();
+            assert_eq!(m.tyre_forces().map(f64::to_bits), copy.tyre_forces().map(f64::to_bits));
+        }
+    }
+    let fz0 = Tatra815::default().static_loads();
+    let worst = (0..3000)
+        .flat_map(|i| (0..6).map(move |j| (i, j)))
+        .map(|(i, j)| (runs[0][i][j] - runs[1][i][j]).abs() / fz0[j])
+        .fold(0.0, f64::max);
+    println!("class C, 3 s: largest |Newmark − RK4| = {worst:e} of the static load");
+    assert!(worst < 5e-3, "{worst}");
+}
