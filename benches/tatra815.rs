@@ -3,7 +3,8 @@
 //! ABI of the packaged .fmu via the master's loader (one fmi2SetReal of the 6
 //! road heights, one fmi2DoStep, one fmi2GetReal of the 6 tyre forces per
 //! step). Criterion reports the time per 10 s run; simulated seconds per
-//! wall second = 10 s / that time.
+//! wall second = 10 s / that time. `tatra815_integrators_10s`: the loop of (a)
+//! with RK4 and with Newmark's method.
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -94,5 +95,31 @@ fn pure_rust(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, pure_rust);
+/// The two integration methods (`solver.integrator`) on the model loop of (a): 10 s at 1 ms
+/// communication steps and 0.5 ms internal steps, the road inputs changing every step.
+fn integrators(c: &mut Criterion) {
+    let mut g = c.benchmark_group("tatra815_integrators_10s");
+    g.measurement_time(Duration::from_secs(10)).sample_size(20);
+    let roads = common::road_table(STEPS);
+    let table = Tatra815::table();
+    for (name, item) in [("a_rk4", "rk4"), ("b_newmark", "newmark")] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut m = Tatra815::new(&Context::default());
+                table.set_choice(&mut m, "solver.integrator", item).unwrap();
+                m.initialize(0.0).unwrap();
+                let mut acc = 0.0;
+                for (k, z) in roads.iter().enumerate().take(STEPS) {
+                    m.set_road(*z);
+                    m.do_step(k as f64 * H, H).unwrap();
+                    acc += m.tyre_forces()[0];
+                }
+                black_box(acc)
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, pure_rust, integrators);
 criterion_main!(benches);

@@ -65,7 +65,8 @@
 //!
 //! Integration: fixed-step classical RK4 ([`crate::solver::rk4_step`],
 //! docs/architecture.md, "Numerics") with internal step `solver.step`, landing exactly on the
-//! communication point.
+//! communication point; or, with `solver.integrator = newmark`, Newmark's average-acceleration
+//! method on the same sub-steps ([`newmark`], docs/tatra815.md "Newmark integration").
 //!
 //! Speed: the right-hand side is written for it (docs/tatra815.md, "How the
 //! right-hand side is computed": A's sparsity, `Derived::new` precomputes
@@ -339,6 +340,9 @@ struct Derived {
     offset: [f64; 6],
     /// g·Σ masses [N].
     weight: f64,
+    /// Newmark's method for these parameters (`solver.integrator = newmark`), with its
+    /// matrices per tyre contact set.
+    newmark: newmark::Newmark,
     /// The static equilibrium r_s under gravity (K r_s = f_g), measured from the unloaded
     /// springs on a level road at height 0: the reference the state r is measured from.
     rs: [f64; 9],
@@ -374,7 +378,8 @@ impl Derived {
         let [a, b, c, _, _] = p.geom;
         let offset = [0.0, 0.0, a + b - c, a + b + c, a + b - c, a + b + c];
         let weight = G * (m[0] + m[3] + m[4] + m[5] + m[7]);
-        Ok(Derived { p: *p, minv, fz0, offset, weight, rs: std::array::from_fn(|i| rs[i]) })
+        let newmark = newmark::Newmark::new(p.mass, p.k, p.c, at, fz0);
+        Ok(Derived { p: *p, minv, fz0, offset, weight, rs: std::array::from_fn(|i| rs[i]), newmark })
     }
 }
 
@@ -642,8 +647,6 @@ pub struct Tatra815 {
     retune: u8,
     // --- derived
     d: Derived,
-    /// Newmark's matrices per tyre contact set (`solver.integrator = newmark`).
-    newmark: newmark::Newmark,
     // --- outputs at the current state (and the forces in `io`)
     lift: [bool; 6],
     /// The time [s] since the road inputs were set at which the outputs were evaluated (the
@@ -875,8 +878,9 @@ impl Tatra815 {
         for i in 0..n {
             let x1 = self.x_front + v * dt;
             let (u, ud) = road_at(self, x1, (i + 1) as f64 * dt);
-            self.newmark
-                .step(&self.d, dt, &mut self.y, &mut acc, (&u, &ud), bilateral)
+            self.d
+                .newmark
+                .step(dt, &mut self.y, &mut acc, (&u, &ud), bilateral)
                 .map_err(|e| format!("{e} (the step from t = {} s)", t + i as f64 * dt))?;
             self.x_front = x1;
         }
@@ -1211,7 +1215,6 @@ impl Model for Tatra815 {
             lift: [false; 6],
             out_since: 0.0,
             d,
-            newmark: newmark::Newmark::default(),
         };
         m.compute_outputs();
         m
