@@ -22,7 +22,7 @@ pub struct SweepArgs {
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Also write each run's time history (time and the SPEC's outputs at every sample, CSV) into this folder: run-<N>.csv for run N of the table
-    #[arg(long)]
+    #[arg(long, value_name = "DIR")]
     pub histories: Option<PathBuf>,
     /// Plot statistics over a parameter into this .png or .svg: one panel per --plot-y column, one line per combination of the other parameters, the mean over the seeds with its 95 % confidence interval
     #[arg(long)]
