@@ -19,22 +19,25 @@ mod common;
 use common::H;
 const STEPS: usize = 10_000;
 
+/// (a): `m` initialized, then STEPS steps with the road heights of `roads`, the sum of the front
+/// right tyre's loads.
+fn model_loop(mut m: Tatra815, roads: &[[f64; 6]]) -> f64 {
+    m.initialize(0.0).unwrap();
+    let mut acc = 0.0;
+    for (k, z) in roads.iter().enumerate().take(STEPS) {
+        m.set_road(*z);
+        m.do_step(k as f64 * H, H).unwrap();
+        acc += m.tyre_forces()[0];
+    }
+    acc
+}
+
 fn pure_rust(c: &mut Criterion) {
     let mut g = c.benchmark_group("tatra815_10s");
     g.measurement_time(Duration::from_secs(10)).sample_size(20);
     let roads = common::road_table(STEPS);
     g.bench_function("a_rust_model_loop", |b| {
-        b.iter(|| {
-            let mut m = Tatra815::new(&Context::default());
-            m.initialize(0.0).unwrap();
-            let mut acc = 0.0;
-            for (k, z) in roads.iter().enumerate().take(STEPS) {
-                m.set_road(*z);
-                m.do_step(k as f64 * H, H).unwrap();
-                acc += m.tyre_forces()[0];
-            }
-            black_box(acc)
-        })
+        b.iter(|| black_box(model_loop(Tatra815::new(&Context::default()), &roads)))
     });
     // (b) the packaged .fmu, built from this source tree, through the loader.
     let (_dir, path) = common::packaged_fmu("Tatra815");
@@ -107,14 +110,7 @@ fn integrators(c: &mut Criterion) {
             b.iter(|| {
                 let mut m = Tatra815::new(&Context::default());
                 table.set_choice(&mut m, "solver.integrator", item).unwrap();
-                m.initialize(0.0).unwrap();
-                let mut acc = 0.0;
-                for (k, z) in roads.iter().enumerate().take(STEPS) {
-                    m.set_road(*z);
-                    m.do_step(k as f64 * H, H).unwrap();
-                    acc += m.tyre_forces()[0];
-                }
-                black_box(acc)
+                black_box(model_loop(m, &roads))
             })
         });
     }

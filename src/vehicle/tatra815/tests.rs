@@ -311,18 +311,20 @@ fn unilateral_tyre_lifts_off_and_never_pulls() {
     }
 }
 
-/// Peak tyre force over a 0.05 m, 0.5 m long cosine bump at 10 m/s.
+/// A 0.05 m high, 0.5 m long cosine bump from x = 10 m [m].
+fn bump(x: f64) -> f64 {
+    let u = x - 10.0;
+    if (0.0..0.5).contains(&u) {
+        0.025 * (1.0 - (2.0 * std::f64::consts::PI * u / 0.5).cos())
+    } else {
+        0.0
+    }
+}
+
+/// Peak tyre force over the [`bump`] at 10 m/s.
 fn bump_peak(step: f64) -> f64 {
     let mut m = Tatra815 { step, ..Default::default() };
     init(&mut m);
-    let bump = |x: f64| {
-        let u = x - 10.0;
-        if (0.0..0.5).contains(&u) {
-            0.025 * (1.0 - (2.0 * std::f64::consts::PI * u / 0.5).cos())
-        } else {
-            0.0
-        }
-    };
     run(&mut m, 0.0, 2.0, 1e-3, |_, x| std::array::from_fn(|j| bump(x[j])))
         .iter()
         .flat_map(|(f, _)| f.iter().copied())
@@ -858,14 +860,6 @@ fn newmark_conserves_the_energy_of_the_undamped_linear_system() {
 fn newmark_converges_at_second_order_to_the_rk4_solution() {
     let peak = |mut m: Tatra815| -> f64 {
         init(&mut m);
-        let bump = |x: f64| {
-            let u = x - 10.0;
-            if (0.0..0.5).contains(&u) {
-                0.025 * (1.0 - (2.0 * std::f64::consts::PI * u / 0.5).cos())
-            } else {
-                0.0
-            }
-        };
         let out = run(&mut m, 0.0, 2.0, 1e-3, |_, x| std::array::from_fn(|j| bump(x[j])));
         assert!(out.iter().any(|(_, l)| l[0]), "the front tyre lifts off");
         // the front right tyre's largest load: a smooth function of the step
