@@ -937,3 +937,17 @@ fn newmark_agrees_with_rk4_on_a_random_road_and_keeps_its_state() {
     println!("class C, 3 s: largest |Newmark − RK4| = {worst:e} of the static load");
     assert!(worst < 5e-3, "{worst}");
 }
+
+/// A non-finite road height is an error of the step with either method (RK4: the state becomes
+/// non-finite; Newmark would otherwise take the tyre as lifted off and fly on).
+#[test]
+fn a_non_finite_road_is_an_error_with_either_method() {
+    for (integrator, bad) in [(1, f64::NAN), (NEWMARK, f64::NAN), (NEWMARK, f64::INFINITY)] {
+        let mut m = Tatra815 { integrator, ..Default::default() };
+        init(&mut m);
+        m.do_step(0.0, 1e-3).unwrap();
+        m.set_road([0.0, bad, 0.0, 0.0, 0.0, 0.0]);
+        let e = m.do_step(1e-3, 1e-3).unwrap_err();
+        assert!(e.contains("non-finite") || e.contains("not finite"), "{integrator}: {e}");
+    }
+}
