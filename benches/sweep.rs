@@ -41,7 +41,8 @@ fn benches(c: &mut Criterion) {
     for jobs in [1usize, 2] {
         g.bench_function(format!("jobs_{jobs}"), |b| {
             b.iter(|| {
-                let t = sweep::run(black_box(&spec), jobs, None, &|_| {}).unwrap();
+                let t =
+                    sweep::run(black_box(&spec), &sweep::run::Options { jobs, ..Default::default() }, &|_| {}).unwrap();
                 assert_eq!(t.errors(), 0);
                 t
             })

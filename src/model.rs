@@ -1226,15 +1226,20 @@ impl<'a> StateReader<'a> {
 /// Deterministic on every platform and build: the GUID is derived from the
 /// interface, not random per build.
 pub fn guid_of(text: &str) -> String {
+    let x = format!("{:032x}", fnv1a_128(text.as_bytes()));
+    format!("{{{}-{}-{}-{}-{}}}", &x[0..8], &x[8..12], &x[12..16], &x[16..20], &x[20..32])
+}
+
+/// The 128-bit FNV-1a hash of `bytes` (of [`guid_of`], and of the sweep journal's SPEC and FMU).
+pub fn fnv1a_128(bytes: &[u8]) -> u128 {
     const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
     const PRIME: u128 = 0x0000000001000000000000000000013B;
     let mut h = OFFSET;
-    for b in text.bytes() {
+    for &b in bytes {
         h ^= b as u128;
         h = h.wrapping_mul(PRIME);
     }
-    let x = format!("{h:032x}");
-    format!("{{{}-{}-{}-{}-{}}}", &x[0..8], &x[8..12], &x[12..16], &x[16..20], &x[20..32])
+    h
 }
 
 /// The GUID of model `M`.

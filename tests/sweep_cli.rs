@@ -359,3 +359,59 @@ fn histories_are_written_per_run() {
     let (ok, _, e) = wheelroad(&["sweep", &fig_path, "--histories", empty.to_str().unwrap()]);
     assert!(!ok && e.contains("are all figures of a run") && e.contains("no time history"), "{e}");
 }
+
+/// An interrupted sweep loses only the runs in flight: killed (SIGKILL) after its first runs,
+/// it leaves `--out`'s journal and no table; without `--resume` the journal is not overwritten;
+/// with it only the rest is run and the table equals an uninterrupted run's byte for byte, and
+/// the journal is removed; a journal written for another SPEC is refused.
+#[test]
+fn an_interrupted_sweep_resumes_from_its_journal() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = common::fmu_path("Tatra815");
+    let mut spec = grid_spec(&fmu);
+    spec["stop"] = serde_json::json!(100.0);
+    spec["step"] = serde_json::json!(0.001);
+    spec["grid"] = serde_json::json!({"body.mass": [10000.0, 12000.0, 14000.0, -1.0]});
+    spec["seeds"] = serde_json::json!({"name": "road.iso.seed", "first": 1, "count": 10});
+    spec["outputs"] = serde_json::json!(["tyre.frontRight.Fz"]);
+    spec["statistics"] = serde_json::json!(["max", "dlc", "final"]);
+    let spec_path = write_spec(dir.path(), "s.json", &spec);
+    let fresh = dir.path().join("fresh.csv");
+    let (ok, _, e) = wheelroad(&["sweep", &spec_path, "--jobs", "1", "--out", fresh.to_str().unwrap()]);
+    assert!(ok, "{e}");
+    assert!(!dir.path().join("fresh.csv.journal").exists(), "the journal goes when the table is written");
+
+    let out = dir.path().join("r.csv");
+    let journal = dir.path().join("r.csv.journal");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_wheelroad"))
+        .args(["sweep", &spec_path, "--jobs", "1", "--out", out.to_str().unwrap()])
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let lines = |p: &Path| std::fs::read_to_string(p).map_or(0, |t| t.lines().count());
+    let start = std::time::Instant::now();
+    while lines(&journal) < 4 && start.elapsed().as_secs() < 120 {
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    child.kill().unwrap();
+    child.wait().unwrap();
+    let kept = lines(&journal) - 1;
+    assert!((3..40).contains(&kept), "{kept} runs in the journal of the killed sweep");
+    assert!(!out.exists(), "no table from the killed sweep");
+    let saved = std::fs::read(&journal).unwrap();
+
+    let (ok, _, e) = wheelroad(&["sweep", &spec_path, "--out", out.to_str().unwrap()]);
+    assert!(!ok && e.contains("holds the runs of an interrupted sweep") && e.contains("--resume"), "{e}");
+    assert_eq!(std::fs::read(&journal).unwrap(), saved, "the journal is left as it was");
+    let (ok, _, e) = wheelroad(&["sweep", &spec_path, "--jobs", "2", "--out", out.to_str().unwrap(), "--resume"]);
+    assert!(ok, "{e}");
+    assert!(e.contains("40 runs (") && e.contains(" of them from the journal)"), "{e}");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), std::fs::read_to_string(&fresh).unwrap());
+    assert!(!journal.exists());
+
+    std::fs::write(&journal, &saved).unwrap();
+    spec["stop"] = serde_json::json!(99.0);
+    let spec_path = write_spec(dir.path(), "s.json", &spec);
+    let (ok, _, e) = wheelroad(&["sweep", &spec_path, "--out", out.to_str().unwrap(), "--resume"]);
+    assert!(!ok && e.contains("belongs to another SPEC or FMU"), "{e}");
+}

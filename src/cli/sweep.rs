@@ -9,6 +9,8 @@ use crate::cli::progress;
 use crate::cli::simulate::{check_output_file, unit_of, write_atomically};
 use anyhow::{bail, Result};
 use clap::Args;
+use std::collections::HashMap;
+use wheelroad::sweep::journal::{self, Journal};
 use wheelroad::sweep::{self, figure, Spec, Statistic, Table, Target};
 
 #[derive(Args)]
@@ -18,9 +20,12 @@ pub struct SweepArgs {
     /// Worker threads (default: one per core)
     #[arg(long)]
     pub jobs: Option<usize>,
-    /// Write the table (CSV) here instead of standard output
-    #[arg(long)]
+    /// Write the table (CSV) here instead of standard output; while the sweep runs, every finished run is kept in FILE.journal (removed when the table is written), so an interrupted sweep can be resumed
+    #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
+    /// Continue an interrupted sweep: take the runs of --out's journal and run only the rest (the SPEC and the FMU must be those it was written for)
+    #[arg(long, requires = "out")]
+    pub resume: bool,
     /// Also write each run's time history (time and the SPEC's outputs at every sample, CSV) into this folder: run-<N>.csv for run N of the table
     #[arg(long, value_name = "DIR")]
     pub histories: Option<PathBuf>,
@@ -41,6 +46,30 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     if let Some(p) = &a.out {
         check_output_file("--out", p)?;
     }
+    // The journal of --out: the runs of an interrupted sweep (--resume), and this one's.
+    let journal_path = a.out.as_deref().map(journal::path_for);
+    let fingerprint = match &journal_path {
+        Some(_) => {
+            let text = std::fs::read_to_string(&a.spec)?;
+            journal::fingerprint(&text, &spec).map_err(anyhow::Error::msg)?
+        }
+        None => String::new(),
+    };
+    let done = match &journal_path {
+        Some(j) if j.exists() && a.resume => journal::read(j, &fingerprint).map_err(anyhow::Error::msg)?,
+        Some(j) if j.exists() => bail!(
+            "{} holds the runs of an interrupted sweep: give --resume to continue it, or remove it to start afresh",
+            j.display()
+        ),
+        Some(j) if a.resume => {
+            eprintln!(
+                "--resume: there is no journal {}: nothing to resume, the sweep runs from the start",
+                j.display()
+            );
+            HashMap::new()
+        }
+        _ => HashMap::new(),
+    };
     let plot_y = match &a.plot {
         Some(p) => {
             plot::series::check_extension(p)?;
@@ -50,7 +79,8 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         None => Vec::new(),
     };
     if let Some(d) = &a.histories {
-        sweep::run::prepare_histories(&spec, d).map_err(anyhow::Error::msg)?;
+        // A resumed sweep's runs wrote their histories already.
+        sweep::run::prepare_histories(&spec, d, !done.is_empty()).map_err(anyhow::Error::msg)?;
     }
     let jobs = match a.jobs {
         Some(0) => bail!("--jobs 0: give at least 1 worker thread"),
@@ -58,15 +88,40 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let n = spec.run_count();
+    let resumed = done.len();
+    let journal = match &journal_path {
+        Some(j) => Some(Journal::open(j, &fingerprint, j.exists()).map_err(anyhow::Error::msg)?),
+        None => None,
+    };
     let bar = progress::bar(n as u64, "{elapsed_precise} [{bar:40}] {pos}/{len} runs, ETA {eta}", true);
-    let table = sweep::run(&spec, jobs, a.histories.as_deref(), &|done| progress::set(&bar, done as u64))
-        .map_err(|e| anyhow::anyhow!("{}: {e}", a.spec.display()))?;
+    progress::set(&bar, resumed as u64);
+    let options = sweep::run::Options { jobs, histories: a.histories.as_deref(), done, journal: journal.as_ref() };
+    let table = match sweep::run(&spec, &options, &|done| progress::set(&bar, done as u64)) {
+        Ok(t) => t,
+        Err(e) => {
+            // The SPEC did not fit its target before any run: a journal without runs goes.
+            if let (Some(j), 0) = (&journal_path, resumed) {
+                let _ = std::fs::remove_file(j);
+            }
+            bail!("{}: {e}", a.spec.display());
+        }
+    };
     progress::clear(bar);
+    if let Some(e) = journal.as_ref().and_then(Journal::failure) {
+        eprintln!("warning: the journal could not be written ({e}); the table is whole, but an interrupted run could not have been resumed");
+    }
     let csv = table.to_csv_string();
     match &a.out {
         Some(p) => {
             write_atomically(p, |tmp| Ok(std::fs::write(tmp, csv)?))?;
-            eprintln!("{n} runs on {jobs} threads, {} failed: {}", table.errors(), p.display());
+            if let Some(j) = &journal_path {
+                drop(journal);
+                std::fs::remove_file(j)
+                    .map_err(|e| anyhow::anyhow!("cannot remove the journal {}: {e}", j.display()))?;
+            }
+            let from_journal =
+                if resumed > 0 { format!(" ({resumed} of them from the journal)") } else { String::new() };
+            eprintln!("{n} runs{from_journal} on {jobs} threads, {} failed: {}", table.errors(), p.display());
             if let Some(d) = &a.histories {
                 eprintln!("time histories: {}", d.display());
             }

@@ -7,9 +7,11 @@
 //! - [`stats`]: the per-run statistics (min, max, mean, RMS, σ, DLC, final,
 //!   percentiles);
 //! - [`run`]: the runs on a rayon pool, the table and its CSV;
-//! - [`figure`]: a statistic over a parameter, as lines for `wheelroad sweep --plot`.
+//! - [`figure`]: a statistic over a parameter, as lines for `wheelroad sweep --plot`;
+//! - [`journal`]: every finished run appended as it finishes, for `wheelroad sweep --resume`.
 
 pub mod figure;
+pub mod journal;
 pub mod run;
 pub mod spec;
 pub mod stats;

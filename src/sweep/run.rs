@@ -16,6 +16,7 @@
 //! row with its error and no statistics; the sweep goes on. With a histories
 //! folder every successful run also writes its time history there.
 
+use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -23,6 +24,7 @@ use std::sync::Mutex;
 
 use rayon::prelude::*;
 
+use super::journal::{Journal, Outcome};
 use super::spec::{Case, Param, Spec, Study, Target};
 use super::stats;
 use crate::master::csv::{ColumnKind, CsvWriter};
@@ -428,8 +430,8 @@ pub fn history_file(dir: &Path, index: usize, runs: usize) -> PathBuf {
 /// Checks that `spec` has a time history to write (an output that is not a figure of the
 /// run), and makes `dir` (created when missing) ready for the histories of a sweep: a folder
 /// that already holds `run-*.csv` files (another sweep's) is refused, so that no file of this
-/// sweep can be mistaken for one of another.
-pub fn prepare_histories(spec: &Spec, dir: &Path) -> Result<(), String> {
+/// sweep can be mistaken for one of another, unless `resumed` (they are this sweep's).
+pub fn prepare_histories(spec: &Spec, dir: &Path, resumed: bool) -> Result<(), String> {
     if let Target::Study(Study::Braking) = spec.target {
         if spec.outputs.iter().all(|o| super::spec::BRAKING_FIGURES.contains(&o.as_str())) {
             return Err(format!(
@@ -444,7 +446,7 @@ pub fn prepare_histories(spec: &Spec, dir: &Path) -> Result<(), String> {
     let entries = std::fs::read_dir(dir).map_err(|e| format!("--histories {}: {e}", dir.display()))?;
     for e in entries.flatten() {
         let name = e.file_name().to_string_lossy().into_owned();
-        if name.starts_with("run-") && (name.ends_with(".csv") || name.ends_with(".csv.part")) {
+        if !resumed && name.starts_with("run-") && (name.ends_with(".csv") || name.ends_with(".csv.part")) {
             return Err(format!(
                 "--histories {}: the folder already holds run histories ({name}, of another sweep?): give a new or an empty folder",
                 dir.display()
@@ -454,19 +456,27 @@ pub fn prepare_histories(spec: &Spec, dir: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// Runs every case of `spec` on `jobs` threads (0: one per core);
-/// `on_done(n)` is called with the number of finished runs after each run.
-/// With `histories`, every run that succeeds also writes its time history there
-/// ([`history_file`]; call [`prepare_histories`] first); a history that cannot be written
-/// makes the run an error row.
+/// How a sweep runs, besides its SPEC.
+#[derive(Default)]
+pub struct Options<'a> {
+    /// Worker threads (0: one per core).
+    pub jobs: usize,
+    /// Every run that succeeds also writes its time history here ([`history_file`]; call
+    /// [`prepare_histories`] first); a history that cannot be written makes the run an error row.
+    pub histories: Option<&'a Path>,
+    /// Outcomes already known (a resumed sweep's [`journal`](super::journal)): these runs are
+    /// not run again, their rows are these.
+    pub done: HashMap<usize, Outcome>,
+    /// Every run that finishes is appended here as it finishes.
+    pub journal: Option<&'a Journal>,
+}
+
+/// Runs every case of `spec` (but those in `o.done`) on `o.jobs` threads; `on_done(n)` is
+/// called with the number of finished runs (those of `o.done` included) after each run.
 /// Errors: the SPEC does not fit its target (an unknown variable, an .fmu
 /// that does not open); a failed run is a row, not an error.
-pub fn run(
-    spec: &Spec,
-    jobs: usize,
-    histories: Option<&Path>,
-    on_done: &(dyn Fn(usize) + Sync),
-) -> Result<Table, String> {
+pub fn run(spec: &Spec, o: &Options, on_done: &(dyn Fn(usize) + Sync)) -> Result<Table, String> {
+    let (jobs, histories) = (o.jobs, o.histories);
     let pool_fmus: Mutex<Vec<Fmu>> = Mutex::new(Vec::new());
     if let Target::Fmu(path) = &spec.target {
         let fmu = open_fmu(path).map_err(|e| format!("$.fmu: {e}"))?; // the error names the file
@@ -480,8 +490,17 @@ pub fn run(
         .build()
         .map_err(|e| format!("cannot start {jobs} worker threads: {e}"))?;
     let done = AtomicUsize::new(0);
-    let cases = spec.cases();
+    let mut cases = spec.cases();
     let runs = cases.len();
+    let mut rows: Vec<Row> = Vec::with_capacity(runs);
+    cases.retain(|c| match o.done.get(&c.index) {
+        Some(r) => {
+            rows.push(Row { case: c.clone(), result: r.clone() });
+            false
+        }
+        None => true,
+    });
+    done.store(rows.len(), Ordering::Relaxed);
     let signals = |case: &Case| -> Result<Signals, String> {
         match &spec.target {
             Target::Study(s) => run_study(*s, spec, case),
@@ -506,7 +525,7 @@ pub fn run(
         }
         Ok(s.reduce(spec))
     };
-    let rows: Vec<Row> = threads.install(|| {
+    let ran: Vec<Row> = threads.install(|| {
         cases
             .into_par_iter()
             .with_max_len(1)
@@ -522,11 +541,16 @@ pub fn run(
                         Err(format!("the run panicked: {msg}"))
                     }
                 };
+                if let Some(j) = o.journal {
+                    j.record(case.index, &result);
+                }
                 on_done(done.fetch_add(1, Ordering::Relaxed) + 1);
                 Row { case, result }
             })
-            .collect()
+            .collect::<Vec<Row>>()
     });
+    rows.extend(ran);
+    rows.sort_by_key(|r| r.case.index);
     Ok(Table { params: spec.columns.iter().map(|c| c.name.clone()).collect(), stats: spec.stat_columns(), rows })
 }
 
