@@ -101,11 +101,15 @@ pub struct Journal {
 
 impl Journal {
     /// Creates the journal at `path` for `fingerprint` (it must not exist), or opens the one
-    /// [`read`] accepted to append to it (`resume`).
+    /// [`read`] accepted to append to it (`resume`), cut back to its last whole line (a line
+    /// the kill cut off would otherwise run into the next one).
     pub fn open(path: &Path, fingerprint: &str, resume: bool) -> Result<Journal, String> {
         let err = |e: std::io::Error| format!("cannot write the journal {}: {e}", path.display());
         let file = if resume {
-            OpenOptions::new().append(true).open(path).map_err(err)?
+            let whole = std::fs::read(path).map_err(err)?.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+            let f = OpenOptions::new().append(true).open(path).map_err(err)?;
+            f.set_len(whole as u64).map_err(err)?;
+            f
         } else {
             let mut f = OpenOptions::new().write(true).create_new(true).open(path).map_err(err)?;
             writeln!(f, "{MAGIC} {fingerprint}").and_then(|_| f.flush()).map_err(err)?;
@@ -187,6 +191,13 @@ mod tests {
                 _ => panic!("run {r}: {o:?} vs {:?}", back[r]),
             }
         }
+        // Resumed: the cut-off line is cut away before the next one is appended.
+        let j = Journal::open(&p, "abc", true).unwrap();
+        j.append(9, &Ok(vec![4.5])).unwrap();
+        drop(j);
+        let back = read(&p, "abc").unwrap();
+        assert_eq!(back.len(), 4);
+        assert_eq!(back[&9], Ok(vec![4.5]));
         assert!(read(&p, "abd").unwrap_err().contains("belongs to another SPEC or FMU"));
         let q = dir.path().join("other");
         std::fs::write(&q, "run,x\n").unwrap();
