@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{bail, Context as _, Result};
 use clap::Args;
 use wheelroad::study::pavement::{self, ClassResult, Config};
+use wheelroad::vehicle::tatra815::INTEGRATOR;
 
 use crate::cli::plot;
 use crate::cli::progress;
@@ -76,8 +77,9 @@ pub fn run(a: &PavementArgs) -> Result<()> {
         integrator: a.integrator.clone(),
         solver_step: a.solver_step,
     };
-    if !["rk4", "newmark"].contains(&a.integrator.as_str()) {
-        bail!("--integrator {}: give rk4 or newmark", a.integrator);
+    let methods: Vec<&str> = INTEGRATOR.items.iter().map(|(n, _)| *n).collect();
+    if !methods.contains(&a.integrator.as_str()) {
+        bail!("--integrator {}: give {}", a.integrator, methods.join(" or "));
     }
     if let Some(p) = &a.plot {
         if a.seeds < 2 && a.profiles.is_none() {
