@@ -20,15 +20,19 @@
 //! (`a2_c_loop_no_fma*`): GCC contracts `a*b + c` into fused multiply-adds by
 //! default, which changes the rounding, and the Rust model cannot do that
 //! without changing its results; without contraction the C loop does the
-//! model's arithmetic to the bit (`tests/c_reference.rs`), so both ratios are
-//! printed, labelled.
+//! model's arithmetic to the bit (`tests/c_reference.rs`). And each group times the C loop
+//! compiled for the target the FMU's library is built for (`a3_c_loop_x86_64*`: `-O3`
+//! alone, the baseline x86-64 instruction set, which has no fused multiply-add, so again
+//! the model's arithmetic to the bit): `-march=native` lets the C loop use this CPU's
+//! instructions (FMA, AVX-512 on the 2-core VM), which a library that must run on any
+//! x86-64 cannot. The ratios against all three are printed, labelled.
 //!
 //! Before timing, the C loop and the Rust model must give the same tyre loads
 //! to rounding (the bench stops otherwise; bit for bit for the loop without
 //! contraction), so the comparison is of the same work. At the end the ratios
 //! C time / Rust time (1 = as fast as C) are printed twice: from criterion's medians, and
 //! from interleaved rounds (every workload once a round, 100 rounds of the 10 s runs, each
-//! timed right after an untimed run of itself, and 15 of the end-to-end ones) as the median
+//! timed right after an untimed run of itself, and 31 of the end-to-end ones) as the median
 //! and range of the per-round ratios — the figure to quote on a host whose speed drifts
 //! between criterion's groups.
 
@@ -93,7 +97,7 @@ fn median_ns(group: &str, id: &str) -> Option<f64> {
 /// This host's speed drifts by 10–100 % from one minute to the next; criterion times one
 /// workload after the other, so the ratio of two of its medians carries that drift, while
 /// the ratio within a round compares runs made seconds apart.
-fn paired(rounds: usize, work: &mut [&mut dyn FnMut() -> Duration]) -> Vec<Vec<f64>> {
+fn paired(rounds: usize, work: &mut [Box<dyn FnMut() -> Duration + '_>]) -> Vec<Vec<f64>> {
     let n = work.len();
     let mut t = vec![Vec::with_capacity(rounds); n];
     for r in 0..rounds {
@@ -149,21 +153,37 @@ fn ratio_stats(num: &[f64], den: &[f64]) -> (f64, f64, f64) {
     (r[r.len() / 2], r[0], r[r.len() - 1])
 }
 
+/// The C loops timed: criterion id, label in the report, compiler flags beyond `-O3`, and
+/// whether the loop does the model's arithmetic to the bit (checked before timing).
+const C_LOOPS: [(&str, &str, &[&str], bool); 3] = [
+    ("a_c_loop", "", &["-march=native"], false),
+    ("a2_c_loop_no_fma", ", C without FMA", &["-march=native", "-ffp-contract=off"], true),
+    ("a3_c_loop_x86_64", ", C for the FMU's target (x86-64)", &[], true),
+];
+
 fn side_by_side(c: &mut Criterion) {
     let tmp = tempfile::tempdir().expect("a temporary folder");
-    let native = CLoop::build(tmp.path(), "t815_native", &["-march=native"]).unwrap_or_else(|e| panic!("{e}"));
     let roads = common::road_table(STEPS);
-    let rel = max_difference(&native, &roads);
-    println!(
-        "C loop ({}) vs the Rust model: largest load difference {rel:.1e} of the largest dynamic load",
-        native.flags
-    );
-    assert!(rel < 1e-9, "the C loop and the Rust model differ by {rel:e} (relative): not the same computation");
-    let no_fma = CLoop::build(tmp.path(), "t815_no_fma", &["-march=native", "-ffp-contract=off"])
-        .unwrap_or_else(|e| panic!("{e}"));
-    let rel = max_difference(&no_fma, &roads);
-    println!("C loop ({}) vs the Rust model: largest load difference {rel:.1e}", no_fma.flags);
-    assert!(rel == 0.0, "the C loop without contraction differs from the Rust model by {rel:e} (relative)");
+    let loops: Vec<CLoop> = C_LOOPS
+        .iter()
+        .map(|&(id, _, flags, exact)| {
+            let l = CLoop::build(tmp.path(), id, flags).unwrap_or_else(|e| panic!("{e}"));
+            let rel = max_difference(&l, &roads);
+            println!(
+                "C loop ({}) vs the Rust model: largest load difference {rel:.1e} of the largest dynamic load",
+                l.flags
+            );
+            if exact {
+                assert!(rel == 0.0, "the C loop {} differs from the Rust model by {rel:e} (relative)", l.flags);
+            } else {
+                assert!(
+                    rel < 1e-9,
+                    "the C loop and the Rust model differ by {rel:e} (relative): not the same computation"
+                );
+            }
+            l
+        })
+        .collect();
 
     let mut m0 = Tatra815::new(&Context::default());
     m0.initialize(0.0).expect("default Tatra815 initializes");
@@ -171,9 +191,10 @@ fn side_by_side(c: &mut Criterion) {
 
     // Each workload is one closure with its own buffers, timed by criterion and then again
     // in interleaved rounds (`paired`).
-    let (mut fz_a, mut fz_a2, mut fz_b, mut fz_c) = (Vec::with_capacity(STEPS), Vec::new(), Vec::new(), Vec::new());
-    let mut c_loop = c_workload(&native, &p, &roads, STEPS, &mut fz_a);
-    let mut c_loop_no_fma = c_workload(&no_fma, &p, &roads, STEPS, &mut fz_a2);
+    let mut fz_c_loops: Vec<Vec<[f64; 6]>> = loops.iter().map(|_| Vec::with_capacity(STEPS)).collect();
+    let mut c_loops: Vec<_> =
+        loops.iter().zip(fz_c_loops.iter_mut()).map(|(l, fz)| c_workload(l, &p, &roads, STEPS, fz)).collect();
+    let (mut fz_b, mut fz_c) = (Vec::new(), Vec::new());
     let mut rust_model = || {
         let mut m = Tatra815::new(&Context::default());
         m.initialize(0.0).expect("default Tatra815 initializes");
@@ -214,8 +235,9 @@ fn side_by_side(c: &mut Criterion) {
     };
     let mut g = c.benchmark_group("tatra815_vs_c_10s");
     g.measurement_time(Duration::from_secs(8)).sample_size(20);
-    g.bench_function("a_c_loop", |b| b.iter(&mut c_loop));
-    g.bench_function("a2_c_loop_no_fma", |b| b.iter(&mut c_loop_no_fma));
+    for (w, (id, ..)) in c_loops.iter_mut().zip(C_LOOPS) {
+        g.bench_function(id, |b| b.iter(&mut *w));
+    }
     g.bench_function("b_rust_model", |b| b.iter(&mut rust_model));
     g.bench_function("c_rust_fmu_through_c_abi", |b| b.iter(&mut through_c_abi));
     g.finish();
@@ -223,9 +245,9 @@ fn side_by_side(c: &mut Criterion) {
     // End to end: the whole `wheelroad simulate` process against the C loop's 2·10⁶ RK4 steps.
     let n_comm = 1_000_000;
     let flat = [[0.0; 6]];
-    let (mut fz_long, mut fz_long2) = (Vec::with_capacity(n_comm), Vec::with_capacity(n_comm));
-    let mut c_loop_1000s = c_workload(&native, &p, &flat, n_comm, &mut fz_long);
-    let mut c_loop_no_fma_1000s = c_workload(&no_fma, &p, &flat, n_comm, &mut fz_long2);
+    let mut fz_long: Vec<Vec<[f64; 6]>> = loops.iter().map(|_| Vec::with_capacity(n_comm)).collect();
+    let mut c_loops_1000s: Vec<_> =
+        loops.iter().zip(fz_long.iter_mut()).map(|(l, fz)| c_workload(l, &p, &flat, n_comm, fz)).collect();
     let out = tmp.path().join("fz.csv");
     let exe = env!("CARGO_BIN_EXE_wheelroad");
     let simulate = || {
@@ -245,8 +267,9 @@ fn side_by_side(c: &mut Criterion) {
     };
     let mut g = c.benchmark_group("tatra815_end_to_end");
     g.measurement_time(Duration::from_secs(10)).sample_size(10);
-    g.bench_function("a_c_loop_1000s", |b| b.iter(&mut c_loop_1000s));
-    g.bench_function("a2_c_loop_no_fma_1000s", |b| b.iter(&mut c_loop_no_fma_1000s));
+    for (w, (id, ..)) in c_loops_1000s.iter_mut().zip(C_LOOPS) {
+        g.bench_function(format!("{id}_1000s"), |b| b.iter(&mut *w));
+    }
     g.bench_function("b_wheelroad_simulate_process", |b| {
         b.iter_batched(remove_output, |()| simulate(), BatchSize::PerIteration)
     });
@@ -258,67 +281,58 @@ fn side_by_side(c: &mut Criterion) {
         return;
     }
     let ratio = |g: &str, c_id: &str, r_id: &str| -> Option<f64> { Some(median_ns(g, c_id)? / median_ns(g, r_id)?) };
-    for (what, g, c_id, r_id) in [
-        ("the Rust model alone", "tatra815_vs_c_10s", "a_c_loop", "b_rust_model"),
-        ("the Rust model through the C ABI", "tatra815_vs_c_10s", "a_c_loop", "c_rust_fmu_through_c_abi"),
-        ("end to end (wheelroad simulate)", "tatra815_end_to_end", "a_c_loop_1000s", "b_wheelroad_simulate_process"),
-        (
-            "end to end (wheelroad simulate) over the last file",
-            "tatra815_end_to_end",
-            "a_c_loop_1000s",
-            "b2_wheelroad_simulate_process_over_the_last_file",
-        ),
-        ("the Rust model alone, C without FMA", "tatra815_vs_c_10s", "a2_c_loop_no_fma", "b_rust_model"),
-        (
-            "the Rust model through the C ABI, C without FMA",
-            "tatra815_vs_c_10s",
-            "a2_c_loop_no_fma",
-            "c_rust_fmu_through_c_abi",
-        ),
-        (
-            "end to end (wheelroad simulate), C without FMA",
-            "tatra815_end_to_end",
-            "a2_c_loop_no_fma_1000s",
-            "b_wheelroad_simulate_process",
-        ),
-    ] {
-        if let Some(r) = ratio(g, c_id, r_id) {
-            println!("speed of {what} relative to the C loop (C time / Rust time, medians): {r:.3}");
+    const E2E: &str = "tatra815_end_to_end";
+    for (c_id, label, ..) in C_LOOPS {
+        let c_long = format!("{c_id}_1000s");
+        for (what, g, c_id, r_id) in [
+            ("the Rust model alone", "tatra815_vs_c_10s", c_id, "b_rust_model"),
+            ("the Rust model through the C ABI", "tatra815_vs_c_10s", c_id, "c_rust_fmu_through_c_abi"),
+            ("end to end (wheelroad simulate)", E2E, &c_long, "b_wheelroad_simulate_process"),
+            (
+                "end to end (wheelroad simulate) over the last file",
+                E2E,
+                &c_long,
+                "b2_wheelroad_simulate_process_over_the_last_file",
+            ),
+        ] {
+            if let Some(r) = ratio(g, c_id, r_id) {
+                println!("speed of {what}{label} relative to the C loop (C time / Rust time, medians): {r:.3}");
+            }
         }
     }
 
     // The same ratios from interleaved rounds (each round runs every workload once).
+    let n_c = C_LOOPS.len();
     let rounds = 100;
-    let t = paired(
-        rounds,
-        &mut [
-            &mut timed_warm(&mut c_loop),
-            &mut timed_warm(&mut c_loop_no_fma),
-            &mut timed_warm(&mut rust_model),
-            &mut timed_warm(&mut through_c_abi),
-        ],
-    );
+    let mut work: Vec<Box<dyn FnMut() -> Duration + '_>> =
+        c_loops.iter_mut().map(|w| Box::new(timed_warm(w)) as Box<dyn FnMut() -> Duration>).collect();
+    work.push(Box::new(timed_warm(&mut rust_model)));
+    work.push(Box::new(timed_warm(&mut through_c_abi)));
+    let t = paired(rounds, &mut work);
+    drop(work);
     let mut e2e = || {
         remove_output();
         let s = Instant::now();
         simulate();
         s.elapsed()
     };
-    let e2e_rounds = 15;
-    let u = paired(e2e_rounds, &mut [&mut timed(&mut c_loop_1000s), &mut timed(&mut c_loop_no_fma_1000s), &mut e2e]);
-    for (what, c_times, r_times, n) in [
-        ("the Rust model alone", &t[0], &t[2], rounds),
-        ("the Rust model through the C ABI", &t[0], &t[3], rounds),
-        ("end to end (wheelroad simulate)", &u[0], &u[2], e2e_rounds),
-        ("the Rust model alone, C without FMA", &t[1], &t[2], rounds),
-        ("the Rust model through the C ABI, C without FMA", &t[1], &t[3], rounds),
-        ("end to end (wheelroad simulate), C without FMA", &u[1], &u[2], e2e_rounds),
-    ] {
-        let (med, lo, hi) = ratio_stats(c_times, r_times);
-        println!(
-            "speed of {what} relative to the C loop, in {n} interleaved rounds (C time / Rust time): \
-             median {med:.3}, range {lo:.3}–{hi:.3}"
-        );
+    let e2e_rounds = 31;
+    let mut work: Vec<Box<dyn FnMut() -> Duration + '_>> =
+        c_loops_1000s.iter_mut().map(|w| Box::new(timed(w)) as Box<dyn FnMut() -> Duration>).collect();
+    work.push(Box::new(&mut e2e));
+    let u = paired(e2e_rounds, &mut work);
+    for (i, (_, label, ..)) in C_LOOPS.iter().enumerate() {
+        for (what, c_times, r_times, n) in [
+            ("the Rust model alone", &t[i], &t[n_c], rounds),
+            ("the Rust model through the C ABI", &t[i], &t[n_c + 1], rounds),
+            ("end to end (wheelroad simulate)", &u[i], &u[n_c], e2e_rounds),
+        ] {
+            let (med, lo, hi) = ratio_stats(c_times, r_times);
+            println!(
+                "speed of {what}{label} relative to the C loop, in {n} interleaved rounds (C time / Rust time): \
+                 median {med:.3}, range {lo:.3}–{hi:.3}"
+            );
+        }
     }
 }
 
