@@ -545,7 +545,8 @@ const CSV_POLL: (std::time::Duration, std::time::Duration) =
 /// The writer thread looks for chunks and sleeps a little ([`CSV_POLL`]) when there is
 /// none, instead of waiting to be woken: handing a chunk on is then a store, not a system
 /// call that wakes the other CPU (on the 2-core VM each wake-up cost the run ≈ 15 µs, ≈ 4 ms
-/// over 10⁶ rows; docs/benchmarks.md). The end of the run wakes it ([`CsvFile::finish`]).
+/// over 10⁶ rows; docs/benchmarks.md). The end of the run wakes it ([`CsvFile::finish`]),
+/// and so does a run that finds the queue full.
 pub struct CsvFile {
     path: std::path::PathBuf,
     file: Option<std::fs::File>,
@@ -554,11 +555,21 @@ pub struct CsvFile {
     to_writer: Option<std::sync::mpsc::SyncSender<Vec<f64>>>,
     recycled: Option<std::sync::mpsc::Receiver<Vec<f64>>>,
     writer: Option<std::thread::JoinHandle<std::io::Result<(u64, usize)>>>,
+    /// The writer's naps: shortest, longest ([`CSV_POLL`]).
+    naps: (std::time::Duration, std::time::Duration),
 }
 
 impl CsvFile {
     /// Creates (truncates) `path`.
     pub fn create(path: impl AsRef<Path>) -> Result<CsvFile, MasterError> {
+        Self::create_with_naps(path, CSV_POLL)
+    }
+
+    /// [`CsvFile::create`] with the writer's naps (shortest, longest) given.
+    fn create_with_naps(
+        path: impl AsRef<Path>,
+        naps: (std::time::Duration, std::time::Duration),
+    ) -> Result<CsvFile, MasterError> {
         let path = path.as_ref().to_owned();
         let file = std::fs::File::create(&path).map_err(|error| MasterError::Io { path: path.clone(), error })?;
         Ok(CsvFile {
@@ -569,6 +580,7 @@ impl CsvFile {
             to_writer: None,
             recycled: None,
             writer: None,
+            naps,
         })
     }
 
@@ -593,7 +605,20 @@ impl CsvFile {
         let fresh = self.recycled.as_ref().and_then(|r| r.try_recv().ok());
         let fresh = fresh.unwrap_or_else(|| Vec::with_capacity(CSV_CHUNK_ROWS * self.width));
         let full = std::mem::replace(&mut self.chunk, fresh);
-        let sent = self.to_writer.as_ref().is_some_and(|tx| tx.send(full).is_ok());
+        let sent = match self.to_writer.as_ref().map(|tx| (tx, tx.try_send(full))) {
+            None => false,
+            Some((_, Ok(()))) => true,
+            Some((tx, Err(std::sync::mpsc::TrySendError::Full(full)))) => {
+                // The queue is full and the writer may be asleep between looks (after a slow
+                // stretch of the run its naps have grown to the longest): wake it before
+                // waiting for room, rather than idle until the nap ends.
+                if let Some(w) = &self.writer {
+                    w.thread().unpark();
+                }
+                tx.send(full).is_ok()
+            }
+            Some((_, Err(std::sync::mpsc::TrySendError::Disconnected(_)))) => false,
+        };
         if !sent {
             // The writer stopped on an error: report it.
             self.join()?;
@@ -631,21 +656,22 @@ impl RowSink for CsvFile {
         let width = kinds.len();
         let (tx, rx) = std::sync::mpsc::sync_channel::<Vec<f64>>(CSV_QUEUE);
         let (back, recycled) = std::sync::mpsc::channel::<Vec<f64>>();
+        let naps = self.naps;
         let writer = std::thread::Builder::new()
             .name("wheelroad-csv".into())
             .spawn(move || {
-                let mut nap = CSV_POLL.0;
+                let mut nap = naps.0;
                 loop {
                     let mut chunk = match rx.try_recv() {
                         Ok(chunk) => chunk,
                         Err(std::sync::mpsc::TryRecvError::Empty) => {
                             std::thread::park_timeout(nap);
-                            nap = (2 * nap).min(CSV_POLL.1);
+                            nap = (2 * nap).min(naps.1);
                             continue;
                         }
                         Err(std::sync::mpsc::TryRecvError::Disconnected) => break,
                     };
-                    nap = CSV_POLL.0;
+                    nap = naps.0;
                     for row in chunk.chunks_exact(width) {
                         w.row(row)?;
                     }
@@ -1006,6 +1032,30 @@ mod tests {
         let t0 = std::time::Instant::now();
         drop(f);
         assert!(t0.elapsed() < std::time::Duration::from_millis(500), "the drop waited {:?}", t0.elapsed());
+    }
+
+    /// A run that fills the queue while the writer sleeps wakes it rather than waiting for
+    /// its nap to end (a fast stretch after a slow one: the naps have grown to the longest).
+    /// Here the naps are 30 s, so a run that waited out even one would take that long.
+    #[test]
+    fn a_full_queue_wakes_the_sleeping_writer() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("full.csv");
+        let nap = std::time::Duration::from_secs(30);
+        let mut f = CsvFile::create_with_naps(&path, (nap, nap)).unwrap();
+        f.columns(&["time".to_string(), "x".to_string()], &[ColumnKind::Real, ColumnKind::Real]).unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(100)); // the writer has found no chunk: asleep
+        let rows = (CSV_QUEUE + 3) * CSV_CHUNK_ROWS;
+        let t0 = std::time::Instant::now();
+        for k in 0..rows {
+            f.row(&[k as f64, 0.5]).unwrap();
+        }
+        assert_eq!(f.finish().unwrap(), (rows as u64, 2));
+        let took = t0.elapsed();
+        assert!(took < std::time::Duration::from_secs(10), "the run waited for the writer's nap: {took:?}");
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(text.lines().count(), rows + 1);
+        assert_eq!(text.lines().last(), Some(format!("{}.0,0.5", rows - 1).as_str()));
     }
 
     #[test]
