@@ -65,7 +65,11 @@ impl CLoop {
         // SAFETY: the symbol has the signature of `wr_t815_run` in the C file.
         let run = unsafe { lib.get::<RunFn>(b"wr_t815_run\0") }.map_err(|e| e.to_string())?;
         let run = *run;
-        Ok(CLoop { _lib: lib, run, flags: format!("-O3 {}", flags.join(" ")) })
+        Ok(CLoop {
+            _lib: lib,
+            run,
+            flags: std::iter::once("-O3").chain(flags.iter().copied()).collect::<Vec<_>>().join(" "),
+        })
     }
 
     /// `n_comm` communication steps of `n_sub` RK4 steps of `dt` each, the
