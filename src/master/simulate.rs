@@ -605,19 +605,22 @@ impl CsvFile {
         let fresh = self.recycled.as_ref().and_then(|r| r.try_recv().ok());
         let fresh = fresh.unwrap_or_else(|| Vec::with_capacity(CSV_CHUNK_ROWS * self.width));
         let full = std::mem::replace(&mut self.chunk, fresh);
-        let sent = match self.to_writer.as_ref().map(|tx| (tx, tx.try_send(full))) {
+        use std::sync::mpsc::TrySendError;
+        let sent = match &self.to_writer {
             None => false,
-            Some((_, Ok(()))) => true,
-            Some((tx, Err(std::sync::mpsc::TrySendError::Full(full)))) => {
-                // The queue is full and the writer may be asleep between looks (after a slow
-                // stretch of the run its naps have grown to the longest): wake it before
-                // waiting for room, rather than idle until the nap ends.
-                if let Some(w) = &self.writer {
-                    w.thread().unpark();
+            Some(tx) => match tx.try_send(full) {
+                Ok(()) => true,
+                Err(TrySendError::Full(full)) => {
+                    // The queue is full and the writer may be asleep between looks (after a
+                    // slow stretch of the run its naps have grown to the longest): wake it
+                    // before waiting for room, rather than idle until the nap ends.
+                    if let Some(w) = &self.writer {
+                        w.thread().unpark();
+                    }
+                    tx.send(full).is_ok()
                 }
-                tx.send(full).is_ok()
-            }
-            Some((_, Err(std::sync::mpsc::TrySendError::Disconnected(_)))) => false,
+                Err(TrySendError::Disconnected(_)) => false,
+            },
         };
         if !sent {
             // The writer stopped on an error: report it.
