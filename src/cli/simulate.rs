@@ -250,9 +250,41 @@ fn io_cause(e: &std::io::Error) -> String {
     }
 }
 
+/// How [`write_atomically`] writes a path.
+#[derive(Debug, PartialEq, Eq)]
+enum Destination {
+    /// A regular file, or none yet: written as a temporary file beside it and renamed over
+    /// it (the path a symbolic link names, so that the link stays a link).
+    Replace(PathBuf),
+    /// Not a regular file (a device such as `/dev/null` or `/dev/stdout`, a named pipe), or a
+    /// symbolic link to nothing yet: opened and written as it is. Renaming a file over it
+    /// would replace the device or the link itself.
+    InPlace,
+}
+
+fn destination(path: &Path) -> Destination {
+    // `metadata` follows symbolic links, `is_symlink` does not.
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_file() && path.is_symlink() => {
+            Destination::Replace(std::fs::canonicalize(path).unwrap_or_else(|_| path.to_owned()))
+        }
+        Ok(m) if m.is_file() => Destination::Replace(path.to_owned()),
+        Ok(_) => Destination::InPlace,
+        Err(_) if path.is_symlink() => Destination::InPlace,
+        Err(_) => Destination::Replace(path.to_owned()),
+    }
+}
+
 /// Writes `path` through a temporary file in the same folder (same
-/// extension) and renames it, so a failed run leaves no partial file.
+/// extension) and renames it, so a failed run leaves no partial file and the
+/// file that was there stays until the new one is whole. A path that is not a
+/// regular file (`/dev/null`, a named pipe) is written in place ([`Destination`]).
 pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    let path = match destination(path) {
+        Destination::InPlace => return write(path).with_context(|| format!("cannot write {}", path.display())),
+        Destination::Replace(p) => p,
+    };
+    let path = path.as_path();
     let dir = folder_of(path);
     let ext = path.extension().map(|e| format!(".{}", e.to_string_lossy())).unwrap_or_default();
     let mut builder = tempfile::Builder::new();
@@ -401,6 +433,57 @@ mod tests {
         let e = tempfile::Builder::new().prefix(".wheelroad-").tempfile_in("/nonexistent-wheelroad-dir").unwrap_err();
         assert!(e.to_string().contains("at path"), "{e}");
         assert_eq!(io_cause(&e), std::io::Error::from_raw_os_error(2).to_string());
+    }
+
+    /// Regular files are replaced (through a symbolic link: the file it names); devices and
+    /// named pipes are written in place, not replaced by a file.
+    #[test]
+    fn destinations() {
+        let dir = tempfile::tempdir().unwrap();
+        let (real, link, dangling) =
+            (dir.path().join("real.csv"), dir.path().join("link.csv"), dir.path().join("dangling.csv"));
+        std::fs::write(&real, "old").unwrap();
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        std::os::unix::fs::symlink(dir.path().join("nothing.csv"), &dangling).unwrap();
+        let new = dir.path().join("new.csv");
+        assert_eq!(destination(&real), Destination::Replace(real.clone()));
+        assert_eq!(destination(&new), Destination::Replace(new.clone()));
+        assert_eq!(destination(&link), Destination::Replace(std::fs::canonicalize(&real).unwrap()));
+        assert_eq!(destination(&dangling), Destination::InPlace);
+        assert_eq!(destination(Path::new("/dev/null")), Destination::InPlace);
+    }
+
+    #[test]
+    fn writing_through_a_symbolic_link_keeps_the_link() {
+        let dir = tempfile::tempdir().unwrap();
+        let (real, link) = (dir.path().join("real.csv"), dir.path().join("link.csv"));
+        std::fs::write(&real, "old").unwrap();
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        write_atomically(&link, |tmp| Ok(std::fs::write(tmp, "new")?)).unwrap();
+        assert!(link.is_symlink(), "the link was replaced by a file");
+        assert_eq!(std::fs::read_to_string(&real).unwrap(), "new");
+        let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+        assert_eq!(names.len(), 2, "no temporary file left: {names:?}");
+    }
+
+    /// A named pipe stays a pipe and its reader gets the text (before, the temporary file was
+    /// renamed over the pipe, as it was over `/dev/null`).
+    #[test]
+    fn a_named_pipe_is_written_in_place() {
+        use std::os::unix::fs::FileTypeExt as _;
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("out.csv");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status().unwrap();
+        assert!(made.success(), "mkfifo");
+        let (tx, rx) = std::sync::mpsc::channel();
+        let reader = fifo.clone();
+        std::thread::spawn(move || {
+            let _ = tx.send(std::fs::read_to_string(&reader).map_err(|e| e.to_string()));
+        });
+        write_atomically(&fifo, |tmp| Ok(std::fs::write(tmp, "time,x\n0,1\n")?)).unwrap();
+        let got = rx.recv_timeout(std::time::Duration::from_secs(20)).expect("the reader got nothing");
+        assert_eq!(got.unwrap(), "time,x\n0,1\n");
+        assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo(), "the pipe was replaced");
     }
 
     #[test]
