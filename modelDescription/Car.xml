@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Car" guid="{9427496e-c66f-cab7-1860-30c4732e8c30}" description="Two-track passenger car: rigid chassis in 6 DOF, suspensions, anti-roll bars, steering, brakes, powertrain and four MF tyres with transient slip on a 3-D road" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Car" guid="{e0a1b7f7-7ee5-735f-b576-7a6df23d716f}" description="Two-track passenger car: rigid chassis in 6 DOF, suspensions, anti-roll bars, steering, brakes, powertrain and four MF tyres with transient slip on a 3-D road" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Car" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -437,405 +437,408 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="road.surface.unevenness" valueReference="73" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.file.contactLength" valueReference="73" description="Tyre contact-length filter of the file&apos;s profile: moving average over this length (0 = point contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="road.surface.defectDepth" valueReference="74" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.03" min="0.0"/>
+    <ScalarVariable name="road.surface.unevenness" valueReference="74" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="road.surface.correlation" valueReference="75" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.surface.defectDepth" valueReference="75" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="road.surface.unevenLength" valueReference="76" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
+    <ScalarVariable name="road.surface.correlation" valueReference="76" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="road.surface.seed" valueReference="77" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="0" max="2147483647"/>
+    <ScalarVariable name="road.surface.unevenLength" valueReference="77" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="road.surface.unevenBase" valueReference="78" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="UnevenBase" start="1"/>
+    <ScalarVariable name="road.surface.seed" valueReference="78" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="driver.steeringWheelAngle" valueReference="79" description="Steering-wheel angle (positive turns left)" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="road.surface.unevenBase" valueReference="79" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="powertrain.engineTorque" valueReference="80" description="Engine torque at the gearbox input" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="driver.steeringWheelAngle" valueReference="80" description="Steering-wheel angle (positive turns left)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="brake.pressure" valueReference="81" description="Brake pressure (negative counts as 0)" causality="input" variability="continuous">
-      <Real unit="Pa" displayUnit="bar" start="0.0"/>
+    <ScalarVariable name="powertrain.engineTorque" valueReference="81" description="Engine torque at the gearbox input" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="powertrain.gear" valueReference="82" description="Gear: -1 reverse, 0 neutral, 1 to 6" causality="input" variability="discrete">
-      <Integer start="0" min="-1" max="6"/>
+    <ScalarVariable name="brake.pressure" valueReference="82" description="Brake pressure (negative counts as 0)" causality="input" variability="continuous">
+      <Real unit="Pa" displayUnit="bar" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="road.frontLeft.z" valueReference="83" description="Road height under the frontLeft wheel (road.track = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="powertrain.gear" valueReference="83" description="Gear: -1 reverse, 0 neutral, 1 to 6" causality="input" variability="discrete">
+      <Integer start="0" min="-1" max="6"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="road.frontLeft.zRate" valueReference="84" description="Rate of the road height under the frontLeft wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="road.frontLeft.z" valueReference="84" description="Road height under the frontLeft wheel (road.track = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="road.frontLeft.frictionScale" valueReference="85" description="Friction scale mu_s of the road under the frontLeft wheel (road.track = inputs)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0" min="0.0"/>
+    <ScalarVariable name="road.frontLeft.zRate" valueReference="85" description="Rate of the road height under the frontLeft wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="road.frontRight.z" valueReference="86" description="Road height under the frontRight wheel (road.track = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.frontLeft.frictionScale" valueReference="86" description="Friction scale mu_s of the road under the frontLeft wheel (road.track = inputs)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="road.frontRight.zRate" valueReference="87" description="Rate of the road height under the frontRight wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="road.frontRight.z" valueReference="87" description="Road height under the frontRight wheel (road.track = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="road.frontRight.frictionScale" valueReference="88" description="Friction scale mu_s of the road under the frontRight wheel (road.track = inputs)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0" min="0.0"/>
+    <ScalarVariable name="road.frontRight.zRate" valueReference="88" description="Rate of the road height under the frontRight wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="road.rearLeft.z" valueReference="89" description="Road height under the rearLeft wheel (road.track = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="road.frontRight.frictionScale" valueReference="89" description="Friction scale mu_s of the road under the frontRight wheel (road.track = inputs)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="road.rearLeft.zRate" valueReference="90" description="Rate of the road height under the rearLeft wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="road.rearLeft.frictionScale" valueReference="91" description="Friction scale mu_s of the road under the rearLeft wheel (road.track = inputs)" causality="input" variability="continuous">
-      <Real unit="1" start="1.0" min="0.0"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="road.rearRight.z" valueReference="92" description="Road height under the rearRight wheel (road.track = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearLeft.z" valueReference="90" description="Road height under the rearLeft wheel (road.track = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="road.rearRight.zRate" valueReference="93" description="Rate of the road height under the rearRight wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
+    <!-- index 92 -->
+    <ScalarVariable name="road.rearLeft.zRate" valueReference="91" description="Rate of the road height under the rearLeft wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="road.rearRight.frictionScale" valueReference="94" description="Friction scale mu_s of the road under the rearRight wheel (road.track = inputs)" causality="input" variability="continuous">
+    <!-- index 93 -->
+    <ScalarVariable name="road.rearLeft.frictionScale" valueReference="92" description="Friction scale mu_s of the road under the rearLeft wheel (road.track = inputs)" causality="input" variability="continuous">
       <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="road.rearRight.z" valueReference="93" description="Road height under the rearRight wheel (road.track = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="road.rearRight.zRate" valueReference="94" description="Rate of the road height under the rearRight wheel (road.track = inputs; the height moves with it over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="chassis.x" valueReference="95" description="World x of the sprung mass&apos;s centre of gravity" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="road.rearRight.frictionScale" valueReference="95" description="Friction scale mu_s of the road under the rearRight wheel (road.track = inputs)" causality="input" variability="continuous">
+      <Real unit="1" start="1.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="chassis.y" valueReference="96" description="World y of the sprung mass&apos;s centre of gravity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.x" valueReference="96" description="World x of the sprung mass&apos;s centre of gravity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="chassis.z" valueReference="97" description="World z (height) of the sprung mass&apos;s centre of gravity" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.y" valueReference="97" description="World y of the sprung mass&apos;s centre of gravity" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="chassis.roll" valueReference="98" description="Roll angle phi (positive: right side down)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad" displayUnit="deg"/>
+    <ScalarVariable name="chassis.z" valueReference="98" description="World z (height) of the sprung mass&apos;s centre of gravity" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="chassis.pitch" valueReference="99" description="Pitch angle theta (positive: nose down)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.roll" valueReference="99" description="Roll angle phi (positive: right side down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="chassis.yaw" valueReference="100" description="Yaw angle psi (heading, from world x towards world y)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.pitch" valueReference="100" description="Pitch angle theta (positive: nose down)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="chassis.vx" valueReference="101" description="Forward velocity u of the centre of gravity (chassis frame)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="chassis.yaw" valueReference="101" description="Yaw angle psi (heading, from world x towards world y)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="chassis.vy" valueReference="102" description="Lateral velocity v of the centre of gravity (chassis frame, to the left)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.vx" valueReference="102" description="Forward velocity u of the centre of gravity (chassis frame)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="chassis.vz" valueReference="103" description="Vertical velocity w of the centre of gravity (chassis frame, up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.vy" valueReference="103" description="Lateral velocity v of the centre of gravity (chassis frame, to the left)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="chassis.rollRate" valueReference="104" description="Roll rate p (chassis frame)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="chassis.vz" valueReference="104" description="Vertical velocity w of the centre of gravity (chassis frame, up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="chassis.pitchRate" valueReference="105" description="Pitch rate q (chassis frame)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.rollRate" valueReference="105" description="Roll rate p (chassis frame)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="chassis.yawRate" valueReference="106" description="Yaw rate r (chassis frame)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.pitchRate" valueReference="106" description="Pitch rate q (chassis frame)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="chassis.ax" valueReference="107" description="Longitudinal acceleration of the centre of gravity (chassis frame, without gravity)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="chassis.yawRate" valueReference="107" description="Yaw rate r (chassis frame)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="chassis.ay" valueReference="108" description="Lateral acceleration of the centre of gravity (chassis frame, without gravity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.ax" valueReference="108" description="Longitudinal acceleration of the centre of gravity (chassis frame, without gravity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="chassis.az" valueReference="109" description="Vertical acceleration of the centre of gravity (chassis frame, without gravity)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="chassis.ay" valueReference="109" description="Lateral acceleration of the centre of gravity (chassis frame, without gravity)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="chassis.speed" valueReference="110" description="Speed of the centre of gravity in the ground plane" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="chassis.az" valueReference="110" description="Vertical acceleration of the centre of gravity (chassis frame, without gravity)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="road.s" valueReference="111" description="Station of the centre of gravity along the road (x on the pad)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="chassis.speed" valueReference="111" description="Speed of the centre of gravity in the ground plane" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="road.n" valueReference="112" description="Lateral offset of the centre of gravity from the road&apos;s reference line, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.s" valueReference="112" description="Station of the centre of gravity along the road (x on the pad)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="powertrain.engineSpeed" valueReference="113" description="Engine speed: mean driven-wheel spin times gear and final-drive ratios" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
+    <ScalarVariable name="road.n" valueReference="113" description="Lateral offset of the centre of gravity from the road&apos;s reference line, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="wheel.frontLeft.Fx" valueReference="114" description="Longitudinal tyre force (along the wheel heading in the road plane), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="powertrain.engineSpeed" valueReference="114" description="Engine speed: mean driven-wheel spin times gear and final-drive ratios" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="wheel.frontLeft.Fy" valueReference="115" description="Lateral tyre force (across the wheel heading, to the left), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.Fx" valueReference="115" description="Longitudinal tyre force (along the wheel heading in the road plane), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="wheel.frontLeft.Fz" valueReference="116" description="Vertical tyre load (along the road normal, &gt;= 0), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.Fy" valueReference="116" description="Lateral tyre force (across the wheel heading, to the left), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="wheel.frontLeft.kappa" valueReference="117" description="Longitudinal slip entering the Magic Formula (relaxed), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="wheel.frontLeft.Fz" valueReference="117" description="Vertical tyre load (along the road normal, &gt;= 0), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="wheel.frontLeft.alpha" valueReference="118" description="Slip angle entering the Magic Formula (relaxed), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheel.frontLeft.kappa" valueReference="118" description="Longitudinal slip entering the Magic Formula (relaxed), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="wheel.frontLeft.Re" valueReference="119" description="Effective rolling radius at the load, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 121 -->
-    <ScalarVariable name="wheel.frontLeft.omega" valueReference="120" description="Wheel spin (positive rolling forward), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 122 -->
-    <ScalarVariable name="wheel.frontLeft.travel" valueReference="121" description="Suspension travel from the static position (compression positive), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 123 -->
-    <ScalarVariable name="wheel.frontLeft.steer" valueReference="122" description="Road-wheel steer angle, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.alpha" valueReference="119" description="Slip angle entering the Magic Formula (relaxed), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 124 -->
-    <ScalarVariable name="wheel.frontLeft.contact.x" valueReference="123" description="World x of the contact point, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <!-- index 121 -->
+    <ScalarVariable name="wheel.frontLeft.Re" valueReference="120" description="Effective rolling radius at the load, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="wheel.frontLeft.omega" valueReference="121" description="Wheel spin (positive rolling forward), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="wheel.frontLeft.travel" valueReference="122" description="Suspension travel from the static position (compression positive), frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="wheel.frontLeft.steer" valueReference="123" description="Road-wheel steer angle, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="wheel.frontLeft.contact.y" valueReference="124" description="World y of the contact point, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.contact.x" valueReference="124" description="World x of the contact point, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="wheel.frontLeft.contact.s" valueReference="125" description="Station of the contact point along the road, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.contact.y" valueReference="125" description="World y of the contact point, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="wheel.frontLeft.contact.n" valueReference="126" description="Lateral offset of the contact point from the road&apos;s reference line, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.contact.s" valueReference="126" description="Station of the contact point along the road, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="wheel.frontRight.Fx" valueReference="127" description="Longitudinal tyre force (along the wheel heading in the road plane), frontRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheel.frontLeft.contact.n" valueReference="127" description="Lateral offset of the contact point from the road&apos;s reference line, frontLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="wheel.frontRight.Fy" valueReference="128" description="Lateral tyre force (across the wheel heading, to the left), frontRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.Fx" valueReference="128" description="Longitudinal tyre force (along the wheel heading in the road plane), frontRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="wheel.frontRight.Fz" valueReference="129" description="Vertical tyre load (along the road normal, &gt;= 0), frontRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.Fy" valueReference="129" description="Lateral tyre force (across the wheel heading, to the left), frontRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="wheel.frontRight.kappa" valueReference="130" description="Longitudinal slip entering the Magic Formula (relaxed), frontRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="wheel.frontRight.Fz" valueReference="130" description="Vertical tyre load (along the road normal, &gt;= 0), frontRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="wheel.frontRight.alpha" valueReference="131" description="Slip angle entering the Magic Formula (relaxed), frontRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheel.frontRight.kappa" valueReference="131" description="Longitudinal slip entering the Magic Formula (relaxed), frontRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="wheel.frontRight.Re" valueReference="132" description="Effective rolling radius at the load, frontRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 134 -->
-    <ScalarVariable name="wheel.frontRight.omega" valueReference="133" description="Wheel spin (positive rolling forward), frontRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 135 -->
-    <ScalarVariable name="wheel.frontRight.travel" valueReference="134" description="Suspension travel from the static position (compression positive), frontRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 136 -->
-    <ScalarVariable name="wheel.frontRight.steer" valueReference="135" description="Road-wheel steer angle, frontRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.alpha" valueReference="132" description="Slip angle entering the Magic Formula (relaxed), frontRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 137 -->
-    <ScalarVariable name="wheel.frontRight.contact.x" valueReference="136" description="World x of the contact point, frontRight wheel" causality="output" variability="continuous" initial="calculated">
+    <!-- index 134 -->
+    <ScalarVariable name="wheel.frontRight.Re" valueReference="133" description="Effective rolling radius at the load, frontRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="wheel.frontRight.omega" valueReference="134" description="Wheel spin (positive rolling forward), frontRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="wheel.frontRight.travel" valueReference="135" description="Suspension travel from the static position (compression positive), frontRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="wheel.frontRight.steer" valueReference="136" description="Road-wheel steer angle, frontRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="wheel.frontRight.contact.y" valueReference="137" description="World y of the contact point, frontRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.contact.x" valueReference="137" description="World x of the contact point, frontRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="wheel.frontRight.contact.s" valueReference="138" description="Station of the contact point along the road, frontRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.contact.y" valueReference="138" description="World y of the contact point, frontRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="wheel.frontRight.contact.n" valueReference="139" description="Lateral offset of the contact point from the road&apos;s reference line, frontRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.contact.s" valueReference="139" description="Station of the contact point along the road, frontRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="wheel.rearLeft.Fx" valueReference="140" description="Longitudinal tyre force (along the wheel heading in the road plane), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheel.frontRight.contact.n" valueReference="140" description="Lateral offset of the contact point from the road&apos;s reference line, frontRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="wheel.rearLeft.Fy" valueReference="141" description="Lateral tyre force (across the wheel heading, to the left), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearLeft.Fx" valueReference="141" description="Longitudinal tyre force (along the wheel heading in the road plane), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="wheel.rearLeft.Fz" valueReference="142" description="Vertical tyre load (along the road normal, &gt;= 0), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearLeft.Fy" valueReference="142" description="Lateral tyre force (across the wheel heading, to the left), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="wheel.rearLeft.kappa" valueReference="143" description="Longitudinal slip entering the Magic Formula (relaxed), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="wheel.rearLeft.Fz" valueReference="143" description="Vertical tyre load (along the road normal, &gt;= 0), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="wheel.rearLeft.alpha" valueReference="144" description="Slip angle entering the Magic Formula (relaxed), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheel.rearLeft.kappa" valueReference="144" description="Longitudinal slip entering the Magic Formula (relaxed), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 146 -->
-    <ScalarVariable name="wheel.rearLeft.Re" valueReference="145" description="Effective rolling radius at the load, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="wheel.rearLeft.omega" valueReference="146" description="Wheel spin (positive rolling forward), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="wheel.rearLeft.travel" valueReference="147" description="Suspension travel from the static position (compression positive), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="wheel.rearLeft.steer" valueReference="148" description="Road-wheel steer angle, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearLeft.alpha" valueReference="145" description="Slip angle entering the Magic Formula (relaxed), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 150 -->
-    <ScalarVariable name="wheel.rearLeft.contact.x" valueReference="149" description="World x of the contact point, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <!-- index 147 -->
+    <ScalarVariable name="wheel.rearLeft.Re" valueReference="146" description="Effective rolling radius at the load, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="wheel.rearLeft.omega" valueReference="147" description="Wheel spin (positive rolling forward), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="wheel.rearLeft.travel" valueReference="148" description="Suspension travel from the static position (compression positive), rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="wheel.rearLeft.steer" valueReference="149" description="Road-wheel steer angle, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="wheel.rearLeft.contact.y" valueReference="150" description="World y of the contact point, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearLeft.contact.x" valueReference="150" description="World x of the contact point, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="wheel.rearLeft.contact.s" valueReference="151" description="Station of the contact point along the road, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearLeft.contact.y" valueReference="151" description="World y of the contact point, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="wheel.rearLeft.contact.n" valueReference="152" description="Lateral offset of the contact point from the road&apos;s reference line, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearLeft.contact.s" valueReference="152" description="Station of the contact point along the road, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="wheel.rearRight.Fx" valueReference="153" description="Longitudinal tyre force (along the wheel heading in the road plane), rearRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheel.rearLeft.contact.n" valueReference="153" description="Lateral offset of the contact point from the road&apos;s reference line, rearLeft wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="wheel.rearRight.Fy" valueReference="154" description="Lateral tyre force (across the wheel heading, to the left), rearRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearRight.Fx" valueReference="154" description="Longitudinal tyre force (along the wheel heading in the road plane), rearRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="wheel.rearRight.Fz" valueReference="155" description="Vertical tyre load (along the road normal, &gt;= 0), rearRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearRight.Fy" valueReference="155" description="Lateral tyre force (across the wheel heading, to the left), rearRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="wheel.rearRight.kappa" valueReference="156" description="Longitudinal slip entering the Magic Formula (relaxed), rearRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="wheel.rearRight.Fz" valueReference="156" description="Vertical tyre load (along the road normal, &gt;= 0), rearRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="wheel.rearRight.alpha" valueReference="157" description="Slip angle entering the Magic Formula (relaxed), rearRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="wheel.rearRight.kappa" valueReference="157" description="Longitudinal slip entering the Magic Formula (relaxed), rearRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="wheel.rearRight.Re" valueReference="158" description="Effective rolling radius at the load, rearRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 160 -->
-    <ScalarVariable name="wheel.rearRight.omega" valueReference="159" description="Wheel spin (positive rolling forward), rearRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 161 -->
-    <ScalarVariable name="wheel.rearRight.travel" valueReference="160" description="Suspension travel from the static position (compression positive), rearRight wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 162 -->
-    <ScalarVariable name="wheel.rearRight.steer" valueReference="161" description="Road-wheel steer angle, rearRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearRight.alpha" valueReference="158" description="Slip angle entering the Magic Formula (relaxed), rearRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 163 -->
-    <ScalarVariable name="wheel.rearRight.contact.x" valueReference="162" description="World x of the contact point, rearRight wheel" causality="output" variability="continuous" initial="calculated">
+    <!-- index 160 -->
+    <ScalarVariable name="wheel.rearRight.Re" valueReference="159" description="Effective rolling radius at the load, rearRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="wheel.rearRight.omega" valueReference="160" description="Wheel spin (positive rolling forward), rearRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="wheel.rearRight.travel" valueReference="161" description="Suspension travel from the static position (compression positive), rearRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="wheel.rearRight.steer" valueReference="162" description="Road-wheel steer angle, rearRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 164 -->
-    <ScalarVariable name="wheel.rearRight.contact.y" valueReference="163" description="World y of the contact point, rearRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearRight.contact.x" valueReference="163" description="World x of the contact point, rearRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="wheel.rearRight.contact.s" valueReference="164" description="Station of the contact point along the road, rearRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearRight.contact.y" valueReference="164" description="World y of the contact point, rearRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="wheel.rearRight.contact.n" valueReference="165" description="Lateral offset of the contact point from the road&apos;s reference line, rearRight wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.rearRight.contact.s" valueReference="165" description="Station of the contact point along the road, rearRight wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="wheel.frontLeft.staticLoad" valueReference="166" description="Static tyre load of the frontLeft wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="wheel.rearRight.contact.n" valueReference="166" description="Lateral offset of the contact point from the road&apos;s reference line, rearRight wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="wheel.frontRight.staticLoad" valueReference="167" description="Static tyre load of the frontRight wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.staticLoad" valueReference="167" description="Static tyre load of the frontLeft wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="wheel.rearLeft.staticLoad" valueReference="168" description="Static tyre load of the rearLeft wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.staticLoad" valueReference="168" description="Static tyre load of the frontRight wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="wheel.rearRight.staticLoad" valueReference="169" description="Static tyre load of the rearRight wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheel.rearLeft.staticLoad" valueReference="169" description="Static tyre load of the rearLeft wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="vehicle.mass" valueReference="170" description="Total mass m_s + 4 m_u" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="kg"/>
+    <ScalarVariable name="wheel.rearRight.staticLoad" valueReference="170" description="Static tyre load of the rearRight wheel" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="vehicle.understeerGradient" valueReference="171" description="Linear single-track understeer gradient from the static axle loads, the tyres&apos; cornering stiffnesses and pneumatic trails (camber 0, no roll steer): delta - L/R = K a_y" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="vehicle.mass" valueReference="171" description="Total mass m_s + 4 m_u" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="kg"/>
+    </ScalarVariable>
+    <!-- index 173 -->
+    <ScalarVariable name="vehicle.understeerGradient" valueReference="172" description="Linear single-track understeer gradient from the static axle loads, the tyres&apos; cornering stiffnesses and pneumatic trails (camber 0, no roll steer): delta - L/R = K a_y" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="rad.s2/m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
@@ -906,9 +909,9 @@
       <Unknown index="164"/>
       <Unknown index="165"/>
       <Unknown index="166"/>
+      <Unknown index="167"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
       <Unknown index="99"/>
@@ -985,6 +988,7 @@
       <Unknown index="170"/>
       <Unknown index="171"/>
       <Unknown index="172"/>
+      <Unknown index="173"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

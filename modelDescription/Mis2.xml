@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{9b68aaad-ebce-ee16-2510-58c622dd4803}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Mis2" guid="{951693b4-6997-a626-4ecc-37e58e152f4e}" description="MIS-2 (Misun): planar vehicle with a circular wheel over a road unevenness, tangential tyre spring and torsional drive line at variable speed" author="wheelroad developers" version="1.1" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mis2" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -435,253 +435,256 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="road.surface.unevenness" valueReference="68" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.file.contactLength" valueReference="68" description="Tyre contact-length filter of the file&apos;s profile: moving average over this length (0 = point contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="road.surface.defectDepth" valueReference="69" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.03" min="0.0"/>
+    <ScalarVariable name="road.surface.unevenness" valueReference="69" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.surface.correlation" valueReference="70" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.surface.defectDepth" valueReference="70" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="road.surface.unevenLength" valueReference="71" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
+    <ScalarVariable name="road.surface.correlation" valueReference="71" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="road.surface.seed" valueReference="72" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="1" min="0" max="2147483647"/>
+    <ScalarVariable name="road.surface.unevenLength" valueReference="72" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="road.surface.unevenBase" valueReference="73" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
-      <Enumeration declaredType="UnevenBase" start="1"/>
+    <ScalarVariable name="road.surface.seed" valueReference="73" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="tyre.mf.mu0" valueReference="74" description="Magic Formula law: grip mu0 at zero speed (stribeck, stribeckSimplified, texture)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.7" min="0.01" max="3.0"/>
+    <ScalarVariable name="road.surface.unevenBase" valueReference="74" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="tyre.mf.vs" valueReference="75" description="Magic Formula law: Stribeck speed V_s (stribeck, stribeckSimplified)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" start="22.22222222222222" min="0.01"/>
+    <ScalarVariable name="tyre.mf.mu0" valueReference="75" description="Magic Formula law: grip mu0 at zero speed (stribeck, stribeckSimplified, texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.7" min="0.01" max="3.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="tyre.mf.a" valueReference="76" description="Magic Formula law: exponent a (stribeck: of V/V_s; texture: of MPD in mm)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1.0" min="0.01"/>
+    <ScalarVariable name="tyre.mf.vs" valueReference="76" description="Magic Formula law: Stribeck speed V_s (stribeck, stribeckSimplified)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" start="22.22222222222222" min="0.01"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="tyre.mf.gamma" valueReference="77" description="Magic Formula law: linear coefficient gamma of the Stribeck law" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s/m" displayUnit="h/km" start="0.0"/>
+    <ScalarVariable name="tyre.mf.a" valueReference="77" description="Magic Formula law: exponent a (stribeck: of V/V_s; texture: of MPD in mm)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0" min="0.01"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="tyre.mf.mpd" valueReference="78" description="Magic Formula law: mean profile depth MPD of the road texture (texture)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" displayUnit="mm" start="0.001" min="1e-5" max="0.01"/>
+    <ScalarVariable name="tyre.mf.gamma" valueReference="78" description="Magic Formula law: linear coefficient gamma of the Stribeck law" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s/m" displayUnit="h/km" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="tyre.mf.slip" valueReference="79" description="Magic Formula law: slip kappa of V_s = 117 MPD^a kappa^0.9 (texture)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.3" min="0.001" max="0.999"/>
+    <ScalarVariable name="tyre.mf.mpd" valueReference="79" description="Magic Formula law: mean profile depth MPD of the road texture (texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" displayUnit="mm" start="0.001" min="1e-5" max="0.01"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="tyre.mf.lowSpeedDampingRatio" valueReference="80" description="Magic Formula law: damping ratio zeta of the low-speed damping below VXLOW" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="2.0" min="0.0"/>
+    <ScalarVariable name="tyre.mf.slip" valueReference="80" description="Magic Formula law: slip kappa of V_s = 117 MPD^a kappa^0.9 (texture)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.3" min="0.001" max="0.999"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="tyre.mf.frictionLaw" valueReference="81" description="Magic Formula law: grip law mu(V) of the road over the vehicle speed (sets the peak)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="FrictionLaw" start="1"/>
+    <ScalarVariable name="tyre.mf.lowSpeedDampingRatio" valueReference="81" description="Magic Formula law: damping ratio zeta of the low-speed damping below VXLOW" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="tyre.file" valueReference="82" description="Magic Formula law: tyre property file (.tir), relative to the FMU&apos;s resources folder or absolute; empty = the built-in truck tyre" causality="parameter" variability="fixed" initial="exact">
-      <String start=""/>
+    <ScalarVariable name="tyre.mf.frictionLaw" valueReference="82" description="Magic Formula law: grip law mu(V) of the road over the vehicle speed (sets the peak)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="FrictionLaw" start="1"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="drive.engine.torque" valueReference="83" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="tyre.file" valueReference="83" description="Magic Formula law: tyre property file (.tir), relative to the FMU&apos;s resources folder or absolute; empty = the built-in truck tyre" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="brake.torque" valueReference="84" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0" min="0.0"/>
+    <ScalarVariable name="drive.engine.torque" valueReference="84" description="Engine torque M_engine on the engine inertia" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="road.z" valueReference="85" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="brake.torque" valueReference="85" description="Brake torque on the wheel (&gt;= 0; opposes the rotation, fades out at standstill)" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="drive.gearCommand" valueReference="86" description="Gear command: 0 = the drive.gear parameter, n = gear n of the table drive.ratios[n] (1 to 12); a change shifts at the next step" causality="input" variability="discrete">
-      <Integer start="0" min="0" max="12"/>
+    <ScalarVariable name="road.z" valueReference="86" description="Road height at road.previewX (source inputs): the profile at the wheel&apos;s leading edge x + R" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="vehicle.x" valueReference="87" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="drive.gearCommand" valueReference="87" description="Gear command: 0 = the drive.gear parameter, n = gear n of the table drive.ratios[n] (1 to 12); a change shifts at the next step" causality="input" variability="discrete">
+      <Integer start="0" min="0" max="12"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="vehicle.speed" valueReference="88" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="vehicle.x" valueReference="88" description="Forward position x of the wheel centre and body" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="vehicle.ax" valueReference="89" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
+    <ScalarVariable name="vehicle.speed" valueReference="89" description="Forward speed dx/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="body.y" valueReference="90" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="body.ay" valueReference="91" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.ax" valueReference="90" description="Forward acceleration" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
     </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="wheel.y" valueReference="92" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
+    <!-- index 92 -->
+    <ScalarVariable name="body.y" valueReference="91" description="Body vertical position y0 (= wheel centre height in the static equilibrium at the start)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="body.ay" valueReference="92" description="Body vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="wheel.angle" valueReference="93" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="wheel.speed" valueReference="94" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="drive.engine.angle" valueReference="95" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="drive.engine.speed" valueReference="96" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="road.height" valueReference="97" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.y" valueReference="93" description="Wheel centre height yK" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="wheel.angle" valueReference="94" description="Wheel rotation phiK (positive rolling forward)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="wheel.speed" valueReference="95" description="Wheel angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="drive.engine.angle" valueReference="96" description="Engine rotation phiM" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="drive.engine.speed" valueReference="97" description="Engine angular speed" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="road.envelope" valueReference="98" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.height" valueReference="98" description="Road height y(x) under the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="road.contactArm" valueReference="99" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.envelope" valueReference="99" description="Envelope height y_e(x): centre height of the undeformed wheel on the road (docs/roads.md)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="road.contactAngle" valueReference="100" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 102 -->
-    <ScalarVariable name="road.previewX" valueReference="101" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.contactArm" valueReference="100" description="Contact arm R_y = xi* - x of the envelope (positive ahead)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="road.contactAngle" valueReference="101" description="Contact angle alpha = atan2(R_y, R_x) of the envelope" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="tyre.contactX" valueReference="102" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="road.previewX" valueReference="102" description="Where road.z is read (source inputs): the wheel&apos;s leading edge x + R" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="tyre.contactY" valueReference="103" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.contactX" valueReference="103" description="x of the contact point C: the road point nearest to the wheel centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="tyre.Fx" valueReference="104" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="tyre.contactY" valueReference="104" description="Height of the contact point C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="tyre.Fy" valueReference="105" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.Fx" valueReference="105" description="Horizontal force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="tyre.FR" valueReference="106" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.Fy" valueReference="106" description="Vertical force of the road on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="tyre.FT" valueReference="107" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.FR" valueReference="107" description="Radial tyre force F_R (&gt;= 0)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="tyre.contactMoment" valueReference="108" description="Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tyre.FT" valueReference="108" description="Tangential tyre force F_T (positive: the road pushes the wheel backwards)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="tyre.deflection" valueReference="109" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.contactMoment" valueReference="109" description="Contact moment M_C = R*F_T on the wheel (R_e*F_T under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="tyre.tangentialDeflection" valueReference="110" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.deflection" valueReference="110" description="Radial deflection rho = R - |S - C|" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="tyre.slipVelocity" valueReference="111" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="tyre.tangentialDeflection" valueReference="111" description="Tangential deflection u" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="tyre.slip" valueReference="112" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="tyre.slipVelocity" valueReference="112" description="Slip velocity v_t of the rim point at C" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="tyre.frictionInUse" valueReference="113" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s (the MF&apos;s peak |F_x|/F_z under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.slip" valueReference="113" description="Longitudinal slip -v_t / max(|dx/dt|, v_eps) (the relaxed slip kappa under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="tyre.rollingRadius" valueReference="114" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF&apos;s R_e under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.frictionInUse" valueReference="114" description="Friction coefficient in use: tyre.friction x the surface&apos;s friction scale mu_s (the MF&apos;s peak |F_x|/F_z under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="drive.halfAxle.torque" valueReference="115" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+    <ScalarVariable name="tyre.rollingRadius" valueReference="115" description="Effective rolling radius (dx/dt)/omega (R - rho at standstill; the MF&apos;s R_e under the Magic Formula)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="drive.clutch.torque" valueReference="116" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="drive.halfAxle.torque" valueReference="116" description="Half-axle torque M_D (on the wheel; negative brakes it)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="117" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="drive.clutch.torque" valueReference="117" description="Clutch-shaft torque M_S = M_D / i" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="energy.total" valueReference="118" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="drive.clutch.torqueRatio" valueReference="118" description="Drive stress M_S / M_ref" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="drive.gearInUse" valueReference="119" description="Gear of the table drive.ratios in use (0: the ratio of the drive.gear parameter; drive.ratioInUse gives the ratio)" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="energy.total" valueReference="119" description="Total mechanical energy (kinetic, gravity, all springs)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="tyre.inContact" valueReference="120" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="drive.gearInUse" valueReference="120" description="Gear of the table drive.ratios in use (0: the ratio of the drive.gear parameter; drive.ratioInUse gives the ratio)" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="tyre.sliding" valueReference="121" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.inContact" valueReference="121" description="The tyre touches the road (rho &gt; 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="tyre.gripInUse" valueReference="122" description="Engaged grip |F_T|/F_R (0 off the road)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
-    </ScalarVariable>
-    <!-- index 124 -->
-    <ScalarVariable name="wheel.locked" valueReference="123" description="Wheel locked: omega*R_e &lt; 0.05*dx/dt while dx/dt &gt; 1 m/s (R_e: the MF&apos;s, or R - rho)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.sliding" valueReference="122" description="The tangential force is at the friction limit" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 125 -->
-    <ScalarVariable name="drive.ratioInUse" valueReference="124" description="Overall gear ratio i in use" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <!-- index 124 -->
+    <ScalarVariable name="tyre.gripInUse" valueReference="123" description="Engaged grip |F_T|/F_R (0 off the road)" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="wheel.locked" valueReference="124" description="Wheel locked: omega*R_e &lt; 0.05*dx/dt while dx/dt &gt; 1 m/s (R_e: the MF&apos;s, or R - rho)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="drive.stiffness" valueReference="125" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="N.m/rad"/>
+    <ScalarVariable name="drive.ratioInUse" valueReference="125" description="Overall gear ratio i in use" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="drive.damping" valueReference="126" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="N.m.s/rad"/>
+    <ScalarVariable name="drive.stiffness" valueReference="126" description="Series drive-line stiffness at the wheel k_D = 1/(1/k_HP + 1/(k_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="suspension.freeLength" valueReference="127" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="drive.damping" valueReference="127" description="Series drive-line damping at the wheel b_D = 1/(1/b_HP + 1/(b_S i^2))" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="tyre.staticLoad" valueReference="128" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="suspension.freeLength" valueReference="128" description="Suspension free length l0 = M0 g / k0 (static equilibrium)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="tyre.staticLoad" valueReference="129" description="Static wheel load (M0 + MK) g" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="88" dependencies=""/>
       <Unknown index="89" dependencies=""/>
       <Unknown index="90" dependencies=""/>
       <Unknown index="91" dependencies=""/>
@@ -718,9 +721,9 @@
       <Unknown index="122" dependencies=""/>
       <Unknown index="123" dependencies=""/>
       <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="88"/>
       <Unknown index="89"/>
       <Unknown index="90"/>
       <Unknown index="91"/>
@@ -762,6 +765,7 @@
       <Unknown index="127"/>
       <Unknown index="128"/>
       <Unknown index="129"/>
+      <Unknown index="130"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

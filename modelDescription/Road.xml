@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{fd9da8b8-240d-8df0-b59a-180f096f88cb}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Road" guid="{b4a86224-4e57-ebe8-e991-07c1c5ad7c19}" description="Road layer for other vehicle models: heights, rates, slopes and friction scale under up to 8 contact points (ISO 8608, deterministic surfaces, measured files)" author="wheelroad developers" version="1.0" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Road" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -204,327 +204,330 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="road.surface.unevenness" valueReference="27" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.file.contactLength" valueReference="27" description="Tyre contact-length filter of the file&apos;s profile: moving average over this length (0 = point contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="road.surface.defectDepth" valueReference="28" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.03" min="0.0"/>
+    <ScalarVariable name="road.surface.unevenness" valueReference="28" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="road.surface.correlation" valueReference="29" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.surface.defectDepth" valueReference="29" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="road.surface.unevenLength" valueReference="30" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
+    <ScalarVariable name="road.surface.correlation" valueReference="30" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="road.surface.seed" valueReference="31" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1" min="0" max="2147483647"/>
+    <ScalarVariable name="road.surface.unevenLength" valueReference="31" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="road.surface.unevenBase" valueReference="32" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="UnevenBase" start="1"/>
+    <ScalarVariable name="road.surface.seed" valueReference="32" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="contact[1].track" valueReference="33" description="Wheel track of contact point 1" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="1"/>
+    <ScalarVariable name="road.surface.unevenBase" valueReference="33" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="contact[1].useSpeed" valueReference="34" description="Speed of contact point 1 from its input contact[1].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="contact[1].track" valueReference="34" description="Wheel track of contact point 1" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="contact[2].track" valueReference="35" description="Wheel track of contact point 2" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="2"/>
+    <ScalarVariable name="contact[1].useSpeed" valueReference="35" description="Speed of contact point 1 from its input contact[1].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="contact[2].useSpeed" valueReference="36" description="Speed of contact point 2 from its input contact[2].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="contact[2].track" valueReference="36" description="Wheel track of contact point 2" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="contact[3].track" valueReference="37" description="Wheel track of contact point 3" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="1"/>
+    <ScalarVariable name="contact[2].useSpeed" valueReference="37" description="Speed of contact point 2 from its input contact[2].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="contact[3].useSpeed" valueReference="38" description="Speed of contact point 3 from its input contact[3].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="contact[3].track" valueReference="38" description="Wheel track of contact point 3" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="contact[4].track" valueReference="39" description="Wheel track of contact point 4" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="2"/>
+    <ScalarVariable name="contact[3].useSpeed" valueReference="39" description="Speed of contact point 3 from its input contact[3].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="contact[4].useSpeed" valueReference="40" description="Speed of contact point 4 from its input contact[4].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="contact[4].track" valueReference="40" description="Wheel track of contact point 4" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="contact[5].track" valueReference="41" description="Wheel track of contact point 5" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="1"/>
+    <ScalarVariable name="contact[4].useSpeed" valueReference="41" description="Speed of contact point 4 from its input contact[4].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="contact[5].useSpeed" valueReference="42" description="Speed of contact point 5 from its input contact[5].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 44 -->
-    <ScalarVariable name="contact[6].track" valueReference="43" description="Wheel track of contact point 6" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Track" start="2"/>
-    </ScalarVariable>
-    <!-- index 45 -->
-    <ScalarVariable name="contact[6].useSpeed" valueReference="44" description="Speed of contact point 6 from its input contact[6].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <!-- index 46 -->
-    <ScalarVariable name="contact[7].track" valueReference="45" description="Wheel track of contact point 7" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[5].track" valueReference="42" description="Wheel track of contact point 5" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="1"/>
     </ScalarVariable>
-    <!-- index 47 -->
-    <ScalarVariable name="contact[7].useSpeed" valueReference="46" description="Speed of contact point 7 from its input contact[7].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 44 -->
+    <ScalarVariable name="contact[5].useSpeed" valueReference="43" description="Speed of contact point 5 from its input contact[5].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 48 -->
-    <ScalarVariable name="contact[8].track" valueReference="47" description="Wheel track of contact point 8" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 45 -->
+    <ScalarVariable name="contact[6].track" valueReference="44" description="Wheel track of contact point 6" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Track" start="2"/>
     </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="contact[8].useSpeed" valueReference="48" description="Speed of contact point 8 from its input contact[8].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+    <!-- index 46 -->
+    <ScalarVariable name="contact[6].useSpeed" valueReference="45" description="Speed of contact point 6 from its input contact[6].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="contact[7].track" valueReference="46" description="Wheel track of contact point 7" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="1"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="contact[7].useSpeed" valueReference="47" description="Speed of contact point 7 from its input contact[7].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="contact[8].track" valueReference="48" description="Wheel track of contact point 8" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Track" start="2"/>
+    </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="contact[1].x" valueReference="49" description="Longitudinal position x of contact point 1 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[8].useSpeed" valueReference="49" description="Speed of contact point 8 from its input contact[8].v; false: the finite difference of x over the last communication step" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="contact[1].v" valueReference="50" description="Speed dx/dt of contact point 1 (used when contact[1].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[1].x" valueReference="50" description="Longitudinal position x of contact point 1 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="contact[2].x" valueReference="51" description="Longitudinal position x of contact point 2 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[1].v" valueReference="51" description="Speed dx/dt of contact point 1 (used when contact[1].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="contact[2].v" valueReference="52" description="Speed dx/dt of contact point 2 (used when contact[2].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[2].x" valueReference="52" description="Longitudinal position x of contact point 2 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="contact[3].x" valueReference="53" description="Longitudinal position x of contact point 3 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[2].v" valueReference="53" description="Speed dx/dt of contact point 2 (used when contact[2].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="contact[3].v" valueReference="54" description="Speed dx/dt of contact point 3 (used when contact[3].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[3].x" valueReference="54" description="Longitudinal position x of contact point 3 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="contact[4].x" valueReference="55" description="Longitudinal position x of contact point 4 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[3].v" valueReference="55" description="Speed dx/dt of contact point 3 (used when contact[3].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="contact[4].v" valueReference="56" description="Speed dx/dt of contact point 4 (used when contact[4].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[4].x" valueReference="56" description="Longitudinal position x of contact point 4 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="contact[5].x" valueReference="57" description="Longitudinal position x of contact point 5 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[4].v" valueReference="57" description="Speed dx/dt of contact point 4 (used when contact[4].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="contact[5].v" valueReference="58" description="Speed dx/dt of contact point 5 (used when contact[5].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[5].x" valueReference="58" description="Longitudinal position x of contact point 5 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="contact[6].x" valueReference="59" description="Longitudinal position x of contact point 6 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[5].v" valueReference="59" description="Speed dx/dt of contact point 5 (used when contact[5].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="contact[6].v" valueReference="60" description="Speed dx/dt of contact point 6 (used when contact[6].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
+    <ScalarVariable name="contact[6].x" valueReference="60" description="Longitudinal position x of contact point 6 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="contact[7].x" valueReference="61" description="Longitudinal position x of contact point 7 along the road" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="contact[6].v" valueReference="61" description="Speed dx/dt of contact point 6 (used when contact[6].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="contact[7].v" valueReference="62" description="Speed dx/dt of contact point 7 (used when contact[7].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="contact[8].x" valueReference="63" description="Longitudinal position x of contact point 8 along the road" causality="input" variability="continuous">
+    <ScalarVariable name="contact[7].x" valueReference="62" description="Longitudinal position x of contact point 7 along the road" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="contact[8].v" valueReference="64" description="Speed dx/dt of contact point 8 (used when contact[8].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+    <!-- index 64 -->
+    <ScalarVariable name="contact[7].v" valueReference="63" description="Speed dx/dt of contact point 7 (used when contact[7].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="contact[8].x" valueReference="64" description="Longitudinal position x of contact point 8 along the road" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="contact[1].z" valueReference="65" description="Road height z under contact point 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="contact[8].v" valueReference="65" description="Speed dx/dt of contact point 8 (used when contact[8].useSpeed; extrapolates x over a step)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="contact[1].zdot" valueReference="66" description="Rate dz/dt of the road under contact point 1: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
+    <ScalarVariable name="contact[1].z" valueReference="66" description="Road height z under contact point 1" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="contact[1].slope" valueReference="67" description="Road slope dz/dx under contact point 1" causality="output" variability="continuous" initial="calculated">
-      <Real unit="1"/>
+    <ScalarVariable name="contact[1].zdot" valueReference="67" description="Rate dz/dt of the road under contact point 1: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="contact[1].frictionScale" valueReference="68" description="Surface friction factor mu_s under contact point 1" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[1].slope" valueReference="68" description="Road slope dz/dx under contact point 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="contact[2].z" valueReference="69" description="Road height z under contact point 2" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="contact[2].zdot" valueReference="70" description="Rate dz/dt of the road under contact point 2: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="contact[2].slope" valueReference="71" description="Road slope dz/dx under contact point 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[1].frictionScale" valueReference="69" description="Surface friction factor mu_s under contact point 1" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="contact[2].z" valueReference="70" description="Road height z under contact point 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="contact[2].zdot" valueReference="71" description="Rate dz/dt of the road under contact point 2: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="contact[2].frictionScale" valueReference="72" description="Surface friction factor mu_s under contact point 2" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[2].slope" valueReference="72" description="Road slope dz/dx under contact point 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="contact[3].z" valueReference="73" description="Road height z under contact point 3" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="contact[3].zdot" valueReference="74" description="Rate dz/dt of the road under contact point 3: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="contact[3].slope" valueReference="75" description="Road slope dz/dx under contact point 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[2].frictionScale" valueReference="73" description="Surface friction factor mu_s under contact point 2" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="contact[3].z" valueReference="74" description="Road height z under contact point 3" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="contact[3].zdot" valueReference="75" description="Rate dz/dt of the road under contact point 3: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="contact[3].frictionScale" valueReference="76" description="Surface friction factor mu_s under contact point 3" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[3].slope" valueReference="76" description="Road slope dz/dx under contact point 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="contact[4].z" valueReference="77" description="Road height z under contact point 4" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="contact[4].zdot" valueReference="78" description="Rate dz/dt of the road under contact point 4: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 80 -->
-    <ScalarVariable name="contact[4].slope" valueReference="79" description="Road slope dz/dx under contact point 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[3].frictionScale" valueReference="77" description="Surface friction factor mu_s under contact point 3" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="contact[4].z" valueReference="78" description="Road height z under contact point 4" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="contact[4].zdot" valueReference="79" description="Rate dz/dt of the road under contact point 4: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="contact[4].frictionScale" valueReference="80" description="Surface friction factor mu_s under contact point 4" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[4].slope" valueReference="80" description="Road slope dz/dx under contact point 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="contact[5].z" valueReference="81" description="Road height z under contact point 5" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 83 -->
-    <ScalarVariable name="contact[5].zdot" valueReference="82" description="Rate dz/dt of the road under contact point 5: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 84 -->
-    <ScalarVariable name="contact[5].slope" valueReference="83" description="Road slope dz/dx under contact point 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[4].frictionScale" valueReference="81" description="Surface friction factor mu_s under contact point 4" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="contact[5].z" valueReference="82" description="Road height z under contact point 5" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="contact[5].zdot" valueReference="83" description="Rate dz/dt of the road under contact point 5: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="contact[5].frictionScale" valueReference="84" description="Surface friction factor mu_s under contact point 5" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[5].slope" valueReference="84" description="Road slope dz/dx under contact point 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="contact[6].z" valueReference="85" description="Road height z under contact point 6" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="contact[6].zdot" valueReference="86" description="Rate dz/dt of the road under contact point 6: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="contact[6].slope" valueReference="87" description="Road slope dz/dx under contact point 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[5].frictionScale" valueReference="85" description="Surface friction factor mu_s under contact point 5" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="contact[6].z" valueReference="86" description="Road height z under contact point 6" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="contact[6].zdot" valueReference="87" description="Rate dz/dt of the road under contact point 6: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="contact[6].frictionScale" valueReference="88" description="Surface friction factor mu_s under contact point 6" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].slope" valueReference="88" description="Road slope dz/dx under contact point 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="contact[7].z" valueReference="89" description="Road height z under contact point 7" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="contact[7].zdot" valueReference="90" description="Rate dz/dt of the road under contact point 7: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="contact[7].slope" valueReference="91" description="Road slope dz/dx under contact point 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[6].frictionScale" valueReference="89" description="Surface friction factor mu_s under contact point 6" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="contact[7].z" valueReference="90" description="Road height z under contact point 7" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="contact[7].zdot" valueReference="91" description="Rate dz/dt of the road under contact point 7: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="contact[7].frictionScale" valueReference="92" description="Surface friction factor mu_s under contact point 7" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].slope" valueReference="92" description="Road slope dz/dx under contact point 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="contact[8].z" valueReference="93" description="Road height z under contact point 8" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="contact[8].zdot" valueReference="94" description="Rate dz/dt of the road under contact point 8: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="contact[8].slope" valueReference="95" description="Road slope dz/dx under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[7].frictionScale" valueReference="93" description="Surface friction factor mu_s under contact point 7" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="contact[8].z" valueReference="94" description="Road height z under contact point 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="contact[8].zdot" valueReference="95" description="Rate dz/dt of the road under contact point 8: the mean over the next step, (z(x + v*h) - z(x))/h" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="contact[8].frictionScale" valueReference="96" description="Surface friction factor mu_s under contact point 8" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="contact[8].slope" valueReference="96" description="Road slope dz/dx under contact point 8" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="outputs.extrapolate" valueReference="97" description="Outputs at the end of a step at the positions extrapolated with the speed, x + v*h (FMI&apos;s reading of inputs set at the step&apos;s start: a Jacobi master, libcosim&apos;s); false: at the held positions (a Gauss-Seidel master that sets the positions of the step&apos;s end before Road&apos;s step)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact[8].frictionScale" valueReference="97" description="Surface friction factor mu_s under contact point 8" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="outputs.extrapolate" valueReference="98" description="Outputs at the end of a step at the positions extrapolated with the speed, x + v*h (FMI&apos;s reading of inputs set at the step&apos;s start: a Jacobi master, libcosim&apos;s); false: at the held positions (a Gauss-Seidel master that sets the positions of the step&apos;s end before Road&apos;s step)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="66" dependencies="50" dependenciesKind="dependent"/>
-      <Unknown index="67" dependencies="50 51" dependenciesKind="dependent dependent"/>
-      <Unknown index="68" dependencies="50" dependenciesKind="dependent"/>
-      <Unknown index="69" dependencies="50" dependenciesKind="dependent"/>
-      <Unknown index="70" dependencies="52" dependenciesKind="dependent"/>
-      <Unknown index="71" dependencies="52 53" dependenciesKind="dependent dependent"/>
-      <Unknown index="72" dependencies="52" dependenciesKind="dependent"/>
-      <Unknown index="73" dependencies="52" dependenciesKind="dependent"/>
-      <Unknown index="74" dependencies="54" dependenciesKind="dependent"/>
-      <Unknown index="75" dependencies="54 55" dependenciesKind="dependent dependent"/>
-      <Unknown index="76" dependencies="54" dependenciesKind="dependent"/>
-      <Unknown index="77" dependencies="54" dependenciesKind="dependent"/>
-      <Unknown index="78" dependencies="56" dependenciesKind="dependent"/>
-      <Unknown index="79" dependencies="56 57" dependenciesKind="dependent dependent"/>
-      <Unknown index="80" dependencies="56" dependenciesKind="dependent"/>
-      <Unknown index="81" dependencies="56" dependenciesKind="dependent"/>
-      <Unknown index="82" dependencies="58" dependenciesKind="dependent"/>
-      <Unknown index="83" dependencies="58 59" dependenciesKind="dependent dependent"/>
-      <Unknown index="84" dependencies="58" dependenciesKind="dependent"/>
-      <Unknown index="85" dependencies="58" dependenciesKind="dependent"/>
-      <Unknown index="86" dependencies="60" dependenciesKind="dependent"/>
-      <Unknown index="87" dependencies="60 61" dependenciesKind="dependent dependent"/>
-      <Unknown index="88" dependencies="60" dependenciesKind="dependent"/>
-      <Unknown index="89" dependencies="60" dependenciesKind="dependent"/>
-      <Unknown index="90" dependencies="62" dependenciesKind="dependent"/>
-      <Unknown index="91" dependencies="62 63" dependenciesKind="dependent dependent"/>
-      <Unknown index="92" dependencies="62" dependenciesKind="dependent"/>
-      <Unknown index="93" dependencies="62" dependenciesKind="dependent"/>
-      <Unknown index="94" dependencies="64" dependenciesKind="dependent"/>
-      <Unknown index="95" dependencies="64 65" dependenciesKind="dependent dependent"/>
-      <Unknown index="96" dependencies="64" dependenciesKind="dependent"/>
-      <Unknown index="97" dependencies="64" dependenciesKind="dependent"/>
+      <Unknown index="67" dependencies="51" dependenciesKind="dependent"/>
+      <Unknown index="68" dependencies="51 52" dependenciesKind="dependent dependent"/>
+      <Unknown index="69" dependencies="51" dependenciesKind="dependent"/>
+      <Unknown index="70" dependencies="51" dependenciesKind="dependent"/>
+      <Unknown index="71" dependencies="53" dependenciesKind="dependent"/>
+      <Unknown index="72" dependencies="53 54" dependenciesKind="dependent dependent"/>
+      <Unknown index="73" dependencies="53" dependenciesKind="dependent"/>
+      <Unknown index="74" dependencies="53" dependenciesKind="dependent"/>
+      <Unknown index="75" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="76" dependencies="55 56" dependenciesKind="dependent dependent"/>
+      <Unknown index="77" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="78" dependencies="55" dependenciesKind="dependent"/>
+      <Unknown index="79" dependencies="57" dependenciesKind="dependent"/>
+      <Unknown index="80" dependencies="57 58" dependenciesKind="dependent dependent"/>
+      <Unknown index="81" dependencies="57" dependenciesKind="dependent"/>
+      <Unknown index="82" dependencies="57" dependenciesKind="dependent"/>
+      <Unknown index="83" dependencies="59" dependenciesKind="dependent"/>
+      <Unknown index="84" dependencies="59 60" dependenciesKind="dependent dependent"/>
+      <Unknown index="85" dependencies="59" dependenciesKind="dependent"/>
+      <Unknown index="86" dependencies="59" dependenciesKind="dependent"/>
+      <Unknown index="87" dependencies="61" dependenciesKind="dependent"/>
+      <Unknown index="88" dependencies="61 62" dependenciesKind="dependent dependent"/>
+      <Unknown index="89" dependencies="61" dependenciesKind="dependent"/>
+      <Unknown index="90" dependencies="61" dependenciesKind="dependent"/>
+      <Unknown index="91" dependencies="63" dependenciesKind="dependent"/>
+      <Unknown index="92" dependencies="63 64" dependenciesKind="dependent dependent"/>
+      <Unknown index="93" dependencies="63" dependenciesKind="dependent"/>
+      <Unknown index="94" dependencies="63" dependenciesKind="dependent"/>
+      <Unknown index="95" dependencies="65" dependenciesKind="dependent"/>
+      <Unknown index="96" dependencies="65 66" dependenciesKind="dependent dependent"/>
+      <Unknown index="97" dependencies="65" dependenciesKind="dependent"/>
+      <Unknown index="98" dependencies="65" dependenciesKind="dependent"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="66"/>
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
@@ -556,6 +559,7 @@
       <Unknown index="95"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
+      <Unknown index="98"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{23b297bf-e4f4-2e76-4f79-5c6d000c8d12}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.3" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Tatra815" guid="{b063e67c-a58d-df51-74e9-fc8f719ddc9f}" description="Tatra 815 spatial 9-DOF lorry on six tyres: dynamic tyre loads on the pavement from road heights under each tyre" author="wheelroad developers" version="1.3" generationTool="wheelroad 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Tatra815" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="s">
@@ -388,287 +388,290 @@
       <Real unit="m" start="-0.98"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="road.surface.unevenness" valueReference="65" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.file.contactLength" valueReference="65" description="Tyre contact-length filter of the file&apos;s profile: moving average over this length (0 = point contact)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0" min="0.0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="road.surface.defectDepth" valueReference="66" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="0.03" min="0.0"/>
+    <ScalarVariable name="road.surface.unevenness" valueReference="66" description="Stochastic-uneven: share i of the road covered by pot-holes and bumps (0..1)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="road.surface.correlation" valueReference="67" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
+    <ScalarVariable name="road.surface.defectDepth" valueReference="67" description="Stochastic-uneven: largest defect depth/height path_const" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="0.03" min="0.0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="road.surface.unevenLength" valueReference="68" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
+    <ScalarVariable name="road.surface.correlation" valueReference="68" description="Stochastic-uneven: correlation of the tracks (share of 2 m segments with the same defects; 1 = equal tracks)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="road.surface.seed" valueReference="69" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
-      <Integer start="1" min="0" max="2147483647"/>
+    <ScalarVariable name="road.surface.unevenLength" valueReference="69" description="Stochastic-uneven: length of the uneven section from road.surface.start (&lt;= 1e6 m)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" start="1000.0" min="1.0" max="1000000.0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="road.surface.unevenBase" valueReference="70" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
-      <Enumeration declaredType="UnevenBase" start="1"/>
+    <ScalarVariable name="road.surface.seed" valueReference="70" description="Stochastic-uneven: seed of the ChaCha20 defect stream" causality="parameter" variability="tunable" initial="exact">
+      <Integer start="1" min="0" max="2147483647"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="solver.integrator" valueReference="71" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="Integrator" start="1"/>
+    <ScalarVariable name="road.surface.unevenBase" valueReference="71" description="Stochastic-uneven: base profile under the defects (flat or an ISO 8608 class)" causality="parameter" variability="tunable" initial="exact">
+      <Enumeration declaredType="UnevenBase" start="1"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="road.frontRight.z" valueReference="72" description="Road height U5 under the front right tyre (spring 5) (used with road.source = inputs)" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="solver.integrator" valueReference="72" description="Fixed-step integration method" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Integrator" start="1"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="road.frontLeft.z" valueReference="73" description="Road height U6 under the front left tyre (spring 6) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.frontRight.z" valueReference="73" description="Road height U5 under the front right tyre (spring 5) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="road.rearRight1.z" valueReference="74" description="Road height U7 under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.frontLeft.z" valueReference="74" description="Road height U6 under the front left tyre (spring 6) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="road.rearRight2.z" valueReference="75" description="Road height U8 under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearRight1.z" valueReference="75" description="Road height U7 under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="road.rearLeft1.z" valueReference="76" description="Road height U9 under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearRight2.z" valueReference="76" description="Road height U8 under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="road.rearLeft2.z" valueReference="77" description="Road height U10 under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs)" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearLeft1.z" valueReference="77" description="Road height U9 under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="road.frontRight.zdot" valueReference="78" description="Road vertical velocity dU5/dt under the front right tyre (spring 5) (used with road.source = inputs): over the step the road is the ramp road.frontRight.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="road.rearLeft2.z" valueReference="78" description="Road height U10 under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="road.frontLeft.zdot" valueReference="79" description="Road vertical velocity dU6/dt under the front left tyre (spring 6) (used with road.source = inputs): over the step the road is the ramp road.frontLeft.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+    <ScalarVariable name="road.frontRight.zdot" valueReference="79" description="Road vertical velocity dU5/dt under the front right tyre (spring 5) (used with road.source = inputs): over the step the road is the ramp road.frontRight.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="road.rearRight1.zdot" valueReference="80" description="Road vertical velocity dU7/dt under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs): over the step the road is the ramp road.rearRight1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+    <ScalarVariable name="road.frontLeft.zdot" valueReference="80" description="Road vertical velocity dU6/dt under the front left tyre (spring 6) (used with road.source = inputs): over the step the road is the ramp road.frontLeft.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="road.rearRight2.zdot" valueReference="81" description="Road vertical velocity dU8/dt under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs): over the step the road is the ramp road.rearRight2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearRight1.zdot" valueReference="81" description="Road vertical velocity dU7/dt under the rear right tyre, leading bogie axle (spring 7) (used with road.source = inputs): over the step the road is the ramp road.rearRight1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="road.rearLeft1.zdot" valueReference="82" description="Road vertical velocity dU9/dt under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs): over the step the road is the ramp road.rearLeft1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearRight2.zdot" valueReference="82" description="Road vertical velocity dU8/dt under the rear right tyre, trailing bogie axle (spring 8) (used with road.source = inputs): over the step the road is the ramp road.rearRight2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="road.rearLeft2.zdot" valueReference="83" description="Road vertical velocity dU10/dt under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs): over the step the road is the ramp road.rearLeft2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+    <ScalarVariable name="road.rearLeft1.zdot" valueReference="83" description="Road vertical velocity dU9/dt under the rear left tyre, leading bogie axle (spring 9) (used with road.source = inputs): over the step the road is the ramp road.rearLeft1.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="vehicle.speed" valueReference="84" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
-      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
+    <ScalarVariable name="road.rearLeft2.zdot" valueReference="84" description="Road vertical velocity dU10/dt under the rear left tyre, trailing bogie axle (spring 10) (used with road.source = inputs): over the step the road is the ramp road.rearLeft2.z + zdot*(t - t_step) and zdot enters the tyre damper" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="tyre.frontRight.Fz" valueReference="85" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.speed" valueReference="85" description="Forward speed v (dX/dt of the front axle)" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" start="10.0" min="0.0" max="100.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="86" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.Fz" valueReference="86" description="Compressive load F5 of the front right tyre (spring 5) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="87" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.Fz" valueReference="87" description="Compressive load F6 of the front left tyre (spring 6) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="88" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.Fz" valueReference="88" description="Compressive load F7 of the rear right tyre, leading bogie axle (spring 7) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="89" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.Fz" valueReference="89" description="Compressive load F8 of the rear right tyre, trailing bogie axle (spring 8) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="90" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.Fz" valueReference="90" description="Compressive load F9 of the rear left tyre, leading bogie axle (spring 9) on the pavement" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="tyre.frontRight.x" valueReference="91" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.Fz" valueReference="91" description="Compressive load F10 of the rear left tyre, trailing bogie axle (spring 10) on the pavement" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="tyre.frontLeft.x" valueReference="92" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.x" valueReference="92" description="Longitudinal position x5 of the front right tyre (spring 5) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="tyre.rearRight1.x" valueReference="93" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.x" valueReference="93" description="Longitudinal position x6 of the front left tyre (spring 6) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="tyre.rearRight2.x" valueReference="94" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.x" valueReference="94" description="Longitudinal position x7 of the rear right tyre, leading bogie axle (spring 7) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="tyre.rearLeft1.x" valueReference="95" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.x" valueReference="95" description="Longitudinal position x8 of the rear right tyre, trailing bogie axle (spring 8) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="tyre.rearLeft2.x" valueReference="96" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.x" valueReference="96" description="Longitudinal position x9 of the rear left tyre, leading bogie axle (spring 9) contact point" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="97" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="tyre.rearLeft2.x" valueReference="97" description="Longitudinal position x10 of the rear left tyre, trailing bogie axle (spring 10) contact point" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="98" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.liftOff" valueReference="98" description="The front right tyre (spring 5) has left the road (F5 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="99" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.liftOff" valueReference="99" description="The front left tyre (spring 6) has left the road (F6 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="100" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.liftOff" valueReference="100" description="The rear right tyre, leading bogie axle (spring 7) has left the road (F7 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="101" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.liftOff" valueReference="101" description="The rear right tyre, trailing bogie axle (spring 8) has left the road (F8 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="102" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.liftOff" valueReference="102" description="The rear left tyre, leading bogie axle (spring 9) has left the road (F9 = 0)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="body.z" valueReference="103" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="tyre.rearLeft2.liftOff" valueReference="103" description="The rear left tyre, trailing bogie axle (spring 10) has left the road (F10 = 0)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="body.pitch" valueReference="104" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.z" valueReference="104" description="Body bounce r1 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="body.roll" valueReference="105" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="body.pitch" valueReference="105" description="Body pitch r2 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="wheel.frontRight.z" valueReference="106" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="body.roll" valueReference="106" description="Body roll r3 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="wheel.frontLeft.z" valueReference="107" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.z" valueReference="107" description="Front right wheel vertical displacement r4 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="bogie.right.z" valueReference="108" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.z" valueReference="108" description="Front left wheel vertical displacement r5 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="bogie.right.pitch" valueReference="109" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="bogie.right.z" valueReference="109" description="Right bogie axle vertical displacement r6 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="bogie.left.z" valueReference="110" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="bogie.left.pitch" valueReference="111" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie.right.pitch" valueReference="110" description="Right bogie pitch r7 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 113 -->
-    <ScalarVariable name="body.az" valueReference="112" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m/s2"/>
-    </ScalarVariable>
-    <!-- index 114 -->
-    <ScalarVariable name="vehicle.x" valueReference="113" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+    <!-- index 112 -->
+    <ScalarVariable name="bogie.left.z" valueReference="111" description="Left bogie axle vertical displacement r8 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="bogie.left.pitch" valueReference="112" description="Left bogie pitch r9 (from static equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="body.az" valueReference="113" description="Body vertical acceleration (second derivative of r1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="114" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="vehicle.x" valueReference="114" description="Longitudinal position X of the front axle" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="115" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="tyre.frontRight.Fz0" valueReference="115" description="Static load F5,static of the front right tyre (spring 5) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="116" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="tyre.frontLeft.Fz0" valueReference="116" description="Static load F6,static of the front left tyre (spring 6) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="117" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="tyre.rearRight1.Fz0" valueReference="117" description="Static load F7,static of the rear right tyre, leading bogie axle (spring 7) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="118" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="tyre.rearRight2.Fz0" valueReference="118" description="Static load F8,static of the rear right tyre, trailing bogie axle (spring 8) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="119" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft1.Fz0" valueReference="119" description="Static load F9,static of the rear left tyre, leading bogie axle (spring 9) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="vehicle.weight" valueReference="120" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="tyre.rearLeft2.Fz0" valueReference="120" description="Static load F10,static of the rear left tyre, trailing bogie axle (spring 10) (static equilibrium under gravity)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="body.z.static" valueReference="121" description="Static equilibrium r_s1 under gravity from the unloaded springs on a level road: the reference body.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="vehicle.weight" valueReference="121" description="Total weight g*(m1 + m2 + m3 + m4 + m5)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="body.pitch.static" valueReference="122" description="Static equilibrium r_s2 under gravity from the unloaded springs on a level road: the reference body.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="rad"/>
+    <ScalarVariable name="body.z.static" valueReference="122" description="Static equilibrium r_s1 under gravity from the unloaded springs on a level road: the reference body.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="body.roll.static" valueReference="123" description="Static equilibrium r_s3 under gravity from the unloaded springs on a level road: the reference body.roll is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="body.pitch.static" valueReference="123" description="Static equilibrium r_s2 under gravity from the unloaded springs on a level road: the reference body.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="wheel.frontRight.z.static" valueReference="124" description="Static equilibrium r_s4 under gravity from the unloaded springs on a level road: the reference wheel.frontRight.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="m"/>
+    <ScalarVariable name="body.roll.static" valueReference="124" description="Static equilibrium r_s3 under gravity from the unloaded springs on a level road: the reference body.roll is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="wheel.frontLeft.z.static" valueReference="125" description="Static equilibrium r_s5 under gravity from the unloaded springs on a level road: the reference wheel.frontLeft.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="wheel.frontRight.z.static" valueReference="125" description="Static equilibrium r_s4 under gravity from the unloaded springs on a level road: the reference wheel.frontRight.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="bogie.right.z.static" valueReference="126" description="Static equilibrium r_s6 under gravity from the unloaded springs on a level road: the reference bogie.right.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="wheel.frontLeft.z.static" valueReference="126" description="Static equilibrium r_s5 under gravity from the unloaded springs on a level road: the reference wheel.frontLeft.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="bogie.right.pitch.static" valueReference="127" description="Static equilibrium r_s7 under gravity from the unloaded springs on a level road: the reference bogie.right.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <!-- index 129 -->
-    <ScalarVariable name="bogie.left.z.static" valueReference="128" description="Static equilibrium r_s8 under gravity from the unloaded springs on a level road: the reference bogie.left.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="bogie.right.z.static" valueReference="127" description="Static equilibrium r_s6 under gravity from the unloaded springs on a level road: the reference bogie.right.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="bogie.right.pitch.static" valueReference="128" description="Static equilibrium r_s7 under gravity from the unloaded springs on a level road: the reference bogie.right.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="bogie.left.pitch.static" valueReference="129" description="Static equilibrium r_s9 under gravity from the unloaded springs on a level road: the reference bogie.left.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+    <ScalarVariable name="bogie.left.z.static" valueReference="129" description="Static equilibrium r_s8 under gravity from the unloaded springs on a level road: the reference bogie.left.z is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="bogie.left.pitch.static" valueReference="130" description="Static equilibrium r_s9 under gravity from the unloaded springs on a level road: the reference bogie.left.pitch is measured from (it moves when a mass or stiffness is tuned)" causality="calculatedParameter" variability="tunable" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="86" dependencies="73 79" dependenciesKind="dependent dependent"/>
       <Unknown index="87" dependencies="74 80" dependenciesKind="dependent dependent"/>
       <Unknown index="88" dependencies="75 81" dependenciesKind="dependent dependent"/>
       <Unknown index="89" dependencies="76 82" dependenciesKind="dependent dependent"/>
       <Unknown index="90" dependencies="77 83" dependenciesKind="dependent dependent"/>
       <Unknown index="91" dependencies="78 84" dependenciesKind="dependent dependent"/>
-      <Unknown index="92" dependencies=""/>
+      <Unknown index="92" dependencies="79 85" dependenciesKind="dependent dependent"/>
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies="73 79" dependenciesKind="dependent dependent"/>
+      <Unknown index="98" dependencies=""/>
       <Unknown index="99" dependencies="74 80" dependenciesKind="dependent dependent"/>
       <Unknown index="100" dependencies="75 81" dependenciesKind="dependent dependent"/>
       <Unknown index="101" dependencies="76 82" dependenciesKind="dependent dependent"/>
       <Unknown index="102" dependencies="77 83" dependenciesKind="dependent dependent"/>
       <Unknown index="103" dependencies="78 84" dependenciesKind="dependent dependent"/>
-      <Unknown index="104" dependencies=""/>
+      <Unknown index="104" dependencies="79 85" dependenciesKind="dependent dependent"/>
       <Unknown index="105" dependencies=""/>
       <Unknown index="106" dependencies=""/>
       <Unknown index="107" dependencies=""/>
@@ -677,11 +680,11 @@
       <Unknown index="110" dependencies=""/>
       <Unknown index="111" dependencies=""/>
       <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies="73 79 74 80 75 81 76 82 77 83 78 84" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="114" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies="74 80 75 81 76 82 77 83 78 84 79 85" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="115" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="86"/>
       <Unknown index="87"/>
       <Unknown index="88"/>
       <Unknown index="89"/>
@@ -726,6 +729,7 @@
       <Unknown index="128"/>
       <Unknown index="129"/>
       <Unknown index="130"/>
+      <Unknown index="131"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -357,6 +357,33 @@ fn pavement_load_contact_filter_converges_as_dx_shrinks() {
     assert!(!ok && err.contains("contact length -1"), "{err}");
 }
 
+/// The same for measured sections (`--profiles`, `road.file.contactLength`): the road of the
+/// test above written by `road generate` at 1 cm and at 2.5 mm, each file one section. The
+/// filter is the exact moving average of the file's piecewise-linear profile.
+#[test]
+fn measured_sections_converge_through_the_contact_length_filter() {
+    let dir = tempfile::tempdir().unwrap();
+    let front = |dx: &str, contact: &str| -> f64 {
+        let folder = dir.path().join(dx);
+        if !folder.exists() {
+            std::fs::create_dir(&folder).unwrap();
+            let csv = folder.join("c.csv");
+            let args = ["road", "generate", "--class", "C", "--length", "102.4", "--dx", dx, "--seed", "1"];
+            let (ok, _, err) = wheelroad(&[&args[..], &["--out", s(&csv)]].concat());
+            assert!(ok, "{err}");
+        }
+        let v = ok_json(&["pavement-load", "--profiles", s(&folder), "--contact-length", contact, "--json"]);
+        let t = tyres(&v["classes"][0]).iter().find(|t| t["name"] == "frontLeft").unwrap().clone();
+        t["rms_dyn_kN"]["mean"].as_f64().unwrap()
+    };
+    let (p1, p4) = (front("0.01", "0"), front("0.0025", "0"));
+    let (f1, f4) = (front("0.01", "0.2"), front("0.0025", "0.2"));
+    println!("measured sections, front left RMS dyn [kN]: point contact {p1} -> {p4}, 0.2 m contact {f1} -> {f4}");
+    assert!((p4 - p1) / p1 > 0.05, "point contact does not converge: {p1} -> {p4}");
+    assert!(((f4 - f1) / f1).abs() < 0.02, "the filtered run converges: {f1} -> {f4}");
+    assert!(f1 < p1);
+}
+
 #[test]
 fn generate_with_wave_number_dependent_coherence() {
     let dir = tempfile::tempdir().unwrap();

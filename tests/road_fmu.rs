@@ -203,6 +203,18 @@ fn file_source_reads_a_csv_from_the_resources_folder() {
         peak = peak.max(a[2] - fz0[1]);
     }
     assert!(peak > 3_000.0, "the triangle loads the front left tyre: +{peak} N");
+    // Through a 0.5 m contact-length filter the tyre sees the moving average: a 1.5 cm
+    // crest with no kinks, so a lower peak load; the other tyres' loads stay positive.
+    let filtered = run(vec![
+        ("road.source".into(), s("file")),
+        ("road.file".into(), s("bump.csv")),
+        ("road.file.contactLength".into(), Value::Real(0.5)),
+    ]);
+    let peak_filtered = filtered.rows.iter().map(|r| r[2] - fz0[1]).fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        peak_filtered > 1_000.0 && peak_filtered < 0.9 * peak,
+        "the filter lowers the peak: +{peak_filtered} N against +{peak} N"
+    );
     // The same file name outside the resources folder is not found: named in the error.
     let plain = open_fmu(fmu_path("Tatra815")).unwrap();
     let opts = SimOptions {

@@ -27,7 +27,7 @@ pub struct PavementArgs {
     /// Linear (bilateral) tyre law: tyres may pull, no lift-off
     #[arg(long)]
     pub bilateral: bool,
-    /// Tyre contact-length filter [m]: the road averaged over this length (0 = point contact)
+    /// Tyre contact-length filter [m]: the road (generated, or the --profiles sections) averaged over this length (0 = point contact)
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub contact_length: f64,
     /// Sample spacing of the road [m]

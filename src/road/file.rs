@@ -90,6 +90,102 @@ impl Measured {
     }
 }
 
+/// A measured profile seen through a tyre contact-length filter: the moving average over a
+/// length L centred on x of the profile of [`Measured::height`] (linear between the points,
+/// the end values held beyond the ends), as `road.iso.contactLength` filters a generated road
+/// and as the IRI averages a profile over 250 mm (docs/roads.md, "Band limits and
+/// contact-length filter"). Exact, with no resampling:
+///
+/// ```text
+/// z̄(x)    = (1/L) ∫ z(s) ds over [x − L/2, x + L/2]  = z_ref + (G(x + L/2) − G(x − L/2)) / L
+/// ∂z̄/∂x   = (z(x + L/2) − z(x − L/2)) / L
+/// G(x)    = ∫ (z(s) − z_ref) ds over [x_0, x]:  G_k = G_{k−1} + (x_k − x_{k−1})·(z_{k−1} + z_k − 2 z_ref)/2,
+///           G(x) = G_{k−1} + (x − x_{k−1})·(z_{k−1} + z(x) − 2 z_ref)/2 for x_{k−1} ≤ x < x_k
+/// ```
+///
+/// z is continuous, so z̄ is C¹: its slope has no jump at the points, where the point-contact
+/// profile's slope jumps (and with it a damped tyre's force). z_ref, the track's mean height,
+/// keeps G small, so that a profile of absolute elevations loses no digits to the difference.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Averaged {
+    measured: Measured,
+    /// L [m] (> 0).
+    length: f64,
+    /// z_ref and G_k of the left (or only) track.
+    left: (f64, Vec<f64>),
+    /// The same of the right track, if the profile has one.
+    right: Option<(f64, Vec<f64>)>,
+}
+
+impl Measured {
+    /// The profile through a contact-length filter of length `length` [m] (> 0, finite).
+    pub fn averaged(self, length: f64) -> Result<Averaged> {
+        if !(length > 0.0 && length.is_finite()) {
+            return Err(RoadError::Invalid(format!("contact length {length} m must be positive")));
+        }
+        let integral = |z: &[f64]| {
+            let z_ref = z.iter().sum::<f64>() / z.len() as f64;
+            let mut g = Vec::with_capacity(z.len());
+            let mut sum = 0.0;
+            g.push(0.0);
+            for k in 1..z.len() {
+                sum += (self.x[k] - self.x[k - 1]) * ((z[k - 1] - z_ref) + (z[k] - z_ref)) / 2.0;
+                g.push(sum);
+            }
+            (z_ref, g)
+        };
+        let left = integral(&self.left);
+        let right = self.right.as_deref().map(integral);
+        Ok(Averaged { measured: self, length, left, right })
+    }
+}
+
+impl Averaged {
+    /// The filter's length L [m].
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+
+    /// The profile without the filter.
+    pub fn measured(&self) -> &Measured {
+        &self.measured
+    }
+
+    /// z(x) and G(x) of `track` (module notation above), from one search of the points.
+    #[inline]
+    fn height_integral(&self, track: Track, x: f64) -> (f64, f64) {
+        let m = &self.measured;
+        let (z, (z_ref, g)) = match (track, &m.right, &self.right) {
+            (Track::Right, Some(z), Some(g)) => (z, g),
+            _ => (&m.left, &self.left),
+        };
+        let n = m.x.len();
+        if x <= m.x[0] {
+            return (z[0], (x - m.x[0]) * (z[0] - z_ref));
+        }
+        if x >= m.x[n - 1] {
+            return (z[n - 1], g[n - 1] + (x - m.x[n - 1]) * (z[n - 1] - z_ref));
+        }
+        let i = m.x.partition_point(|v| *v <= x);
+        let (x0, z0) = (m.x[i - 1], z[i - 1]);
+        let zx = z0 + (x - x0) / (m.x[i] - x0) * (z[i] - z0);
+        (zx, g[i - 1] + (x - x0) * ((z0 - z_ref) + (zx - z_ref)) / 2.0)
+    }
+
+    /// The averaged height z̄ and its slope ∂z̄/∂x of `track` at `x` [m].
+    #[inline]
+    pub fn height_slope(&self, track: Track, x: f64) -> (f64, f64) {
+        let h = self.length / 2.0;
+        let (za, ga) = self.height_integral(track, x - h);
+        let (zb, gb) = self.height_integral(track, x + h);
+        let z_ref = match (track, &self.right) {
+            (Track::Right, Some((z_ref, _))) => *z_ref,
+            _ => self.left.0,
+        };
+        (z_ref + (gb - ga) / self.length, (zb - za) / self.length)
+    }
+}
+
 fn perr(file: &str, line: usize, msg: impl Into<String>) -> RoadError {
     RoadError::Parse { file: file.to_string(), line, msg: msg.into() }
 }
@@ -616,5 +712,104 @@ $$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
         assert!(e.contains("line 26") && e.contains("needs 6"), "{e}");
         let e = err_text(parse_crg(&CRG.replace("D:long section 2,m", "Q long section 2")));
         assert!(e.contains("line 17") && e.contains("unexpected record"), "{e}");
+    }
+
+    /// The moving average by quadrature: the composite trapezoid rule on a grid that has
+    /// every point of the profile inside the window as a node (so it is exact for the
+    /// piecewise-linear z), plus 64 nodes per cell.
+    fn quadrature(m: &Measured, track: Track, x: f64, l: f64) -> f64 {
+        let (a, b) = (x - l / 2.0, x + l / 2.0);
+        let mut nodes: Vec<f64> = m.x.iter().copied().filter(|&p| p > a && p < b).collect();
+        nodes.push(a);
+        nodes.push(b);
+        nodes.sort_by(f64::total_cmp);
+        let mut sum = 0.0;
+        for w in nodes.windows(2) {
+            let (za, zb) = (m.height(track, w[0]), m.height(track, w[1]));
+            sum += (w[1] - w[0]) * (za + zb) / 2.0;
+        }
+        sum / l
+    }
+
+    fn rough(n: usize, offset: f64) -> Measured {
+        // non-uniform x, two tracks, a pseudo-random profile
+        let mut x = vec![0.0];
+        for k in 1..n {
+            x.push(x[k - 1] + 0.01 + 0.005 * ((k * 7919) % 13) as f64 / 13.0);
+        }
+        let z = |k: usize, p: usize| offset + 0.01 * (((k * p) % 17) as f64 / 17.0 - 0.5);
+        let left = (0..n).map(|k| z(k, 31)).collect();
+        let right = Some((0..n).map(|k| z(k, 37)).collect());
+        Measured { x, left, right }
+    }
+
+    #[test]
+    fn averaged_is_the_moving_average() {
+        let m = rough(400, 0.0);
+        let (first, last) = (m.x[0], m.x[m.x.len() - 1]);
+        let a = m.clone().averaged(0.23).unwrap();
+        let mut worst: f64 = 0.0;
+        // inside, across the ends and beyond them (the end values held)
+        for k in 0..2000 {
+            let x = first - 0.5 + (last - first + 1.0) * k as f64 / 1999.0;
+            for t in [Track::Left, Track::Right] {
+                let want = quadrature(&m, t, x, 0.23);
+                worst = worst.max((a.height_slope(t, x).0 - want).abs());
+            }
+        }
+        assert!(worst < 1e-15, "largest difference {worst:e} m");
+        // a one-track profile gives the left track for both
+        let one = Measured { right: None, ..m.clone() }.averaged(0.23).unwrap();
+        assert_eq!(one.height_slope(Track::Right, 1.0), one.height_slope(Track::Left, 1.0));
+        assert_eq!(one.height_slope(Track::Left, 1.0), a.height_slope(Track::Left, 1.0));
+        for l in [0.0, -0.1, f64::NAN, f64::INFINITY] {
+            assert!(m.clone().averaged(l).is_err(), "{l}");
+        }
+    }
+
+    /// A straight line stays itself inside (the average of a linear function is its middle
+    /// value), and a profile of absolute elevations loses no digits.
+    #[test]
+    fn averaged_keeps_lines_and_elevations() {
+        let x: Vec<f64> = (0..=1000).map(|k| k as f64 * 0.01).collect();
+        let line = Measured { left: x.iter().map(|x| 0.3 + 0.02 * x).collect(), right: None, x: x.clone() };
+        let a = line.averaged(0.25).unwrap();
+        for k in 0..=100 {
+            let x = 0.125 + (10.0 - 0.25) * k as f64 / 100.0;
+            let (z, s) = a.height_slope(Track::Left, x);
+            assert!((z - (0.3 + 0.02 * x)).abs() < 1e-15 && (s - 0.02).abs() < 1e-13, "{x}: {z} {s}");
+        }
+        let (low, high) = (rough(3000, 0.0).averaged(0.2).unwrap(), rough(3000, 350.0).averaged(0.2).unwrap());
+        for k in 0..500 {
+            let x = 0.3 + k as f64 * 0.07;
+            let (a, b) = (low.height_slope(Track::Left, x), high.height_slope(Track::Left, x));
+            assert!((b.0 - 350.0 - a.0).abs() < 1e-12, "{x}: {:e}", b.0 - 350.0 - a.0);
+            assert!((b.1 - a.1).abs() < 1e-9, "{x}: slopes {} {}", a.1, b.1);
+        }
+    }
+
+    /// The slope is the derivative of the height, and both are continuous where the
+    /// point-contact profile's slope jumps.
+    #[test]
+    fn averaged_is_c1() {
+        let m = rough(200, 0.0);
+        let a = m.clone().averaged(0.3).unwrap();
+        let h = 1e-6;
+        for k in 0..300 {
+            let x = 0.2 + k as f64 * 0.005;
+            let (z, s) = a.height_slope(Track::Left, x);
+            let fd = (a.height_slope(Track::Left, x + h).0 - a.height_slope(Track::Left, x - h).0) / (2.0 * h);
+            assert!((fd - s).abs() < 1e-6, "{x}: slope {s}, difference quotient {fd}");
+            assert!(z.is_finite());
+        }
+        // at x = x_k + L/2 the window's end crosses the point x_k: no jump in either
+        let e = 1e-9;
+        for k in 5..50 {
+            let x = m.x[k] + 0.15;
+            let (lo, hi) = (a.height_slope(Track::Left, x - e), a.height_slope(Track::Left, x + e));
+            let raw = (m.slope(Track::Left, m.x[k] - e) - m.slope(Track::Left, m.x[k] + e)).abs();
+            assert!((hi.0 - lo.0).abs() < 1e-9 && (hi.1 - lo.1).abs() < 1e-6, "{x}: {lo:?} {hi:?}");
+            assert!(raw > 1e-3 || k % 17 == 0, "the raw slope jumps at x_{k} ({raw})");
+        }
     }
 }

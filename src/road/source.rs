@@ -52,6 +52,7 @@
 //! | `road.file` | String | – | "" | CSV (`x,z` or `x,z_left,z_right`) or OpenCRG `.crg` file; relative to the FMU's `resources` folder unless absolute |
 //! | `road.file.vLeft` | Real | m | 0.98 | OpenCRG: lateral position v of the left track (v > 0 is left) |
 //! | `road.file.vRight` | Real | m | −0.98 | OpenCRG: lateral position v of the right track |
+//! | `road.file.contactLength` | Real ≥ 0 | m | 0 | tyre contact-length filter of the file's profile (moving average, exact: [`Averaged`]), 0 = point contact |
 //!
 //! Single values are checked where they are set (the table's min/max); the
 //! rules across parameters in [`RoadConfig::check`] (at
@@ -66,12 +67,14 @@
 //!   analysis": the profile is periodic, wrapped; docs/roads.md, "Roads inside the FMUs"); x = 0 is sample 0.
 //! * `surface`: the defining formula of [`Surface::height`] (exact, no sampling).
 //! * `file`: the file's points, linear between them, the end values held
-//!   beyond the ends (a one-track file gives the same height on both tracks).
+//!   beyond the ends (a one-track file gives the same height on both tracks);
+//!   with `road.file.contactLength` L > 0 the moving average of that over L
+//!   centred on x, and its slope, exactly ([`Averaged`]).
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use super::file::{read_crg, read_csv, Measured};
+use super::file::{read_crg, read_csv, Averaged, Measured};
 use super::iso8608::{generate, RoadClass, RoadSpec};
 use super::surface::{Surface, SurfaceKind, Uneven};
 use super::{Profile, Track};
@@ -265,6 +268,8 @@ pub struct FileConfig {
     pub v_left: f64,
     /// `road.file.vRight` [m] (OpenCRG only).
     pub v_right: f64,
+    /// `road.file.contactLength` [m], 0 = point contact.
+    pub contact_length: f64,
 }
 
 /// Every road parameter of a model (plain data; `Default` = the documented defaults).
@@ -313,7 +318,7 @@ impl Default for RoadConfig {
                 friction_scale: 1.0,
                 tracks: 1,
             },
-            file: FileConfig { path: String::new(), v_left: 0.98, v_right: -0.98 },
+            file: FileConfig { path: String::new(), v_left: 0.98, v_right: -0.98, contact_length: 0.0 },
             uneven: UnevenConfig::default(),
         }
     }
@@ -495,6 +500,17 @@ pub fn add_parameters<M: Model + HasRoad>(t: &mut Table<M>) {
             m.road_mut().file.v_right = v;
             m.road_changed();
         });
+    t.real(
+        "road.file.contactLength",
+        "Tyre contact-length filter of the file's profile: moving average over this length (0 = point contact)",
+        "m",
+        |m: &M, _| m.road().file.contact_length,
+    )
+    .parameter(Fixed, d.file.contact_length, |m: &mut M, _, v| {
+        m.road_mut().file.contact_length = v;
+        m.road_changed();
+    })
+    .non_negative();
     add_uneven_parameters(t);
 }
 
@@ -806,7 +822,12 @@ impl RoadConfig {
                     return Err("road.source = file but road.file is empty: give a CSV or .crg file".into());
                 }
                 finite("road.file.vLeft", self.file.v_left)?;
-                finite("road.file.vRight", self.file.v_right)
+                finite("road.file.vRight", self.file.v_right)?;
+                finite("road.file.contactLength", self.file.contact_length)?;
+                if self.file.contact_length < 0.0 {
+                    return Err(format!("road.file.contactLength = {} m must be >= 0", self.file.contact_length));
+                }
+                Ok(())
             }
         }
     }
@@ -857,7 +878,10 @@ impl RoadConfig {
                 } else {
                     read_csv(&path).map_err(what)?
                 };
-                BuiltRoad { kind: Built::Measured(m) }
+                match self.file.contact_length {
+                    l if l > 0.0 => BuiltRoad { kind: Built::Averaged(m.averaged(l).map_err(what)?) },
+                    _ => BuiltRoad { kind: Built::Measured(m) },
+                }
             }
         };
         Ok(Some(Arc::new(road)))
@@ -879,6 +903,7 @@ impl RoadConfig {
         w.str(&self.file.path);
         w.f64(self.file.v_left);
         w.f64(self.file.v_right);
+        w.f64(self.file.contact_length);
         let u = &self.uneven;
         w.i32(u.seed);
         w.i32(u.base);
@@ -906,6 +931,7 @@ impl RoadConfig {
         c.file.path = r.str()?;
         c.file.v_left = r.f64()?;
         c.file.v_right = r.f64()?;
+        c.file.contact_length = r.f64()?;
         c.uneven.seed = r.i32()?;
         c.uneven.base = r.i32()?;
         let mut f = [0.0; UNEVEN_FIELDS];
@@ -926,6 +952,8 @@ enum Built {
         only: Option<Track>,
     },
     Measured(Measured),
+    /// A measured profile through the contact-length filter.
+    Averaged(Averaged),
     /// A road changed ahead of the vehicle ([`BuiltRoad::spliced`]).
     Spliced(Box<Splice>),
 }
@@ -998,6 +1026,7 @@ impl BuiltRoad {
                 _ => surface.height(track, x),
             },
             Built::Measured(m) => m.height(track, x),
+            Built::Averaged(a) => a.height_slope(track, x).0,
             Built::Spliced(s) => s.z_slope(track, x).0,
         }
     }
@@ -1012,6 +1041,7 @@ impl BuiltRoad {
                 _ => surface.slope(track, x),
             },
             Built::Measured(m) => m.slope(track, x),
+            Built::Averaged(a) => a.height_slope(track, x).1,
             Built::Spliced(s) => s.z_slope(track, x).1,
         }
     }
@@ -1021,6 +1051,7 @@ impl BuiltRoad {
     pub fn z_slope(&self, track: Track, x: f64) -> (f64, f64) {
         match &self.kind {
             Built::Profile(p) => p.height_slope(track, x),
+            Built::Averaged(a) => a.height_slope(track, x),
             Built::Spliced(s) => s.z_slope(track, x),
             _ => (self.z(track, x), self.slope(track, x)),
         }

@@ -22,7 +22,9 @@
 //! taken by the model itself (`road.source = file`); the vehicle starts
 //! settled on the section with its rearmost tyre at the first point and
 //! drives at the speed until its front axle reaches the last; every step
-//! counts (no lead-in: the section is not periodic).
+//! counts (no lead-in: the section is not periodic). [`Config::contact_length`] filters
+//! the sections as it filters the generated roads (`road.file.contactLength`, the exact
+//! moving average of [`crate::road::file::Averaged`]).
 
 use rayon::prelude::*;
 
@@ -180,6 +182,7 @@ pub fn run_section(cfg: &Config, path: &std::path::Path) -> Result<(Vec<TyreStat
             Some((Kind::Str { set: Some(set), .. }, arg)) => set(&mut m, arg, &file.display().to_string()),
             _ => return Err("Tatra815 has no settable road.file".into()),
         }
+        table.set_real(&mut m, "road.file.contactLength", cfg.contact_length)?;
         table.set_real(&mut m, "vehicle.x0", x0)?;
         m.set_speed(cfg.speed_kmh / 3.6);
         m.initialize(0.0).map_err(|e| format!("{}: {e}", path.display()))?;
