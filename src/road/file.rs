@@ -56,7 +56,7 @@ impl Measured {
         if x >= self.x[n - 1] {
             return z[n - 1];
         }
-        let i = self.x.partition_point(|v| *v <= x);
+        let i = locate(&self.x, x);
         let f = (x - self.x[i - 1]) / (self.x[i] - self.x[i - 1]);
         z[i - 1] + f * (z[i] - z[i - 1])
     }
@@ -72,8 +72,26 @@ impl Measured {
         if n < 2 || x < self.x[0] || x >= self.x[n - 1] {
             return 0.0;
         }
-        let i = self.x.partition_point(|v| *v <= x);
+        let i = locate(&self.x, x);
         (z[i] - z[i - 1]) / (self.x[i] - self.x[i - 1])
+    }
+
+    /// [`Measured::height`] and [`Measured::slope`] from one lookup of the points.
+    #[inline]
+    pub fn height_slope(&self, track: Track, x: f64) -> (f64, f64) {
+        let z = match (track, &self.right) {
+            (Track::Right, Some(r)) => r,
+            _ => &self.left,
+        };
+        let n = self.x.len();
+        if n < 2 || x < self.x[0] || x >= self.x[n - 1] {
+            return (self.height(track, x), 0.0);
+        }
+        let i = locate(&self.x, x);
+        let (dz, dx) = (z[i] - z[i - 1], self.x[i] - self.x[i - 1]);
+        // at x_0 the height is z_0 and the slope the first cell's, as the two functions give
+        let height = if x == self.x[0] { z[0] } else { z[i - 1] + (x - self.x[i - 1]) / dx * dz };
+        (height, dz / dx)
     }
 
     /// Resample linearly onto `x_k = x_first + k·dx`, k = 0 … ⌊(x_last − x_first)/dx⌋.
@@ -88,6 +106,51 @@ impl Measured {
         let right = self.right.as_ref().map(|_| at(Track::Right));
         Profile::from_samples(x0, dx, at(Track::Left), right)
     }
+}
+
+/// The number of points x_k ≤ `v` of the strictly increasing, non-empty `x`: the same as
+/// `x.partition_point(|p| *p <= v)`, but found from the guess of a uniform spacing,
+/// `(v − x_0)/(x_last − x_0)·(n − 1)`, by galloping from it and then bisecting the bracket.
+/// On the evenly spaced profiles that profilometers and `road generate` write the guess is
+/// the answer or next to it (a lookup costs O(1) instead of the log₂ n steps of bisection,
+/// each a likely cache miss on kilometres of road); on any other spacing it costs at most
+/// about twice the bisection. A vehicle on a file road looks up every tyre at every RK4 stage.
+#[inline]
+fn locate(x: &[f64], v: f64) -> usize {
+    let n = x.len();
+    let (first, last) = (x[0], x[n - 1]);
+    let guess = if v > first && v < last { ((v - first) / (last - first) * (n - 1) as f64) as usize } else { 0 };
+    let guess = if v >= last { n } else { guess.min(n - 1) };
+    let (lo, hi) = if guess < n && x[guess] <= v {
+        // the answer is above the guess: probe guess + 1, + 2, + 4, …
+        let (mut lo, mut step) = (guess + 1, 1);
+        loop {
+            let probe = lo + step - 1;
+            if probe >= n {
+                break (lo, n);
+            }
+            if x[probe] > v {
+                break (lo, probe);
+            }
+            lo = probe + 1;
+            step *= 2;
+        }
+    } else {
+        // the answer is at or below the guess: probe guess − 1, − 2, − 4, …
+        let (mut hi, mut step) = (guess, 1);
+        loop {
+            if hi == 0 {
+                break (0, 0);
+            }
+            let probe = hi - step.min(hi);
+            if x[probe] <= v {
+                break (probe + 1, hi);
+            }
+            hi = probe;
+            step *= 2;
+        }
+    };
+    lo + x[lo..hi].partition_point(|p| *p <= v)
 }
 
 /// A measured profile seen through a tyre contact-length filter: the moving average over a
@@ -166,7 +229,7 @@ impl Averaged {
         if x >= m.x[n - 1] {
             return (z[n - 1], g[n - 1] + (x - m.x[n - 1]) * (z[n - 1] - z_ref));
         }
-        let i = m.x.partition_point(|v| *v <= x);
+        let i = locate(&m.x, x);
         let (x0, z0) = (m.x[i - 1], z[i - 1]);
         let zx = z0 + (x - x0) / (m.x[i] - x0) * (z[i] - z0);
         (zx, g[i - 1] + (x - x0) * ((z0 - z_ref) + (zx - z_ref)) / 2.0)
@@ -810,6 +873,57 @@ $$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
             let raw = (m.slope(Track::Left, m.x[k] - e) - m.slope(Track::Left, m.x[k] + e)).abs();
             assert!((hi.0 - lo.0).abs() < 1e-9 && (hi.1 - lo.1).abs() < 1e-6, "{x}: {lo:?} {hi:?}");
             assert!(raw > 1e-3 || k % 17 == 0, "the raw slope jumps at x_{k} ({raw})");
+        }
+    }
+
+    /// `locate` is `partition_point` on every spacing, for every kind of value.
+    #[test]
+    fn locate_is_partition_point() {
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut grids: Vec<Vec<f64>> = vec![vec![0.5], vec![0.0, 1.0]];
+        for n in [3usize, 10, 1000, 100_000] {
+            grids.push((0..n).map(|k| k as f64 * 0.01).collect()); // uniform
+            grids.push((0..n).map(|k| (k as f64 * 0.01 * 1e6).round() / 1e6 + 5.0).collect()); // decimal text
+            let mut jitter = vec![0.0];
+            let mut clustered = vec![-3.0];
+            for k in 1..n {
+                jitter.push(jitter[k - 1] + 0.01 * (0.5 + next()));
+                clustered.push(clustered[k - 1] + if k % 100 < 3 { 10.0 } else { 1e-3 * next() + 1e-9 });
+            }
+            grids.push(jitter);
+            grids.push(clustered);
+            grids.push((0..n).map(|k| (k as f64 / n as f64 * 20.0).exp()).collect());
+            // geometric
+        }
+        for x in &grids {
+            let (first, last) = (x[0], x[x.len() - 1]);
+            let mut values: Vec<f64> = x.iter().step_by((x.len() / 500).max(1)).copied().collect(); // exact hits
+            values.extend([first - 1.0, last + 1.0, f64::NEG_INFINITY, f64::INFINITY, f64::NAN, first, last]);
+            for _ in 0..2000 {
+                values.push(first - 0.1 + (last - first + 0.2) * next());
+            }
+            for v in values {
+                assert_eq!(locate(x, v), x.partition_point(|p| *p <= v), "v = {v} on {} points", x.len());
+            }
+        }
+    }
+
+    /// One lookup gives what the two functions give, to the bit, at the points too.
+    #[test]
+    fn height_slope_is_height_and_slope() {
+        let m = rough(300, 0.0);
+        let mut xs: Vec<f64> = m.x.clone();
+        xs.extend((0..3000).map(|k| -0.5 + k as f64 * 0.002));
+        xs.extend([f64::NEG_INFINITY, f64::INFINITY]);
+        for t in [Track::Left, Track::Right] {
+            for &x in &xs {
+                let (z, s) = m.height_slope(t, x);
+                assert_eq!((z.to_bits(), s.to_bits()), (m.height(t, x).to_bits(), m.slope(t, x).to_bits()), "{x}");
+            }
         }
     }
 }

@@ -1051,6 +1051,7 @@ impl BuiltRoad {
     pub fn z_slope(&self, track: Track, x: f64) -> (f64, f64) {
         match &self.kind {
             Built::Profile(p) => p.height_slope(track, x),
+            Built::Measured(m) => m.height_slope(track, x),
             Built::Averaged(a) => a.height_slope(track, x),
             Built::Spliced(s) => s.z_slope(track, x),
             _ => (self.z(track, x), self.slope(track, x)),
