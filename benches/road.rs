@@ -5,13 +5,15 @@
 //! N = 10⁶ and 10⁷ (the time per sample shows linearity); (c) statistics,
 //! periodogram and ISO fit of one 10⁷-sample track; (d) Tatra815 driven
 //! 10 s over its internal `iso8608` road (the road at every RK4 stage) next
-//! to the same loop fed held road inputs. Criterion reports
+//! to the same loop fed held road inputs, and over the same road as a 1 km
+//! measured file (`road.source = file`), with point contact and through the
+//! 0.2 m contact-length filter. Criterion reports
 //! samples per second (`Throughput::Elements`). `benches/numpy_iso8608.py`
 //! times numpy's rfft-based equivalent of (a) for comparison.
 //!
 //! Run: `cargo bench --bench road` (about three minutes on a 2-core VM).
 //! Under `cargo test --benches` (`--bench` not given) each routine runs once at
-//! N = 10⁴ as a smoke test.
+//! N/1000 (10³–10⁴ samples, distinct sizes keep the benchmark IDs apart) as a smoke test.
 
 use std::hint::black_box;
 use std::time::Duration;
@@ -28,13 +30,13 @@ mod common;
 
 const DX: f64 = 0.01;
 
-/// Full size under `cargo bench`, a quick smoke size otherwise (criterion
-/// runs each routine once in test mode).
+/// Full size under `cargo bench`, a thousandth otherwise (criterion runs each
+/// routine once in test mode).
 fn size(n: usize) -> usize {
     if std::env::args().any(|a| a == "--bench") {
         n
     } else {
-        10_000
+        n / 1000
     }
 }
 
@@ -120,6 +122,43 @@ fn internal_road(c: &mut Criterion) {
             black_box(acc)
         })
     });
+    // The same class C road as a measured file (1 km, 10⁵ points per track, `road.source =
+    // file`): point contact, and through the exact 0.2 m contact-length filter (two lookups).
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("c.csv");
+    let road = generate(&RoadSpec::from_class(RoadClass::C, 1000.0, DX, 1).with_two_tracks(0.0)).unwrap();
+    let mut text = String::from("x,z_left,z_right\n");
+    for k in 0..road.left.len() {
+        text.push_str(&format!("{:?},{:?},{:?}\n", k as f64 * DX, road.left[k], road.track(Track::Right)[k]));
+    }
+    std::fs::write(&path, text).unwrap();
+    for (name, contact) in [("internal_file", 0.0), ("internal_file_contact_0.2m", 0.2)] {
+        let table = Tatra815::table();
+        let mut m = Tatra815::default();
+        table.set_choice(&mut m, "road.source", "file").unwrap();
+        match table.by_name("road.file").map(|(_, v)| (&v.kind, v.arg)) {
+            Some((wheelroad::model::Kind::Str { set: Some(set), .. }, arg)) => {
+                set(&mut m, arg, &path.display().to_string())
+            }
+            _ => panic!("Tatra815 has no settable road.file"),
+        }
+        table.set_real(&mut m, "road.file.contactLength", contact).unwrap();
+        table.set_real(&mut m, "vehicle.x0", 20.0).unwrap();
+        m.set_speed(cfg.speed_kmh / 3.6);
+        m.initialize(0.0).unwrap(); // builds the road once
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let mut m = m.clone();
+                m.initialize(0.0).unwrap();
+                let mut acc = 0.0;
+                for k in 0..steps {
+                    m.do_step(k as f64 * h, h).unwrap();
+                    acc += m.tyre_forces()[0];
+                }
+                black_box(acc)
+            })
+        });
+    }
     g.finish();
 }
 

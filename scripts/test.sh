@@ -3,8 +3,9 @@
 # fmpy (tests/python/requirements.txt) when it is missing or out of date,
 # then checks formatting (cargo fmt --check) and lints (clippy, every target,
 # any warning an error), then builds and runs every Rust test (unit,
-# integration, fmpy cross-checks) in release mode. Extra arguments go to
-# `cargo test`.
+# integration, fmpy cross-checks) in release mode, then every benchmark once
+# (criterion's test mode). Extra arguments go to `cargo test` (and skip the
+# benchmarks).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 req=tests/python/requirements.txt
@@ -52,3 +53,9 @@ export WHEELROAD_PYTHON="$PWD/.venv/bin/python"
 export WHEELROAD_REQUIRE_FMPY=1
 cargo_retry test --release --locked --no-run
 cargo test --release --locked "$@"
+# Every benchmark once, as a smoke test (criterion's test mode, `--bench` not given: each
+# routine runs once on a small size), so that a benchmark that no longer runs is found here
+# and not by the next person measuring. Only for the whole suite (no extra arguments).
+if [ $# -eq 0 ]; then
+  cargo test --release --locked --bench '*'
+fi
