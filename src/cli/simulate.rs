@@ -280,13 +280,13 @@ fn destination(path: &Path) -> Destination {
 /// file that was there stays until the new one is whole. A path that is not a
 /// regular file (`/dev/null`, a named pipe) is written in place ([`Destination`]).
 pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
-    let path = match destination(path) {
+    // Messages name `path` as given; the file replaced is `target`.
+    let target = match destination(path) {
         Destination::InPlace => return write(path).with_context(|| format!("cannot write {}", path.display())),
-        Destination::Replace(p) => p,
+        Destination::Replace(target) => target,
     };
-    let path = path.as_path();
-    let dir = folder_of(path);
-    let ext = path.extension().map(|e| format!(".{}", e.to_string_lossy())).unwrap_or_default();
+    let dir = folder_of(&target);
+    let ext = target.extension().map(|e| format!(".{}", e.to_string_lossy())).unwrap_or_default();
     let mut builder = tempfile::Builder::new();
     builder.prefix(".wheelroad-").suffix(&ext);
     #[cfg(unix)]
@@ -297,7 +297,7 @@ pub(crate) fn write_atomically(path: &Path, write: impl FnOnce(&Path) -> Result<
     }
     let tmp = builder.tempfile_in(dir).map_err(|e| anyhow!("cannot write {}: {}", path.display(), io_cause(&e)))?;
     write(tmp.path()).with_context(|| format!("cannot write {}", path.display()))?;
-    tmp.persist(path).with_context(|| format!("cannot write {}", path.display()))?;
+    tmp.persist(&target).with_context(|| format!("cannot write {}", path.display()))?;
     Ok(())
 }
 

@@ -204,17 +204,7 @@ impl Measured {
 }
 
 impl Averaged {
-    /// The filter's length L [m].
-    pub fn length(&self) -> f64 {
-        self.length
-    }
-
-    /// The profile without the filter.
-    pub fn measured(&self) -> &Measured {
-        &self.measured
-    }
-
-    /// z(x) and G(x) of `track` (module notation above), from one search of the points.
+    /// z(x) and G(x) of `track` (the notation of [`Averaged`]), from one lookup of the points.
     #[inline]
     fn height_integral(&self, track: Track, x: f64) -> (f64, f64) {
         let m = &self.measured;
@@ -777,9 +767,9 @@ $$$$$$$$10$$$$$$$$20$$$$$$$$30$$$$$$$$40$$$$$$$$50$$$$$$$$60$$$$$$$$70$$$$$$$$80
         assert!(e.contains("line 17") && e.contains("unexpected record"), "{e}");
     }
 
-    /// The moving average by quadrature: the composite trapezoid rule on a grid that has
-    /// every point of the profile inside the window as a node (so it is exact for the
-    /// piecewise-linear z), plus 64 nodes per cell.
+    /// The moving average by quadrature, computed locally: the trapezoid rule with the
+    /// window's ends and every point inside it as nodes (exact for the piecewise-linear z),
+    /// against `Averaged`'s difference of running integrals from the first point.
     fn quadrature(m: &Measured, track: Track, x: f64, l: f64) -> f64 {
         let (a, b) = (x - l / 2.0, x + l / 2.0);
         let mut nodes: Vec<f64> = m.x.iter().copied().filter(|&p| p > a && p < b).collect();
