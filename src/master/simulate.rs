@@ -498,9 +498,26 @@ impl SimResult {
     pub fn to_csv(&self, path: impl AsRef<Path>) -> Result<(), MasterError> {
         let path = path.as_ref();
         let io = |error| MasterError::Io { path: path.to_owned(), error };
-        let file = std::fs::File::create(path).map_err(io)?;
+        let file = create_for_writing(path).map_err(io)?;
         self.write_csv(file).map(drop).map_err(io)
     }
+}
+
+/// Opens `path` for writing from its start (created if missing, emptied), like
+/// `File::create`, but truncates only a file that has content. On ext4 (its default
+/// `auto_da_alloc`) a truncation to size 0 marks the file to be written back when it is
+/// closed, and `File::create` truncates every existing file, even an empty one such as the
+/// temporary file the command line writes through: closing a 10⁶-row CSV (24 MB) then took
+/// ≈ 14 ms, submitting its pages for writing, on the run's critical path at its end
+/// (`strace -T`; docs/benchmarks.md). Devices and named pipes have no content: they are
+/// opened, never truncated.
+fn create_for_writing(path: &Path) -> std::io::Result<std::fs::File> {
+    // not `.truncate(true)`: that is the O_TRUNC this function is for avoiding
+    let file = std::fs::OpenOptions::new().write(true).create(true).truncate(false).open(path)?;
+    if file.metadata()?.len() > 0 {
+        file.set_len(0)?;
+    }
+    Ok(file)
 }
 
 /// Where [`simulate_with`] puts what it records: the column names and kinds
@@ -571,7 +588,7 @@ impl CsvFile {
         naps: (std::time::Duration, std::time::Duration),
     ) -> Result<CsvFile, MasterError> {
         let path = path.as_ref().to_owned();
-        let file = std::fs::File::create(&path).map_err(|error| MasterError::Io { path: path.clone(), error })?;
+        let file = create_for_writing(&path).map_err(|error| MasterError::Io { path: path.clone(), error })?;
         Ok(CsvFile {
             path,
             file: Some(file),
@@ -999,6 +1016,39 @@ pub fn simulate_with(fmu: &Fmu, o: &SimOptions, sink: &mut dyn RowSink) -> Resul
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Both writers empty a file that has content first (so nothing of it stays at the end)
+    /// and take an empty one or a new one as it is.
+    #[test]
+    fn csv_writers_replace_what_the_file_held() {
+        let dir = tempfile::tempdir().unwrap();
+        let r = SimResult {
+            columns: vec!["time".into(), "x".into()],
+            kinds: vec![ColumnKind::Real, ColumnKind::Real],
+            rows: vec![vec![0.0, 1.5]],
+        };
+        let want = "time,x\n0.0,1.5\n";
+        for (name, before) in
+            [("long.csv", Some("y".repeat(10_000))), ("empty.csv", Some(String::new())), ("new.csv", None)]
+        {
+            for streamed in [false, true] {
+                let path = dir.path().join(name);
+                let _ = std::fs::remove_file(&path);
+                if let Some(text) = &before {
+                    std::fs::write(&path, text).unwrap();
+                }
+                if streamed {
+                    let mut f = CsvFile::create(&path).unwrap();
+                    f.columns(&r.columns, &r.kinds).unwrap();
+                    f.row(&r.rows[0]).unwrap();
+                    f.finish().unwrap();
+                } else {
+                    r.to_csv(&path).unwrap();
+                }
+                assert_eq!(std::fs::read_to_string(&path).unwrap(), want, "{name}, streamed {streamed}");
+            }
+        }
+    }
 
     /// The streamed CSV is the text of `SimResult::to_csv` whether the rows come faster than
     /// the writer thread takes them (it never sleeps) or slower (it sleeps between looks and
