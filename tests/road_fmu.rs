@@ -204,7 +204,7 @@ fn file_source_reads_a_csv_from_the_resources_folder() {
     }
     assert!(peak > 3_000.0, "the triangle loads the front left tyre: +{peak} N");
     // Through a 0.5 m contact-length filter the tyre sees the moving average: a 1.5 cm
-    // crest with no kinks, so a lower peak load; the other tyres' loads stay positive.
+    // crest with no kinks, so a lower peak load.
     let filtered = run(vec![
         ("road.source".into(), s("file")),
         ("road.file".into(), s("bump.csv")),
