@@ -43,12 +43,17 @@ pub struct Measured {
 }
 
 impl Measured {
-    /// Height at x, linear between points, end values held beyond the ends.
-    pub fn height(&self, track: Track, x: f64) -> f64 {
-        let z = match (track, &self.right) {
+    /// The heights of `track` (the left one for both on a one-track profile).
+    fn track(&self, track: Track) -> &[f64] {
+        match (track, &self.right) {
             (Track::Right, Some(r)) => r,
             _ => &self.left,
-        };
+        }
+    }
+
+    /// Height at x, linear between points, end values held beyond the ends.
+    pub fn height(&self, track: Track, x: f64) -> f64 {
+        let z = self.track(track);
         let n = self.x.len();
         if x <= self.x[0] {
             return z[0];
@@ -64,10 +69,7 @@ impl Measured {
     /// Slope ∂z/∂x at x of the linear interpolation of [`Measured::height`]
     /// (right-continuous at the points), 0 beyond the ends.
     pub fn slope(&self, track: Track, x: f64) -> f64 {
-        let z = match (track, &self.right) {
-            (Track::Right, Some(r)) => r,
-            _ => &self.left,
-        };
+        let z = self.track(track);
         let n = self.x.len();
         if n < 2 || x < self.x[0] || x >= self.x[n - 1] {
             return 0.0;
@@ -79,10 +81,7 @@ impl Measured {
     /// [`Measured::height`] and [`Measured::slope`] from one lookup of the points.
     #[inline]
     pub fn height_slope(&self, track: Track, x: f64) -> (f64, f64) {
-        let z = match (track, &self.right) {
-            (Track::Right, Some(r)) => r,
-            _ => &self.left,
-        };
+        let z = self.track(track);
         let n = self.x.len();
         if n < 2 || x < self.x[0] || x >= self.x[n - 1] {
             return (self.height(track, x), 0.0);
@@ -204,14 +203,20 @@ impl Measured {
 }
 
 impl Averaged {
+    /// z_ref and G_k of `track` (those of the left one on a one-track profile, as
+    /// [`Measured`] takes its heights).
+    fn integral(&self, track: Track) -> &(f64, Vec<f64>) {
+        match (track, &self.right) {
+            (Track::Right, Some(r)) => r,
+            _ => &self.left,
+        }
+    }
+
     /// z(x) and G(x) of `track` (the notation of [`Averaged`]), from one lookup of the points.
     #[inline]
     fn height_integral(&self, track: Track, x: f64) -> (f64, f64) {
         let m = &self.measured;
-        let (z, (z_ref, g)) = match (track, &m.right, &self.right) {
-            (Track::Right, Some(z), Some(g)) => (z, g),
-            _ => (&m.left, &self.left),
-        };
+        let (z, (z_ref, g)) = (m.track(track), self.integral(track));
         let n = m.x.len();
         if x <= m.x[0] {
             return (z[0], (x - m.x[0]) * (z[0] - z_ref));
@@ -231,11 +236,7 @@ impl Averaged {
         let h = self.length / 2.0;
         let (za, ga) = self.height_integral(track, x - h);
         let (zb, gb) = self.height_integral(track, x + h);
-        let z_ref = match (track, &self.right) {
-            (Track::Right, Some((z_ref, _))) => *z_ref,
-            _ => self.left.0,
-        };
-        (z_ref + (gb - ga) / self.length, (zb - za) / self.length)
+        (self.integral(track).0 + (gb - ga) / self.length, (zb - za) / self.length)
     }
 }
 
