@@ -136,12 +136,7 @@ fn internal_road(c: &mut Criterion) {
         let table = Tatra815::table();
         let mut m = Tatra815::default();
         table.set_choice(&mut m, "road.source", "file").unwrap();
-        match table.by_name("road.file").map(|(_, v)| (&v.kind, v.arg)) {
-            Some((wheelroad::model::Kind::Str { set: Some(set), .. }, arg)) => {
-                set(&mut m, arg, &path.display().to_string())
-            }
-            _ => panic!("Tatra815 has no settable road.file"),
-        }
+        table.set_str(&mut m, "road.file", &path.display().to_string()).unwrap();
         table.set_real(&mut m, "road.file.contactLength", contact).unwrap();
         table.set_real(&mut m, "vehicle.x0", 20.0).unwrap();
         m.set_speed(cfg.speed_kmh / 3.6);

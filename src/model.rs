@@ -524,6 +524,16 @@ impl<M> Table<M> {
         Ok(())
     }
 
+    /// Sets a String variable by name in plain Rust (studies, benchmarks).
+    pub fn set_str(&self, m: &mut M, name: &str, text: &str) -> Result<(), String> {
+        let (_, v) = self.by_name(name).ok_or_else(|| format!("there is no variable {name}"))?;
+        let Kind::Str { set: Some(set), .. } = v.kind else {
+            return Err(format!("{name} is not a settable String variable"));
+        };
+        set(m, v.arg, text);
+        Ok(())
+    }
+
     /// Sets an Enumeration (by item name or number) or an Integer by name.
     pub fn set_choice(&self, m: &mut M, name: &str, item: &str) -> Result<(), String> {
         let (_, v) = self.by_name(name).ok_or_else(|| format!("there is no variable {name}"))?;

@@ -29,7 +29,7 @@
 use rayon::prelude::*;
 
 use super::pavement::{self, Config, TyreStats};
-use crate::model::{Kind, Model};
+use crate::model::Model;
 use crate::road::iso8608::RoadClass;
 use crate::vehicle::tatra815::{Tatra815, TYRES};
 
@@ -178,10 +178,7 @@ pub fn run_section(cfg: &Config, path: &std::path::Path) -> Result<(Vec<TyreStat
         table.set_real(&mut m, "solver.step", cfg.solver_step)?;
         table.set_choice(&mut m, "solver.integrator", &cfg.integrator)?;
         table.set_choice(&mut m, "road.source", "file")?;
-        match table.by_name("road.file").map(|(_, v)| (&v.kind, v.arg)) {
-            Some((Kind::Str { set: Some(set), .. }, arg)) => set(&mut m, arg, &file.display().to_string()),
-            _ => return Err("Tatra815 has no settable road.file".into()),
-        }
+        table.set_str(&mut m, "road.file", &file.display().to_string())?;
         table.set_real(&mut m, "road.file.contactLength", cfg.contact_length)?;
         table.set_real(&mut m, "vehicle.x0", x0)?;
         m.set_speed(cfg.speed_kmh / 3.6);
