@@ -31,10 +31,11 @@
 //! to rounding (the bench stops otherwise; bit for bit for the loop without
 //! contraction), so the comparison is of the same work. At the end the ratios
 //! C time / Rust time (1 = as fast as C) are printed twice: from criterion's medians, and
-//! from interleaved rounds (every workload once a round, 100 rounds of the 10 s runs, each
-//! timed right after an untimed run of itself, and 31 of the end-to-end ones) as the median
-//! and range of the per-round ratios — the figure to quote on a host whose speed drifts
-//! between criterion's groups.
+//! from interleaved rounds (every workload five times in a row a round, 100 rounds of the
+//! 10 s runs and 21 of the end-to-end ones; the ratios of the last runs, each right after
+//! runs of itself, and end to end also those of the first runs, right after the other
+//! workloads) as the median and range of the per-round ratios — the figure to quote on a
+//! host whose speed drifts between criterion's groups.
 
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -91,19 +92,20 @@ fn median_ns(group: &str, id: &str) -> Option<f64> {
     v["median"]["point_estimate"].as_f64()
 }
 
-/// Times each workload once per round, `rounds` times, the order rotated from round to
-/// round (round r starts with workload r mod n), and returns each workload's times [s].
+/// Runs each workload once per round, `rounds` times, the order rotated from round to
+/// round (round r starts with workload r mod n), and returns each workload's times [s]:
+/// `[first, last]` per round of the runs in a row of [`in_a_row`].
 /// A workload times itself (so that set-up such as removing the last output is not timed).
 /// This host's speed drifts by 10–100 % from one minute to the next; criterion times one
 /// workload after the other, so the ratio of two of its medians carries that drift, while
 /// the ratio within a round compares runs made seconds apart.
-fn paired(rounds: usize, work: &mut [Box<dyn FnMut() -> Duration + '_>]) -> Vec<Vec<f64>> {
+fn paired(rounds: usize, work: &mut [Box<dyn FnMut() -> [Duration; 2] + '_>]) -> Vec<Vec<[f64; 2]>> {
     let n = work.len();
     let mut t = vec![Vec::with_capacity(rounds); n];
     for r in 0..rounds {
         for k in 0..n {
             let i = (r + k) % n;
-            t[i].push(work[i]().as_secs_f64());
+            t[i].push(work[i]().map(|d| d.as_secs_f64()));
         }
     }
     t
@@ -125,25 +127,32 @@ fn c_workload<'a>(
     }
 }
 
-/// `f` as a workload of [`paired`] that times the whole call.
-fn timed(mut f: impl FnMut()) -> impl FnMut() -> Duration {
+/// Runs of each workload a round ([`in_a_row`]).
+const IN_A_ROW: usize = 5;
+
+/// `f` as a workload of [`paired`]: [`IN_A_ROW`] runs in a row, `before` (not timed) ahead
+/// of each; returns the times of the first and the last. The last is the one the ratios are
+/// taken from: it follows runs of itself, as criterion's iterations do, while the first
+/// follows the other workloads, and on the 2-core VM the whole process ran 7–20 % slower
+/// then while the C loops' times did not change (docs/benchmarks.md). Both are printed.
+fn in_a_row(mut before: impl FnMut(), mut f: impl FnMut()) -> impl FnMut() -> [Duration; 2] {
     move || {
-        let s = Instant::now();
-        f();
-        s.elapsed()
+        let mut t = [Duration::ZERO; 2];
+        for k in 0..IN_A_ROW {
+            before();
+            let s = Instant::now();
+            f();
+            t[usize::from(k > 0)] = s.elapsed();
+        }
+        t
     }
 }
 
-/// `f` as a workload of [`paired`] that runs once untimed and then times the second call:
-/// a run of a few milliseconds right after the other workloads starts with their code and
-/// data in the caches and branch predictors, which criterion's back-to-back iterations do not.
-fn timed_warm(mut f: impl FnMut()) -> impl FnMut() -> Duration {
-    move || {
-        f();
-        let s = Instant::now();
-        f();
-        s.elapsed()
-    }
+/// The median of `t`.
+fn median(t: &[f64]) -> f64 {
+    let mut t = t.to_vec();
+    t.sort_by(f64::total_cmp);
+    t[t.len() / 2]
 }
 
 /// The median, minimum and maximum over the rounds of `num[r] / den[r]`.
@@ -301,33 +310,44 @@ fn side_by_side(c: &mut Criterion) {
         }
     }
 
-    // The same ratios from interleaved rounds (each round runs every workload once).
+    // The same ratios from interleaved rounds (each round runs every workload IN_A_ROW times).
     let n_c = C_LOOPS.len();
     let rounds = 100;
-    let mut work: Vec<Box<dyn FnMut() -> Duration + '_>> =
-        c_loops.iter_mut().map(|w| Box::new(timed_warm(w)) as Box<dyn FnMut() -> Duration>).collect();
-    work.push(Box::new(timed_warm(&mut rust_model)));
-    work.push(Box::new(timed_warm(&mut through_c_abi)));
+    let mut work: Vec<Box<dyn FnMut() -> [Duration; 2] + '_>> =
+        c_loops.iter_mut().map(|w| Box::new(in_a_row(|| (), w)) as Box<dyn FnMut() -> [Duration; 2]>).collect();
+    work.push(Box::new(in_a_row(|| (), &mut rust_model)));
+    work.push(Box::new(in_a_row(|| (), &mut through_c_abi)));
     let t = paired(rounds, &mut work);
     drop(work);
-    let mut e2e = || {
-        remove_output();
-        let s = Instant::now();
-        simulate();
-        s.elapsed()
-    };
-    let e2e_rounds = 31;
-    let mut work: Vec<Box<dyn FnMut() -> Duration + '_>> =
-        c_loops_1000s.iter_mut().map(|w| Box::new(timed(w)) as Box<dyn FnMut() -> Duration>).collect();
-    work.push(Box::new(&mut e2e));
+    let e2e_rounds = 21;
+    let mut work: Vec<Box<dyn FnMut() -> [Duration; 2] + '_>> =
+        c_loops_1000s.iter_mut().map(|w| Box::new(in_a_row(|| (), w)) as Box<dyn FnMut() -> [Duration; 2]>).collect();
+    work.push(Box::new(in_a_row(remove_output, simulate)));
     let u = paired(e2e_rounds, &mut work);
+    // Each workload's own medians in the rounds beside criterion's, so that a difference
+    // between the kinds of ratio can be traced to the workload that differs.
+    let column = |t: &[[f64; 2]], k: usize| -> Vec<f64> { t.iter().map(|r| r[k]).collect() };
+    let ids_10s =
+        C_LOOPS.iter().map(|(id, ..)| id.to_string()).chain(["b_rust_model".into(), "c_rust_fmu_through_c_abi".into()]);
+    let ids_e2e = C_LOOPS.iter().map(|(id, ..)| format!("{id}_1000s")).chain(["b_wheelroad_simulate_process".into()]);
+    for (g, ids, times) in [("tatra815_vs_c_10s", ids_10s.collect::<Vec<_>>(), &t), (E2E, ids_e2e.collect(), &u)] {
+        for (id, times) in ids.iter().zip(times.iter()) {
+            let crit = median_ns(g, id).map_or("–".to_string(), |ns| format!("{:.3} ms", ns * 1e-6));
+            println!(
+                "{g}/{id}: median {:.3} ms in the interleaved rounds (the first run of each round {:.3} ms), {crit} by criterion",
+                median(&column(times, 1)) * 1e3,
+                median(&column(times, 0)) * 1e3
+            );
+        }
+    }
     for (i, (_, label, ..)) in C_LOOPS.iter().enumerate() {
-        for (what, c_times, r_times, n) in [
-            ("the Rust model alone", &t[i], &t[n_c], rounds),
-            ("the Rust model through the C ABI", &t[i], &t[n_c + 1], rounds),
-            ("end to end (wheelroad simulate)", &u[i], &u[n_c], e2e_rounds),
+        for (what, k, c_times, r_times, n) in [
+            ("the Rust model alone", 1, &t[i], &t[n_c], rounds),
+            ("the Rust model through the C ABI", 1, &t[i], &t[n_c + 1], rounds),
+            ("end to end (wheelroad simulate)", 1, &u[i], &u[n_c], e2e_rounds),
+            ("end to end (wheelroad simulate), the first run of each round", 0, &u[i], &u[n_c], e2e_rounds),
         ] {
-            let (med, lo, hi) = ratio_stats(c_times, r_times);
+            let (med, lo, hi) = ratio_stats(&column(c_times, k), &column(r_times, k));
             println!(
                 "speed of {what}{label} relative to the C loop, in {n} interleaved rounds (C time / Rust time): \
                  median {med:.3}, range {lo:.3}–{hi:.3}"
