@@ -23,12 +23,6 @@ fn panel_height(lines: usize) -> u32 {
     (200 + 22 * lines as u32).max(420)
 }
 
-/// A step [s] as short text: 0.001, 0.0025, 0.01.
-fn tidy(v: f64) -> String {
-    let s = format!("{v:.6}");
-    s.trim_end_matches('0').trim_end_matches('.').to_owned()
-}
-
 /// Draws `c` to `path` (.png or .svg); `units[i]` is the unit of `c.variables[i]`.
 pub fn plot(c: &Convergence, units: &[String], system: &str, path: &Path) -> Result<()> {
     super::init_font();
@@ -84,7 +78,7 @@ where
         let caption = if k == 0 {
             format!(
                 "{system}: coupling error vs communication step (reference: Gauss–Seidel at {} s, t = {} … {} s)",
-                tidy(c.reference_step),
+                super::tick(c.reference_step),
                 c.start,
                 c.stop
             )
@@ -104,7 +98,7 @@ where
             .light_line_style(BLACK.mix(0.05))
             .x_desc("communication step H [s]")
             .y_desc(format!("largest |y_H − y_ref| [{u}]"))
-            .x_label_formatter(&|v| tidy(*v))
+            .x_label_formatter(&|v| super::tick(*v))
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))

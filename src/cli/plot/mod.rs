@@ -28,6 +28,18 @@ pub struct TrackReport {
     pub fit: IsoFit,
 }
 
+/// A number as an axis label: `v` rounded to 12 significant digits, in Rust's shortest form
+/// (`160000`, `0.3`, `-0.02`, `0.0001`): neither the steps' floating-point noise
+/// (0.30000000000000004) nor a whole number's ".0" shows, and small values keep their digits.
+pub fn tick(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let r: f64 = format!("{v:.11e}").parse().unwrap_or(v);
+    // -0 reads as 0.
+    format!("{}", if r == 0.0 { 0.0 } else { r })
+}
+
 static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 static INIT: Once = Once::new();
 
@@ -467,4 +479,28 @@ pub fn obstacle_pngs(r: &wheelroad::study::obstacle::Run, dir: &Path) -> Result<
         ],
     )?;
     Ok(vec![a, b])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::tick;
+
+    #[test]
+    fn ticks_are_short_and_keep_small_values() {
+        for (v, want) in [
+            (160000.0, "160000"),
+            (0.0, "0"),
+            (-0.0, "0"),
+            (0.1 + 0.2, "0.3"),
+            (-0.02, "-0.02"),
+            (1e-4, "0.0001"),
+            (2.5e-7, "0.00000025"),
+            (1.0 / 3.0, "0.333333333333"),
+            (33207.607304038, "33207.607304"),
+        ] {
+            assert_eq!(tick(v), want, "{v:?}");
+        }
+        assert_eq!(tick(f64::NAN), "NaN");
+        assert_eq!(tick(f64::NEG_INFINITY), "-inf");
+    }
 }

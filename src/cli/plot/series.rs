@@ -88,6 +88,8 @@ where
             .configure_mesh()
             .x_desc("time [s]")
             .y_desc(y_desc)
+            .x_label_formatter(&|t| super::tick(*t))
+            .y_label_formatter(&|y| super::tick(*y))
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .draw()

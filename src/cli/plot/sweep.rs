@@ -42,11 +42,6 @@ pub fn plot(panels: &[Lines], x_unit: &str, y_units: &[String], title: &str, pat
     }
 }
 
-/// An axis value as short text: at most 6 decimals, no trailing zeros (300000, 0.25).
-fn tidy(v: f64) -> String {
-    format!("{}", (v * 1e6).round() / 1e6)
-}
-
 /// The x position of value `i` of `p.xs`: the number itself, or its index for text.
 fn x_of(p: &Lines, i: usize) -> f64 {
     if p.numeric {
@@ -117,7 +112,7 @@ where
                     String::new()
                 }
             } else {
-                tidy(*x)
+                super::tick(*x)
             }
         };
         let mut mesh = chart.configure_mesh();
@@ -125,7 +120,7 @@ where
             .x_desc(described(&p.x_name, x_unit))
             .y_desc(described(&p.y_name, unit))
             .x_label_formatter(&label)
-            .y_label_formatter(&|y| tidy(*y))
+            .y_label_formatter(&|y| super::tick(*y))
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16));
         if text {
