@@ -563,6 +563,8 @@ where
     ch.configure_mesh()
         .x_desc("V [km/h]")
         .y_desc("μ [-]")
+        .x_label_formatter(&crate::cli::plot::tick_ref)
+        .y_label_formatter(&crate::cli::plot::tick_ref)
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .draw()

@@ -382,7 +382,13 @@ fn xy_png(path: &Path, title: &str, xdesc: &str, ydesc: &str, series: &[Series])
         .y_label_area_size(75)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(e(path))?;
-    ch.configure_mesh().x_desc(xdesc).y_desc(ydesc).draw().map_err(e(path))?;
+    ch.configure_mesh()
+        .x_label_formatter(&crate::cli::plot::tick_ref)
+        .y_label_formatter(&crate::cli::plot::tick_ref)
+        .x_desc(xdesc)
+        .y_desc(ydesc)
+        .draw()
+        .map_err(e(path))?;
     let mut labelled = std::collections::HashSet::new();
     for (name, ci, x, y) in series {
         let c = COLORS[ci % COLORS.len()];

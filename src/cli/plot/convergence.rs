@@ -98,7 +98,7 @@ where
             .light_line_style(BLACK.mix(0.05))
             .x_desc("communication step H [s]")
             .y_desc(format!("largest |y_H − y_ref| [{u}]"))
-            .x_label_formatter(&|v| super::tick(*v))
+            .x_label_formatter(&super::tick_ref)
             .y_label_formatter(&|v| format!("{v:.0e}"))
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))

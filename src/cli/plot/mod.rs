@@ -40,6 +40,11 @@ pub fn tick(v: f64) -> String {
     format!("{}", if r == 0.0 { 0.0 } else { r })
 }
 
+/// [`tick`] as a plotters label formatter.
+pub fn tick_ref(v: &f64) -> String {
+    tick(*v)
+}
+
 static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
 static INIT: Once = Once::new();
 
@@ -186,7 +191,13 @@ pub fn profile_png(p: &Profile, path: &Path) -> Result<()> {
         .y_label_area_size(70)
         .build_cartesian_2d(xs[0]..xs[xs.len() - 1], ylo..yhi)
         .map_err(e(path))?;
-    ch.configure_mesh().x_desc("x [m]").y_desc("z [mm]").draw().map_err(e(path))?;
+    ch.configure_mesh()
+        .x_label_formatter(&tick_ref)
+        .y_label_formatter(&tick_ref)
+        .x_desc("x [m]")
+        .y_desc("z [mm]")
+        .draw()
+        .map_err(e(path))?;
     for (i, (name, t)) in tracks(p).iter().enumerate() {
         let z: Vec<f64> = p.track(*t).iter().map(|v| v * 1e3).collect();
         line(&mut ch, &xs, &z, name, COLORS[i], 1, path)?;
@@ -305,7 +316,13 @@ pub fn stats_pngs(
             .y_label_area_size(70)
             .build_cartesian_2d(xlo..xhi, 0.0..ymax.max(1e-12))
             .map_err(e(&path))?;
-        ch.configure_mesh().x_desc("z [mm]").y_desc("density [1/mm]").draw().map_err(e(&path))?;
+        ch.configure_mesh()
+            .x_label_formatter(&tick_ref)
+            .y_label_formatter(&tick_ref)
+            .x_desc("z [mm]")
+            .y_desc("density [1/mm]")
+            .draw()
+            .map_err(e(&path))?;
         for (k, (h, (name, _))) in hs.iter().zip(tracks(p)).enumerate() {
             let c = COLORS[k];
             ch.draw_series((0..h.counts.len()).map(|i| {
@@ -334,7 +351,13 @@ pub fn stats_pngs(
             .y_label_area_size(60)
             .build_cartesian_2d(0.0..lag_m, -1.05..1.05)
             .map_err(e(&path))?;
-        ch.configure_mesh().x_desc("lag [m]").y_desc("ρ [-]").draw().map_err(e(&path))?;
+        ch.configure_mesh()
+            .x_label_formatter(&tick_ref)
+            .y_label_formatter(&tick_ref)
+            .x_desc("lag [m]")
+            .y_desc("ρ [-]")
+            .draw()
+            .map_err(e(&path))?;
         let mut series: Vec<(String, &Correlation)> =
             tracks(p).iter().zip(autos).map(|((n, _), c)| (format!("auto {n}"), c)).collect();
         if let Some(c) = cross {
@@ -379,7 +402,13 @@ pub fn forces_png(r: &ClassResult, path: &Path) -> Result<()> {
             .y_label_area_size(60)
             .build_cartesian_2d(t0..t1, flo..fhi)
             .map_err(e(path))?;
-        ch.configure_mesh().x_desc("time [s]").y_desc("F [kN]").draw().map_err(e(path))?;
+        ch.configure_mesh()
+            .x_label_formatter(&tick_ref)
+            .y_label_formatter(&tick_ref)
+            .x_desc("time [s]")
+            .y_desc("F [kN]")
+            .draw()
+            .map_err(e(path))?;
         for (k, &j) in tyres.iter().enumerate() {
             let f: Vec<f64> = h.force.iter().map(|f| f[j] / 1e3).collect();
             line(&mut ch, &h.time, &f, TYRES[j], COLORS[k], 1, path)?;
@@ -433,7 +462,13 @@ fn panel<DB: DrawingBackend>(
         .y_label_area_size(80)
         .build_cartesian_2d(xr.0..xr.1.max(xr.0 + 1e-9), lo..hi)
         .map_err(e(path))?;
-    ch.configure_mesh().x_desc(desc.0).y_desc(desc.1).draw().map_err(e(path))?;
+    ch.configure_mesh()
+        .x_label_formatter(&tick_ref)
+        .y_label_formatter(&tick_ref)
+        .x_desc(desc.0)
+        .y_desc(desc.1)
+        .draw()
+        .map_err(e(path))?;
     for (k, (name, v)) in series.iter().enumerate() {
         line(&mut ch, x, v, name, COLORS[k % COLORS.len()], 2, path)?;
     }

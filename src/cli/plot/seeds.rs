@@ -90,6 +90,7 @@ where
                 }
             })
             .y_desc(desc)
+            .y_label_formatter(&super::tick_ref)
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16))
             .draw()

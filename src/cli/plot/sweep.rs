@@ -120,7 +120,7 @@ where
             .x_desc(described(&p.x_name, x_unit))
             .y_desc(described(&p.y_name, unit))
             .x_label_formatter(&label)
-            .y_label_formatter(&|y| super::tick(*y))
+            .y_label_formatter(&super::tick_ref)
             .label_style(("sans-serif", 14))
             .axis_desc_style(("sans-serif", 16));
         if text {

@@ -67,7 +67,13 @@ pub fn plan_view_png(plan: &Plan, path: &Path) -> Result<()> {
         .y_label_area_size(70)
         .build_cartesian_2d(xr, yr)
         .map_err(e(path))?;
-    ch.configure_mesh().x_desc("x [m]").y_desc("y [m]").draw().map_err(e(path))?;
+    ch.configure_mesh()
+        .x_label_formatter(&super::tick_ref)
+        .y_label_formatter(&super::tick_ref)
+        .x_desc("x [m]")
+        .y_desc("y [m]")
+        .draw()
+        .map_err(e(path))?;
     for (pts, name, col, wdt) in
         [(&left, "lane edges", COLORS[3], 1), (&right, "", COLORS[3], 1), (&centre, "lane centre", COLORS[0], 2)]
     {
